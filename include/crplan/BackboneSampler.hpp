@@ -1,0 +1,35 @@
+#pragma once
+// Points along the arm's backbone (SPEC §2 "Sampling the body"): the chain from the base origin
+// through m arc samples per section (t = 1/m … 1) and the dead length's midpoint and end.
+#include "crplan/Kinematics.hpp"
+
+#include <vector>
+
+namespace crplan
+{
+    struct Backbone
+    {
+        /// points[0] is the base origin; points[k], k >= 1, belongs to section[k].
+        Points points;
+        std::vector<unsigned> section;
+
+        std::size_t segments() const { return points.empty() ? 0 : points.size() - 1; }
+    };
+
+    class BackboneSampler
+    {
+    public:
+        explicit BackboneSampler(unsigned samplesPerSection = 16);
+
+        unsigned samplesPerSection() const { return m_; }
+        /// Points per section including the two dead-length points.
+        unsigned pointsPerSection() const { return m_ + 2; }
+
+        /// Fills `out` (reusing its storage) with the backbone of `shape`.
+        void sample(const Robot &robot, const SectionShape *shape, Backbone &out) const;
+        Backbone sample(const Robot &robot, const Shape &shape) const;
+
+    private:
+        unsigned m_;
+    };
+}  // namespace crplan

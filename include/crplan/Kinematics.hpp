@@ -1,0 +1,82 @@
+#pragma once
+// Closed-form kinematics of constant-curvature sections (SPEC §2-3, eq. 33-47).
+#include "crplan/Error.hpp"
+#include "crplan/Robot.hpp"
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace crplan
+{
+    /// One section's shape: arc length s, curvature kappa >= 0, bending-plane angle phi.
+    struct SectionShape
+    {
+        double s{0.0};
+        double kappa{0.0};
+        double phi{0.0};
+
+        double theta() const { return s * kappa; }  ///< subtended angle
+    };
+
+    using Shape = std::vector<SectionShape>;
+    using Points = std::vector<Eigen::Vector3d>;
+
+    /// A rigid frame: orientation R and origin p.
+    struct Frame
+    {
+        Eigen::Matrix3d R{Eigen::Matrix3d::Identity()};
+        Eigen::Vector3d p{Eigen::Vector3d::Zero()};
+
+        Eigen::Vector3d apply(const Eigen::Vector3d &local) const { return p + R * local; }
+    };
+
+    /// Point at arc fraction t in [0, 1] of a section, in the section's base frame (eq. 33 with
+    /// s replaced by t·s). Uses 2·sin²(θ/2)/κ for 1−cos θ over κ, exact as κ → 0.
+    Eigen::Vector3d sectionPoint(const SectionShape &shape, double t);
+
+    /// End-point of a section in its base frame (eq. 33).
+    inline Eigen::Vector3d sectionEndpoint(const SectionShape &shape) { return sectionPoint(shape, 1.0); }
+
+    /// Rotation from a section's base frame to its end frame: θ about k = (−sin φ, cos φ, 0) (eq. 37).
+    Eigen::Matrix3d sectionRotation(const SectionShape &shape);
+
+    /// Frames along the chain, per section: where it starts, where its arc ends, where its
+    /// dead length ends (the next section's base).
+    struct SectionFrames
+    {
+        Frame base;
+        Frame arcEnd;
+        Frame deadEnd;
+    };
+
+    /// Forward kinematics (SPEC §2): world end-points of every section's arc (before its dead
+    /// length). `out` must hold robot.size() points.
+    void forwardKinematics(const Robot &robot, const SectionShape *shape, Eigen::Vector3d *out);
+    Points forwardKinematics(const Robot &robot, const Shape &shape);
+
+    /// Forward kinematics keeping every frame (world coordinates).
+    std::vector<SectionFrames> sectionFrames(const Robot &robot, const Shape &shape);
+
+    /// Options of the closed-form IK.
+    struct IkOptions
+    {
+        /// A local end-point with sqrt(x²+y²) at most this (cm) is on the section's axis (κ = 0).
+        double onAxisTolerance{1e-12};
+    };
+
+    /// Closed-form IK of one section from its end-point in the section's base frame (eq. 38-47).
+    /// On the +z axis: κ = 0, s = z and φ = `phiIfStraight` (keeping the previous φ is kinder to
+    /// planners). At the origin or on the −z axis: returns the failure, `out` untouched.
+    IkFailure solveSection(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out,
+                           const IkOptions &options = {});
+
+    /// Multi-section IK (SPEC §3): world end-points → shapes, solving section by section in the
+    /// frame left by the previous section's dead length. `previous` (optional, robot.size()
+    /// entries) supplies φ for straight sections. Returns the first failure and its section.
+    IkFailure inverseKinematics(const Robot &robot, const Eigen::Vector3d *endpoints, SectionShape *out,
+                                std::size_t *failedSection = nullptr, const SectionShape *previous = nullptr,
+                                const IkOptions &options = {});
+
+    /// Throwing convenience form: IkError names the section and the reason.
+    Shape inverseKinematics(const Robot &robot, const Points &endpoints, const IkOptions &options = {});
+}  // namespace crplan

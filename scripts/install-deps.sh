@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs crplan's build and test dependencies from Debian's packages. Idempotent: packages
+# already present are skipped, and apt-get is only run when something is missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libompl-dev ompl-demos          # planners, state spaces, benchmarking (+ ompl_benchmark_statistics)
+  libfcl-dev libccd-dev           # collision and distance queries
+  liboctomap-dev libdynamicedt3d-dev  # voxel maps and their Euclidean distance transform
+  libeigen3-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libyaml-cpp-dev                 # robot, scene and benchmark files
+  libcli11-dev                    # command-line parsing
+  nlohmann-json3-dev              # JSON output
+  libcairo2-dev                   # pictures (PNG/SVG/PDF)
+  libgtest-dev libgmock-dev       # unit tests
+  libbenchmark-dev                # micro-benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

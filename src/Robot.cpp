@@ -1,0 +1,70 @@
+#include "crplan/Robot.hpp"
+
+#include "crplan/Error.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace crplan
+{
+    Eigen::Isometry3d BasePose::transform() const
+    {
+        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+        t.translate(position);
+        t.rotate(Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                 Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                 Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()));
+        return t;
+    }
+
+    namespace
+    {
+        [[noreturn]] void reject(const std::string &source, std::size_t i, const char *field, double value,
+                                 const char *requirement)
+        {
+            std::ostringstream msg;
+            msg << source << ": sections[" << i << "]." << field << " = " << value << " " << requirement;
+            throw InputError(msg.str());
+        }
+
+        void validate(const std::string &source, std::size_t i, const SectionParams &p)
+        {
+            const std::pair<const char *, double> positive[] = {
+                {"l_min", p.l_min}, {"l_max", p.l_max}, {"d", p.d}, {"radius", p.radius}};
+            for (const auto &[field, value] : positive)
+                if (!std::isfinite(value) || value <= 0.0)
+                    reject(source, i, field, value, "must be a finite number > 0");
+            if (!std::isfinite(p.dead_length) || p.dead_length < 0.0)
+                reject(source, i, "dead_length", p.dead_length, "must be a finite number >= 0");
+            if (!(p.l_min < p.l_max))
+                reject(source, i, "l_max", p.l_max, ("must exceed l_min = " + std::to_string(p.l_min)).c_str());
+        }
+    }  // namespace
+
+    Robot::Robot(std::string name, std::vector<SectionParams> sections, BasePose base, const std::string &source)
+      : name_(std::move(name)), sections_(std::move(sections))
+    {
+        if (sections_.empty())
+            throw InputError(source + ": sections must list at least one section");
+        for (std::size_t i = 0; i < sections_.size(); ++i)
+            validate(source, i, sections_[i]);
+        setBasePose(base);
+    }
+
+    void Robot::setBasePose(const BasePose &pose)
+    {
+        for (int k = 0; k < 3; ++k)
+            if (!std::isfinite(pose.position[k]) || !std::isfinite(pose.rpy[k]))
+                throw InputError("base pose must be finite");
+        basePose_ = pose;
+        base_ = pose.transform();
+    }
+
+    double Robot::reach() const
+    {
+        double r = 0.0;
+        for (const auto &s : sections_)
+            r += s.l_max + s.dead_length;
+        return r;
+    }
+}  // namespace crplan

@@ -1,0 +1,181 @@
+#include "crplan/YamlFields.hpp"
+
+#include "crplan/Error.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace crplan::yaml
+{
+    namespace
+    {
+        std::string describe(const YAML::Node &node)
+        {
+            if (!node.IsDefined() || node.IsNull())
+                return "nothing";
+            if (node.IsScalar())
+                return "'" + node.Scalar() + "'";
+            if (node.IsSequence())
+                return "a sequence";
+            return "a mapping";
+        }
+    }  // namespace
+
+    std::string Field::path() const
+    {
+        return key.empty() ? file : file + ": " + key;
+    }
+
+    void Field::fail(const std::string &what) const
+    {
+        throw InputError(path() + ": " + what + " (got " + describe(node) + ")");
+    }
+
+    Field Field::child(const std::string &k) const
+    {
+        expectMap();
+        return {node[k], file, key.empty() ? k : key + "." + k};
+    }
+
+    Field Field::item(std::size_t index) const
+    {
+        return {node[index], file, key + "[" + std::to_string(index) + "]"};
+    }
+
+    bool Field::has(const std::string &k) const
+    {
+        return node.IsMap() && node[k].IsDefined() && !node[k].IsNull();
+    }
+
+    void Field::expectMap() const
+    {
+        if (!node.IsMap())
+            fail("expected a mapping");
+    }
+
+    void Field::expectSequence() const
+    {
+        if (!node.IsSequence())
+            fail("expected a sequence");
+    }
+
+    std::size_t Field::size() const
+    {
+        expectSequence();
+        return node.size();
+    }
+
+    void Field::expectKeys(std::initializer_list<const char *> allowed) const
+    {
+        expectMap();
+        for (const auto &entry : node)
+        {
+            const std::string name = entry.first.as<std::string>();
+            bool known = false;
+            for (const char *a : allowed)
+                known = known || name == a;
+            if (!known)
+            {
+                std::ostringstream list;
+                for (const char *a : allowed)
+                    list << (list.tellp() > 0 ? ", " : "") << a;
+                throw InputError(path() + ": unknown key '" + name + "' (allowed: " + list.str() + ")");
+            }
+        }
+    }
+
+    double Field::toDoubleOrInf() const
+    {
+        if (!node.IsScalar())
+            fail("expected a number");
+        double value = 0.0;
+        if (!YAML::convert<double>::decode(node, value))
+            fail("expected a number");
+        if (std::isnan(value))
+            fail("expected a number, not NaN");
+        return value;
+    }
+
+    double Field::toDouble() const
+    {
+        const double value = toDoubleOrInf();
+        if (!std::isfinite(value))
+            fail("expected a finite number");
+        return value;
+    }
+
+    double Field::toPositive() const
+    {
+        const double value = toDouble();
+        if (value <= 0.0)
+            fail("must be > 0");
+        return value;
+    }
+
+    double Field::toNonNegative() const
+    {
+        const double value = toDouble();
+        if (value < 0.0)
+            fail("must be >= 0");
+        return value;
+    }
+
+    int Field::toInt() const
+    {
+        int value = 0;
+        if (!node.IsScalar() || !YAML::convert<int>::decode(node, value))
+            fail("expected an integer");
+        return value;
+    }
+
+    bool Field::toBool() const
+    {
+        bool value = false;
+        if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
+            fail("expected true or false");
+        return value;
+    }
+
+    std::string Field::toString() const
+    {
+        if (!node.IsScalar())
+            fail("expected a string");
+        return node.Scalar();
+    }
+
+    Eigen::Vector3d Field::toVector3() const
+    {
+        if (!node.IsSequence() || node.size() != 3)
+            fail("expected a sequence of 3 numbers");
+        return {item(0).toDouble(), item(1).toDouble(), item(2).toDouble()};
+    }
+
+    std::vector<Eigen::Vector3d> Field::toVector3List() const
+    {
+        const std::size_t n = size();
+        if (n == 0)
+            fail("expected a non-empty sequence of [x, y, z] rows");
+        std::vector<Eigen::Vector3d> out;
+        out.reserve(n);
+        for (std::size_t i = 0; i < n; ++i)
+            out.push_back(item(i).toVector3());
+        return out;
+    }
+
+    Field loadFile(const std::string &path)
+    {
+        try
+        {
+            return {YAML::LoadFile(path), path, ""};
+        }
+        catch (const YAML::BadFile &)
+        {
+            throw InputError(path + ": cannot read file");
+        }
+        catch (const YAML::Exception &e)
+        {
+            throw InputError(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
+                             std::to_string(e.mark.column + 1) + ": " + e.msg);
+        }
+    }
+}  // namespace crplan::yaml

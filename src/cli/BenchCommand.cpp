@@ -1,0 +1,125 @@
+// `crplan bench --kind K`: median cost of the library's hot operations, measured in-process.
+#include "CliSupport.hpp"
+#include "Commands.hpp"
+
+#include "crplan/Error.hpp"
+#include "crplan/Paths.hpp"
+#include "crplan/RobotLoader.hpp"
+#include "crplan/ShapeSampling.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+namespace crplan::cli
+{
+    namespace
+    {
+        struct BenchOptions
+        {
+            std::string kind;
+            std::string robot;
+            unsigned sections{0};
+            unsigned batch{20000};
+            unsigned repeats{25};
+            unsigned seed{1};
+            bool json{false};
+        };
+
+        /// The robot under test: --robot (default: bundled OctArm VI), its sections repeated
+        /// cyclically to --sections when given.
+        Robot benchRobot(const BenchOptions &o)
+        {
+            const Robot base = loadRobot(o.robot.empty() ? bundledFile("robots/octarm6.yaml") : o.robot);
+            if (o.sections == 0)
+                return base;
+            std::vector<SectionParams> sections;
+            for (unsigned i = 0; i < o.sections; ++i)
+                sections.push_back(base.section(i % base.size()));
+            return Robot(base.name() + " x" + std::to_string(o.sections), sections);
+        }
+
+        /// Median over `repeats` timings of `batch` calls of op(i); ns per call.
+        double medianNanoseconds(unsigned batch, unsigned repeats, const std::function<void(unsigned)> &op)
+        {
+            std::vector<double> times;
+            for (unsigned r = 0; r < repeats; ++r)
+            {
+                const auto t0 = std::chrono::steady_clock::now();
+                for (unsigned i = 0; i < batch; ++i)
+                    op(i);
+                const auto t1 = std::chrono::steady_clock::now();
+                times.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / batch);
+            }
+            std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
+            return times[times.size() / 2];
+        }
+
+        nlohmann::ordered_json benchKinematics(const BenchOptions &o)
+        {
+            const Robot robot = benchRobot(o);
+            const std::size_t n = robot.size();
+            ompl::RNG rng(o.seed);
+            std::vector<Shape> shapes(o.batch);
+            std::vector<Points> points(o.batch);
+            for (unsigned i = 0; i < o.batch; ++i)
+            {
+                shapes[i] = sampleShape(robot, rng);
+                points[i] = forwardKinematics(robot, shapes[i]);
+            }
+            Points out(n);
+            Shape solved(n);
+            double sink = 0.0;
+            std::function<void(unsigned)> op;
+            if (o.kind == "fk")
+                op = [&](unsigned i) {
+                    forwardKinematics(robot, shapes[i].data(), out.data());
+                    sink += out[n - 1].z();
+                };
+            else
+                op = [&](unsigned i) {
+                    inverseKinematics(robot, points[i].data(), solved.data());
+                    sink += solved[n - 1].s;
+                };
+            const double perCall = medianNanoseconds(o.batch, o.repeats, op);
+            return {{"kind", o.kind},
+                    {"robot", robot.name()},
+                    {"sections", n},
+                    {"calls_per_repeat", o.batch},
+                    {"repeats", o.repeats},
+                    {"median_ns_per_call", perCall},
+                    {"median_ns_per_section", perCall / double(n)},
+                    {"checksum", sink}};
+        }
+
+        std::string describe(const nlohmann::ordered_json &result)
+        {
+            std::ostringstream out;
+            for (const auto &[key, value] : result.items())
+                out << key << ": " << value.dump() << "\n";
+            return out.str();
+        }
+    }  // namespace
+
+    void addBenchCommand(CLI::App &app)
+    {
+        auto o = std::make_shared<BenchOptions>();
+        CLI::App *cmd = app.add_subcommand("bench", "measure median cost of kinematics and validity checks");
+        cmd->add_option("--kind", o->kind, "what to measure")->required()->check(CLI::IsMember({"fk", "ik"}));
+        cmd->add_option("--robot", o->robot, "robot YAML (default: bundled OctArm VI)")->check(CLI::ExistingFile);
+        cmd->add_option("--sections", o->sections, "repeat the robot's sections to this many")
+            ->check(CLI::Range(1u, 1000u));
+        cmd->add_option("--batch", o->batch, "calls per timed repeat")->check(CLI::Range(1u, 10000000u));
+        cmd->add_option("--repeats", o->repeats, "timed repeats (the median is reported)")
+            ->check(CLI::Range(1u, 100000u));
+        cmd->add_option("--seed", o->seed, "random seed");
+        cmd->add_flag("--json", o->json, "print JSON");
+        cmd->callback([o] {
+            const nlohmann::ordered_json result = benchKinematics(*o);
+            emit(o->json, result, describe(result));
+        });
+    }
+}  // namespace crplan::cli

@@ -1,0 +1,105 @@
+#include "CliSupport.hpp"
+
+#include "crplan/Error.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace crplan::cli
+{
+    std::vector<Eigen::Vector3d> parseRows(const std::string &text, const std::string &option)
+    {
+        std::vector<Eigen::Vector3d> rows;
+        std::stringstream all(text);
+        std::string row;
+        while (std::getline(all, row, ';'))
+        {
+            if (row.find_first_not_of(" \t\n") == std::string::npos)
+                continue;
+            std::istringstream in(row);
+            std::vector<double> values;
+            std::string token;
+            while (in >> token)
+            {
+                std::size_t used = 0;
+                double v = 0.0;
+                try
+                {
+                    v = std::stod(token, &used);
+                }
+                catch (const std::exception &)
+                {
+                    used = 0;
+                }
+                if (used != token.size() || !std::isfinite(v))
+                    throw InputError(option + ": '" + token + "' in row " + std::to_string(rows.size() + 1) +
+                                     " is not a finite number");
+                values.push_back(v);
+            }
+            if (values.size() != 3)
+                throw InputError(option + ": row " + std::to_string(rows.size() + 1) + " '" + row + "' has " +
+                                 std::to_string(values.size()) + " numbers, expected 3");
+            rows.emplace_back(values[0], values[1], values[2]);
+        }
+        if (rows.empty())
+            throw InputError(option + ": no rows given (expected \"a b c; a b c; ...\")");
+        return rows;
+    }
+
+    Shape toShape(const std::vector<Eigen::Vector3d> &rows)
+    {
+        Shape shape;
+        for (const auto &r : rows)
+            shape.push_back({r[0], r[1], r[2]});
+        return shape;
+    }
+
+    nlohmann::ordered_json sectionsJson(const Robot &robot, const Shape &shape, const Points &endpoints)
+    {
+        nlohmann::ordered_json sections = nlohmann::ordered_json::array();
+        const auto reports = limitReport(robot, shape);
+        for (std::size_t i = 0; i < robot.size(); ++i)
+        {
+            const auto &r = reports[i];
+            sections.push_back({{"s", shape[i].s},
+                                {"kappa", shape[i].kappa},
+                                {"phi", shape[i].phi},
+                                {"endpoint", {endpoints[i].x(), endpoints[i].y(), endpoints[i].z()}},
+                                {"actuator_lengths", r.actuator_lengths},
+                                {"kappa_max", r.kappa_max},
+                                {"within_limits", r.within},
+                                {"limits", r.describe()}});
+        }
+        return {{"sections", sections}};
+    }
+
+    std::string sectionsTable(const Robot &robot, const Shape &shape, const Points &endpoints)
+    {
+        std::ostringstream out;
+        out << robot.name() << "\n" << std::fixed << std::setprecision(4);
+        out << "sec        s      kappa        phi   endpoint (x, y, z)                actuator lengths"
+               "              kappa_max  limits\n";
+        const auto reports = limitReport(robot, shape);
+        for (std::size_t i = 0; i < robot.size(); ++i)
+        {
+            const auto &r = reports[i];
+            out << std::setw(3) << i + 1 << std::setw(9) << shape[i].s << std::setw(11) << shape[i].kappa
+                << std::setw(11) << shape[i].phi << "   (" << std::setw(8) << endpoints[i].x() << ", "
+                << std::setw(8) << endpoints[i].y() << ", " << std::setw(8) << endpoints[i].z() << ")  ";
+            for (double l : r.actuator_lengths)
+                out << std::setw(8) << l << " ";
+            out << std::setw(10) << r.kappa_max << "  " << r.describe() << "\n";
+        }
+        return out.str();
+    }
+
+    void emit(bool asJson, const nlohmann::ordered_json &json, const std::string &text)
+    {
+        const std::string out = asJson ? json.dump(2) + "\n" : text;
+        std::fwrite(out.data(), 1, out.size(), stdout);
+        std::fflush(stdout);
+    }
+}  // namespace crplan::cli

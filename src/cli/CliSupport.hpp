@@ -1,0 +1,28 @@
+#pragma once
+// Helpers shared by the CLI's subcommands: parsing row lists, section reports, output.
+#include "crplan/JonesLimits.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace crplan::cli
+{
+    /// Parses "a b c; a b c; …" into rows of exactly three finite numbers; throws InputError
+    /// naming `option` and the bad text.
+    std::vector<Eigen::Vector3d> parseRows(const std::string &text, const std::string &option);
+
+    Shape toShape(const std::vector<Eigen::Vector3d> &rows);
+
+    /// {"s","kappa","phi","endpoint","actuator_lengths","kappa_max","within_limits","limits"}
+    /// per section.
+    nlohmann::ordered_json sectionsJson(const Robot &robot, const Shape &shape, const Points &endpoints);
+
+    /// The same as an aligned text table.
+    std::string sectionsTable(const Robot &robot, const Shape &shape, const Points &endpoints);
+
+    /// Prints `json` (pretty) or `text` on stdout in one write, so that a failure before this
+    /// point leaves stdout empty.
+    void emit(bool asJson, const nlohmann::ordered_json &json, const std::string &text);
+}  // namespace crplan::cli

@@ -1,0 +1,41 @@
+// crplan: motion planning for multi-section continuum manipulators.
+#include "Commands.hpp"
+
+#include "crplan/Error.hpp"
+
+#include <ompl/util/Console.h>
+
+#include <iostream>
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"crplan: motion planning for multi-section constant-curvature continuum manipulators"};
+    app.require_subcommand(1);
+    crplan::cli::addKinematicsCommands(app);
+    crplan::cli::addBenchCommand(app);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError &e)
+    {
+        return app.exit(e);
+    }
+    catch (const crplan::InputError &e)
+    {
+        std::cerr << "crplan: error: " << e.what() << "\n";
+        return 2;
+    }
+    catch (const crplan::IkError &e)
+    {
+        std::cerr << "crplan: error: " << e.what() << "\n";
+        return 2;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "crplan: internal error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
