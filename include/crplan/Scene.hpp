@@ -1,0 +1,64 @@
+#pragma once
+// A planning problem as read from a scene file (see README "Scene files"): robot on its base,
+// motion mode, obstacles, start, ordered waypoints and goal with its tolerance.
+#include "crplan/Robot.hpp"
+#include "crplan/Kinematics.hpp"
+#include "crplan/ShapeSampling.hpp"
+
+#include <Eigen/Geometry>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace crplan
+{
+    /// One obstacle, in world coordinates (cm). Plain data; collision geometry is built from it.
+    struct Obstacle
+    {
+        enum class Type
+        {
+            Cylinder,
+            Box,
+            Sphere,
+            Capsule,
+            Mesh,
+            Octomap
+        };
+
+        Type type{Type::Sphere};
+        std::string name;                 ///< from `name:`, else "obstacles[i]"
+        Eigen::Vector3d center{Eigen::Vector3d::Zero()};  ///< cylinder, box, sphere
+        Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};   ///< cylinder (unit)
+        double radius{0.0};               ///< cylinder, sphere, capsule
+        double length{std::numeric_limits<double>::infinity()};  ///< cylinder; +inf = infinite
+        Eigen::Vector3d size{Eigen::Vector3d::Zero()};    ///< box edge lengths
+        Eigen::Vector3d a{Eigen::Vector3d::Zero()}, b{Eigen::Vector3d::Zero()};  ///< capsule ends
+        Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};  ///< box (rpy), mesh, octomap
+        double scale{1.0};                ///< mesh, octomap (e.g. 100: metres → cm)
+        std::string file;                 ///< mesh, octomap: absolute path
+    };
+
+    /// A configuration as the scene gives it, resolved to both forms.
+    struct SceneConfiguration
+    {
+        Shape shape;
+        Points xyz;  ///< world end-points
+    };
+
+    struct Scene
+    {
+        std::string path;  ///< the scene file
+        Robot robot;
+        Motion motion{Motion::Spatial};
+        std::vector<Obstacle> obstacles;
+        SceneConfiguration start;
+        std::vector<SceneConfiguration> waypoints;
+        SceneConfiguration goal;
+        double goalTolerance{15.0};  ///< sum over sections of end-point distances (SPEC §6)
+
+        /// Axis-aligned box holding the robot's reach around its base and every finite obstacle;
+        /// infinite cylinders are clipped to it.
+        Eigen::AlignedBox3d bounds() const;
+    };
+}  // namespace crplan
