@@ -20,6 +20,11 @@ endif()
 
 include(GNUInstallDirs)
 
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
 # Debian's OMPL config exports variables only (no imported target); wrap them in one.
 find_package(ompl REQUIRED)
 add_library(crplan_ompl INTERFACE)
