@@ -7,12 +7,24 @@
 
 #include <Eigen/Geometry>
 #include <limits>
-#include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
+namespace octomap
+{
+    class OcTree;
+}
+
 namespace crplan
 {
+    /// A triangle mesh in its own frame (as read from the file, before pose and scale).
+    struct TriangleMesh
+    {
+        std::vector<Eigen::Vector3d> vertices;
+        std::vector<Eigen::Vector3i> triangles;
+    };
+
     /// One obstacle, in world coordinates (cm). Plain data; collision geometry is built from it.
     struct Obstacle
     {
@@ -37,6 +49,8 @@ namespace crplan
         Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};  ///< box (rpy), mesh, octomap
         double scale{1.0};                ///< mesh, octomap (e.g. 100: metres → cm)
         std::string file;                 ///< mesh, octomap: absolute path
+        std::shared_ptr<const TriangleMesh> mesh;      ///< mesh: loaded at scene load
+        std::shared_ptr<const octomap::OcTree> octree; ///< octomap: loaded at scene load, non-empty
     };
 
     /// A configuration as the scene gives it, resolved to both forms.
