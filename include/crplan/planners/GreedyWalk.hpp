@@ -1,0 +1,45 @@
+#pragma once
+// The thesis' greedy potential-field walk on the end-point lattice (SPEC §6), independent of OMPL
+// so it can be tested against hand computations; the GreedyPotential planner wraps it.
+#include "crplan/PotentialField.hpp"
+
+#include <functional>
+
+namespace crplan
+{
+    enum class GreedyStop
+    {
+        NoMove,       ///< the chosen candidate is the current configuration
+        Repeat,       ///< the chosen candidate was already recorded in this leg
+        IterationCap, ///< max_iterations configurations recorded
+        Terminated,   ///< the caller's termination condition fired
+        Stuck         ///< no valid candidate at all (the current configuration is invalid)
+    };
+
+    const char *toString(GreedyStop stop);
+
+    struct GreedyOptions
+    {
+        std::size_t maxIterations{1000};
+        unsigned threads{0}; ///< candidate evaluation threads; 0 = hardware concurrency
+    };
+
+    struct GreedyResult
+    {
+        std::vector<Candidate> path; ///< every chosen configuration; the start is not included
+        GreedyStop stop{GreedyStop::NoMove};
+        std::size_t evaluations{0}; ///< candidates evaluated
+    };
+
+    /// Walks from `start` (its xyz and shape) until a stop rule of SPEC §6 fires. Each iteration
+    /// evaluates every lattice candidate, scores them (eq. 58-60, 48) and takes the least total,
+    /// the current configuration being the initial best and a later candidate winning ties.
+    GreedyResult greedyWalk(const PotentialField &field, const EndpointLattice &lattice, const Candidate &start,
+                            const GreedyOptions &options, const std::function<bool()> &terminate = {});
+
+    /// Evaluates every candidate of the neighbourhood of the lattice point `k` (3 integers per
+    /// section) around `origin`, in parallel over `threads`, then scores them.
+    void evaluateNeighbourhood(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
+                               const std::vector<Eigen::Vector3i> &k, const Shape &currentShape, unsigned threads,
+                               std::vector<Candidate> &out);
+} // namespace crplan

@@ -1,0 +1,144 @@
+#include "crplan/planners/GreedyWalk.hpp"
+
+#include <algorithm>
+#include <set>
+#include <thread>
+
+namespace crplan
+{
+    const char *toString(GreedyStop stop)
+    {
+        switch (stop)
+        {
+        case GreedyStop::NoMove:
+            return "no move";
+        case GreedyStop::Repeat:
+            return "repeated configuration";
+        case GreedyStop::IterationCap:
+            return "iteration cap";
+        case GreedyStop::Terminated:
+            return "terminated";
+        case GreedyStop::Stuck:
+            return "no valid candidate";
+        }
+        return "unknown";
+    }
+
+    namespace
+    {
+        using LatticePoint = std::vector<Eigen::Vector3i>;
+
+        LatticePoint moved(const EndpointLattice &lattice, const LatticePoint &k, std::size_t c)
+        {
+            LatticePoint next(k.size());
+            for (std::size_t i = 0; i < k.size(); ++i)
+                next[i] = k[i] + lattice.offset(c, i);
+            return next;
+        }
+
+        std::vector<int> flatten(const LatticePoint &k)
+        {
+            std::vector<int> flat;
+            for (const auto &v : k)
+                flat.insert(flat.end(), {v.x(), v.y(), v.z()});
+            return flat;
+        }
+
+        /// The thesis' choice rule: the current candidate is the initial best; scanning in order,
+        /// a total that is smaller or equal replaces it.
+        std::size_t choose(const std::vector<Candidate> &candidates, std::size_t current)
+        {
+            std::size_t best = current;
+            for (std::size_t c = 0; c < candidates.size(); ++c)
+                if (candidates[c].valid && (!candidates[best].valid || candidates[c].total <= candidates[best].total))
+                    best = c;
+            return best;
+        }
+
+        unsigned workerCount(unsigned requested, std::size_t candidates)
+        {
+            const unsigned available = requested ? requested : std::max(1u, std::thread::hardware_concurrency());
+            // Small neighbourhoods are not worth a thread each.
+            return unsigned(std::min<std::size_t>(available, std::max<std::size_t>(1, candidates / 64)));
+        }
+    } // namespace
+
+    void evaluateNeighbourhood(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
+                               const LatticePoint &k, const Shape &currentShape, unsigned threads,
+                               std::vector<Candidate> &out)
+    {
+        const std::size_t n = origin.size();
+        out.resize(lattice.size());
+        const auto work = [&](std::size_t begin, std::size_t end)
+        {
+            for (std::size_t c = begin; c < end; ++c)
+            {
+                Candidate &cand = out[c];
+                cand.xyz.resize(n);
+                for (std::size_t i = 0; i < n; ++i)
+                    cand.xyz[i] = lattice.point(origin[i], k[i] + lattice.offset(c, i));
+                field.evaluate(currentShape.data(), cand);
+            }
+        };
+        const unsigned workers = workerCount(threads, out.size());
+        if (workers == 1)
+            work(0, out.size());
+        else
+        {
+            std::vector<std::thread> pool;
+            const std::size_t chunk = (out.size() + workers - 1) / workers;
+            for (unsigned w = 0; w < workers; ++w)
+                pool.emplace_back(work, std::min(out.size(), w * chunk), std::min(out.size(), (w + 1) * chunk));
+            for (auto &t : pool)
+                t.join();
+        }
+        field.score(out);
+    }
+
+    GreedyResult greedyWalk(const PotentialField &field, const EndpointLattice &lattice, const Candidate &start,
+                            const GreedyOptions &options, const std::function<bool()> &terminate)
+    {
+        GreedyResult result;
+        const Points &origin = start.xyz;
+        LatticePoint k(origin.size(), Eigen::Vector3i::Zero());
+        Shape shape = start.shape;
+        std::set<std::vector<int>> recorded;
+        std::vector<Candidate> candidates;
+        while (true)
+        {
+            if (result.path.size() >= options.maxIterations)
+            {
+                result.stop = GreedyStop::IterationCap;
+                break;
+            }
+            if (terminate && terminate())
+            {
+                result.stop = GreedyStop::Terminated;
+                break;
+            }
+            evaluateNeighbourhood(field, lattice, origin, k, shape, options.threads, candidates);
+            result.evaluations += candidates.size();
+            const std::size_t best = choose(candidates, lattice.currentIndex());
+            if (!candidates[best].valid)
+            {
+                result.stop = GreedyStop::Stuck;
+                break;
+            }
+            const LatticePoint next = moved(lattice, k, best);
+            result.path.push_back(candidates[best]);
+            if (best == lattice.currentIndex())
+            {
+                result.stop = GreedyStop::NoMove;
+                break;
+            }
+            if (!recorded.insert(flatten(next)).second)
+            {
+                result.stop = GreedyStop::Repeat;
+                break;
+            }
+            k = next;
+            shape = candidates[best].shape;
+        }
+        return result;
+    }
+} // namespace crplan

@@ -1,0 +1,72 @@
+#include "crplan/PotentialField.hpp"
+
+#include "crplan/Error.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace crplan
+{
+    PotentialField::PotentialField(const Robot &robot, Points goal, const ObstaclePotential &obstacle,
+                                   PotentialSettings settings, unsigned samplesPerSection)
+        : robot_(robot)
+        , goal_(std::move(goal))
+        , obstacle_(obstacle)
+        , settings_(settings)
+        , sampler_(samplesPerSection)
+    {
+        if (goal_.size() != robot.size())
+            throw InputError("potential field: goal has " + std::to_string(goal_.size()) + " end-points, robot has " +
+                             std::to_string(robot.size()) + " sections");
+        if (settings.k <= 0 || settings.k % 2 != 0)
+            throw InputError("joint-limit exponent k = " + std::to_string(settings.k) +
+                             " must be a positive even integer (eq. 55)");
+        const auto &w = settings.weights;
+        if (!std::isfinite(w.alpha) || !std::isfinite(w.beta) || !std::isfinite(w.lambda) || w.alpha < 0.0 ||
+            w.beta < 0.0 || w.lambda < 0.0)
+            throw InputError("potential weights must be finite and >= 0");
+    }
+
+    void PotentialField::evaluate(const SectionShape *previous, Candidate &out) const
+    {
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        out.shape.resize(robot_.size());
+        out.attractive = attractivePotential(out.xyz.data(), goal_.data(), goal_.size(), settings_.attractive);
+        out.limit = out.obstacle = out.total = inf;
+        out.valid = false;
+        if (inverseKinematics(robot_, out.xyz.data(), out.shape.data(), nullptr, previous) != IkFailure::None)
+            return;
+        out.limit = limitPotential(robot_, out.shape.data(), settings_.k);
+        if (!std::isfinite(out.limit))
+            return;
+        thread_local Backbone backbone;
+        sampler_.sample(robot_, out.shape.data(), backbone);
+        out.obstacle = obstacle_.evaluate(out.shape.data(), backbone);
+        out.valid = std::isfinite(out.obstacle);
+    }
+
+    void PotentialField::score(std::vector<Candidate> &candidates) const
+    {
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        std::vector<double> attractive, limit, obstacle;
+        for (const Candidate &c : candidates)
+        {
+            // Only valid candidates take part in the min/max of eq. 58-60.
+            attractive.push_back(c.valid ? c.attractive : inf);
+            limit.push_back(c.valid ? c.limit : inf);
+            obstacle.push_back(c.valid ? c.obstacle : inf);
+        }
+        normalisePotentials(attractive);
+        normalisePotentials(limit);
+        normalisePotentials(obstacle);
+        const auto &w = settings_.weights;
+        for (std::size_t i = 0; i < candidates.size(); ++i)
+            candidates[i].total =
+                candidates[i].valid ? w.alpha * attractive[i] + w.beta * limit[i] + w.lambda * obstacle[i] : inf;
+    }
+
+    double PotentialField::goalDistance(const Points &xyz) const
+    {
+        return endpointDistanceSum(xyz.data(), goal_.data(), goal_.size());
+    }
+} // namespace crplan
