@@ -1,0 +1,28 @@
+#pragma once
+// The thesis' greedy potential-field planner (SPEC §5-6) as an OMPL planner.
+#include "crplan/planners/GreedyWalk.hpp"
+#include "crplan/planners/PotentialPlanner.hpp"
+
+namespace crplan
+{
+    /// One leg: from the problem's start towards its EndpointGoal, walking the lattice greedily
+    /// until a stop rule of SPEC §6 fires. Exact when the last configuration is within the goal
+    /// tolerance, approximate (with its goal distance) otherwise.
+    class GreedyPotential : public PotentialPlanner
+    {
+    public:
+        GreedyPotential(const ompl::base::SpaceInformationPtr &si, PlanningContextPtr context);
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+
+        /// Outcome of the last solve().
+        GreedyStop lastStop() const { return lastStop_; }
+        std::size_t iterations() const { return iterations_; }
+        std::size_t evaluations() const { return evaluations_; }
+
+    private:
+        GreedyStop lastStop_{GreedyStop::NoMove};
+        std::size_t iterations_{0}, evaluations_{0};
+    };
+}  // namespace crplan

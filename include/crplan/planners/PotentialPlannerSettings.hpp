@@ -1,0 +1,45 @@
+#pragma once
+// Parameters shared by the potential-field planners, declared on OMPL's ParamSet so they can be
+// set by name (`--set alpha=0.9`) and recorded by benchmarks.
+#include "crplan/PlanningContext.hpp"
+#include "crplan/PotentialField.hpp"
+
+#include <ompl/base/Planner.h>
+
+#include <memory>
+#include <string>
+
+namespace crplan
+{
+    struct PotentialPlannerSettings
+    {
+        PotentialSettings potential;         ///< alpha, beta, lambda, attractive, obstacle, k
+        double step{1.0};                    ///< lattice δ (cm); the thesis does not state it
+        std::string neighbourhood{"auto"};   ///< full | planar_yz | axis | auto
+        bool thesisCompat{false};            ///< reproduce the thesis' own code (SPEC §6)
+        std::size_t maxIterations{1000};     ///< greedy: recorded configurations; best-first: expansions
+        unsigned threads{0};                 ///< candidate evaluation threads (0 = all cores)
+    };
+
+    /// Declares every field of `settings` on `planner`'s ParamSet.
+    void declarePotentialParams(ompl::base::Planner &planner, PotentialPlannerSettings &settings);
+
+    /// The lattice for the context's robot: "auto" picks `automatic`, except planar_yz for planar
+    /// scenes.
+    EndpointLattice latticeFor(const PlanningContext &context, const PotentialPlannerSettings &settings,
+                               Neighbourhood automatic);
+
+    /// The obstacle term: capsule clearance (eq. 56/57), or the thesis' axis distance.
+    std::unique_ptr<ObstaclePotential> obstacleTermFor(const PlanningContext &context,
+                                                       const PotentialPlannerSettings &settings);
+
+    /// The problem's start as a lattice candidate, and its goal as end-points and tolerance;
+    /// throws InputError when the problem is not an EndpointGoal problem with one start state.
+    struct PotentialProblem
+    {
+        Candidate start;
+        Points goal;
+        double tolerance{0.0};
+    };
+    PotentialProblem potentialProblem(const PlanningContext &context, const ompl::base::ProblemDefinition &pdef);
+}  // namespace crplan

@@ -1,0 +1,39 @@
+#include "crplan/planners/GreedyPotential.hpp"
+
+namespace crplan
+{
+    GreedyPotential::GreedyPotential(const ompl::base::SpaceInformationPtr &si, PlanningContextPtr context)
+      : PotentialPlanner(si, "greedy_potential", std::move(context), {})
+    {
+        addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
+        addPlannerProgressProperty("evaluations INTEGER", [this] { return std::to_string(evaluations_); });
+    }
+
+    void GreedyPotential::clear()
+    {
+        PotentialPlanner::clear();
+        iterations_ = evaluations_ = 0;
+    }
+
+    ompl::base::PlannerStatus GreedyPotential::solve(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        const PotentialProblem problem = potentialProblem(*context_, *pdef_);
+        const auto obstacle = obstacleTermFor(*context_, settings_);
+        const PotentialField field(context_->scene().robot, problem.goal, *obstacle, settings_.potential,
+                                   context_->options().body.samplesPerSection);
+        const EndpointLattice lattice = latticeFor(*context_, settings_, Neighbourhood::Full);
+        GreedyOptions options;
+        options.maxIterations = settings_.maxIterations;
+        options.threads = settings_.threads;
+        const GreedyResult walk = greedyWalk(field, lattice, problem.start, options, [&ptc] { return bool(ptc); });
+        lastStop_ = walk.stop;
+        iterations_ = walk.path.size();
+        evaluations_ = walk.evaluations;
+        std::vector<const Candidate *> configurations;
+        for (const Candidate &c : walk.path)
+            configurations.push_back(&c);
+        OMPL_INFORM("%s: %zu configurations, stopped by %s", getName().c_str(), walk.path.size(), toString(walk.stop));
+        return report(configurations, field, problem);
+    }
+}  // namespace crplan

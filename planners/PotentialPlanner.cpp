@@ -1,0 +1,67 @@
+#include "crplan/planners/PotentialPlanner.hpp"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+
+namespace crplan
+{
+    PotentialPlanner::PotentialPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name,
+                                       PlanningContextPtr context, PotentialPlannerSettings defaults)
+      : ompl::base::Planner(si, name), context_(std::move(context)), settings_(std::move(defaults))
+    {
+        specs_.approximateSolutions = true;
+        declarePotentialParams(*this, settings_);
+    }
+
+    PotentialPlanner::~PotentialPlanner()
+    {
+        freePath();
+    }
+
+    void PotentialPlanner::freePath()
+    {
+        for (auto *s : path_)
+            si_->freeState(s);
+        path_.clear();
+    }
+
+    void PotentialPlanner::clear()
+    {
+        Planner::clear();
+        freePath();
+    }
+
+    ompl::base::PlannerStatus PotentialPlanner::report(const std::vector<const Candidate *> &configurations,
+                                                       const PotentialField &field, const PotentialProblem &problem)
+    {
+        freePath();
+        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+        path->append(pdef_->getStartState(0));
+        for (const Candidate *c : configurations)
+        {
+            ompl::base::State *s = si_->allocState();
+            context_->space()->fromShape(c->shape, s);
+            path_.push_back(s);
+            path->append(s);
+        }
+        const Points &last = configurations.empty() ? problem.start.xyz : configurations.back()->xyz;
+        const double distance = field.goalDistance(last);
+        const bool exact = distance <= problem.tolerance;
+        pdef_->addSolutionPath(path, !exact, exact ? 0.0 : distance, getName());
+        return {true, !exact};
+    }
+
+    void PotentialPlanner::getPlannerData(ompl::base::PlannerData &data) const
+    {
+        Planner::getPlannerData(data);
+        if (!pdef_ || pdef_->getStartStateCount() == 0)
+            return;
+        const ompl::base::State *previous = pdef_->getStartState(0);
+        data.addStartVertex(ompl::base::PlannerDataVertex(previous));
+        for (const auto *s : path_)
+        {
+            data.addEdge(ompl::base::PlannerDataVertex(previous), ompl::base::PlannerDataVertex(s));
+            previous = s;
+        }
+    }
+}  // namespace crplan

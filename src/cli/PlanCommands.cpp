@@ -1,0 +1,185 @@
+// `crplan planners` and `crplan plan`: list the planners, plan a scene.
+#include "CliSupport.hpp"
+#include "Commands.hpp"
+
+#include "crplan/Error.hpp"
+#include "crplan/PlanRunner.hpp"
+#include "crplan/PlannerRegistry.hpp"
+#include "crplan/SceneLoader.hpp"
+
+#include <ompl/util/RandomNumbers.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace crplan::cli
+{
+    namespace
+    {
+        struct PlanOptions
+        {
+            std::string scene;
+            std::string planner;
+            std::vector<std::string> set;
+            double time{5.0};
+            long seed{-1};
+            bool noWaypoints{false};
+            bool noSimplify{false};
+            std::string out;
+            bool json{false};
+        };
+
+        std::map<std::string, std::string> parseSettings(const std::vector<std::string> &items)
+        {
+            std::map<std::string, std::string> out;
+            for (const auto &item : items)
+            {
+                const auto eq = item.find('=');
+                if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+                    throw InputError("--set '" + item + "': expected key=value");
+                out[item.substr(0, eq)] = item.substr(eq + 1);
+            }
+            return out;
+        }
+
+        nlohmann::ordered_json rows(const std::vector<Eigen::Vector3d> &values)
+        {
+            nlohmann::ordered_json out = nlohmann::ordered_json::array();
+            for (const auto &v : values)
+                out.push_back({v.x(), v.y(), v.z()});
+            return out;
+        }
+
+        nlohmann::ordered_json pathJson(const Robot &robot, const std::vector<Shape> &path)
+        {
+            nlohmann::ordered_json states = nlohmann::ordered_json::array();
+            for (const Shape &shape : path)
+            {
+                std::vector<Eigen::Vector3d> skp;
+                for (const auto &s : shape)
+                    skp.emplace_back(s.s, s.kappa, s.phi);
+                states.push_back({{"skp", rows(skp)}, {"xyz", rows(forwardKinematics(robot, shape))}});
+            }
+            return {{"states", states}};
+        }
+
+        /// Writes through a temporary file and a rename, so a failure never leaves half a file.
+        void writeAtomically(const std::string &path, const std::string &text)
+        {
+            const std::string temporary = path + ".partial";
+            {
+                std::ofstream out(temporary, std::ios::trunc);
+                out << text;
+                if (!out.flush())
+                    throw InputError("--out " + path + ": cannot write");
+            }
+            std::filesystem::rename(temporary, path);
+        }
+
+        nlohmann::ordered_json summaryJson(const PlanResult &r, long seed)
+        {
+            nlohmann::ordered_json legs = nlohmann::ordered_json::array();
+            for (const auto &leg : r.legs)
+                legs.push_back({{"target", leg.target},
+                                {"status", toString(leg.status)},
+                                {"states", leg.states},
+                                {"time_s", leg.time},
+                                {"goal_distance", leg.goalDistance},
+                                {"iterations", leg.iterations}});
+            nlohmann::ordered_json out = {{"planner", r.planner},
+                                          {"status", toString(r.status)},
+                                          {"states", r.path.size()},
+                                          {"time_s", r.time},
+                                          {"goal_distance", r.goalDistance},
+                                          {"iterations", r.iterations},
+                                          {"valid", r.valid},
+                                          {"seed", seed},
+                                          {"legs", legs}};
+            if (!r.valid)
+                out["invalid_reason"] = r.invalidReason;
+            return out;
+        }
+
+        std::string summaryText(const PlanResult &r, long seed)
+        {
+            std::ostringstream out;
+            out << r.planner << ": " << toString(r.status) << ", " << r.path.size() << " states, " << r.time
+                << " s, goal distance " << r.goalDistance << ", iterations " << r.iterations << ", seed " << seed
+                << (r.valid ? ", path re-validated" : ", INVALID: " + r.invalidReason) << "\n";
+            for (const auto &leg : r.legs)
+                out << "  leg to " << leg.target << ": " << toString(leg.status) << ", " << leg.states << " states, "
+                    << leg.time << " s, distance " << leg.goalDistance << "\n";
+            return out.str();
+        }
+
+        int exitCodeOf(PlanStatus status)
+        {
+            return status == PlanStatus::Exact ? 0 : status == PlanStatus::Approximate ? 3 : 4;
+        }
+
+        void runPlan(const PlanOptions &o)
+        {
+            // OMPL seeds every RNG from this; it must happen before the first RNG is created.
+            const long seed = o.seed >= 0 ? o.seed : long(ompl::RNG::getSeed());
+            if (o.seed >= 0)
+                ompl::RNG::setSeed(std::uint_fast32_t(o.seed));
+            if (!(o.time > 0.0) || !std::isfinite(o.time))
+                throw InputError("--time must be a finite number of seconds > 0");
+            auto context = std::make_shared<const PlanningContext>(loadScene(o.scene));
+            PlanRequest request;
+            request.planner = o.planner;
+            request.parameters = parseSettings(o.set);
+            request.timePerLeg = o.time;
+            request.waypoints = !o.noWaypoints;
+            request.simplify = !o.noSimplify;
+            const PlanResult result = planScene(context, request);
+            if (!o.out.empty() && result.path.size() > 1)
+                writeAtomically(o.out, pathJson(context->scene().robot, result.path).dump(1) + "\n");
+            emit(o.json, summaryJson(result, seed), summaryText(result, seed));
+            if (result.status != PlanStatus::Exact)
+                throw ExitCode(exitCodeOf(result.status));
+        }
+
+        void runPlanners(bool json)
+        {
+            nlohmann::ordered_json list = nlohmann::ordered_json::array();
+            std::ostringstream text;
+            const Robot robot("probe", {{28.0, 42.0, 3.0, 6.0, 4.5}});
+            const Scene probe{"probe", robot, Motion::Spatial, {}, {{{{35, 0, 0}}, {{0, 0, 35}}}}, {},
+                              {{{{35, 0, 0}}, {{0, 0, 35}}}}, 15.0};
+            const auto context = std::make_shared<const PlanningContext>(probe);
+            for (const auto &entry : plannerCatalogue())
+            {
+                const auto params = plannerParameters(*makePlanner(entry.name, context));
+                list.push_back({{"name", entry.name}, {"description", entry.description}, {"parameters", params}});
+                text << entry.name << " — " << entry.description << "\n";
+                for (const auto &[key, value] : params)
+                    text << "    " << key << " = " << value << "\n";
+            }
+            emit(json, {{"planners", list}}, text.str());
+        }
+    }  // namespace
+
+    void addPlanCommands(CLI::App &app)
+    {
+        auto o = std::make_shared<PlanOptions>();
+        CLI::App *plan = app.add_subcommand("plan", "plan a scene: start, waypoints, goal");
+        plan->add_option("scene", o->scene, "scene YAML")->required();
+        plan->add_option("--planner", o->planner, "planner name (see `crplan planners`)")->required();
+        plan->add_option("--set", o->set, "planner parameter key=value (repeatable)");
+        plan->add_option("--time", o->time, "time limit per leg, seconds (default 5)");
+        plan->add_option("--seed", o->seed, "random seed (same seed, same path)")->check(CLI::Range(0L, 4294967295L));
+        plan->add_flag("--no-waypoints", o->noWaypoints, "plan straight from start to goal");
+        plan->add_flag("--no-simplify", o->noSimplify, "keep sampling planners' raw paths");
+        plan->add_option("--out", o->out, "write the path as JSON");
+        plan->add_flag("--json", o->json, "print the summary as JSON");
+        plan->callback([o] { runPlan(*o); });
+
+        auto json = std::make_shared<bool>(false);
+        CLI::App *planners = app.add_subcommand("planners", "list the planners and their parameters");
+        planners->add_flag("--json", *json, "print JSON");
+        planners->callback([json] { runPlanners(*json); });
+    }
+}  // namespace crplan::cli

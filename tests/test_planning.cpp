@@ -1,0 +1,132 @@
+// Planners on scenes: potential planners' documented behaviour, OMPL planners' success rate,
+// re-validation of every reported path, determinism.
+#include "crplan/PlanRunner.hpp"
+#include "crplan/PlannerRegistry.hpp"
+#include "crplan/Paths.hpp"
+#include "crplan/SceneLoader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+using namespace crplan;
+
+namespace
+{
+    PlanningContextPtr contextFor(const std::string &scene)
+    {
+        return std::make_shared<const PlanningContext>(loadScene(bundledFile(scene)));
+    }
+
+    bool sanitized()
+    {
+        return std::getenv("CRPLAN_SANITIZED") != nullptr;
+    }
+
+    PlanRequest greedyRequest(bool waypoints)
+    {
+        PlanRequest r;
+        r.planner = "greedy_potential";
+        r.waypoints = waypoints;
+        r.timePerLeg = 60.0;
+        // The thesis' reference weights (cos π/16, 0, sin π/16).
+        r.parameters = {{"alpha", std::to_string(std::cos(M_PI / 16))},
+                        {"beta", "0"},
+                        {"lambda", std::to_string(std::sin(M_PI / 16))}};
+        return r;
+    }
+
+    /// Every state and motion valid, consecutive states distinct enough to be a path.
+    void expectRevalidates(const PlanningContext &context, const PlanResult &r)
+    {
+        EXPECT_TRUE(r.valid) << r.invalidReason;
+        EXPECT_EQ(revalidate(context, r.path), "");
+    }
+}  // namespace
+
+TEST(Planning, EveryRegisteredPlannerCanBeMadeAndKnowsItsName)
+{
+    const auto context = contextFor("octarm6_pipe.yaml");
+    for (const auto &entry : plannerCatalogue())
+        EXPECT_EQ(makePlanner(entry.name, context)->getName().empty(), false) << entry.name;
+    EXPECT_THROW(makePlanner("NoSuchPlanner", context), InputError);
+    const auto greedy = makePlanner("greedy_potential", context);
+    EXPECT_THROW(setPlannerParameters(*greedy, {{"no_such_param", "1"}}), InputError);
+    EXPECT_THROW(setPlannerParameters(*greedy, {{"k", "3"}}), InputError);
+    EXPECT_THROW(setPlannerParameters(*greedy, {{"neighbourhood", "diagonal"}}), InputError);
+    setPlannerParameters(*greedy, {{"step", "2.5"}, {"thesis_compat", "true"}});
+    const auto params = plannerParameters(*greedy);
+    EXPECT_EQ(std::stod(params.at("step")), 2.5);
+    EXPECT_EQ(params.at("thesis_compat"), "1");
+}
+
+TEST(Planning, GreedyWithWaypointReachesTheGoalPlanar)
+{
+    const auto context = contextFor("octarm6_pipe_planar.yaml");
+    const PlanResult r = planScene(context, greedyRequest(true));
+    EXPECT_EQ(r.status, PlanStatus::Exact);
+    EXPECT_LE(r.goalDistance, context->scene().goalTolerance);
+    ASSERT_EQ(r.legs.size(), 2u);
+    expectRevalidates(*context, r);
+}
+
+TEST(Planning, GreedyWithoutWaypointIsStuckOutsideThePipe)
+{
+    // The thesis (SPEC §7): without the waypoint the greedy walk goes round the outside of the
+    // pipe and stops in a local minimum; it must say so (approximate), never claim success.
+    const auto context = contextFor("octarm6_pipe_planar.yaml");
+    const PlanResult r = planScene(context, greedyRequest(false));
+    EXPECT_EQ(r.status, PlanStatus::Approximate);
+    EXPECT_GT(r.goalDistance, context->scene().goalTolerance);
+    expectRevalidates(*context, r);
+}
+
+TEST(Planning, BestFirstSucceedsWhereGreedyFails)
+{
+    for (const char *scene : {"octarm6_pipe_planar.yaml", "octarm6_pipe.yaml"})
+    {
+        const auto context = contextFor(scene);
+        PlanRequest r = greedyRequest(false);
+        r.planner = "best_first_potential";
+        const PlanResult result = planScene(context, r);
+        EXPECT_EQ(result.status, PlanStatus::Exact) << scene;
+        EXPECT_GT(result.iterations, 0u);
+        expectRevalidates(*context, result);
+    }
+}
+
+TEST(Planning, RRTConnectSolvesThePipeSceneForNineteenOfTwentySeeds)
+{
+    const auto context = contextFor("octarm6_pipe.yaml");
+    PlanRequest r;
+    r.planner = "RRTConnect";
+    r.waypoints = false;
+    r.timePerLeg = sanitized() ? 5.0 : 1.0;
+    int solved = 0;
+    for (int seed = 0; seed < 20; ++seed)
+    {
+        const PlanResult result = planScene(context, r);
+        if (result.status == PlanStatus::Exact)
+            ++solved;
+        if (result.path.size() > 1)
+            expectRevalidates(*context, result);
+    }
+    EXPECT_GE(solved, 19);
+}
+
+TEST(Planning, SamplingPlannerPathsRevalidate)
+{
+    const auto context = contextFor("octarm6_pipe.yaml");
+    for (const char *name : {"RRT", "KPIECE1", "SBL", "BITstar", "PRM"})
+    {
+        PlanRequest r;
+        r.planner = name;
+        r.waypoints = false;
+        r.timePerLeg = 1.0;
+        const PlanResult result = planScene(context, r);
+        EXPECT_NE(result.status, PlanStatus::Failed) << name;
+        if (result.path.size() > 1)
+            expectRevalidates(*context, result);
+    }
+}
