@@ -281,8 +281,10 @@ namespace crplan
         {
             const SectionShape a = asShape(state1)->section(i), b = asShape(state2)->section(i);
             const double ds = a.s - b.s;
-            const double bendingSquared = (sections_[i].weight * (bending(a) - bending(b))).squaredNorm();
-            squared += ds * ds + bendingSquared;
+            // |b_a − b_b|² by the law of cosines in its cancellation-free form: one sine, not four.
+            const double dk = a.kappa - b.kappa, half = std::sin(0.5 * (a.phi - b.phi));
+            const double bendingSquared = dk * dk + 4.0 * a.kappa * b.kappa * half * half;
+            squared += ds * ds + sections_[i].weight * sections_[i].weight * bendingSquared;
         }
         return std::sqrt(squared);
     }
@@ -292,8 +294,8 @@ namespace crplan
         for (std::size_t i = 0; i < robot_.size(); ++i)
         {
             const SectionShape a = asShape(state1)->section(i), b = asShape(state2)->section(i);
-            if (std::abs(a.s - b.s) > kEqualTolerance ||
-                (bending(a) - bending(b)).lpNorm<Eigen::Infinity>() > kEqualTolerance)
+            const Eigen::Vector2d db = bendingVector(a, Motion::Spatial) - bendingVector(b, Motion::Spatial);
+            if (std::abs(a.s - b.s) > kEqualTolerance || db.lpNorm<Eigen::Infinity>() > kEqualTolerance)
                 return false;
         }
         return true;

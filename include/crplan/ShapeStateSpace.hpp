@@ -8,8 +8,9 @@
 //
 // Metric: per section the Euclidean distance of (s, w·κ cos φ, w·κ sin φ) with w = s_mid²/2 (cm²),
 // since a section of length s bent by a small κ moves its end-point sideways by about s²κ/2; then
-// the Euclidean norm over sections. It is a true metric on shapes: states at κ = 0 that differ only
-// in φ are the same straight shape, at distance 0, and equalStates() calls them equal.
+// the Euclidean norm over sections (the same formula in both modes). It is a true metric on shapes:
+// states at κ = 0 that differ only in φ are the same straight shape, at distance 0, and equalStates()
+// calls them equal.
 #include "crplan/JonesLimits.hpp"
 #include "crplan/Kinematics.hpp"
 #include "crplan/Robot.hpp"
