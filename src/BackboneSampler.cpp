@@ -39,6 +39,7 @@ namespace crplan
 
     Backbone BackboneSampler::sample(const Robot &robot, const Shape &shape) const
     {
+        robot.expectOnePerSection(shape.size(), "backbone sampler: section shapes");
         Backbone b;
         sample(robot, shape.data(), b);
         return b;

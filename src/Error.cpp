@@ -13,7 +13,7 @@ namespace crplan
             case IkFailure::OnNegativeAxis:
                 return "end-point on the section's negative z axis (physically impossible)";
             case IkFailure::NonFinite:
-                return "end-point coordinate is not finite";
+                return "end-point coordinate is not finite (or too large to solve)";
         }
         return "unknown";
     }

@@ -107,6 +107,7 @@ namespace crplan
 
     std::vector<SectionLimitReport> limitReport(const Robot &robot, const Shape &shape)
     {
+        robot.expectOnePerSection(shape.size(), "limit report: section shapes");
         std::vector<SectionLimitReport> out;
         out.reserve(robot.size());
         for (std::size_t i = 0; i < robot.size(); ++i)

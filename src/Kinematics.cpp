@@ -4,40 +4,57 @@
 
 namespace crplan
 {
-    Eigen::Vector3d sectionPoint(const SectionShape &shape, double t)
-    {
-        const double arc = t * shape.s;
-        if (shape.kappa == 0.0)
-            return {0.0, 0.0, arc};
-        const double theta = arc * shape.kappa;
-        const double half = std::sin(0.5 * theta);
-        const double radial = 2.0 * half * half / shape.kappa;  // (1 − cos θ)/κ without cancellation
-        return {radial * std::cos(shape.phi), radial * std::sin(shape.phi), std::sin(theta) / shape.kappa};
-    }
-
-    Eigen::Matrix3d sectionRotation(const SectionShape &shape)
-    {
-        // Rodrigues' formula for θ about k = (−sin φ, cos φ, 0), expanded (eq. 37).
-        const double theta = shape.theta();
-        const double half = std::sin(0.5 * theta);
-        const double v = 2.0 * half * half;  // 1 − cos θ
-        const double ct = 1.0 - v, st = std::sin(theta);
-        const double c = std::cos(shape.phi), s = std::sin(shape.phi);
-        Eigen::Matrix3d R;
-        R << ct + v * s * s, -v * s * c, st * c,  //
-            -v * s * c, ct + v * c * c, st * s,   //
-            -st * c, -st * s, ct;
-        return R;
-    }
-
     namespace
     {
-        /// Advances `frame` from a section's base to the end of its dead length; returns the
-        /// arc's world end-point.
+        /// What a section's end transform is made of, in half-angle form: 1 − cos θ = 2·sin²(θ/2)
+        /// and sin θ = 2·sin(θ/2)·cos(θ/2) keep full precision as θ → 0, and one sincos of φ and
+        /// one of θ/2 serve both the end-point (eq. 33) and the rotation (eq. 37).
+        struct Bend
+        {
+            double cosPhi{1.0};
+            double sinPhi{0.0};
+            double sinHalf{0.0};  ///< sin(θ/2)
+            double cosHalf{1.0};  ///< cos(θ/2)
+        };
+
+        Bend bendOf(double theta, double phi)
+        {
+            // sin and cos of one argument compile to a single sincos call.
+            return {std::cos(phi), std::sin(phi), std::sin(0.5 * theta), std::cos(0.5 * theta)};
+        }
+
+        /// eq. 33 for an arc of length `arc` subtending θ = 2·`half`. Written as arc·sin(θ/2)/(θ/2)
+        /// rather than 1/κ so that it stays accurate for tiny (even subnormal) κ.
+        Eigen::Vector3d arcPoint(const Bend &b, double arc, double half)
+        {
+            if (half == 0.0)
+                return {0.0, 0.0, arc};
+            const double chord = arc * b.sinHalf / half;  // distance from base to end-point
+            const double radial = chord * b.sinHalf;      // (1 − cos θ)/κ
+            return {radial * b.cosPhi, radial * b.sinPhi, chord * b.cosHalf};
+        }
+
+        /// Rodrigues' formula for θ about k = (−sin φ, cos φ, 0), expanded (eq. 37).
+        Eigen::Matrix3d rotation(const Bend &b)
+        {
+            const double v = 2.0 * b.sinHalf * b.sinHalf;  // 1 − cos θ
+            const double ct = 1.0 - v, st = 2.0 * b.sinHalf * b.cosHalf;
+            const double c = b.cosPhi, s = b.sinPhi;
+            Eigen::Matrix3d R;
+            R << ct + v * s * s, -v * s * c, st * c,  //
+                -v * s * c, ct + v * c * c, st * s,   //
+                -st * c, -st * s, ct;
+            return R;
+        }
+
+        /// Advances `frame` from a section's base to the end of its dead length (SPEC §2); returns
+        /// the arc's world end-point.
         Eigen::Vector3d advance(Frame &frame, const SectionShape &shape, double deadLength)
         {
-            const Eigen::Vector3d end = frame.apply(sectionEndpoint(shape));
-            frame.R = frame.R * sectionRotation(shape);
+            const double theta = shape.theta();
+            const Bend bend = bendOf(theta, shape.phi);
+            const Eigen::Vector3d end = frame.apply(arcPoint(bend, shape.s, 0.5 * theta));
+            frame.R = frame.R * rotation(bend);
             frame.p = end + deadLength * frame.R.col(2);
             return end;
         }
@@ -46,7 +63,56 @@ namespace crplan
         {
             return {robot.base().rotation(), robot.base().translation()};
         }
+
+        /// solveSection, also returning the bend of the solution, read off the end-point's
+        /// geometry instead of recomputed from (s, κ, φ): the chord from the base makes half the
+        /// subtended angle with the start tangent, so sin(θ/2) = r/ρ and cos(θ/2) = z/ρ, with
+        /// r = sqrt(x² + y²) and ρ the chord length.
+        IkFailure solveLocal(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, Bend &bend,
+                             const IkOptions &options)
+        {
+            const double x = local.x(), y = local.y(), z = local.z();
+            if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+                return IkFailure::NonFinite;
+            const double r2 = x * x + y * y;
+            const double r = std::sqrt(r2);
+            if (r <= options.onAxisTolerance)
+            {
+                // Singular cases of SPEC §3: straight section, origin, or behind the base.
+                if (z > options.onAxisTolerance)
+                {
+                    out = {z, 0.0, phiIfStraight};
+                    bend = {};
+                    return IkFailure::None;
+                }
+                return z < -options.onAxisTolerance ? IkFailure::OnNegativeAxis : IkFailure::AtOrigin;
+            }
+            // eq. 38-47. θ = 2·atan2(r, z) equals acos(1 − κr) for z > 0 and 2π − acos(1 − κr) for
+            // z <= 0 but keeps full precision for small and near-2π angles.
+            const double rho2 = r2 + z * z;
+            const double kappa = 2.0 * r / rho2;
+            const double theta = 2.0 * std::atan2(r, z);
+            const double s = theta / kappa;
+            if (!std::isfinite(s))
+                return IkFailure::NonFinite;  // ρ² or s overflowed: the point is ~1e154 cm away
+            const double rho = std::sqrt(rho2);
+            out = {s, kappa, std::atan2(y, x)};
+            bend = {x / r, y / r, r / rho, z / rho};
+            return IkFailure::None;
+        }
     }  // namespace
+
+    Eigen::Vector3d sectionPoint(const SectionShape &shape, double t)
+    {
+        const double arc = t * shape.s;
+        const double theta = arc * shape.kappa;
+        return arcPoint(bendOf(theta, shape.phi), arc, 0.5 * theta);
+    }
+
+    Eigen::Matrix3d sectionRotation(const SectionShape &shape)
+    {
+        return rotation(bendOf(shape.theta(), shape.phi));
+    }
 
     void forwardKinematics(const Robot &robot, const SectionShape *shape, Eigen::Vector3d *out)
     {
@@ -57,6 +123,7 @@ namespace crplan
 
     Points forwardKinematics(const Robot &robot, const Shape &shape)
     {
+        robot.expectOnePerSection(shape.size(), "forward kinematics: section shapes");
         Points out(robot.size());
         forwardKinematics(robot, shape.data(), out.data());
         return out;
@@ -64,6 +131,7 @@ namespace crplan
 
     std::vector<SectionFrames> sectionFrames(const Robot &robot, const Shape &shape)
     {
+        robot.expectOnePerSection(shape.size(), "section frames: section shapes");
         std::vector<SectionFrames> frames(robot.size());
         Frame frame = baseFrame(robot);
         for (std::size_t i = 0; i < robot.size(); ++i)
@@ -79,28 +147,8 @@ namespace crplan
     IkFailure solveSection(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out,
                            const IkOptions &options)
     {
-        const double x = local.x(), y = local.y(), z = local.z();
-        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-            return IkFailure::NonFinite;
-        const double r2 = x * x + y * y;
-        const double r = std::sqrt(r2);
-        if (r <= options.onAxisTolerance)
-        {
-            // Singular cases of SPEC §3: straight section, origin, or behind the base.
-            if (z > options.onAxisTolerance)
-            {
-                out = {z, 0.0, phiIfStraight};
-                return IkFailure::None;
-            }
-            return z < -options.onAxisTolerance ? IkFailure::OnNegativeAxis : IkFailure::AtOrigin;
-        }
-        // eq. 38-47. θ = 2·atan2(r, z) equals acos(1 − κr) for z > 0 and 2π − acos(1 − κr) for
-        // z <= 0 (the chord makes half the subtended angle with the start tangent) but keeps full
-        // precision for small and near-2π angles.
-        const double kappa = 2.0 * r / (r2 + z * z);
-        const double theta = 2.0 * std::atan2(r, z);
-        out = {theta / kappa, kappa, std::atan2(y, x)};
-        return IkFailure::None;
+        Bend unused;
+        return solveLocal(local, phiIfStraight, out, unused, options);
     }
 
     IkFailure inverseKinematics(const Robot &robot, const Eigen::Vector3d *endpoints, SectionShape *out,
@@ -111,14 +159,15 @@ namespace crplan
         {
             const Eigen::Vector3d local = frame.R.transpose() * (endpoints[i] - frame.p);
             const double phiIfStraight = previous ? previous[i].phi : 0.0;
-            const IkFailure failure = solveSection(local, phiIfStraight, out[i], options);
+            Bend bend;
+            const IkFailure failure = solveLocal(local, phiIfStraight, out[i], bend, options);
             if (failure != IkFailure::None)
             {
                 if (failedSection)
                     *failedSection = i;
                 return failure;
             }
-            frame.R = frame.R * sectionRotation(out[i]);
+            frame.R = frame.R * rotation(bend);
             frame.p = endpoints[i] + robot.section(i).dead_length * frame.R.col(2);
         }
         return IkFailure::None;
@@ -126,9 +175,7 @@ namespace crplan
 
     Shape inverseKinematics(const Robot &robot, const Points &endpoints, const IkOptions &options)
     {
-        if (endpoints.size() != robot.size())
-            throw InputError("inverse kinematics: " + std::to_string(endpoints.size()) + " end-points given for a " +
-                             std::to_string(robot.size()) + "-section robot");
+        robot.expectOnePerSection(endpoints.size(), "inverse kinematics: end-points");
         Shape shape(robot.size());
         std::size_t failed = 0;
         const IkFailure failure = inverseKinematics(robot, endpoints.data(), shape.data(), &failed, nullptr, options);

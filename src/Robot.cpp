@@ -53,11 +53,22 @@ namespace crplan
 
     void Robot::setBasePose(const BasePose &pose)
     {
-        for (int k = 0; k < 3; ++k)
-            if (!std::isfinite(pose.position[k]) || !std::isfinite(pose.rpy[k]))
-                throw InputError("base pose must be finite");
+        if (!pose.position.allFinite() || !pose.rpy.allFinite())
+        {
+            std::ostringstream msg;
+            msg << "robot '" << name_ << "': base pose must be finite (position " << pose.position.transpose()
+                << ", rpy " << pose.rpy.transpose() << ")";
+            throw InputError(msg.str());
+        }
         basePose_ = pose;
         base_ = pose.transform();
+    }
+
+    void Robot::expectOnePerSection(std::size_t count, const std::string &what) const
+    {
+        if (count != sections_.size())
+            throw InputError(what + ": " + std::to_string(count) + " given for the " +
+                             std::to_string(sections_.size()) + "-section robot '" + name_ + "'");
     }
 
     double Robot::reach() const

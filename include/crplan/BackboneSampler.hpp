@@ -27,6 +27,7 @@ namespace crplan
 
         /// Fills `out` (reusing its storage) with the backbone of `shape`.
         void sample(const Robot &robot, const SectionShape *shape, Backbone &out) const;
+        /// InputError unless one shape per section is given.
         Backbone sample(const Robot &robot, const Shape &shape) const;
 
     private:

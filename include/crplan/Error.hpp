@@ -19,7 +19,8 @@ namespace crplan
         None,
         AtOrigin,         ///< end-point at the section's base: a full circle of any radius fits
         OnNegativeAxis,   ///< end-point on the section's -z axis: physically impossible
-        NonFinite         ///< an input coordinate is NaN or infinite
+        NonFinite         ///< an input coordinate is NaN or infinite, or the point is so far away
+                          ///< (~1e154 cm) that the arc's length overflows
     };
 
     const char *toString(IkFailure failure);

@@ -61,5 +61,6 @@ namespace crplan
 
     /// All sections within limits.
     bool withinLimits(const Robot &robot, const SectionShape *shape);
+    /// One report per section; InputError unless one shape per section is given.
     std::vector<SectionLimitReport> limitReport(const Robot &robot, const Shape &shape);
 }  // namespace crplan

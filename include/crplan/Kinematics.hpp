@@ -31,7 +31,7 @@ namespace crplan
     };
 
     /// Point at arc fraction t in [0, 1] of a section, in the section's base frame (eq. 33 with
-    /// s replaced by t·s). Uses 2·sin²(θ/2)/κ for 1−cos θ over κ, exact as κ → 0.
+    /// s replaced by t·s). Evaluated in half-angle form, accurate as κ → 0.
     Eigen::Vector3d sectionPoint(const SectionShape &shape, double t);
 
     /// End-point of a section in its base frame (eq. 33).
@@ -50,11 +50,13 @@ namespace crplan
     };
 
     /// Forward kinematics (SPEC §2): world end-points of every section's arc (before its dead
-    /// length). `out` must hold robot.size() points.
+    /// length). `out` must hold robot.size() points. The Shape form checks the count
+    /// (InputError).
     void forwardKinematics(const Robot &robot, const SectionShape *shape, Eigen::Vector3d *out);
     Points forwardKinematics(const Robot &robot, const Shape &shape);
 
-    /// Forward kinematics keeping every frame (world coordinates).
+    /// Forward kinematics keeping every frame (world coordinates). InputError unless one shape
+    /// per section is given.
     std::vector<SectionFrames> sectionFrames(const Robot &robot, const Shape &shape);
 
     /// Options of the closed-form IK.
@@ -77,6 +79,7 @@ namespace crplan
                                 std::size_t *failedSection = nullptr, const SectionShape *previous = nullptr,
                                 const IkOptions &options = {});
 
-    /// Throwing convenience form: IkError names the section and the reason.
+    /// Throwing convenience form: IkError names the section and the reason; InputError unless
+    /// one end-point per section is given.
     Shape inverseKinematics(const Robot &robot, const Points &endpoints, const IkOptions &options = {});
 }  // namespace crplan

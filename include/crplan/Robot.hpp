@@ -41,6 +41,10 @@ namespace crplan
         const SectionParams &section(std::size_t i) const { return sections_[i]; }
         std::size_t size() const { return sections_.size(); }
 
+        /// Throws InputError unless `count` items (shapes, end-points, …) were given for `what`,
+        /// one per section: the array entry points read exactly size() of them.
+        void expectOnePerSection(std::size_t count, const std::string &what) const;
+
         const BasePose &basePose() const { return basePose_; }
         const Eigen::Isometry3d &base() const { return base_; }
         void setBasePose(const BasePose &pose);

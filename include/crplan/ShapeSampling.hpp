@@ -13,8 +13,10 @@ namespace crplan
         PlanarYZ
     };
 
-    /// Uniform in s, uniform in φ, and uniform in area over the disc-like region
-    /// {(κ cos φ, κ sin φ) : κ <= κ_max(s, φ)} (κ = κ_max·sqrt(u)); planar: φ = ±π/2, κ uniform.
+    /// Uniform in s, uniform in φ, then κ = κ_max(s, φ)·sqrt(u): given φ, (κ cos φ, κ sin φ) is
+    /// spread like a uniform point of a thin wedge of the region {κ <= κ_max(s, φ)}. The region
+    /// as a whole is not uniform in area: its boundary radius varies with φ. Planar: φ = ±π/2,
+    /// κ uniform in [0, κ_max].
     SectionShape sampleSection(const JonesLimits &limits, ompl::RNG &rng, Motion motion = Motion::Spatial);
 
     /// One shape per section of the robot, all within limits.
