@@ -11,13 +11,22 @@ namespace crplan::yaml
     {
         std::string describe(const YAML::Node &node)
         {
-            if (!node.IsDefined() || node.IsNull())
+            if (!node.IsDefined())
+                return "nothing: the key is missing";
+            if (node.IsNull())
                 return "nothing";
             if (node.IsScalar())
                 return "'" + node.Scalar() + "'";
             if (node.IsSequence())
                 return "a sequence";
             return "a mapping";
+        }
+
+        /// yaml-cpp answers a missing key with an invalid node that throws YAML::InvalidNode on
+        /// any type query; a valid Undefined node instead lets the typed accessors report it.
+        YAML::Node presentOrUndefined(const YAML::Node &node)
+        {
+            return node.IsDefined() ? node : YAML::Node(YAML::NodeType::Undefined);
         }
     }  // namespace
 
@@ -34,12 +43,13 @@ namespace crplan::yaml
     Field Field::child(const std::string &k) const
     {
         expectMap();
-        return {node[k], file, key.empty() ? k : key + "." + k};
+        return {presentOrUndefined(node[k]), file, key.empty() ? k : key + "." + k};
     }
 
     Field Field::item(std::size_t index) const
     {
-        return {node[index], file, key + "[" + std::to_string(index) + "]"};
+        expectSequence();
+        return {presentOrUndefined(node[index]), file, key + "[" + std::to_string(index) + "]"};
     }
 
     bool Field::has(const std::string &k) const
@@ -70,7 +80,9 @@ namespace crplan::yaml
         expectMap();
         for (const auto &entry : node)
         {
-            const std::string name = entry.first.as<std::string>();
+            if (!entry.first.IsScalar())
+                fail("keys must be plain names");
+            const std::string name = entry.first.Scalar();
             bool known = false;
             for (const char *a : allowed)
                 known = known || name == a;
