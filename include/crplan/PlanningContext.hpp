@@ -16,8 +16,8 @@ namespace crplan
     {
         BodyOptions body;
         /// Motion checking resolution as a fraction of the space's maximum extent (OMPL's
-        /// setStateValidityCheckingResolution).
-        double motionResolution{0.002};
+        /// convention).
+        double motionResolution{0.01};
     };
 
     class PlanningContext
@@ -38,7 +38,7 @@ namespace crplan
     private:
         Scene scene_;
         PlanningOptions options_;
-        std::unique_ptr<CollisionWorld> world_;
+        std::shared_ptr<const CollisionWorld> world_;
         std::shared_ptr<ShapeStateSpace> space_;
         ompl::base::SpaceInformationPtr si_;
     };

@@ -1,0 +1,33 @@
+#include "crplan/PlanningContext.hpp"
+
+#include "crplan/ArmMotionValidator.hpp"
+#include "crplan/ArmValidityChecker.hpp"
+#include "crplan/EndpointGoal.hpp"
+
+#include <ompl/base/ScopedState.h>
+
+namespace crplan
+{
+    PlanningContext::PlanningContext(Scene scene, PlanningOptions options)
+      : scene_(std::move(scene))
+      , options_(options)
+      , world_(std::make_shared<const CollisionWorld>(scene_, options.body))
+      , space_(std::make_shared<ShapeStateSpace>(scene_.robot, scene_.motion))
+      , si_(std::make_shared<ompl::base::SpaceInformation>(space_))
+    {
+        si_->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si_, world_));
+        si_->setMotionValidator(
+            std::make_shared<ArmMotionValidator>(si_, MotionResolution::fractionOfExtent(options.motionResolution)));
+        si_->setup();
+    }
+
+    ompl::base::ProblemDefinitionPtr PlanningContext::problem(const Shape &start, const Points &goal) const
+    {
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si_);
+        ompl::base::ScopedState<> s(si_);
+        space_->fromShape(start, s.get());
+        pdef->addStartState(s);
+        pdef->setGoal(std::make_shared<EndpointGoal>(si_, goal, scene_.goalTolerance));
+        return pdef;
+    }
+}  // namespace crplan
