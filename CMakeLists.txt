@@ -35,6 +35,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS serialization filesystem system)
 find_package(fcl REQUIRED)
 find_package(octomap REQUIRED)
+find_package(assimp REQUIRED)
 find_package(dynamicEDT3D REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -55,7 +56,7 @@ target_include_directories(crplan PUBLIC
   ${OMPL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS} ${DYNAMICEDT3D_INCLUDE_DIRS})
 target_link_libraries(crplan
   PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${OCTOMAP_LIBRARIES} yaml-cpp Threads::Threads
-  PRIVATE ${DYNAMICEDT3D_LIBRARIES} nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  PRIVATE ${DYNAMICEDT3D_LIBRARIES} assimp::assimp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 target_compile_definitions(crplan PUBLIC CRPLAN_OMPL_VERSION="${OMPL_VERSION}")
 target_compile_definitions(crplan PRIVATE
   CRPLAN_SOURCE_ENVIRONMENTS="${CMAKE_CURRENT_SOURCE_DIR}/environments"

@@ -10,6 +10,7 @@ packages=(
   liboctomap-dev libdynamicedt3d-dev  # voxel maps and their Euclidean distance transform
   libeigen3-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev                 # robot, scene and benchmark files
+  libassimp-dev                   # mesh obstacles (STL, ASCII and binary)
   libcli11-dev                    # command-line parsing
   nlohmann-json3-dev              # JSON output
   libcairo2-dev                   # pictures (PNG/SVG/PDF)

@@ -9,17 +9,22 @@ namespace crplan::yaml
 {
     namespace
     {
+        /// The value as the user wrote it, in flow style and cut short, for error messages.
         std::string describe(const YAML::Node &node)
         {
             if (!node.IsDefined() || node.IsNull())
                 return "nothing";
             if (node.IsScalar())
                 return "'" + node.Scalar() + "'";
-            if (node.IsSequence())
-                return "a sequence";
-            return "a mapping";
+            YAML::Emitter out;
+            out.SetSeqFormat(YAML::Flow);
+            out.SetMapFormat(YAML::Flow);
+            out << node;
+            const std::string text = out.c_str();
+            constexpr std::size_t longest = 80;
+            return text.size() <= longest ? text : text.substr(0, longest - 3) + "...";
         }
-    }  // namespace
+    } // namespace
 
     std::string Field::path() const
     {
@@ -178,4 +183,4 @@ namespace crplan::yaml
                              std::to_string(e.mark.column + 1) + ": " + e.msg);
         }
     }
-}  // namespace crplan::yaml
+} // namespace crplan::yaml
