@@ -249,7 +249,7 @@ namespace crplan
             }
             return c;
         }
-    } // namespace
+    }  // namespace
 
     Scene loadScene(const std::string &path)
     {
@@ -311,4 +311,4 @@ namespace crplan
             check(scene.waypoints[i], "waypoints[" + std::to_string(i) + "]");
         check(scene.goal, "goal");
     }
-} // namespace crplan
+}  // namespace crplan

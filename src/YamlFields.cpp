@@ -24,7 +24,7 @@ namespace crplan::yaml
             constexpr std::size_t longest = 80;
             return text.size() <= longest ? text : text.substr(0, longest - 3) + "...";
         }
-    } // namespace
+    }  // namespace
 
     std::string Field::path() const
     {
@@ -183,4 +183,4 @@ namespace crplan::yaml
                              std::to_string(e.mark.column + 1) + ": " + e.msg);
         }
     }
-} // namespace crplan::yaml
+}  // namespace crplan::yaml

@@ -32,4 +32,4 @@ namespace crplan
     private:
         unsigned m_;
     };
-} // namespace crplan
+}  // namespace crplan

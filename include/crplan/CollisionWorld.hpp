@@ -10,8 +10,8 @@ namespace crplan
 {
     struct BodyOptions
     {
-        unsigned samplesPerSection{16}; ///< m of SPEC §2 (the thesis' 16)
-        bool selfCollision{false};      ///< non-adjacent sections against each other
+        unsigned samplesPerSection{16};  ///< m of SPEC §2 (the thesis' 16)
+        bool selfCollision{false};       ///< non-adjacent sections against each other
     };
 
     /// All const queries are thread-safe (planners and benchmarks call them concurrently).
@@ -38,4 +38,4 @@ namespace crplan
         struct Impl;
         std::unique_ptr<Impl> impl_;
     };
-} // namespace crplan
+}  // namespace crplan

@@ -17,9 +17,9 @@ namespace crplan
     enum class IkFailure
     {
         None,
-        AtOrigin,       ///< end-point at the section's base: a full circle of any radius fits
-        OnNegativeAxis, ///< end-point on the section's -z axis: physically impossible
-        NonFinite       ///< an input coordinate is NaN or infinite
+        AtOrigin,         ///< end-point at the section's base: a full circle of any radius fits
+        OnNegativeAxis,   ///< end-point on the section's -z axis: physically impossible
+        NonFinite         ///< an input coordinate is NaN or infinite
     };
 
     const char *toString(IkFailure failure);
@@ -36,4 +36,4 @@ namespace crplan
         IkFailure failure_;
         std::size_t section_;
     };
-} // namespace crplan
+}  // namespace crplan

@@ -13,11 +13,11 @@ namespace crplan
     enum class LimitViolation
     {
         None,
-        NonFinite, ///< s, κ or φ is NaN or infinite
+        NonFinite,         ///< s, κ or φ is NaN or infinite
         NegativeCurvature,
-        LengthBelowMin,   ///< s < l_min
-        LengthAboveMax,   ///< s > l_max
-        CurvatureAboveMax ///< κ > κ_max(s, φ): an actuator leaves [l_min, l_max]
+        LengthBelowMin,    ///< s < l_min
+        LengthAboveMax,    ///< s > l_max
+        CurvatureAboveMax  ///< κ > κ_max(s, φ): an actuator leaves [l_min, l_max]
     };
 
     const char *toString(LimitViolation violation);
@@ -28,16 +28,13 @@ namespace crplan
         LimitViolation violation{LimitViolation::NonFinite};
         double kappa_max{0.0};
         std::array<double, 3> actuator_lengths{};
-        std::string describe() const; ///< "within limits" or the reason with its numbers
+        std::string describe() const;  ///< "within limits" or the reason with its numbers
     };
 
     class JonesLimits
     {
     public:
-        explicit JonesLimits(const SectionParams &params)
-            : p_(params)
-        {
-        }
+        explicit JonesLimits(const SectionParams &params) : p_(params) {}
 
         /// f = (−sin φ, sin(π/3 + φ), −cos(π/6 + φ)): actuator offsets per unit κ·d (eq. 51-53).
         static std::array<double, 3> actuatorFactors(double phi);
@@ -65,4 +62,4 @@ namespace crplan
     /// All sections within limits.
     bool withinLimits(const Robot &robot, const SectionShape *shape);
     std::vector<SectionLimitReport> limitReport(const Robot &robot, const Shape &shape);
-} // namespace crplan
+}  // namespace crplan

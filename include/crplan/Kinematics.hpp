@@ -15,7 +15,7 @@ namespace crplan
         double kappa{0.0};
         double phi{0.0};
 
-        double theta() const { return s * kappa; } ///< subtended angle
+        double theta() const { return s * kappa; }  ///< subtended angle
     };
 
     using Shape = std::vector<SectionShape>;
@@ -35,10 +35,7 @@ namespace crplan
     Eigen::Vector3d sectionPoint(const SectionShape &shape, double t);
 
     /// End-point of a section in its base frame (eq. 33).
-    inline Eigen::Vector3d sectionEndpoint(const SectionShape &shape)
-    {
-        return sectionPoint(shape, 1.0);
-    }
+    inline Eigen::Vector3d sectionEndpoint(const SectionShape &shape) { return sectionPoint(shape, 1.0); }
 
     /// Rotation from a section's base frame to its end frame: θ about k = (−sin φ, cos φ, 0) (eq. 37).
     Eigen::Matrix3d sectionRotation(const SectionShape &shape);
@@ -82,4 +79,4 @@ namespace crplan
 
     /// Throwing convenience form: IkError names the section and the reason.
     Shape inverseKinematics(const Robot &robot, const Points &endpoints, const IkOptions &options = {});
-} // namespace crplan
+}  // namespace crplan

@@ -10,4 +10,4 @@ namespace crplan
 
     /// `environmentsDir() + "/" + relative`.
     std::string bundledFile(const std::string &relative);
-} // namespace crplan
+}  // namespace crplan

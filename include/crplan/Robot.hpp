@@ -9,11 +9,11 @@ namespace crplan
     /// Per-section constants (SPEC §1). Lengths in cm.
     struct SectionParams
     {
-        double l_min{0.0};       ///< shortest actuator length (also the shortest arc length)
-        double l_max{0.0};       ///< longest actuator length
-        double d{0.0};           ///< actuator distance from the backbone
-        double dead_length{0.0}; ///< rigid piece at the distal end, along the end tangent
-        double radius{0.0};      ///< body radius used for collision
+        double l_min{0.0};        ///< shortest actuator length (also the shortest arc length)
+        double l_max{0.0};        ///< longest actuator length
+        double d{0.0};            ///< actuator distance from the backbone
+        double dead_length{0.0};  ///< rigid piece at the distal end, along the end tangent
+        double radius{0.0};       ///< body radius used for collision
 
         double midLength() const { return 0.5 * (l_min + l_max); }
     };
@@ -54,4 +54,4 @@ namespace crplan
         BasePose basePose_;
         Eigen::Isometry3d base_{Eigen::Isometry3d::Identity()};
     };
-} // namespace crplan
+}  // namespace crplan

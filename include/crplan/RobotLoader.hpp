@@ -12,4 +12,4 @@ namespace crplan
 
     /// Parses a robot mapping (a file's root or a scene's inline `robot:`).
     Robot parseRobot(const yaml::Field &field);
-} // namespace crplan
+}  // namespace crplan

@@ -43,16 +43,16 @@ namespace crplan
         };
 
         Type type{Type::Sphere};
-        std::string name;                                                       ///< from `name:`, else "obstacles[i]"
-        Eigen::Vector3d center{Eigen::Vector3d::Zero()};                        ///< cylinder, box, sphere
-        Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};                         ///< cylinder (unit)
-        double radius{0.0};                                                     ///< cylinder, sphere, capsule
-        double length{std::numeric_limits<double>::infinity()};                 ///< cylinder; +inf = infinite
-        Eigen::Vector3d size{Eigen::Vector3d::Zero()};                          ///< box edge lengths
-        Eigen::Vector3d a{Eigen::Vector3d::Zero()}, b{Eigen::Vector3d::Zero()}; ///< capsule ends
-        Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};                  ///< box (rpy), mesh, octomap
-        double scale{1.0};                             ///< mesh, octomap (e.g. 100: metres → cm)
-        std::string file;                              ///< mesh, octomap: absolute path
+        std::string name;                 ///< from `name:`, else "obstacles[i]"
+        Eigen::Vector3d center{Eigen::Vector3d::Zero()};  ///< cylinder, box, sphere
+        Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};   ///< cylinder (unit)
+        double radius{0.0};               ///< cylinder, sphere, capsule
+        double length{std::numeric_limits<double>::infinity()};  ///< cylinder; +inf = infinite
+        Eigen::Vector3d size{Eigen::Vector3d::Zero()};    ///< box edge lengths
+        Eigen::Vector3d a{Eigen::Vector3d::Zero()}, b{Eigen::Vector3d::Zero()};  ///< capsule ends
+        Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};  ///< box (rpy), mesh, octomap
+        double scale{1.0};                ///< mesh, octomap (e.g. 100: metres → cm)
+        std::string file;                 ///< mesh, octomap: absolute path
         std::shared_ptr<const TriangleMesh> mesh;      ///< mesh: loaded at scene load
         std::shared_ptr<const octomap::OcTree> octree; ///< octomap: loaded at scene load, non-empty
 
@@ -70,23 +70,23 @@ namespace crplan
     struct SceneConfiguration
     {
         Shape shape;
-        Points xyz; ///< world end-points
+        Points xyz;  ///< world end-points
     };
 
     struct Scene
     {
-        std::string path; ///< the scene file
+        std::string path;  ///< the scene file
         Robot robot;
         Motion motion{Motion::Spatial};
         std::vector<Obstacle> obstacles;
         SceneConfiguration start;
         std::vector<SceneConfiguration> waypoints;
         SceneConfiguration goal;
-        double goalTolerance{15.0}; ///< sum over sections of end-point distances (SPEC §6)
+        double goalTolerance{15.0};  ///< sum over sections of end-point distances (SPEC §6)
 
         /// Axis-aligned box holding the robot's reach around its base (a cube of half-width
         /// Robot::reach()) and every finite obstacle's bounds(); consumers clip infinite
         /// cylinders to it.
         Eigen::AlignedBox3d bounds() const;
     };
-} // namespace crplan
+}  // namespace crplan

@@ -19,4 +19,4 @@ namespace crplan
 
     /// One shape per section of the robot, all within limits.
     Shape sampleShape(const Robot &robot, ompl::RNG &rng, Motion motion = Motion::Spatial);
-} // namespace crplan
+}  // namespace crplan

@@ -45,4 +45,4 @@ namespace crplan
         Robot robot_;
         Motion motion_;
     };
-} // namespace crplan
+}  // namespace crplan

@@ -14,10 +14,10 @@ namespace crplan::yaml
     struct Field
     {
         YAML::Node node;
-        std::string file; ///< where the document came from
-        std::string key;  ///< key path inside it, e.g. "obstacles[2].radius"; empty at the root
+        std::string file;  ///< where the document came from
+        std::string key;   ///< key path inside it, e.g. "obstacles[2].radius"; empty at the root
 
-        std::string path() const; ///< "file.yaml: obstacles[2].radius"
+        std::string path() const;  ///< "file.yaml: obstacles[2].radius"
 
         Field child(const std::string &key) const;
         Field item(std::size_t index) const;
@@ -31,17 +31,17 @@ namespace crplan::yaml
         void expectSequence() const;
         std::size_t size() const;
 
-        double toDouble() const;      ///< finite number
-        double toDoubleOrInf() const; ///< number, +inf allowed (e.g. `.inf`), never NaN
-        double toPositive() const;    ///< finite and > 0
-        double toNonNegative() const; ///< finite and >= 0
+        double toDouble() const;            ///< finite number
+        double toDoubleOrInf() const;       ///< number, +inf allowed (e.g. `.inf`), never NaN
+        double toPositive() const;          ///< finite and > 0
+        double toNonNegative() const;       ///< finite and >= 0
         int toInt() const;
         bool toBool() const;
         std::string toString() const;
-        Eigen::Vector3d toVector3() const; ///< sequence of 3 finite numbers
+        Eigen::Vector3d toVector3() const;  ///< sequence of 3 finite numbers
         std::vector<Eigen::Vector3d> toVector3List() const;
     };
 
     /// Parses a file; throws InputError for unreadable files or YAML syntax errors.
     Field loadFile(const std::string &path);
-} // namespace crplan::yaml
+}  // namespace crplan::yaml
