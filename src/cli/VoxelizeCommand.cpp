@@ -1,0 +1,83 @@
+// `crplan voxelize SCENE --resolution R -o OUT.bt`: a scene's primitive and mesh obstacles as an
+// occupancy map, in the scene's units (use it with `scale: 1`).
+#include "CliSupport.hpp"
+#include "Commands.hpp"
+
+#include "crplan/Error.hpp"
+#include "crplan/OctomapLoader.hpp"
+#include "crplan/SceneLoader.hpp"
+#include "crplan/Voxelizer.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+namespace crplan::cli
+{
+    namespace
+    {
+        struct VoxelizeOptions
+        {
+            std::string scene;
+            double resolution{1.0};
+            std::string output;
+            bool json{false};
+        };
+
+        void write(octomap::OcTree &tree, const std::string &path)
+        {
+            const std::string extension = std::filesystem::path(path).extension().string();
+            if (extension != ".bt" && extension != ".ot")
+                throw InputError("-o: '" + path + "' must end in .bt (binary) or .ot (full)");
+            const bool written = extension == ".bt" ? tree.writeBinary(path) : tree.write(path);
+            if (!written)
+                throw InputError("-o: cannot write '" + path + "'");
+        }
+
+        nlohmann::ordered_json summary(const VoxelizeOptions &o, const Eigen::AlignedBox3d &region,
+                                       const octomap::OcTree &tree)
+        {
+            const auto vector = [](const Eigen::Vector3d &v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
+            return {{"scene", o.scene},
+                    {"output", o.output},
+                    {"resolution", tree.getResolution()},
+                    {"region", {{"min", vector(region.min())}, {"max", vector(region.max())}}},
+                    {"occupied_leaves", occupiedLeafCount(tree)},
+                    {"bytes", std::filesystem::file_size(o.output)}};
+        }
+
+        std::string describe(const nlohmann::ordered_json &s)
+        {
+            std::ostringstream out;
+            out << "voxelized " << s["scene"].get<std::string>() << " at resolution " << s["resolution"] << " over "
+                << s["region"]["min"].dump() << " .. " << s["region"]["max"].dump() << "\n"
+                << s["occupied_leaves"] << " occupied leaves -> " << s["output"].get<std::string>() << " ("
+                << s["bytes"] << " bytes)\n";
+            return out.str();
+        }
+
+        void run(const VoxelizeOptions &o)
+        {
+            const Scene scene = loadScene(o.scene);
+            const Eigen::AlignedBox3d region = scene.bounds();
+            const std::unique_ptr<octomap::OcTree> tree = voxelize(scene.obstacles, region, o.resolution);
+            write(*tree, o.output);
+            const nlohmann::ordered_json result = summary(o, region, *tree);
+            emit(o.json, result, describe(result));
+        }
+    }  // namespace
+
+    void addVoxelizeCommand(CLI::App &app)
+    {
+        auto o = std::make_shared<VoxelizeOptions>();
+        CLI::App *cmd = app.add_subcommand(
+            "voxelize", "write a scene's primitive and mesh obstacles as an octomap over the scene's bounds");
+        cmd->add_option("scene", o->scene, "scene YAML file")->required()->check(CLI::ExistingFile);
+        cmd->add_option("--resolution", o->resolution, "voxel edge in scene units (cm)")->check(CLI::PositiveNumber);
+        cmd->add_option("-o,--output", o->output, "output map (.bt or .ot)")->required();
+        cmd->add_flag("--json", o->json, "print JSON");
+        cmd->callback([o] { run(*o); });
+    }
+}  // namespace crplan::cli
