@@ -36,15 +36,25 @@ namespace crplan::yaml
         throw InputError(path() + ": " + what + " (got " + describe(node) + ")");
     }
 
+    namespace
+    {
+        /// yaml-cpp's const lookup of a missing key or index yields an invalid node whose type
+        /// queries throw YAML::InvalidNode; a null node makes it "nothing" for the checks instead.
+        YAML::Node orNull(const YAML::Node &found)
+        {
+            return found.IsDefined() ? found : YAML::Node();
+        }
+    }  // namespace
+
     Field Field::child(const std::string &k) const
     {
         expectMap();
-        return {node[k], file, key.empty() ? k : key + "." + k};
+        return {orNull(node[k]), file, key.empty() ? k : key + "." + k};
     }
 
     Field Field::item(std::size_t index) const
     {
-        return {node[index], file, key + "[" + std::to_string(index) + "]"};
+        return {orNull(node[index]), file, key + "[" + std::to_string(index) + "]"};
     }
 
     bool Field::has(const std::string &k) const

@@ -1,6 +1,8 @@
 // Point–obstacle signed distances (ObstacleGeometry) against closed forms and brute force.
 #include "crplan/ObstacleGeometry.hpp"
 
+#include "SceneTestSupport.hpp"
+
 #include <gtest/gtest.h>
 
 #include <octomap/OcTree.h>
@@ -42,15 +44,12 @@ namespace crplan
             return o;
         }
 
-        /// An axis-aligned cube as a closed, outward-oriented 12-triangle mesh of edge `edge`.
+        /// An axis-aligned cube of edge `edge` as a closed mesh, placed and scaled.
         Obstacle cubeMesh(double edge, const Eigen::Isometry3d &pose, double scale)
         {
-            auto mesh = std::make_shared<TriangleMesh>();
-            for (int i = 0; i < 8; ++i)
-                mesh->vertices.emplace_back((i & 1 ? 0.5 : -0.5) * edge, (i & 2 ? 0.5 : -0.5) * edge,
-                                            (i & 4 ? 0.5 : -0.5) * edge);
-            mesh->triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                               {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+            auto mesh = std::make_shared<TriangleMesh>(testing::unitCube());
+            for (Eigen::Vector3d &v : mesh->vertices)
+                v *= edge;
             Obstacle o;
             o.type = Obstacle::Type::Mesh;
             o.mesh = mesh;

@@ -1,0 +1,118 @@
+#pragma once
+// Helpers for tests that write scene, mesh and map files: a self-deleting temporary directory and
+// small STL writers.
+#include "crplan/Error.hpp"
+#include "crplan/Scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <functional>
+#include <string>
+
+namespace crplan::testing
+{
+    /// A fresh directory under the system's temporary directory, removed with everything in it.
+    class TempDir
+    {
+    public:
+        TempDir()
+        {
+            std::string pattern = (std::filesystem::temp_directory_path() / "crplan_test_XXXXXX").string();
+            if (!mkdtemp(pattern.data()))
+                throw std::runtime_error("cannot create a temporary directory");
+            path_ = pattern;
+        }
+        ~TempDir()
+        {
+            std::error_code ignored;
+            std::filesystem::remove_all(path_, ignored);
+        }
+        TempDir(const TempDir &) = delete;
+        TempDir &operator=(const TempDir &) = delete;
+
+        const std::filesystem::path &path() const { return path_; }
+
+        /// Writes `text` to `relative` (creating directories); returns the full path.
+        std::string write(const std::string &relative, const std::string &text) const
+        {
+            const std::filesystem::path file = path_ / relative;
+            std::filesystem::create_directories(file.parent_path());
+            std::ofstream(file, std::ios::binary) << text;
+            return file.string();
+        }
+
+    private:
+        std::filesystem::path path_;
+    };
+
+    inline std::string asciiStl(const TriangleMesh &mesh)
+    {
+        std::ostringstream out;
+        out.precision(17);
+        out << "solid test\n";
+        for (const Eigen::Vector3i &t : mesh.triangles)
+        {
+            out << "facet normal 0 0 0\nouter loop\n";
+            for (int k = 0; k < 3; ++k)
+            {
+                const Eigen::Vector3d &v = mesh.vertices[t[k]];
+                out << "vertex " << v.x() << " " << v.y() << " " << v.z() << "\n";
+            }
+            out << "endloop\nendfacet\n";
+        }
+        out << "endsolid test\n";
+        return out.str();
+    }
+
+    /// Binary STL: 80-byte header, triangle count, then per triangle a normal, three vertices
+    /// (float32, little endian as on every platform we build for) and a 2-byte attribute.
+    inline std::string binaryStl(const TriangleMesh &mesh)
+    {
+        std::string out(80, ' ');
+        const auto put = [&out](const auto value)
+        { out.append(reinterpret_cast<const char *>(&value), sizeof(value)); };
+        put(std::uint32_t(mesh.triangles.size()));
+        for (const Eigen::Vector3i &t : mesh.triangles)
+        {
+            for (int k = 0; k < 3; ++k)
+                put(0.0f);
+            for (int k = 0; k < 3; ++k)
+                for (int c = 0; c < 3; ++c)
+                    put(float(mesh.vertices[t[k]][c]));
+            put(std::uint16_t(0));
+        }
+        return out;
+    }
+
+    /// A unit cube centred at the origin, outward-oriented, 12 triangles.
+    inline TriangleMesh unitCube()
+    {
+        TriangleMesh mesh;
+        for (int i = 0; i < 8; ++i)
+            mesh.vertices.emplace_back(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5);
+        mesh.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                          {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+        return mesh;
+    }
+
+    /// Runs `load` and expects an InputError whose message contains every one of `parts`.
+    inline void expectInputError(const std::function<void()> &load, std::initializer_list<std::string> parts)
+    {
+        try
+        {
+            load();
+            ADD_FAILURE() << "no InputError thrown";
+        }
+        catch (const InputError &e)
+        {
+            const std::string message = e.what();
+            for (const std::string &part : parts)
+                EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' missing in: " << message;
+        }
+    }
+}  // namespace crplan::testing

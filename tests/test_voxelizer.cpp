@@ -1,0 +1,162 @@
+// Voxelising obstacles into octrees, in-process and through `crplan voxelize`.
+#include "crplan/ObstacleGeometry.hpp"
+#include "crplan/OctomapLoader.hpp"
+#include "crplan/Paths.hpp"
+#include "crplan/SceneLoader.hpp"
+#include "crplan/Voxelizer.hpp"
+
+#include "SceneTestSupport.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <octomap/OcTree.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <algorithm>
+#include <array>
+#include <vector>
+
+namespace crplan
+{
+    namespace
+    {
+        bool occupiedAt(const octomap::OcTree &tree, const Eigen::Vector3d &p)
+        {
+            const octomap::OcTreeNode *node = tree.search(p.x(), p.y(), p.z());
+            return node && tree.isNodeOccupied(node);
+        }
+
+        /// Occupied leaves as (key, depth), sorted: pruning is canonical for equal occupancies, so
+        /// equal lists mean equal occupied sets, without expanding large trees.
+        std::vector<std::array<unsigned, 4>> occupiedLeaves(const octomap::OcTree &tree)
+        {
+            std::vector<std::array<unsigned, 4>> leaves;
+            for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it)
+                if (tree.isNodeOccupied(*it))
+                    leaves.push_back({it.getKey()[0], it.getKey()[1], it.getKey()[2], it.getDepth()});
+            std::sort(leaves.begin(), leaves.end());
+            return leaves;
+        }
+
+        struct CliRun
+        {
+            int status;
+            std::string out;
+        };
+
+        CliRun runCli(const std::string &arguments)
+        {
+            const std::string command = std::string(CRPLAN_CLI) + " " + arguments + " 2>/dev/null";
+            FILE *pipe = popen(command.c_str(), "r");
+            std::string out;
+            char buffer[4096];
+            while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe))
+                out.append(buffer, n);
+            const int status = pclose(pipe);
+            return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+        }
+    }  // namespace
+
+    TEST(Voxelizer, PipeVoxelsHugTheCylinder)
+    {
+        const Scene scene = loadScene(bundledFile("octarm6_pipe.yaml"));
+        const Obstacle &pipe = scene.obstacles.at(0);
+        const double resolution = 1.0;
+        const auto tree = voxelize(scene.obstacles, scene.bounds(), resolution);
+
+        // Every occupied voxel's centre is inside the pipe or within half a diagonal of it.
+        octomap::OcTree expanded(*tree);
+        expanded.expand();
+        std::size_t occupied = 0;
+        for (auto it = expanded.begin_leafs(); it != expanded.end_leafs(); ++it)
+        {
+            if (!expanded.isNodeOccupied(*it))
+                continue;
+            ++occupied;
+            const Eigen::Vector3d centre(it.getX(), it.getY(), it.getZ());
+            EXPECT_LE(signedDistance(pipe, centre), 0.5 * std::sqrt(3.0) * resolution + 1e-9) << centre.transpose();
+            EXPECT_TRUE(scene.bounds().contains(centre)); // the infinite pipe clipped to the bounds
+        }
+        // About the pipe's clipped volume (plus the inflated shell): π·8.5²·311 ≈ 70 600.
+        EXPECT_GT(occupied, 70000u);
+        EXPECT_LT(occupied, 110000u);
+
+        EXPECT_TRUE(occupiedAt(*tree, {0.25, -30.25, 80.25}));                                 // on the axis
+        EXPECT_FALSE(occupiedAt(*tree, {0.25, -30.25, 80.0 + 8.5 + 2.0 * resolution + 0.25})); // 2 voxels out
+        // Both clipped ends reach the bounds.
+        EXPECT_TRUE(occupiedAt(*tree, {scene.bounds().min().x() + 0.25, -30.25, 80.25}));
+        EXPECT_TRUE(occupiedAt(*tree, {scene.bounds().max().x() - 0.25, -30.25, 80.25}));
+
+        // Random points: inside by more than a voxel → occupied; outside by two voxels → not.
+        ompl::RNG rng(3);
+        for (int i = 0; i < 2000; ++i)
+        {
+            const Eigen::Vector3d p(rng.uniformReal(-150, 150), rng.uniformReal(-45, -15), rng.uniformReal(65, 95));
+            const double d = signedDistance(pipe, p);
+            if (d < -resolution)
+                EXPECT_TRUE(occupiedAt(*tree, p)) << p.transpose();
+            else if (d > 2.0 * resolution)
+                EXPECT_FALSE(occupiedAt(*tree, p)) << p.transpose();
+        }
+    }
+
+    TEST(Voxelizer, BundledPipeMapIsUpToDate)
+    {
+        const Scene scene = loadScene(bundledFile("octarm6_pipe.yaml"));
+        const auto fresh = voxelize(scene.obstacles, scene.bounds(), 0.5);
+        const auto shipped = loadOctomap(bundledFile("maps/octarm6_pipe.bt"));
+        EXPECT_TRUE(occupiedLeaves(*fresh) == occupiedLeaves(*shipped));
+    }
+
+    TEST(Voxelizer, MeshAndPrimitivesAgreeOnACube)
+    {
+        // The unit cube mesh scaled to 10 and a 10 cm box at the same pose give the same voxels.
+        const Eigen::Isometry3d pose = BasePose{{3, -2, 40}, {0.3, 0.1, 0.7}}.transform();
+        Obstacle mesh;
+        mesh.type = Obstacle::Type::Mesh;
+        mesh.mesh = std::make_shared<TriangleMesh>(testing::unitCube());
+        mesh.pose = pose;
+        mesh.scale = 10.0;
+        Obstacle box;
+        box.type = Obstacle::Type::Box;
+        box.center = pose.translation();
+        box.size = Eigen::Vector3d::Constant(10.0);
+        box.pose = pose;
+        const Eigen::AlignedBox3d region(Eigen::Vector3d(-20, -20, 20), Eigen::Vector3d(20, 20, 60));
+        EXPECT_TRUE(occupiedLeaves(*voxelize({mesh}, region, 1.0)) == occupiedLeaves(*voxelize({box}, region, 1.0)));
+    }
+
+    TEST(Voxelizer, RejectsWhatItCannotVoxelise)
+    {
+        const Scene scene = loadScene(bundledFile("octarm6_pipe_octomap.yaml"));
+        EXPECT_THROW(voxelize(scene.obstacles, scene.bounds(), 1.0), InputError);
+        const Scene pipe = loadScene(bundledFile("octarm6_pipe.yaml"));
+        EXPECT_THROW(voxelize(pipe.obstacles, pipe.bounds(), 0.0), InputError);
+        EXPECT_THROW(voxelize(pipe.obstacles, pipe.bounds(), std::nan("")), InputError);
+        // 1 mm voxels over ±155 cm exceed the 65 536-voxel key range per axis.
+        EXPECT_THROW(voxelize(pipe.obstacles, pipe.bounds(), 0.001), InputError);
+    }
+
+    TEST(Voxelizer, CliWritesTheSameMapAsTheLibrary)
+    {
+        const testing::TempDir dir;
+        const std::string out = (dir.path() / "rubble.bt").string();
+        const std::string scenePath = bundledFile("octarm6_rubble.yaml");
+        const CliRun run = runCli("voxelize " + scenePath + " --resolution 2 -o " + out + " --json");
+        ASSERT_EQ(run.status, 0) << run.out;
+        const auto summary = nlohmann::json::parse(run.out);
+        const auto written = loadOctomap(out);
+        EXPECT_EQ(summary["occupied_leaves"].get<std::size_t>(), occupiedLeafCount(*written));
+        EXPECT_EQ(summary["resolution"].get<double>(), 2.0);
+
+        const Scene scene = loadScene(scenePath);
+        EXPECT_TRUE(occupiedLeaves(*written) == occupiedLeaves(*voxelize(scene.obstacles, scene.bounds(), 2.0)));
+
+        EXPECT_EQ(runCli("voxelize " + scenePath + " --resolution 2 -o " + (dir.path() / "map.txt").string()).status,
+                  2);
+        EXPECT_NE(runCli("voxelize " + scenePath + " --resolution -1 -o " + out).status, 0);
+    }
+}  // namespace crplan
