@@ -41,14 +41,17 @@ namespace crplan
             return loadRobot(resolveFile(field, directory));
         }
 
-        BasePose readPose(const yaml::Field &parent, const char *positionKey)
+        Eigen::Vector3d readRpy(const yaml::Field &parent)
         {
-            BasePose pose;
-            if (parent.has(positionKey))
-                pose.position = parent.child(positionKey).toVector3();
-            if (parent.has("rpy"))
-                pose.rpy = parent.child("rpy").toVector3();
-            return pose;
+            return parent.has("rpy") ? parent.child("rpy").toVector3() : Eigen::Vector3d::Zero();
+        }
+
+        /// An optional `position` and `rpy` (base, mesh, octomap).
+        BasePose readPlacement(const yaml::Field &parent)
+        {
+            const Eigen::Vector3d position =
+                parent.has("position") ? parent.child("position").toVector3() : Eigen::Vector3d::Zero();
+            return {position, readRpy(parent)};
         }
 
         Motion readMotion(const yaml::Field &field)
@@ -96,7 +99,7 @@ namespace crplan
         /// Mesh and octomap: a file placed by position/rpy and scaled (local q → pose·(scale·q)).
         void readPlacedFile(const yaml::Field &field, const fs::path &directory, Obstacle &o)
         {
-            o.pose = readPose(field, "position").transform();
+            o.pose = readPlacement(field).transform();
             o.scale = field.has("scale") ? field.child("scale").toPositive() : 1.0;
             const yaml::Field file = field.child("file");
             o.file = resolveFile(file, directory);
@@ -128,7 +131,7 @@ namespace crplan
                 field.expectKeys({"name", "type", "center", "size", "rpy"});
                 o.center = field.child("center").toVector3();
                 o.size = readPositiveSize(field.child("size"));
-                o.pose = readPose(field, "center").transform();
+                o.pose = BasePose{o.center, readRpy(field)}.transform();
                 break;
             case Obstacle::Type::Sphere:
                 field.expectKeys({"name", "type", "center", "radius"});
@@ -244,8 +247,7 @@ namespace crplan
             {
                 requirePlanar(rows, robot, c.xyz);
                 snapToPlane(c.shape);
-                if (!hasXyz)
-                    c.xyz = forwardKinematics(robot, c.shape);
+                c.xyz = forwardKinematics(robot, c.shape); // x exactly 0 again
             }
             return c;
         }
@@ -262,7 +264,7 @@ namespace crplan
         {
             const yaml::Field base = root.child("base");
             base.expectKeys({"position", "rpy"});
-            robot.setBasePose(readPose(base, "position"));
+            robot.setBasePose(readPlacement(base));
         }
         const Motion motion = root.has("motion") ? readMotion(root.child("motion")) : Motion::Spatial;
         std::vector<Obstacle> obstacles =

@@ -26,12 +26,11 @@ namespace crplan
         {
             const octomap::OcTreeKey lo = keyOf(tree, box.min()), hi = keyOf(tree, box.max());
             const float occupied = tree.getClampingThresMaxLog();
-            octomap::OcTreeKey key;
             for (unsigned x = lo[0]; x <= hi[0]; ++x)
                 for (unsigned y = lo[1]; y <= hi[1]; ++y)
                     for (unsigned z = lo[2]; z <= hi[2]; ++z)
                     {
-                        key = octomap::OcTreeKey(x, y, z);
+                        const octomap::OcTreeKey key(x, y, z);
                         const Eigen::Vector3d centre(tree.keyToCoord(key[0]), tree.keyToCoord(key[1]),
                                                      tree.keyToCoord(key[2]));
                         if (signedDistance(obstacle, centre) <= threshold)

@@ -16,6 +16,13 @@
 
 namespace crplan::testing
 {
+    /// Set in CI's AddressSanitizer run, where big loops are scaled down.
+    inline bool sanitized()
+    {
+        const char *flag = std::getenv("CRPLAN_SANITIZED");
+        return flag && *flag && std::string(flag) != "0";
+    }
+
     /// A fresh directory under the system's temporary directory, removed with everything in it.
     class TempDir
     {

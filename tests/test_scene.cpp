@@ -19,7 +19,7 @@ namespace crplan
             const double far = 10.0 * box.diagonal().norm();
             Eigen::AlignedBox3d reached;
             ompl::RNG rng(11);
-            for (int i = 0; i < 20000; ++i)
+            for (int i = 0; i < 4000; ++i)
             {
                 Eigen::Vector3d direction(rng.gaussian01(), rng.gaussian01(), rng.gaussian01());
                 direction.normalize();

@@ -138,7 +138,7 @@ namespace crplan
         for (int c = 0; c < 3; ++c)
         {
             expectConsistent(planar.robot, *configurations[c]);
-            expectPointsNear(configurations[c]->xyz, references[c]->xyz, 0.0);
+            expectPointsNear(configurations[c]->xyz, references[c]->xyz, 1e-9);
             for (const SectionShape &section : configurations[c]->shape)
                 EXPECT_EQ(std::abs(section.phi), M_PI / 2.0);
         }
@@ -247,6 +247,7 @@ namespace crplan
              "obstacles[0].radius", "-1"},
             {"zero_box_edge", withObstacle("{type: box, center: [0, 50, 50], size: [1, 0, 2]}"), "obstacles[0].size[1]",
              "'0'"},
+            {"box_without_center", withObstacle("{type: box, size: [1, 1, 1]}"), "obstacles[0].center", "nothing"},
             {"zero_axis", withObstacle("{type: cylinder, center: [0, 50, 50], axis: [0, 0, 0], radius: 1, length: 2}"),
              "obstacles[0].axis", "[0, 0, 0]"},
             {"negative_length",

@@ -64,25 +64,27 @@ namespace crplan
     {
         const Scene scene = loadScene(bundledFile("octarm6_pipe.yaml"));
         const Obstacle &pipe = scene.obstacles.at(0);
-        const double resolution = 1.0;
+        const double resolution = testing::sanitized() ? 2.0 : 1.0;
+        const double halfDiagonal = 0.5 * std::sqrt(3.0) * resolution;
         const auto tree = voxelize(scene.obstacles, scene.bounds(), resolution);
 
         // Every occupied voxel's centre is inside the pipe or within half a diagonal of it.
         octomap::OcTree expanded(*tree);
         expanded.expand();
-        std::size_t occupied = 0;
+        double occupiedVolume = 0.0;
         for (auto it = expanded.begin_leafs(); it != expanded.end_leafs(); ++it)
         {
             if (!expanded.isNodeOccupied(*it))
                 continue;
-            ++occupied;
+            occupiedVolume += std::pow(resolution, 3);
             const Eigen::Vector3d centre(it.getX(), it.getY(), it.getZ());
-            EXPECT_LE(signedDistance(pipe, centre), 0.5 * std::sqrt(3.0) * resolution + 1e-9) << centre.transpose();
+            EXPECT_LE(signedDistance(pipe, centre), halfDiagonal + 1e-9) << centre.transpose();
             EXPECT_TRUE(scene.bounds().contains(centre)); // the infinite pipe clipped to the bounds
         }
-        // About the pipe's clipped volume (plus the inflated shell): π·8.5²·311 ≈ 70 600.
-        EXPECT_GT(occupied, 70000u);
-        EXPECT_LT(occupied, 110000u);
+        // Between the clipped pipe's volume and that of the pipe inflated by a voxel diagonal.
+        const double length = scene.bounds().sizes().x();
+        EXPECT_GT(occupiedVolume, M_PI * std::pow(pipe.radius, 2) * length);
+        EXPECT_LT(occupiedVolume, M_PI * std::pow(pipe.radius + 2.0 * halfDiagonal, 2) * (length + resolution));
 
         EXPECT_TRUE(occupiedAt(*tree, {0.25, -30.25, 80.25}));                                 // on the axis
         EXPECT_FALSE(occupiedAt(*tree, {0.25, -30.25, 80.0 + 8.5 + 2.0 * resolution + 0.25})); // 2 voxels out
@@ -90,15 +92,16 @@ namespace crplan
         EXPECT_TRUE(occupiedAt(*tree, {scene.bounds().min().x() + 0.25, -30.25, 80.25}));
         EXPECT_TRUE(occupiedAt(*tree, {scene.bounds().max().x() - 0.25, -30.25, 80.25}));
 
-        // Random points: inside by more than a voxel → occupied; outside by two voxels → not.
+        // Any point of the pipe lies in an occupied voxel (its voxel's centre is within half a
+        // diagonal of it); a point more than a diagonal outside lies in an unoccupied one.
         ompl::RNG rng(3);
         for (int i = 0; i < 2000; ++i)
         {
             const Eigen::Vector3d p(rng.uniformReal(-150, 150), rng.uniformReal(-45, -15), rng.uniformReal(65, 95));
             const double d = signedDistance(pipe, p);
-            if (d < -resolution)
+            if (d <= 0.0)
                 EXPECT_TRUE(occupiedAt(*tree, p)) << p.transpose();
-            else if (d > 2.0 * resolution)
+            else if (d > 2.0 * halfDiagonal)
                 EXPECT_FALSE(occupiedAt(*tree, p)) << p.transpose();
         }
     }
@@ -106,9 +109,20 @@ namespace crplan
     TEST(Voxelizer, BundledPipeMapIsUpToDate)
     {
         const Scene scene = loadScene(bundledFile("octarm6_pipe.yaml"));
-        const auto fresh = voxelize(scene.obstacles, scene.bounds(), 0.5);
         const auto shipped = loadOctomap(bundledFile("maps/octarm6_pipe.bt"));
-        EXPECT_TRUE(occupiedLeaves(*fresh) == occupiedLeaves(*shipped));
+        const double resolution = shipped->getResolution();
+        ASSERT_EQ(resolution, 0.5);
+        // A 10 cm slice across the pipe, voxel by voxel.
+        const Eigen::AlignedBox3d slice(Eigen::Vector3d(-5, -45, 65), Eigen::Vector3d(5, -15, 95));
+        const auto fresh = voxelize(scene.obstacles, slice, resolution);
+        for (double x = -4.75; x < 5; x += resolution)
+            for (double y = -44.75; y < -15; y += resolution)
+                for (double z = 65.25; z < 95; z += resolution)
+                    ASSERT_EQ(occupiedAt(*fresh, {x, y, z}), occupiedAt(*shipped, {x, y, z}))
+                        << x << " " << y << " " << z;
+        if (testing::sanitized())
+            return; // the whole map takes a minute under the sanitizers
+        EXPECT_TRUE(occupiedLeaves(*voxelize(scene.obstacles, scene.bounds(), resolution)) == occupiedLeaves(*shipped));
     }
 
     TEST(Voxelizer, MeshAndPrimitivesAgreeOnACube)
