@@ -9,13 +9,9 @@ namespace crplan::yaml
 {
     namespace
     {
-        /// The value as the user wrote it, in flow style and cut short, for error messages.
-        std::string describe(const YAML::Node &node)
+        /// Flow-style text of a collection as the user wrote it, cut short.
+        std::string flow(const YAML::Node &node)
         {
-            if (!node.IsDefined() || node.IsNull())
-                return "nothing";
-            if (node.IsScalar())
-                return "'" + node.Scalar() + "'";
             YAML::Emitter out;
             out.SetSeqFormat(YAML::Flow);
             out.SetMapFormat(YAML::Flow);
@@ -23,6 +19,24 @@ namespace crplan::yaml
             const std::string text = out.c_str();
             constexpr std::size_t longest = 80;
             return text.size() <= longest ? text : text.substr(0, longest - 3) + "...";
+        }
+
+        std::string describe(const YAML::Node &node)
+        {
+            if (!node.IsDefined())
+                return "nothing: the key is missing";
+            if (node.IsNull())
+                return "nothing";
+            if (node.IsScalar())
+                return "'" + node.Scalar() + "'";
+            return (node.IsSequence() ? "a sequence " : "a mapping ") + flow(node);
+        }
+
+        /// yaml-cpp answers a missing key with an invalid node that throws YAML::InvalidNode on
+        /// any type query; a valid Undefined node instead lets the typed accessors report it.
+        YAML::Node presentOrUndefined(const YAML::Node &node)
+        {
+            return node.IsDefined() ? node : YAML::Node(YAML::NodeType::Undefined);
         }
     }  // namespace
 
@@ -36,25 +50,16 @@ namespace crplan::yaml
         throw InputError(path() + ": " + what + " (got " + describe(node) + ")");
     }
 
-    namespace
-    {
-        /// yaml-cpp's const lookup of a missing key or index yields an invalid node whose type
-        /// queries throw YAML::InvalidNode; a null node makes it "nothing" for the checks instead.
-        YAML::Node orNull(const YAML::Node &found)
-        {
-            return found.IsDefined() ? found : YAML::Node();
-        }
-    }  // namespace
-
     Field Field::child(const std::string &k) const
     {
         expectMap();
-        return {orNull(node[k]), file, key.empty() ? k : key + "." + k};
+        return {presentOrUndefined(node[k]), file, key.empty() ? k : key + "." + k};
     }
 
     Field Field::item(std::size_t index) const
     {
-        return {orNull(node[index]), file, key + "[" + std::to_string(index) + "]"};
+        expectSequence();
+        return {presentOrUndefined(node[index]), file, key + "[" + std::to_string(index) + "]"};
     }
 
     bool Field::has(const std::string &k) const
@@ -85,7 +90,9 @@ namespace crplan::yaml
         expectMap();
         for (const auto &entry : node)
         {
-            const std::string name = entry.first.as<std::string>();
+            if (!entry.first.IsScalar())
+                fail("keys must be plain names");
+            const std::string name = entry.first.Scalar();
             bool known = false;
             for (const char *a : allowed)
                 known = known || name == a;
