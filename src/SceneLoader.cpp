@@ -1,5 +1,6 @@
 #include "crplan/SceneLoader.hpp"
 
+#include "crplan/BendingVector.hpp"
 #include "crplan/Error.hpp"
 #include "crplan/JonesLimits.hpp"
 #include "crplan/MeshLoader.hpp"
@@ -177,7 +178,8 @@ namespace crplan
         void snapToPlane(Shape &shape)
         {
             for (SectionShape &section : shape)
-                section.phi = (section.kappa > 0.0 && std::sin(section.phi) < 0.0) ? -M_PI / 2.0 : M_PI / 2.0;
+                section = fromBendingVector(section.s, bendingVector(section, Motion::PlanarYZ), Motion::PlanarYZ,
+                                            M_PI / 2.0);
         }
 
         std::string describeShape(const SectionShape &shape)

@@ -1,7 +1,7 @@
 // Point–obstacle signed distances (ObstacleGeometry) against closed forms and brute force.
 #include "crplan/ObstacleGeometry.hpp"
 
-#include "SceneTestSupport.hpp"
+#include "SceneFiles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -47,7 +47,7 @@ namespace crplan
         /// An axis-aligned cube of edge `edge` as a closed mesh, placed and scaled.
         Obstacle cubeMesh(double edge, const Eigen::Isometry3d &pose, double scale)
         {
-            auto mesh = std::make_shared<TriangleMesh>(testing::unitCube());
+            auto mesh = std::make_shared<TriangleMesh>(test::unitCube());
             for (Eigen::Vector3d &v : mesh->vertices)
                 v *= edge;
             Obstacle o;

@@ -1,12 +1,14 @@
 // Scene files: the bundled scenes against SPEC §7 and by construction, every class of bad input,
 // path resolution, inline robots, base poses, mesh and map formats, the collision hook.
+#include "crplan/BendingVector.hpp"
 #include "crplan/BodyClearance.hpp"
 #include "crplan/JonesLimits.hpp"
 #include "crplan/OctomapLoader.hpp"
 #include "crplan/Paths.hpp"
 #include "crplan/SceneLoader.hpp"
 
-#include "SceneTestSupport.hpp"
+#include "SceneFiles.hpp"
+#include "TempDir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,8 +21,8 @@ namespace crplan
 {
     namespace
     {
-        using testing::expectInputError;
-        using testing::TempDir;
+        using test::expectInputError;
+        using test::TempDir;
 
         const double kReachOctArm6 = 42.0 + 6.0 + 44.0 + 6.0 + 53.5 + 4.0; // SPEC §1: Σ l_max + dead_length
 
@@ -43,16 +45,15 @@ namespace crplan
             EXPECT_TRUE(withinLimits(robot, c.shape.data()));
         }
 
-        /// SPEC §8's interpolation: s linear, (κ cos φ, κ sin φ) linear.
+        /// SPEC §8's interpolation: s and the bending vector (κ cos φ, κ sin φ) linear.
         Shape interpolate(const Shape &from, const Shape &to, double t)
         {
             Shape out(from.size());
             for (std::size_t i = 0; i < from.size(); ++i)
             {
-                const Eigen::Vector2d a(from[i].kappa * std::cos(from[i].phi), from[i].kappa * std::sin(from[i].phi));
-                const Eigen::Vector2d b(to[i].kappa * std::cos(to[i].phi), to[i].kappa * std::sin(to[i].phi));
-                const Eigen::Vector2d k = (1.0 - t) * a + t * b;
-                out[i] = {(1.0 - t) * from[i].s + t * to[i].s, k.norm(), std::atan2(k.y(), k.x())};
+                const Eigen::Vector2d bending =
+                    (1.0 - t) * bendingVector(from[i], Motion::Spatial) + t * bendingVector(to[i], Motion::Spatial);
+                out[i] = fromBendingVector((1.0 - t) * from[i].s + t * to[i].s, bending, Motion::Spatial, 0.0);
             }
             return out;
         }
@@ -325,9 +326,10 @@ namespace crplan
     TEST(SceneLoader, RelativePathsResolveAgainstTheSceneFile)
     {
         const TempDir dir;
-        std::filesystem::create_directories(dir.path() / "robots");
+        for (const char *sub : {"robots", "scenes/meshes"})
+            std::filesystem::create_directories(dir.path() / sub);
         std::filesystem::copy_file(bundledFile("robots/octarm6.yaml"), dir.path() / "robots" / "arm.yaml");
-        dir.write("scenes/meshes/cube.stl", testing::asciiStl(testing::unitCube()));
+        dir.write("scenes/meshes/cube.stl", test::asciiStl(test::unitCube()));
         const std::string path = dir.write("scenes/nested.yaml", "robot: ../robots/arm.yaml\n"
                                                                  "obstacles:\n"
                                                                  "  - {type: mesh, file: meshes/cube.stl, position: "
@@ -403,9 +405,9 @@ namespace crplan
     TEST(SceneLoader, AsciiAndBinaryStlGiveTheSameMesh)
     {
         const TempDir dir;
-        const TriangleMesh cube = testing::unitCube();
-        dir.write("ascii.stl", testing::asciiStl(cube));
-        dir.write("binary.stl", testing::binaryStl(cube));
+        const TriangleMesh cube = test::unitCube();
+        dir.write("ascii.stl", test::asciiStl(cube));
+        dir.write("binary.stl", test::binaryStl(cube));
         const std::string path =
             dir.write("meshes.yaml",
                       robotLine() +

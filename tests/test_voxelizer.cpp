@@ -5,7 +5,8 @@
 #include "crplan/SceneLoader.hpp"
 #include "crplan/Voxelizer.hpp"
 
-#include "SceneTestSupport.hpp"
+#include "CliRunner.hpp"
+#include "SceneFiles.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -13,8 +14,6 @@
 #include <octomap/OcTree.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <algorithm>
 #include <array>
 #include <vector>
@@ -41,30 +40,13 @@ namespace crplan
             return leaves;
         }
 
-        struct CliRun
-        {
-            int status;
-            std::string out;
-        };
-
-        CliRun runCli(const std::string &arguments)
-        {
-            const std::string command = std::string(CRPLAN_CLI) + " " + arguments + " 2>/dev/null";
-            FILE *pipe = popen(command.c_str(), "r");
-            std::string out;
-            char buffer[4096];
-            while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe))
-                out.append(buffer, n);
-            const int status = pclose(pipe);
-            return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-        }
     }  // namespace
 
     TEST(Voxelizer, PipeVoxelsHugTheCylinder)
     {
         const Scene scene = loadScene(bundledFile("octarm6_pipe.yaml"));
         const Obstacle &pipe = scene.obstacles.at(0);
-        const double resolution = testing::sanitized() ? 2.0 : 1.0;
+        const double resolution = test::sanitized() ? 2.0 : 1.0;
         const double halfDiagonal = 0.5 * std::sqrt(3.0) * resolution;
         const auto tree = voxelize(scene.obstacles, scene.bounds(), resolution);
 
@@ -120,7 +102,7 @@ namespace crplan
                 for (double z = 65.25; z < 95; z += resolution)
                     ASSERT_EQ(occupiedAt(*fresh, {x, y, z}), occupiedAt(*shipped, {x, y, z}))
                         << x << " " << y << " " << z;
-        if (testing::sanitized())
+        if (test::sanitized())
             return; // the whole map takes a minute under the sanitizers
         EXPECT_TRUE(occupiedLeaves(*voxelize(scene.obstacles, scene.bounds(), resolution)) == occupiedLeaves(*shipped));
     }
@@ -131,7 +113,7 @@ namespace crplan
         const Eigen::Isometry3d pose = BasePose{{3, -2, 40}, {0.3, 0.1, 0.7}}.transform();
         Obstacle mesh;
         mesh.type = Obstacle::Type::Mesh;
-        mesh.mesh = std::make_shared<TriangleMesh>(testing::unitCube());
+        mesh.mesh = std::make_shared<TriangleMesh>(test::unitCube());
         mesh.pose = pose;
         mesh.scale = 10.0;
         Obstacle box;
@@ -156,11 +138,11 @@ namespace crplan
 
     TEST(Voxelizer, CliWritesTheSameMapAsTheLibrary)
     {
-        const testing::TempDir dir;
+        const test::TempDir dir;
         const std::string out = (dir.path() / "rubble.bt").string();
         const std::string scenePath = bundledFile("octarm6_rubble.yaml");
-        const CliRun run = runCli("voxelize " + scenePath + " --resolution 2 -o " + out + " --json");
-        ASSERT_EQ(run.status, 0) << run.out;
+        const test::CliResult run = test::runCrplan({"voxelize", scenePath, "--resolution", "2", "-o", out, "--json"});
+        ASSERT_EQ(run.exitCode, 0) << run.describe();
         const auto summary = nlohmann::json::parse(run.out);
         const auto written = loadOctomap(out);
         EXPECT_EQ(summary["occupied_leaves"].get<std::size_t>(), occupiedLeafCount(*written));
@@ -169,8 +151,11 @@ namespace crplan
         const Scene scene = loadScene(scenePath);
         EXPECT_TRUE(occupiedLeaves(*written) == occupiedLeaves(*voxelize(scene.obstacles, scene.bounds(), 2.0)));
 
-        EXPECT_EQ(runCli("voxelize " + scenePath + " --resolution 2 -o " + (dir.path() / "map.txt").string()).status,
-                  2);
-        EXPECT_NE(runCli("voxelize " + scenePath + " --resolution -1 -o " + out).status, 0);
+        const test::CliResult badOutput =
+            test::runCrplan({"voxelize", scenePath, "--resolution", "2", "-o", dir.file("map.txt")});
+        EXPECT_EQ(badOutput.exitCode, 2) << badOutput.describe();
+        EXPECT_NE(badOutput.err.find("map.txt"), std::string::npos);
+        EXPECT_TRUE(badOutput.out.empty());
+        EXPECT_NE(test::runCrplan({"voxelize", scenePath, "--resolution", "-1", "-o", out}).exitCode, 0);
     }
 }  // namespace crplan

@@ -26,14 +26,13 @@ namespace crplan::cli
             bool json{false};
         };
 
-        void write(octomap::OcTree &tree, const std::string &path)
+        /// The map format from the output's extension, checked before any work is done.
+        bool isBinaryOutput(const std::string &path)
         {
             const std::string extension = std::filesystem::path(path).extension().string();
             if (extension != ".bt" && extension != ".ot")
                 throw InputError("-o: '" + path + "' must end in .bt (binary) or .ot (full)");
-            const bool written = extension == ".bt" ? tree.writeBinary(path) : tree.write(path);
-            if (!written)
-                throw InputError("-o: cannot write '" + path + "'");
+            return extension == ".bt";
         }
 
         nlohmann::ordered_json summary(const VoxelizeOptions &o, const Eigen::AlignedBox3d &region,
@@ -60,10 +59,12 @@ namespace crplan::cli
 
         void run(const VoxelizeOptions &o)
         {
+            const bool binary = isBinaryOutput(o.output);
             const Scene scene = loadScene(o.scene);
             const Eigen::AlignedBox3d region = scene.bounds();
             const std::unique_ptr<octomap::OcTree> tree = voxelize(scene.obstacles, region, o.resolution);
-            write(*tree, o.output);
+            if (!(binary ? tree->writeBinary(o.output) : tree->write(o.output)))
+                throw InputError("-o: cannot write '" + o.output + "'");
             const nlohmann::ordered_json result = summary(o, region, *tree);
             emit(o.json, result, describe(result));
         }

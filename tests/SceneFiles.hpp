@@ -1,61 +1,24 @@
 #pragma once
-// Helpers for tests that write scene, mesh and map files: a self-deleting temporary directory and
-// small STL writers.
+// Helpers for tests of scene inputs: STL writers, a cube mesh, checks of InputError messages.
+#include "Randomized.hpp"
+
 #include "crplan/Error.hpp"
 #include "crplan/Scene.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <functional>
+#include <sstream>
 #include <string>
 
-namespace crplan::testing
+namespace crplan::test
 {
-    /// Set in CI's AddressSanitizer run, where big loops are scaled down.
+    /// CI's sanitizer run, where trials() scales work down: big maps are checked in part there.
     inline bool sanitized()
     {
-        const char *flag = std::getenv("CRPLAN_SANITIZED");
-        return flag && *flag && std::string(flag) != "0";
+        return trials(10) < 10;
     }
-
-    /// A fresh directory under the system's temporary directory, removed with everything in it.
-    class TempDir
-    {
-    public:
-        TempDir()
-        {
-            std::string pattern = (std::filesystem::temp_directory_path() / "crplan_test_XXXXXX").string();
-            if (!mkdtemp(pattern.data()))
-                throw std::runtime_error("cannot create a temporary directory");
-            path_ = pattern;
-        }
-        ~TempDir()
-        {
-            std::error_code ignored;
-            std::filesystem::remove_all(path_, ignored);
-        }
-        TempDir(const TempDir &) = delete;
-        TempDir &operator=(const TempDir &) = delete;
-
-        const std::filesystem::path &path() const { return path_; }
-
-        /// Writes `text` to `relative` (creating directories); returns the full path.
-        std::string write(const std::string &relative, const std::string &text) const
-        {
-            const std::filesystem::path file = path_ / relative;
-            std::filesystem::create_directories(file.parent_path());
-            std::ofstream(file, std::ios::binary) << text;
-            return file.string();
-        }
-
-    private:
-        std::filesystem::path path_;
-    };
 
     inline std::string asciiStl(const TriangleMesh &mesh)
     {
@@ -122,4 +85,4 @@ namespace crplan::testing
                 EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' missing in: " << message;
         }
     }
-}  // namespace crplan::testing
+}  // namespace crplan::test
