@@ -9,6 +9,18 @@ namespace crplan::yaml
 {
     namespace
     {
+        /// Flow-style text of a collection as the user wrote it, cut short.
+        std::string flow(const YAML::Node &node)
+        {
+            YAML::Emitter out;
+            out.SetSeqFormat(YAML::Flow);
+            out.SetMapFormat(YAML::Flow);
+            out << node;
+            const std::string text = out.c_str();
+            constexpr std::size_t longest = 80;
+            return text.size() <= longest ? text : text.substr(0, longest - 3) + "...";
+        }
+
         std::string describe(const YAML::Node &node)
         {
             if (!node.IsDefined())
@@ -17,9 +29,7 @@ namespace crplan::yaml
                 return "nothing";
             if (node.IsScalar())
                 return "'" + node.Scalar() + "'";
-            if (node.IsSequence())
-                return "a sequence";
-            return "a mapping";
+            return (node.IsSequence() ? "a sequence " : "a mapping ") + flow(node);
         }
 
         /// yaml-cpp answers a missing key with an invalid node that throws YAML::InvalidNode on
