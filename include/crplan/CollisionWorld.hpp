@@ -10,14 +10,23 @@ namespace crplan
 {
     struct BodyOptions
     {
-        unsigned samplesPerSection{16};  ///< m of SPEC §2 (the thesis' 16)
-        bool selfCollision{false};       ///< non-adjacent sections against each other
+        unsigned samplesPerSection{16}; ///< m of SPEC §2 (the thesis' 16)
+        /// Non-adjacent sections against each other: sections i and j with |i − j| ≥ 2 (adjacent
+        /// sections share a joint and touch by construction; the segment joining a section to the
+        /// previous one's dead-length end belongs to the later section).
+        bool selfCollision{false};
+        /// Closed-form segment distances for primitives and octomap voxels (exact, fast); false
+        /// sends every obstacle through FCL. Meshes always go through FCL.
+        bool analyticDistances{true};
     };
 
     /// All const queries are thread-safe (planners and benchmarks call them concurrently).
+    /// Meshes are surfaces (FCL's BVH semantics): a body wholly inside a closed mesh does not touch
+    /// it. Contact is distance ≤ radius, so inCollision() ⇔ clearance() == 0.
     class CollisionWorld
     {
     public:
+        /// Copies what it needs from `scene`; throws InputError naming a malformed obstacle.
         CollisionWorld(const Scene &scene, BodyOptions options = {});
         ~CollisionWorld();
 
@@ -28,14 +37,19 @@ namespace crplan
         /// The body touches an obstacle (or itself, when enabled).
         bool inCollision(const SectionShape *shape) const;
 
-        /// Minimum distance from the body's surface to any obstacle; 0 on contact.
+        /// Minimum distance from the body's surface to any obstacle (or, when enabled, between
+        /// non-adjacent sections' surfaces); 0 on contact; +inf when there is nothing to meet.
         double clearance(const SectionShape *shape) const;
 
         /// Per-obstacle clearance (`out` has obstacleCount() entries), for eq. 56's per-obstacle terms.
         void obstacleClearances(const SectionShape *shape, double *out) const;
 
+        /// Clearance between the surfaces of non-adjacent sections (+inf with fewer than 3
+        /// sections), whatever options().selfCollision says.
+        double selfClearance(const SectionShape *shape) const;
+
     private:
         struct Impl;
         std::unique_ptr<Impl> impl_;
     };
-}  // namespace crplan
+} // namespace crplan

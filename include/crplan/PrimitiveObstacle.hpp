@@ -1,0 +1,33 @@
+#pragma once
+// A cylinder (finite or infinite), box, sphere or capsule queried in closed form through the
+// segment distances of AnalyticDistance.hpp: the fast exact path for primitive obstacles.
+#include "crplan/ObstacleModel.hpp"
+#include "crplan/Scene.hpp"
+
+namespace crplan
+{
+    class PrimitiveObstacle : public ObstacleModel
+    {
+    public:
+        /// `obstacle` must be validated and of a primitive type (not mesh or octomap).
+        PrimitiveObstacle(const Obstacle &obstacle, std::size_t sceneIndex);
+
+        static bool handles(Obstacle::Type type);
+
+        /// Distance from segment [a, b] (world) to the solid; 0 when they meet.
+        double distance(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
+
+        bool touches(BodyQuery &query) const override;
+        double clearance(BodyQuery &query, double bound) const override;
+        void clearances(BodyQuery &query, double *out) const override;
+
+    private:
+        Obstacle::Type type_;
+        bool infinite_;
+        Eigen::Isometry3d toLocal_; ///< world → the obstacle's frame
+        Eigen::Vector3d center_, axis_, a_, b_, half_;
+        double radius_, halfLength_;
+        Eigen::AlignedBox3d bounds_;
+        std::size_t sceneIndex_;
+    };
+} // namespace crplan

@@ -1,0 +1,78 @@
+#include "crplan/PrimitiveObstacle.hpp"
+
+#include "crplan/AnalyticDistance.hpp"
+#include "crplan/ObstacleGeometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crplan
+{
+    PrimitiveObstacle::PrimitiveObstacle(const Obstacle &obstacle, std::size_t sceneIndex)
+        : type_(obstacle.type)
+        , infinite_(!std::isfinite(obstacle.length))
+        , toLocal_(obstacleFrame(obstacle).inverse())
+        , center_(obstacle.center)
+        , axis_(obstacle.axis)
+        , a_(obstacle.a)
+        , b_(obstacle.b)
+        , half_(0.5 * obstacle.size)
+        , radius_(obstacle.radius)
+        , halfLength_(0.5 * obstacle.length)
+        , bounds_(obstacleBounds(obstacle))
+        , sceneIndex_(sceneIndex)
+    {
+    }
+
+    bool PrimitiveObstacle::handles(Obstacle::Type type)
+    {
+        return type != Obstacle::Type::Mesh && type != Obstacle::Type::Octomap;
+    }
+
+    double PrimitiveObstacle::distance(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
+    {
+        switch (type_)
+        {
+        case Obstacle::Type::Cylinder:
+            if (infinite_)
+                return std::max(0.0, segmentLineDistance(a, b, center_, axis_) - radius_);
+            return segmentCylinderDistance(toLocal_ * a, toLocal_ * b, radius_, halfLength_);
+        case Obstacle::Type::Box:
+            return segmentBoxDistance(toLocal_ * a, toLocal_ * b, half_);
+        case Obstacle::Type::Sphere:
+            return std::max(0.0, segmentPointDistance(a, b, center_) - radius_);
+        case Obstacle::Type::Capsule:
+            return std::max(0.0, segmentSegmentDistance(a, b, a_, b_) - radius_);
+        default:
+            return std::numeric_limits<double>::quiet_NaN(); // excluded by handles()
+        }
+    }
+
+    bool PrimitiveObstacle::touches(BodyQuery &query) const
+    {
+        const CapsuleChain &body = query.body;
+        if (!body.bounds().intersects(bounds_))
+            return false;
+        for (std::size_t k = 0; k < body.size(); ++k)
+            if (body.box(k).intersects(bounds_) && distance(body.start(k), body.end(k)) <= body.radius(k))
+                return true;
+        return false;
+    }
+
+    double PrimitiveObstacle::clearance(BodyQuery &query, double bound) const
+    {
+        const CapsuleChain &body = query.body;
+        double best = bound;
+        for (std::size_t k = 0; k < body.size() && best > 0.0; ++k)
+            // The grown capsule's box holds its surface: the boxes' gap bounds the clearance below.
+            if (boxGap(body.box(k), bounds_) < best)
+                best = std::min(best, std::max(0.0, distance(body.start(k), body.end(k)) - body.radius(k)));
+        return best;
+    }
+
+    void PrimitiveObstacle::clearances(BodyQuery &query, double *out) const
+    {
+        out[sceneIndex_] = clearance(query, std::numeric_limits<double>::infinity());
+    }
+} // namespace crplan

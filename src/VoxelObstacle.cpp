@@ -1,0 +1,181 @@
+#include "crplan/VoxelObstacle.hpp"
+
+#include "crplan/AnalyticDistance.hpp"
+#include "crplan/ObstacleGeometry.hpp"
+#include "crplan/OctreeGeometry.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+namespace crplan
+{
+    namespace
+    {
+        /// Per-axis distance from capsule k's segment box to a cube (negative where they overlap).
+        Eigen::Vector3d axisGaps(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
+        {
+            const Eigen::Vector3d &a = local.points[k], &b = local.points[k + 1];
+            return (0.5 * (a + b) - center).cwiseAbs() - 0.5 * (b - a).cwiseAbs() - Eigen::Vector3d::Constant(half);
+        }
+
+        bool capsuleMeetsCube(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
+        {
+            return axisGaps(local, k, center, half).maxCoeff() <= local.radius[k];
+        }
+
+        /// Lower bound on capsule k's clearance from anything inside the cube.
+        double clearanceBound(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
+        {
+            return axisGaps(local, k, center, half).cwiseMax(0.0).norm() - local.radius[k];
+        }
+
+        double capsuleCubeClearance(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center,
+                                    double half)
+        {
+            const double d = segmentBoxDistance(local.points[k] - center, local.points[k + 1] - center,
+                                                Eigen::Vector3d::Constant(half));
+            return std::max(0.0, d - local.radius[k]);
+        }
+    } // namespace
+
+    VoxelObstacle::VoxelObstacle(const Obstacle &obstacle, std::size_t sceneIndex)
+        : tree_(obstacle.octree)
+        , toMap_(obstacle.pose.inverse())
+        , scale_(obstacle.scale)
+        , bounds_(obstacle.octree->getRoot() ? occupiedBounds(*obstacle.octree) : Eigen::AlignedBox3d())
+        , sceneIndex_(sceneIndex)
+    {
+        if (!bounds_.isEmpty())
+            bounds_ = transformedBox({scale_ * bounds_.min(), scale_ * bounds_.max()}, obstacle.pose);
+    }
+
+    VoxelObstacle::Node VoxelObstacle::root() const
+    {
+        // The root cube spans keys [0, 2^depth): centred on the origin.
+        const double half = 0.5 * tree_->getResolution() * double(1u << tree_->getTreeDepth());
+        return {tree_->getRoot(), Eigen::Vector3d::Zero(), half};
+    }
+
+    VoxelObstacle::Node VoxelObstacle::child(const Node &parent, unsigned i) const
+    {
+        // octomap's child index: bit 0 → +x, bit 1 → +y, bit 2 → +z.
+        const double half = 0.5 * parent.half;
+        const Eigen::Vector3d offset((i & 1) ? half : -half, (i & 2) ? half : -half, (i & 4) ? half : -half);
+        return {tree_->getNodeChild(parent.node, i), parent.center + offset, half};
+    }
+
+    bool VoxelObstacle::isLeaf(const Node &n) const
+    {
+        return !tree_->nodeHasChildren(n.node);
+    }
+
+    bool VoxelObstacle::occupied(const Node &n) const
+    {
+        return tree_->isNodeOccupied(n.node);
+    }
+
+    std::size_t VoxelObstacle::toLocal(BodyQuery &query) const
+    {
+        const CapsuleChain &body = query.body;
+        LocalCapsules &local = query.local;
+        local.points.resize(body.size() + 1);
+        local.radius.resize(body.size());
+        for (std::size_t k = 0; k <= body.size(); ++k)
+            local.points[k] = toMap_ * body.backbone().points[k] / scale_;
+        query.indices.resize((tree_->getTreeDepth() + 1) * body.size());
+        std::size_t count = 0;
+        for (std::size_t k = 0; k < body.size(); ++k)
+        {
+            local.radius[k] = body.radius(k) / scale_;
+            if (body.box(k).intersects(bounds_))
+                query.indices[count++] = std::uint32_t(k);
+        }
+        return count;
+    }
+
+    bool VoxelObstacle::touchesBelow(const Node &n, const LocalCapsules &local, std::uint32_t *active,
+                                     std::size_t count, std::size_t stride) const
+    {
+        if (!occupied(n))
+            return false;
+        if (isLeaf(n))
+        {
+            for (std::size_t j = 0; j < count; ++j)
+                if (capsuleCubeClearance(local, active[j], n.center, n.half) <= 0.0)
+                    return true;
+            return false;
+        }
+        std::uint32_t *next = active + stride; // the next level's slice of the scratch
+        for (unsigned i = 0; i < 8; ++i)
+        {
+            if (!tree_->nodeChildExists(n.node, i))
+                continue;
+            const Node c = child(n, i);
+            std::size_t kept = 0;
+            for (std::size_t j = 0; j < count; ++j)
+                if (capsuleMeetsCube(local, active[j], c.center, c.half))
+                    next[kept++] = active[j];
+            if (kept > 0 && touchesBelow(c, local, next, kept, stride))
+                return true;
+        }
+        return false;
+    }
+
+    bool VoxelObstacle::touches(BodyQuery &query) const
+    {
+        if (empty() || !query.body.bounds().intersects(bounds_))
+            return false;
+        const std::size_t count = toLocal(query);
+        return count > 0 && touchesBelow(root(), query.local, query.indices.data(), count, query.body.size());
+    }
+
+    void VoxelObstacle::nearestBelow(const Node &n, const LocalCapsules &local, std::size_t k, double &best) const
+    {
+        if (isLeaf(n))
+        {
+            best = std::min(best, capsuleCubeClearance(local, k, n.center, n.half));
+            return;
+        }
+        // Branch and bound, nearer children first so that `best` shrinks early.
+        std::array<std::pair<double, Node>, 8> children;
+        std::size_t count = 0;
+        for (unsigned i = 0; i < 8; ++i)
+            if (tree_->nodeChildExists(n.node, i))
+            {
+                const Node c = child(n, i);
+                if (!occupied(c))
+                    continue;
+                const double bound = clearanceBound(local, k, c.center, c.half);
+                if (bound >= best)
+                    continue;
+                std::size_t j = count++; // insertion keeps them ordered by bound
+                for (; j > 0 && children[j - 1].first > bound; --j)
+                    children[j] = children[j - 1];
+                children[j] = {bound, c};
+            }
+        for (std::size_t j = 0; j < count && children[j].first < best; ++j)
+            nearestBelow(children[j].second, local, k, best);
+    }
+
+    double VoxelObstacle::clearance(BodyQuery &query, double bound) const
+    {
+        if (empty())
+            return bound;
+        toLocal(query);
+        const Node top = root();
+        if (!occupied(top))
+            return bound;
+        double best = bound / scale_;
+        for (std::size_t k = 0; k < query.body.size() && best > 0.0; ++k)
+            nearestBelow(top, query.local, k, best);
+        return best * scale_;
+    }
+
+    void VoxelObstacle::clearances(BodyQuery &query, double *out) const
+    {
+        out[sceneIndex_] = clearance(query, std::numeric_limits<double>::infinity());
+    }
+} // namespace crplan

@@ -1,0 +1,606 @@
+// CollisionWorld: known clearances for every obstacle type, the analytic path against FCL and
+// against distances computed independently here, voxelised primitives, threads, odd inputs.
+#include "crplan/CollisionWorld.hpp"
+
+#include "crplan/AnalyticDistance.hpp"
+#include "crplan/Error.hpp"
+#include "crplan/FclGeometry.hpp"
+#include "crplan/ObstacleGeometry.hpp"
+#include "crplan/Paths.hpp"
+#include "crplan/PrimitiveObstacle.hpp"
+#include "crplan/RobotLoader.hpp"
+#include "crplan/ShapeSampling.hpp"
+
+#include <fcl/geometry/shape/capsule.h>
+#include <octomap/OcTree.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <thread>
+
+namespace crplan
+{
+    namespace
+    {
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        const double pi = std::acos(-1.0);
+
+        bool sanitized()
+        {
+            return std::getenv("CRPLAN_SANITIZED") != nullptr;
+        }
+        unsigned scaled(unsigned count)
+        {
+            return sanitized() ? count / 10 : count;
+        }
+
+        Robot octarm()
+        {
+            return loadRobot(bundledFile("robots/octarm6.yaml"));
+        }
+
+        Scene sceneWith(std::vector<Obstacle> obstacles, Robot robot = octarm())
+        {
+            Scene scene{"test", std::move(robot)};
+            scene.obstacles = std::move(obstacles);
+            return scene;
+        }
+
+        /// The thesis start (SPEC §7): straight, tip dead-length end at z = 111.
+        const Shape straight{{30, 0, 0}, {30, 0, 0}, {35, 0, 0}};
+
+        Obstacle cylinder(Eigen::Vector3d center, Eigen::Vector3d axis, double radius, double length = inf)
+        {
+            Obstacle o;
+            o.type = Obstacle::Type::Cylinder;
+            o.name = "cylinder";
+            o.center = center;
+            o.axis = axis.normalized();
+            o.radius = radius;
+            o.length = length;
+            return o;
+        }
+
+        /// The thesis pipe (SPEC §7): along x through (0, −30, 80), radius 8.5.
+        Obstacle pipe()
+        {
+            return cylinder({0, -30, 80}, Eigen::Vector3d::UnitX(), 8.5);
+        }
+
+        Obstacle sphere(Eigen::Vector3d center, double radius)
+        {
+            Obstacle o;
+            o.type = Obstacle::Type::Sphere;
+            o.name = "sphere";
+            o.center = center;
+            o.radius = radius;
+            return o;
+        }
+
+        Obstacle box(Eigen::Vector3d center, Eigen::Vector3d size, double yaw)
+        {
+            Obstacle o;
+            o.type = Obstacle::Type::Box;
+            o.name = "box";
+            o.center = center;
+            o.size = size;
+            o.pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+            return o;
+        }
+
+        Obstacle capsule(Eigen::Vector3d a, Eigen::Vector3d b, double radius)
+        {
+            Obstacle o;
+            o.type = Obstacle::Type::Capsule;
+            o.name = "capsule";
+            o.a = a;
+            o.b = b;
+            o.radius = radius;
+            return o;
+        }
+
+        /// Unit cube [0, 1]³ as 12 triangles, scaled by `edge` and moved so that its centre is at `center`.
+        Obstacle cubeMesh(Eigen::Vector3d center, double edge)
+        {
+            auto mesh = std::make_shared<TriangleMesh>();
+            for (int i = 0; i < 8; ++i)
+                mesh->vertices.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+            // Two triangles per face; faces by the fixed coordinate.
+            const int faces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                     {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+            for (const auto &f : faces)
+            {
+                mesh->triangles.emplace_back(f[0], f[1], f[2]);
+                mesh->triangles.emplace_back(f[0], f[2], f[3]);
+            }
+            Obstacle o;
+            o.type = Obstacle::Type::Mesh;
+            o.name = "cube mesh";
+            o.mesh = mesh;
+            o.scale = edge;
+            o.pose.translation() = center - Eigen::Vector3d::Constant(0.5 * edge);
+            return o;
+        }
+
+        /// Marks occupied every voxel of `tree` whose centre (map coordinates) is inside `solid`,
+        /// over the map box [lo, hi].
+        void voxelise(octomap::OcTree &tree, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi,
+                      const std::function<bool(const Eigen::Vector3d &)> &inside)
+        {
+            const octomap::OcTreeKey a = tree.coordToKey(lo.x(), lo.y(), lo.z());
+            const octomap::OcTreeKey b = tree.coordToKey(hi.x(), hi.y(), hi.z());
+            for (unsigned x = a[0]; x <= b[0]; ++x)
+                for (unsigned y = a[1]; y <= b[1]; ++y)
+                    for (unsigned z = a[2]; z <= b[2]; ++z)
+                    {
+                        const octomap::OcTreeKey key(x, y, z);
+                        const Eigen::Vector3d c(tree.keyToCoord(key[0]), tree.keyToCoord(key[1]),
+                                                tree.keyToCoord(key[2]));
+                        if (inside(c))
+                            tree.updateNode(key, true);
+                    }
+        }
+
+        Obstacle octomapObstacle(std::shared_ptr<const octomap::OcTree> tree, double scale = 1.0,
+                                 Eigen::Isometry3d pose = Eigen::Isometry3d::Identity())
+        {
+            Obstacle o;
+            o.type = Obstacle::Type::Octomap;
+            o.name = "octomap";
+            o.octree = std::move(tree);
+            o.scale = scale;
+            o.pose = pose;
+            return o;
+        }
+
+        /// A solid box of voxels: map coordinates (metres, 5 cm voxels) [0.15, 0.25] × [−0.05, 0.05] ×
+        /// [0.45, 0.55], i.e. at scale 100 the 10 cm cube centred at (20, 0, 50) cm.
+        std::shared_ptr<octomap::OcTree> voxelCube()
+        {
+            auto tree = std::make_shared<octomap::OcTree>(0.05);
+            voxelise(*tree, {0.15, -0.05, 0.45}, {0.25, 0.05, 0.55},
+                     [](const Eigen::Vector3d &c) {
+                         return std::abs(c.x() - 0.2) < 0.05 && std::abs(c.y()) < 0.05 && std::abs(c.z() - 0.5) < 0.05;
+                     });
+            return tree;
+        }
+
+        const BodyOptions viaFcl{16, false, false};
+
+        struct KnownCase
+        {
+            const char *what;
+            Obstacle obstacle;
+            double clearance; ///< of the straight start; 0: in contact
+        };
+
+        /// One free and one colliding placement per obstacle type; the straight arm's backbone is
+        /// the z axis from 0 to 111 and its radius 4.5.
+        std::vector<KnownCase> knownCases()
+        {
+            const double r = 4.5;
+            return {
+                {"infinite cylinder, free", pipe(), 30 - 8.5 - r},
+                {"infinite cylinder, contact", cylinder({0, 5, 80}, {1, 1, 0}, 8.5), 0},
+                {"finite cylinder, side", cylinder({0, -30, 80}, {1, 0, 0}, 8.5, 20), 30 - 8.5 - r},
+                {"finite cylinder, end cap", cylinder({40, 0, 80}, {1, 0, 0}, 5, 20), 30 - r},
+                {"finite cylinder, rim", cylinder({20, 0, 120}, {0, 0, 1}, 5, 10), std::hypot(15.0, 4.0) - r},
+                {"finite cylinder, contact", cylinder({0, 0, 60}, {0, 1, 1}, 3, 10), 0},
+                {"rotated box, corner", box({20, 0, 50}, {10, 10, 10}, pi / 4), 20 - 5 * std::sqrt(2.0) - r},
+                {"rotated box, contact", box({0, 0, 50}, {10, 10, 10}, 0.3), 0},
+                {"sphere, free", sphere({20, 0, 50}, 5), 20 - 5 - r},
+                {"sphere, beyond the tip", sphere({0, 0, 130}, 5), 130 - 111 - 5 - r},
+                {"sphere, contact", sphere({6, 0, 50}, 2), 0},
+                {"capsule, free", capsule({20, -10, 50}, {20, 10, 50}, 3), 20 - 3 - r},
+                {"capsule, contact", capsule({-10, 0, 50}, {10, 0, 50}, 3), 0},
+                {"cube mesh, free", cubeMesh({20, 0, 50}, 10), 15 - r},
+                {"cube mesh, contact", cubeMesh({0, 3, 50}, 10), 0},
+                {"octomap cube, free", octomapObstacle(voxelCube(), 100), 15 - r},
+                {"octomap cube, contact",
+                 octomapObstacle(voxelCube(), 100, Eigen::Isometry3d(Eigen::Translation3d(-18, 0, 0))), 0},
+            };
+        }
+
+        // --- independent distances for the agreement test (not the library's formulas) ---
+
+        /// Distance from point p to segment [a, b] in the plane.
+        double planarPointSegment(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+        {
+            const Eigen::Vector2d ab = b - a;
+            const double len2 = ab.squaredNorm();
+            double t = len2 == 0.0 ? 0.0 : (p - a).dot(ab) / len2;
+            t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+            return (a + t * ab - p).norm();
+        }
+
+        /// Distance in space from point p to segment [a, b], by the three cases of where the foot lies.
+        double spatialPointSegment(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b)
+        {
+            const Eigen::Vector3d ab = b - a;
+            if ((p - a).dot(ab) <= 0.0)
+                return (p - a).norm();
+            if ((p - b).dot(ab) >= 0.0)
+                return (p - b).norm();
+            return ab.cross(p - a).norm() / ab.norm();
+        }
+    } // namespace
+
+    TEST(CollisionWorld, ThesisStartClearsThePipeBy17)
+    {
+        // SPEC §7: the straight backbone passes z = 80 at y = 0, 30 from the axis; 30 − 8.5 − 4.5.
+        for (const BodyOptions &options : {BodyOptions{}, viaFcl})
+        {
+            const CollisionWorld world(sceneWith({pipe()}), options);
+            EXPECT_FALSE(world.inCollision(straight.data()));
+            EXPECT_NEAR(world.clearance(straight.data()), 17.0, options.analyticDistances ? 1e-12 : 1e-5);
+        }
+    }
+
+    TEST(CollisionWorld, KnownClearanceForEveryObstacleType)
+    {
+        for (const auto &known : knownCases())
+            for (const BodyOptions &options : {BodyOptions{}, viaFcl})
+            {
+                SCOPED_TRACE(std::string(known.what) + (options.analyticDistances ? " (analytic)" : " (FCL)"));
+                const CollisionWorld world(sceneWith({known.obstacle}), options);
+                const double clearance = world.clearance(straight.data());
+                double single = -1.0;
+                world.obstacleClearances(straight.data(), &single);
+                EXPECT_EQ(world.inCollision(straight.data()), known.clearance == 0.0);
+                EXPECT_NEAR(clearance, known.clearance, options.analyticDistances ? 1e-9 : 1e-4);
+                EXPECT_NEAR(single, clearance, options.analyticDistances ? 0.0 : 1e-6);
+            }
+    }
+
+    TEST(CollisionWorld, MeshesAreSurfaces)
+    {
+        // A body wholly inside a closed mesh does not cross it (FCL BVH semantics, documented).
+        const CollisionWorld world(sceneWith({cubeMesh({0, 0, 50}, 300)}));
+        EXPECT_FALSE(world.inCollision(straight.data()));
+        EXPECT_GT(world.clearance(straight.data()), 0.0);
+    }
+
+    TEST(CollisionWorld, ClearanceMatchesIndependentDistancesOnRandomShapes)
+    {
+        // Pipe along x (SPEC §7): in the YZ plane the axis is the point (−30, 80). Sphere: 3D point.
+        const Obstacle ball = sphere({25, 10, 60}, 7);
+        const Robot robot = octarm();
+        const CollisionWorld world(sceneWith({pipe(), ball}));
+        const BackboneSampler sampler(16);
+        ompl::RNG rng(7);
+        const unsigned count = scaled(10000);
+        unsigned contacts = 0;
+        for (unsigned i = 0; i < count; ++i)
+        {
+            const Shape shape = sampleShape(robot, rng);
+            const Backbone backbone = sampler.sample(robot, shape);
+            double toPipe = inf, toBall = inf;
+            for (std::size_t k = 0; k + 1 < backbone.points.size(); ++k)
+            {
+                const Eigen::Vector3d &a = backbone.points[k], &b = backbone.points[k + 1];
+                const double r = robot.section(backbone.section[k + 1]).radius;
+                toPipe = std::min(toPipe, planarPointSegment({-30, 80}, a.tail<2>(), b.tail<2>()) - 8.5 - r);
+                toBall = std::min(toBall, spatialPointSegment(ball.center, a, b) - 7 - r);
+            }
+            toPipe = std::max(toPipe, 0.0);
+            toBall = std::max(toBall, 0.0);
+            double got[2];
+            world.obstacleClearances(shape.data(), got);
+            ASSERT_NEAR(got[0], toPipe, 1e-6) << "shape " << i;
+            ASSERT_NEAR(got[1], toBall, 1e-6) << "shape " << i;
+            ASSERT_NEAR(world.clearance(shape.data()), std::min(toPipe, toBall), 1e-6);
+            ASSERT_EQ(world.inCollision(shape.data()), std::min(toPipe, toBall) == 0.0);
+            contacts += std::min(toPipe, toBall) == 0.0;
+        }
+        // Both outcomes must be exercised for the comparison to mean anything.
+        EXPECT_GT(contacts, count / 20);
+        EXPECT_LT(contacts, count - count / 20);
+    }
+
+    TEST(AnalyticDistance, AgreesWithFclOnRandomSegments)
+    {
+        // Each primitive against an FCL capsule of radius r: FCL's distance is the analytic one − r.
+        const std::vector<Obstacle> primitives = {cylinder({3, -2, 1}, {1, 2, 3}, 4, inf),
+                                                  cylinder({3, -2, 1}, {1, 2, 3}, 4, 9), box({1, 2, 3}, {8, 3, 5}, 0.7),
+                                                  sphere({-2, 1, 4}, 5), capsule({-5, 0, 2}, {4, 6, -3}, 2.5)};
+        const Eigen::AlignedBox3d clip(Eigen::Vector3d::Constant(-200), Eigen::Vector3d::Constant(200));
+        ompl::RNG rng(11);
+        const double r = 1.5;
+        for (const auto &primitive : primitives)
+        {
+            SCOPED_TRACE(describeObstacle(primitive) + (std::isfinite(primitive.length) ? "" : " (infinite)"));
+            const PrimitiveObstacle analytic(primitive, 0);
+            const auto reference = fclObject(primitive, clip);
+            unsigned contacts = 0;
+            for (unsigned i = 0; i < scaled(3000); ++i)
+            {
+                const Eigen::Vector3d a(rng.uniformReal(-15, 15), rng.uniformReal(-15, 15), rng.uniformReal(-15, 15));
+                const Eigen::Vector3d b =
+                    a + 6.0 * Eigen::Vector3d(rng.gaussian01(), rng.gaussian01(), rng.gaussian01());
+                const Eigen::Vector3d axis = b - a;
+                fcl::Transform3d pose = fcl::Transform3d::Identity();
+                pose.translation() = 0.5 * (a + b);
+                pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+                const fcl::CollisionObjectd body(std::make_shared<fcl::Capsuled>(r, axis.norm()), pose);
+                const double expected = std::max(0.0, analytic.distance(a, b) - r);
+                const double got = fclDistance(body, *reference);
+                contacts += expected == 0.0;
+                if (expected > 1e-3) // GJK's tolerance on distances, relative to the 1e-6 it is given
+                {
+                    ASSERT_NEAR(got, expected, 2e-5 * std::max(1.0, expected)) << "segment " << i;
+                    ASSERT_FALSE(fclCollide(body, *reference)) << "segment " << i;
+                }
+                else if (expected == 0.0 && analytic.distance(a, b) < r - 1e-3)
+                    ASSERT_TRUE(fclCollide(body, *reference)) << "segment " << i;
+            }
+            EXPECT_GT(contacts, 30u);
+        }
+    }
+
+    TEST(CollisionWorld, AnalyticPathAgreesWithFclOnRandomShapes)
+    {
+        std::vector<Obstacle> obstacles = {
+            pipe(),
+            cylinder({30, 20, 60}, {0, 1, 0.3}, 6, 30),
+            box({-35, 10, 70}, {20, 15, 10}, 0.4),
+            sphere({10, 40, 90}, 12),
+            capsule({-20, -40, 40}, {20, -50, 100}, 5),
+            octomapObstacle(voxelCube(), 100, Eigen::Isometry3d(Eigen::Translation3d(10, 20, 10)))};
+        const Scene scene = sceneWith(obstacles);
+        const CollisionWorld analytic(scene), reference(scene, viaFcl);
+        const Robot robot = octarm();
+        ompl::RNG rng(3);
+        unsigned collisions = 0;
+        const unsigned count = scaled(1000);
+        for (unsigned i = 0; i < count; ++i)
+        {
+            const Shape shape = sampleShape(robot, rng);
+            std::vector<double> fast(obstacles.size()), slow(obstacles.size());
+            analytic.obstacleClearances(shape.data(), fast.data());
+            reference.obstacleClearances(shape.data(), slow.data());
+            for (std::size_t j = 0; j < obstacles.size(); ++j)
+                ASSERT_NEAR(fast[j], slow[j], 1e-4 * std::max(1.0, fast[j])) << "shape " << i << " obstacle " << j;
+            const double clearance = analytic.clearance(shape.data());
+            ASSERT_NEAR(reference.clearance(shape.data()), clearance, 1e-4 * std::max(1.0, clearance));
+            const bool hit = analytic.inCollision(shape.data());
+            if (clearance > 1e-4 || hit)
+                ASSERT_EQ(reference.inCollision(shape.data()), hit) << "shape " << i;
+            collisions += hit;
+        }
+        EXPECT_GT(collisions, count / 20);
+        EXPECT_LT(collisions, count - count / 20);
+    }
+
+    TEST(CollisionWorld, VoxelisedPrimitiveAgreesExceptWithinOneVoxel)
+    {
+        // Voxels whose centre lies in a sphere of radius R: their union V satisfies
+        // S(R − δ) ⊂ V ⊂ S(R + δ), δ = half a voxel diagonal. So the map must collide wherever the
+        // shrunk sphere does and be free wherever the grown one is. The map is in metres, posed.
+        const double res = 0.04, scale = 100, delta = 0.5 * std::sqrt(3.0) * res * scale;
+        const Eigen::Vector3d centerMap(0.1, -0.2, 0.3);
+        const double radiusMap = 0.22;
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+        pose.translation() = Eigen::Vector3d(5, 10, 40);
+        const Eigen::Vector3d center = pose * (scale * centerMap);
+        const double radius = scale * radiusMap;
+
+        auto tree = std::make_shared<octomap::OcTree>(res);
+        voxelise(*tree, centerMap.array() - radiusMap, centerMap.array() + radiusMap,
+                 [&](const Eigen::Vector3d &c) { return (c - centerMap).norm() < radiusMap; });
+        const Robot robot = octarm();
+        const CollisionWorld voxels(sceneWith({octomapObstacle(tree, scale, pose)}));
+        const CollisionWorld grown(sceneWith({sphere(center, radius + delta)}));
+        const CollisionWorld shrunk(sceneWith({sphere(center, radius - delta)}));
+        ompl::RNG rng(5);
+        unsigned hits = 0, misses = 0;
+        for (unsigned i = 0; i < scaled(4000); ++i)
+        {
+            const Shape shape = sampleShape(robot, rng);
+            const bool hit = voxels.inCollision(shape.data());
+            if (shrunk.inCollision(shape.data()))
+                ASSERT_TRUE(hit) << "shape " << i;
+            if (!grown.inCollision(shape.data()))
+                ASSERT_FALSE(hit) << "shape " << i;
+            hits += hit;
+            misses += !hit;
+        }
+        EXPECT_GT(hits, 100u);
+        EXPECT_GT(misses, 100u);
+    }
+
+    TEST(CollisionWorld, ConcurrentQueriesMatchSerialResults)
+    {
+        const Scene scene = sceneWith({pipe(), box({-35, 10, 70}, {20, 15, 10}, 0.4), cubeMesh({20, 30, 60}, 15),
+                                       octomapObstacle(voxelCube(), 100)});
+        const Robot robot = octarm();
+        ompl::RNG rng(9);
+        std::vector<Shape> shapes;
+        for (unsigned i = 0; i < scaled(800); ++i)
+            shapes.push_back(sampleShape(robot, rng));
+        for (const BodyOptions &options : {BodyOptions{}, viaFcl})
+        {
+            const CollisionWorld world(scene, options);
+            std::vector<int> serialHit;
+            std::vector<double> serialClearance;
+            for (const auto &shape : shapes)
+            {
+                serialHit.push_back(world.inCollision(shape.data()));
+                serialClearance.push_back(world.clearance(shape.data()));
+            }
+            const unsigned threads = 4;
+            std::vector<std::vector<int>> hit(threads, std::vector<int>(shapes.size()));
+            std::vector<std::vector<double>> clearance(threads, std::vector<double>(shapes.size()));
+            std::vector<std::thread> pool;
+            for (unsigned t = 0; t < threads; ++t)
+                pool.emplace_back(
+                    [&, t]
+                    {
+                        // Each thread walks the shapes from a different offset, so that they overlap in time.
+                        for (std::size_t j = 0; j < shapes.size(); ++j)
+                        {
+                            const std::size_t i = (j + t * shapes.size() / threads) % shapes.size();
+                            hit[t][i] = world.inCollision(shapes[i].data());
+                            clearance[t][i] = world.clearance(shapes[i].data());
+                        }
+                    });
+            for (auto &thread : pool)
+                thread.join();
+            for (unsigned t = 0; t < threads; ++t)
+            {
+                EXPECT_EQ(hit[t], serialHit) << "thread " << t;
+                EXPECT_EQ(clearance[t], serialClearance) << "thread " << t;
+            }
+        }
+    }
+
+    TEST(CollisionWorld, EmptyOctomapsMeetNothing)
+    {
+        auto empty = std::make_shared<octomap::OcTree>(0.1);
+        auto onlyFree = std::make_shared<octomap::OcTree>(0.1);
+        onlyFree->updateNode(octomap::point3d(0.0f, 0.0f, 0.5f), false);
+        for (const auto &tree : {empty, onlyFree})
+            for (const BodyOptions &options : {BodyOptions{}, viaFcl})
+            {
+                const CollisionWorld world(sceneWith({octomapObstacle(tree, 100)}), options);
+                EXPECT_FALSE(world.inCollision(straight.data()));
+                EXPECT_EQ(world.clearance(straight.data()), inf);
+                double single = 0.0;
+                world.obstacleClearances(straight.data(), &single);
+                EXPECT_EQ(single, inf);
+            }
+    }
+
+    TEST(CollisionWorld, NoObstaclesMeansInfiniteClearance)
+    {
+        const CollisionWorld world(sceneWith({}));
+        EXPECT_EQ(world.obstacleCount(), 0u);
+        EXPECT_FALSE(world.inCollision(straight.data()));
+        EXPECT_EQ(world.clearance(straight.data()), inf);
+    }
+
+    TEST(CollisionWorld, SelfCollisionOfNonAdjacentSections)
+    {
+        // A U: base straight up to z = 36, middle bent by π over s (ends 2s/π away, pointing down),
+        // tip straight down alongside the base: sections 1 and 3 are 2s/π apart, less both radii.
+        const auto uShape = [](double s) { return Shape{{30, 0, 0}, {s, pi / s, 0}, {35, 0, 0}}; };
+        const Shape open = uShape(30), closed = uShape(10);
+        CollisionWorld off(sceneWith({})), on(sceneWith({}), BodyOptions{16, true, true});
+        EXPECT_NEAR(on.selfClearance(open.data()), 2 * 30 / pi - 9, 1e-9);
+        EXPECT_NEAR(on.clearance(open.data()), 2 * 30 / pi - 9, 1e-9);
+        EXPECT_FALSE(on.inCollision(open.data()));
+        EXPECT_EQ(on.selfClearance(closed.data()), 0.0);
+        EXPECT_TRUE(on.inCollision(closed.data()));
+        EXPECT_EQ(on.clearance(closed.data()), 0.0);
+        EXPECT_FALSE(off.inCollision(closed.data()));
+        EXPECT_EQ(off.clearance(closed.data()), inf);
+        // Straight: the tip's first segment starts at the middle's dead end (z = 72), 36 above the
+        // base's top; adjacent sections are never compared.
+        EXPECT_NEAR(on.selfClearance(straight.data()), 72 - 36 - 9, 1e-9);
+    }
+
+    TEST(CollisionWorld, MoreSamplesPerSectionApproachTheArc)
+    {
+        // A bent base section (φ = 0: an arc about (1/κ, 0, 0) in the xz plane). A sphere outside the
+        // bend sees the chords farther away than the arc; refining m brings them closer, down to the
+        // arc's own clearance |c − centre| − 1/κ − radii within the chords' sagitta.
+        const double kappa = 0.06;
+        const Shape bent{{40, kappa, 0}, {30, 0, 0}, {35, 0, 0}};
+        const Obstacle outside = sphere({18, 0, 30}, 4);
+        const double arcClearance = (outside.center - Eigen::Vector3d(1 / kappa, 0, 0)).norm() - 1 / kappa - 4 - 4.5;
+        double previous = inf;
+        for (unsigned m : {2u, 4u, 16u, 64u})
+        {
+            const CollisionWorld world(sceneWith({outside}), BodyOptions{m, false, true});
+            const double clearance = world.clearance(bent.data());
+            EXPECT_LE(clearance, previous) << "m = " << m;
+            EXPECT_GE(clearance, arcClearance - 1e-12) << "m = " << m;
+            previous = clearance;
+        }
+        const double sagitta = (1 - std::cos(40 * kappa / (2 * 64))) / kappa;
+        EXPECT_NEAR(previous, arcClearance, sagitta);
+    }
+
+    TEST(CollisionWorld, RejectsMalformedObstaclesByName)
+    {
+        Obstacle bad = sphere({0, 0, 50}, -1);
+        bad.name = "obstacles[3]";
+        Obstacle noMesh = cubeMesh({0, 0, 0}, 1);
+        noMesh.mesh.reset();
+        Obstacle badIndex = cubeMesh({0, 0, 0}, 1);
+        auto broken = std::make_shared<TriangleMesh>(*badIndex.mesh);
+        broken->triangles[0][2] = 99;
+        badIndex.mesh = broken;
+        Obstacle noTree = octomapObstacle(nullptr);
+        Obstacle zeroAxis = pipe();
+        zeroAxis.axis = Eigen::Vector3d::Zero();
+        Obstacle nanBox = box({0, 0, std::nan("")}, {1, 1, 1}, 0);
+        for (const auto &o : {bad, noMesh, badIndex, noTree, zeroAxis, nanBox})
+        {
+            try
+            {
+                const CollisionWorld world(sceneWith({o}));
+                ADD_FAILURE() << describeObstacle(o) << " accepted";
+            }
+            catch (const InputError &e)
+            {
+                EXPECT_NE(std::string(e.what()).find(describeObstacle(o)), std::string::npos) << e.what();
+            }
+        }
+        const CollisionWorld world(sceneWith({pipe()}));
+        const Shape nan{{30, 0, 0}, {30, std::nan(""), 0}, {35, 0, 0}};
+        EXPECT_THROW(world.inCollision(nan.data()), InputError);
+        EXPECT_THROW((CollisionWorld(sceneWith({}), BodyOptions{0, false, true})), InputError);
+    }
+
+    TEST(SceneBounds, HoldsReachAndFiniteObstaclesButNotInfiniteOnes)
+    {
+        const Robot robot = octarm();
+        const double reach = robot.reach();
+        const Scene reachOnly = sceneWith({pipe()});
+        EXPECT_TRUE(reachOnly.bounds().isApprox(
+            Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-reach), Eigen::Vector3d::Constant(reach))));
+        const Scene far = sceneWith({sphere({400, 0, 0}, 10), octomapObstacle(voxelCube(), 100)});
+        EXPECT_DOUBLE_EQ(far.bounds().max().x(), 410.0);
+        EXPECT_DOUBLE_EQ(far.bounds().min().x(), -reach);
+        EXPECT_DOUBLE_EQ(far.bounds().max().z(), reach);
+    }
+
+    TEST(CollisionWorld, BuildingMapAgreesWithFcl)
+    {
+        // The real map (metres → cm), when present; the arm stands on the floor of a room.
+        std::string path = std::string(CRPLAN_SOURCE_DIR) + "/environments/maps/geb079.bt";
+        if (!std::filesystem::exists(path))
+            path = "/work/shared/data/geb079.bt";
+        if (!std::filesystem::exists(path))
+            GTEST_SKIP() << "geb079.bt not available";
+        auto tree = std::make_shared<octomap::OcTree>(path);
+        ASSERT_GT(tree->size(), 0u);
+        Robot robot = octarm();
+        robot.setBasePose({{-350, 100, -85}, {0, 0, 0}});
+        const Scene scene = sceneWith({octomapObstacle(tree, 100)}, robot);
+        const CollisionWorld analytic(scene), reference(scene, viaFcl);
+        ompl::RNG rng(13);
+        unsigned hits = 0;
+        const unsigned count = scaled(200);
+        for (unsigned i = 0; i < count; ++i)
+        {
+            const Shape shape = sampleShape(robot, rng);
+            const bool hit = analytic.inCollision(shape.data());
+            const double clearance = analytic.clearance(shape.data());
+            EXPECT_EQ(hit, clearance == 0.0);
+            if (clearance > 1e-4 || hit)
+                ASSERT_EQ(reference.inCollision(shape.data()), hit) << "shape " << i;
+            if (i % 10 == 0) // FCL's octree distance is slow
+                ASSERT_NEAR(reference.clearance(shape.data()), clearance, 1e-4 * std::max(1.0, clearance));
+            hits += hit;
+        }
+        EXPECT_GT(hits, 0u);
+        EXPECT_LT(hits, count);
+    }
+} // namespace crplan
