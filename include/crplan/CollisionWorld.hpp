@@ -10,7 +10,7 @@ namespace crplan
 {
     struct BodyOptions
     {
-        unsigned samplesPerSection{16}; ///< m of SPEC §2 (the thesis' 16)
+        unsigned samplesPerSection{16};  ///< m of SPEC §2 (the thesis' 16)
         /// Non-adjacent sections against each other: sections i and j with |i − j| ≥ 2 (adjacent
         /// sections share a joint and touch by construction; the segment joining a section to the
         /// previous one's dead-length end belongs to the later section).
@@ -52,4 +52,4 @@ namespace crplan
         struct Impl;
         std::unique_ptr<Impl> impl_;
     };
-} // namespace crplan
+}  // namespace crplan
