@@ -2,6 +2,8 @@
 
 #include "crplan/Error.hpp"
 
+#include <cmath>
+
 namespace crplan
 {
     BackboneSampler::BackboneSampler(unsigned samplesPerSection) : m_(samplesPerSection)
@@ -9,6 +11,12 @@ namespace crplan
         if (m_ == 0)
             throw InputError("backbone sampler: samples per section must be at least 1");
     }
+
+    namespace
+    {
+        /// sin(x)/x, exact to rounding near 0.
+        double sinc(double x) { return std::abs(x) < 1e-4 ? 1.0 - x * x / 6.0 : std::sin(x) / x; }
+    }  // namespace
 
     void BackboneSampler::sample(const Robot &robot, const SectionShape *shape, Backbone &out) const
     {
@@ -21,16 +29,31 @@ namespace crplan
         std::size_t k = 1;
         for (std::size_t i = 0; i < robot.size(); ++i)
         {
+            // Consecutive arc samples (eq. 33 at t = j/m) are joined by chords of length
+            // 2·sin(δ/2)/κ = (s/m)·sinc(δ/2), δ = θ/m, pointing (j − ½)·δ away from the base
+            // tangent within the bending plane: one rotation per step instead of trigonometry per
+            // sample, and no division by κ.
+            const SectionShape &sh = shape[i];
+            const double step = sh.theta() / m_;
+            const double chord = sh.s / m_ * sinc(0.5 * step);
+            const Eigen::Vector3d bend = frame.R * Eigen::Vector3d(std::cos(sh.phi), std::sin(sh.phi), 0.0);
+            const Eigen::Vector3d tangent = frame.R.col(2);
+            const double cosStep = std::cos(step), sinStep = std::sin(step);
+            double c = std::cos(0.5 * step), s = std::sin(0.5 * step);
+            Eigen::Vector3d p = frame.p;
             for (unsigned j = 1; j <= m_; ++j, ++k)
             {
-                out.points[k] = frame.apply(sectionPoint(shape[i], double(j) / m_));
+                p += chord * (s * bend + c * tangent);
+                out.points[k] = p;
                 out.section[k] = unsigned(i);
+                const double next = c * cosStep - s * sinStep;
+                s = s * cosStep + c * sinStep;
+                c = next;
             }
-            const Eigen::Vector3d end = out.points[k - 1];
-            frame.R = frame.R * sectionRotation(shape[i]);
+            frame.R = frame.R * sectionRotation(sh);
             const double dead = robot.section(i).dead_length;
-            out.points[k] = end + 0.5 * dead * frame.R.col(2);
-            out.points[k + 1] = end + dead * frame.R.col(2);
+            out.points[k] = p + 0.5 * dead * frame.R.col(2);
+            out.points[k + 1] = p + dead * frame.R.col(2);
             out.section[k] = out.section[k + 1] = unsigned(i);
             k += 2;
             frame.p = out.points[k - 1];

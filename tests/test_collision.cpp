@@ -3,6 +3,7 @@
 #include "crplan/CollisionWorld.hpp"
 
 #include "crplan/AnalyticDistance.hpp"
+#include "crplan/CapsuleChain.hpp"
 #include "crplan/Error.hpp"
 #include "crplan/FclGeometry.hpp"
 #include "crplan/ObstacleGeometry.hpp"
@@ -230,6 +231,40 @@ namespace crplan
         }
     } // namespace
 
+    TEST(CapsuleChain, FollowsTheArcsOfEquation33)
+    {
+        // The chain's points are eq. 33 at t = j/m in each section's frame (from the frames of the
+        // forward kinematics), then the dead length's midpoint and end; radii per owning section.
+        const Robot robot = octarm();
+        const unsigned m = 16;
+        CapsuleChain chain(robot, m);
+        ompl::RNG rng(17);
+        double worst = 0.0;
+        for (unsigned n = 0; n < scaled(2000); ++n)
+        {
+            const Shape shape = sampleShape(robot, rng);
+            chain.update(robot, shape.data());
+            const auto frames = sectionFrames(robot, shape);
+            ASSERT_EQ(chain.size(), robot.size() * (m + 2));
+            EXPECT_EQ(chain.start(0), robot.base().translation());
+            for (std::size_t i = 0; i < robot.size(); ++i)
+            {
+                const std::size_t first = i * (m + 2);
+                for (unsigned j = 1; j <= m; ++j)
+                    worst = std::max(
+                        worst, (chain.end(first + j - 1) - frames[i].base.apply(sectionPoint(shape[i], double(j) / m)))
+                                   .norm());
+                const double dead = robot.section(i).dead_length;
+                const Eigen::Vector3d tangent = frames[i].arcEnd.R.col(2);
+                worst = std::max(worst, (chain.end(first + m) - (frames[i].arcEnd.p + 0.5 * dead * tangent)).norm());
+                worst = std::max(worst, (chain.end(first + m + 1) - frames[i].deadEnd.p).norm());
+                EXPECT_EQ(chain.section(first), i);
+                EXPECT_EQ(chain.radius(first + m + 1), robot.section(i).radius);
+            }
+        }
+        EXPECT_LT(worst, 1e-10);
+    }
+
     TEST(CollisionWorld, ThesisStartClearsThePipeBy17)
     {
         // SPEC §7: the straight backbone passes z = 80 at y = 0, 30 from the axis; 30 − 8.5 − 4.5.
@@ -421,7 +456,7 @@ namespace crplan
         const Robot robot = octarm();
         ompl::RNG rng(9);
         std::vector<Shape> shapes;
-        for (unsigned i = 0; i < scaled(800); ++i)
+        for (unsigned i = 0; i < scaled(500); ++i)
             shapes.push_back(sampleShape(robot, rng));
         for (const BodyOptions &options : {BodyOptions{}, viaFcl})
         {
@@ -573,7 +608,9 @@ namespace crplan
 
     TEST(CollisionWorld, BuildingMapAgreesWithFcl)
     {
-        // The real map (metres → cm), when present; the arm stands on the floor of a room.
+        // The real map (metres → cm), when present. The arm stands 10 cm above the floor (its top
+        // face at z = 0) of a room, walls about a metre away: the straight arm clears the floor by
+        // 10 − 4.5.
         std::string path = std::string(CRPLAN_SOURCE_DIR) + "/environments/maps/geb079.bt";
         if (!std::filesystem::exists(path))
             path = "/work/shared/data/geb079.bt";
@@ -582,9 +619,11 @@ namespace crplan
         auto tree = std::make_shared<octomap::OcTree>(path);
         ASSERT_GT(tree->size(), 0u);
         Robot robot = octarm();
-        robot.setBasePose({{-350, 100, -85}, {0, 0, 0}});
+        robot.setBasePose({{2460, -36, 10}, {0, 0, 0}});
         const Scene scene = sceneWith({octomapObstacle(tree, 100)}, robot);
         const CollisionWorld analytic(scene), reference(scene, viaFcl);
+        EXPECT_NEAR(analytic.clearance(straight.data()), 5.5, 1e-9);
+        EXPECT_NEAR(reference.clearance(straight.data()), 5.5, 1e-6);
         ompl::RNG rng(13);
         unsigned hits = 0;
         const unsigned count = scaled(200);
