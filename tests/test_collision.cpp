@@ -12,13 +12,14 @@
 #include "crplan/RobotLoader.hpp"
 #include "crplan/ShapeSampling.hpp"
 
+#include "Randomized.hpp"
+
 #include <fcl/geometry/shape/capsule.h>
 #include <octomap/OcTree.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -30,15 +31,6 @@ namespace crplan
     {
         constexpr double inf = std::numeric_limits<double>::infinity();
         const double pi = std::acos(-1.0);
-
-        bool sanitized()
-        {
-            return std::getenv("CRPLAN_SANITIZED") != nullptr;
-        }
-        unsigned scaled(unsigned count)
-        {
-            return sanitized() ? count / 10 : count;
-        }
 
         Robot octarm()
         {
@@ -240,7 +232,7 @@ namespace crplan
         CapsuleChain chain(robot, m);
         ompl::RNG rng(17);
         double worst = 0.0;
-        for (unsigned n = 0; n < scaled(2000); ++n)
+        for (std::size_t n = 0; n < test::trials(2000); ++n)
         {
             const Shape shape = sampleShape(robot, rng);
             chain.update(robot, shape.data());
@@ -308,7 +300,7 @@ namespace crplan
         const CollisionWorld world(sceneWith({pipe(), ball}));
         const BackboneSampler sampler(16);
         ompl::RNG rng(7);
-        const unsigned count = scaled(10000);
+        const std::size_t count = test::trials(10000);
         unsigned contacts = 0;
         for (unsigned i = 0; i < count; ++i)
         {
@@ -352,7 +344,7 @@ namespace crplan
             const PrimitiveObstacle analytic(primitive, 0);
             const auto reference = fclObject(primitive, clip);
             unsigned contacts = 0;
-            for (unsigned i = 0; i < scaled(3000); ++i)
+            for (std::size_t i = 0; i < test::trials(3000); ++i)
             {
                 const Eigen::Vector3d a(rng.uniformReal(-15, 15), rng.uniformReal(-15, 15), rng.uniformReal(-15, 15));
                 const Eigen::Vector3d b =
@@ -391,7 +383,7 @@ namespace crplan
         const Robot robot = octarm();
         ompl::RNG rng(3);
         unsigned collisions = 0;
-        const unsigned count = scaled(1000);
+        const std::size_t count = test::trials(1000);
         for (unsigned i = 0; i < count; ++i)
         {
             const Shape shape = sampleShape(robot, rng);
@@ -434,7 +426,7 @@ namespace crplan
         const CollisionWorld shrunk(sceneWith({sphere(center, radius - delta)}));
         ompl::RNG rng(5);
         unsigned hits = 0, misses = 0;
-        for (unsigned i = 0; i < scaled(4000); ++i)
+        for (std::size_t i = 0; i < test::trials(4000); ++i)
         {
             const Shape shape = sampleShape(robot, rng);
             const bool hit = voxels.inCollision(shape.data());
@@ -456,7 +448,7 @@ namespace crplan
         const Robot robot = octarm();
         ompl::RNG rng(9);
         std::vector<Shape> shapes;
-        for (unsigned i = 0; i < scaled(500); ++i)
+        for (std::size_t i = 0; i < test::trials(500); ++i)
             shapes.push_back(sampleShape(robot, rng));
         for (const BodyOptions &options : {BodyOptions{}, viaFcl})
         {
@@ -626,7 +618,7 @@ namespace crplan
         EXPECT_NEAR(reference.clearance(straight.data()), 5.5, 1e-6);
         ompl::RNG rng(13);
         unsigned hits = 0;
-        const unsigned count = scaled(200);
+        const std::size_t count = test::trials(200);
         for (unsigned i = 0; i < count; ++i)
         {
             const Shape shape = sampleShape(robot, rng);

@@ -1,0 +1,73 @@
+#include "crplan/ArmValidityChecker.hpp"
+
+#include "crplan/Error.hpp"
+#include "crplan/JonesLimits.hpp"
+
+namespace crplan
+{
+    namespace
+    {
+        const ShapeStateSpace &shapeSpace(const ompl::base::SpaceInformationPtr &si)
+        {
+            const auto *space = dynamic_cast<const ShapeStateSpace *>(si->getStateSpace().get());
+            if (space == nullptr)
+                throw InputError("arm validity checker: the state space '" + si->getStateSpace()->getName() +
+                                 "' is not a ShapeStateSpace");
+            return *space;
+        }
+
+        bool sameSections(const Robot &a, const Robot &b)
+        {
+            if (a.size() != b.size())
+                return false;
+            for (std::size_t i = 0; i < a.size(); ++i)
+            {
+                const SectionParams &p = a.section(i), &q = b.section(i);
+                if (p.l_min != q.l_min || p.l_max != q.l_max || p.d != q.d || p.dead_length != q.dead_length ||
+                    p.radius != q.radius)
+                    return false;
+            }
+            return true;
+        }
+    } // namespace
+
+    ArmValidityChecker::ArmValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                                           std::shared_ptr<const CollisionWorld> world)
+        : ompl::base::StateValidityChecker(si)
+        , space_(shapeSpace(si))
+        , world_(std::move(world))
+    {
+        if (!world_)
+            throw InputError("arm validity checker: no collision world given");
+        if (!sameSections(world_->robot(), space_.robot()))
+            throw InputError("arm validity checker: the collision world's robot '" + world_->robot().name() +
+                             "' and the state space's '" + space_.robot().name() + "' have different sections");
+        specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
+    }
+
+    Shape ArmValidityChecker::limitValidShape(const ompl::base::State *state) const
+    {
+        Shape shape = space_.toShape(state);
+        if (!withinLimits(space_.robot(), shape.data()))
+            shape.clear();
+        return shape;
+    }
+
+    bool ArmValidityChecker::isValid(const ompl::base::State *state) const
+    {
+        const Shape shape = limitValidShape(state);
+        return !shape.empty() && !world_->inCollision(shape.data());
+    }
+
+    bool ArmValidityChecker::isValid(const ompl::base::State *state, double &dist) const
+    {
+        dist = clearance(state);
+        return dist > 0.0;
+    }
+
+    double ArmValidityChecker::clearance(const ompl::base::State *state) const
+    {
+        const Shape shape = limitValidShape(state);
+        return shape.empty() ? 0.0 : world_->clearance(shape.data());
+    }
+} // namespace crplan

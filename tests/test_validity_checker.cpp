@@ -1,0 +1,322 @@
+// ArmValidityChecker and ArmMotionValidator on the real ShapeStateSpace: Jones limits and
+// collisions in the thesis pipe scene (SPEC §7), clearance, motion resolution, threads.
+#include "crplan/ArmMotionValidator.hpp"
+#include "crplan/ArmValidityChecker.hpp"
+
+#include "crplan/Error.hpp"
+#include "crplan/Paths.hpp"
+#include "crplan/RobotLoader.hpp"
+
+#include "Randomized.hpp"
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+namespace crplan
+{
+    namespace
+    {
+        using ompl::base::ScopedState;
+        using ompl::base::SpaceInformation;
+        using ompl::base::SpaceInformationPtr;
+        using ompl::base::State;
+
+        const double pi = std::acos(-1.0);
+
+        Robot octarm()
+        {
+            return loadRobot(bundledFile("robots/octarm6.yaml"));
+        }
+
+        /// The thesis pipe (SPEC §7) plus a small ball just above the straight arm's tip (z = 111).
+        Scene pipeScene(bool withBall = false)
+        {
+            Scene scene{"pipe", octarm()};
+            Obstacle pipe;
+            pipe.type = Obstacle::Type::Cylinder;
+            pipe.center = {0, -30, 80};
+            pipe.axis = Eigen::Vector3d::UnitX();
+            pipe.radius = 8.5;
+            scene.obstacles.push_back(pipe);
+            if (withBall)
+            {
+                Obstacle ball;
+                ball.type = Obstacle::Type::Sphere;
+                ball.center = {0, 0, 118};
+                ball.radius = 4;
+                scene.obstacles.push_back(ball);
+            }
+            return scene;
+        }
+
+        struct PipeProblem
+        {
+            explicit PipeProblem(const Scene &scene)
+                : space(std::make_shared<ShapeStateSpace>(scene.robot))
+                , si(std::make_shared<SpaceInformation>(space))
+                , world(std::make_shared<CollisionWorld>(scene))
+            {
+                si->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si, world));
+                si->setMotionValidator(std::make_shared<ArmMotionValidator>(si));
+                si->setup();
+            }
+
+            ScopedState<> state(const Shape &shape) const
+            {
+                ScopedState<> s(space);
+                space->fromShape(shape, s.get());
+                return s;
+            }
+
+            std::shared_ptr<ShapeStateSpace> space;
+            SpaceInformationPtr si;
+            std::shared_ptr<CollisionWorld> world;
+        };
+
+        Shape fromEndpoints(const Points &endpoints)
+        {
+            return inverseKinematics(octarm(), endpoints);
+        }
+
+        const Shape start{{30, 0, 0}, {30, 0, 0}, {35, 0, 0}}; // SPEC §7, straight
+        const Points goal{{0, -3, 35}, {0, -29, 58}, {0, -65, 81}};
+        /// The tip's end-point 6.3 from the pipe's axis: inside the pipe itself.
+        const Points intoThePipe{{0, -3, 35}, {0, -30, 60}, {0, -36, 82}};
+
+        /// Counts the calls, answering with the wrapped checker.
+        class CountingChecker : public ompl::base::StateValidityChecker
+        {
+        public:
+            CountingChecker(const SpaceInformationPtr &si, ompl::base::StateValidityCheckerPtr inner)
+                : ompl::base::StateValidityChecker(si)
+                , inner_(std::move(inner))
+            {
+            }
+            bool isValid(const State *state) const override
+            {
+                ++calls;
+                return inner_->isValid(state);
+            }
+            mutable std::atomic<unsigned> calls{0};
+
+        private:
+            ompl::base::StateValidityCheckerPtr inner_;
+        };
+
+        /// Both sections bent by κ in the plane φ: from φ = 0 to φ = π the SPEC §8 interpolation
+        /// passes through the straight arm half-way.
+        Shape bentAll(double phi)
+        {
+            return {{35, 0.03, phi}, {35, 0.03, phi}, {43, 0.03, phi}};
+        }
+    } // namespace
+
+    TEST(ArmValidityChecker, ThesisConfigurations)
+    {
+        const PipeProblem problem(pipeScene());
+        const auto &checker = *problem.si->getStateValidityChecker();
+        EXPECT_EQ(checker.getSpecs().clearanceComputationType, ompl::base::StateValidityCheckerSpecs::EXACT);
+
+        double dist = -1.0;
+        EXPECT_TRUE(checker.isValid(problem.state(start).get(), dist));
+        EXPECT_NEAR(dist, 17.0, 1e-12); // 30 − 8.5 − 4.5 (SPEC §7)
+        EXPECT_NEAR(checker.clearance(problem.state(start).get()), 17.0, 1e-12);
+
+        const Shape goalShape = fromEndpoints(goal);
+        ASSERT_TRUE(withinLimits(octarm(), goalShape.data()));
+        EXPECT_TRUE(checker.isValid(problem.state(goalShape).get()));
+        EXPECT_GT(checker.clearance(problem.state(goalShape).get()), 0.0);
+
+        const Shape collides = fromEndpoints(intoThePipe);
+        ASSERT_TRUE(withinLimits(octarm(), collides.data())); // invalid by collision alone
+        EXPECT_FALSE(checker.isValid(problem.state(collides).get()));
+        EXPECT_FALSE(checker.isValid(problem.state(collides).get(), dist));
+        EXPECT_EQ(dist, 0.0);
+
+        // Free of the pipe but outside the limits: too short a base, then too much curvature.
+        Shape shortBase = start;
+        shortBase[0].s = 25;
+        EXPECT_FALSE(problem.world->inCollision(shortBase.data()));
+        EXPECT_FALSE(checker.isValid(problem.state(shortBase).get()));
+        EXPECT_EQ(checker.clearance(problem.state(shortBase).get()), 0.0);
+        Shape overBent = start;
+        overBent[2].kappa = 1.01 * JonesLimits(octarm().section(2)).kappaMax(35, 0.3);
+        overBent[2].phi = 0.3;
+        EXPECT_FALSE(problem.world->inCollision(overBent.data()));
+        EXPECT_FALSE(checker.isValid(problem.state(overBent).get()));
+        overBent[2].kappa /= 1.02;
+        EXPECT_TRUE(checker.isValid(problem.state(overBent).get()));
+    }
+
+    TEST(ArmValidityChecker, AgreesWithLimitsAndWorldOnSampledStates)
+    {
+        // Limit-valid shapes, every other one with its curvatures redrawn over the whole bounds
+        // (often beyond the limits): violations, collisions and free states all occur.
+        const PipeProblem problem(pipeScene());
+        const auto &checker = *problem.si->getStateValidityChecker();
+        const Robot robot = octarm();
+        ScopedState<> state(problem.space);
+        ompl::RNG rng(21);
+        unsigned outside = 0, colliding = 0, valid = 0;
+        for (std::size_t i = 0; i < test::trials(5000); ++i)
+        {
+            Shape shape = sampleShape(robot, rng);
+            if (i % 2)
+                for (std::size_t k = 0; k < shape.size(); ++k)
+                    shape[k].kappa = rng.uniformReal(0.0, JonesLimits(robot.section(k)).kappaBound());
+            problem.space->fromShape(shape, state.get());
+            const bool limits = withinLimits(robot, shape.data());
+            const bool hit = problem.world->inCollision(shape.data());
+            ASSERT_EQ(checker.isValid(state.get()), limits && !hit) << "state " << i;
+            double dist = -1.0;
+            ASSERT_EQ(checker.isValid(state.get(), dist), limits && !hit);
+            ASSERT_EQ(dist, limits ? problem.world->clearance(shape.data()) : 0.0);
+            outside += !limits;
+            colliding += limits && hit;
+            valid += limits && !hit;
+        }
+        EXPECT_GT(outside, 100u);
+        EXPECT_GT(colliding, 100u);
+        EXPECT_GT(valid, 100u);
+    }
+
+    TEST(ArmValidityChecker, RejectsForeignSpacesAndRobots)
+    {
+        const auto vectors = std::make_shared<ompl::base::RealVectorStateSpace>(9);
+        vectors->setBounds(0, 1);
+        const auto world = std::make_shared<CollisionWorld>(pipeScene());
+        EXPECT_THROW(ArmValidityChecker(std::make_shared<SpaceInformation>(vectors), world), InputError);
+        std::vector<SectionParams> sections = octarm().sections();
+        sections[1].radius = 3.0;
+        const auto other = std::make_shared<SpaceInformation>(std::make_shared<ShapeStateSpace>(Robot("x", sections)));
+        EXPECT_THROW(ArmValidityChecker(other, world), InputError);
+        EXPECT_THROW(ArmValidityChecker(other, nullptr), InputError);
+    }
+
+    TEST(ArmMotionValidator, ChecksCeilDistanceOverStepStates)
+    {
+        const PipeProblem problem(pipeScene());
+        const auto counting = std::make_shared<CountingChecker>(problem.si, problem.si->getStateValidityChecker());
+        problem.si->setStateValidityChecker(counting);
+        const auto a = problem.state(start), b = problem.state(bentAll(0.0));
+        const double d = problem.space->distance(a.get(), b.get());
+        for (const double step : {d / 7.5, d / 3, d, 2 * d})
+        {
+            const ArmMotionValidator validator(problem.si, MotionResolution::maxStep(step));
+            const unsigned expected = std::max(1u, unsigned(std::ceil(d / step)));
+            EXPECT_EQ(validator.steps(a.get(), b.get()), expected);
+            counting->calls = 0;
+            EXPECT_TRUE(validator.checkMotion(a.get(), b.get()));
+            EXPECT_EQ(counting->calls, expected) << "step " << step;
+            std::pair<State *, double> last{nullptr, -1.0};
+            counting->calls = 0;
+            EXPECT_TRUE(validator.checkMotion(a.get(), b.get(), last));
+            EXPECT_EQ(counting->calls, expected);
+        }
+        // A fraction of the extent is that fraction times getMaximumExtent().
+        const double fraction = 0.004;
+        const ArmMotionValidator byFraction(problem.si, MotionResolution::fractionOfExtent(fraction));
+        const ArmMotionValidator byStep(problem.si,
+                                        MotionResolution::maxStep(fraction * problem.space->getMaximumExtent()));
+        EXPECT_EQ(byFraction.steps(a.get(), b.get()), byStep.steps(a.get(), b.get()));
+        EXPECT_GT(byFraction.steps(a.get(), b.get()), 1u);
+
+        for (const double bad : {0.0, -1.0, std::nan("")})
+        {
+            EXPECT_THROW(ArmMotionValidator(problem.si, MotionResolution::maxStep(bad)), InputError);
+            EXPECT_THROW(ArmMotionValidator(problem.si, MotionResolution::fractionOfExtent(bad)), InputError);
+        }
+        EXPECT_THROW(ArmMotionValidator(problem.si, MotionResolution::fractionOfExtent(1.5)), InputError);
+    }
+
+    TEST(ArmMotionValidator, FindsAnObstacleBetweenValidEnds)
+    {
+        // Bent one way, then the other: both ends clear the ball above the straight tip, the
+        // straight arm half-way does not.
+        const PipeProblem problem(pipeScene(true));
+        const auto a = problem.state(bentAll(0.0)), b = problem.state(bentAll(pi));
+        ASSERT_TRUE(problem.si->isValid(a.get()));
+        ASSERT_TRUE(problem.si->isValid(b.get()));
+        ScopedState<> middle(problem.space);
+        problem.space->interpolate(a.get(), b.get(), 0.5, middle.get());
+        ASSERT_FALSE(problem.si->isValid(middle.get()));
+
+        EXPECT_FALSE(problem.si->checkMotion(a.get(), b.get())); // the installed validator
+        const ArmMotionValidator coarse(problem.si, MotionResolution::maxStep(1e6));
+        EXPECT_TRUE(coarse.checkMotion(a.get(), b.get())); // one step: only the end is seen
+
+        const ArmMotionValidator fine(problem.si, MotionResolution::maxStep(0.5));
+        const unsigned n = fine.steps(a.get(), b.get());
+        ScopedState<> last(problem.space);
+        std::pair<State *, double> lastValid{last.get(), -1.0};
+        EXPECT_FALSE(fine.checkMotion(a.get(), b.get(), lastValid));
+        EXPECT_GT(lastValid.second, 0.0);
+        EXPECT_LT(lastValid.second, 0.5);
+        EXPECT_TRUE(problem.si->isValid(last.get()));
+        ScopedState<> expected(problem.space), next(problem.space);
+        problem.space->interpolate(a.get(), b.get(), lastValid.second, expected.get());
+        EXPECT_EQ(problem.space->distance(last.get(), expected.get()), 0.0);
+        problem.space->interpolate(a.get(), b.get(), lastValid.second + 1.0 / n, next.get());
+        EXPECT_FALSE(problem.si->isValid(next.get()));
+        // The reverse motion meets the ball as far from b as the forward one from a (symmetry).
+        std::pair<State *, double> back{nullptr, -1.0};
+        EXPECT_FALSE(fine.checkMotion(b.get(), a.get(), back));
+        EXPECT_NEAR(back.second, lastValid.second, 1.5 / n);
+    }
+
+    TEST(ArmMotionValidator, ConcurrentChecksMatchSerialResults)
+    {
+        const PipeProblem problem(pipeScene(true));
+        auto sampler = problem.space->allocStateSampler();
+        std::vector<ScopedState<>> states;
+        for (std::size_t i = 0; i < 2 * test::trials(200); ++i)
+        {
+            states.emplace_back(problem.space);
+            sampler->sampleUniform(states.back().get());
+        }
+        const auto &checker = *problem.si->getStateValidityChecker();
+        const auto &validator = *problem.si->getMotionValidator();
+        const std::size_t pairs = states.size() / 2;
+        std::vector<int> serialMotion(pairs), serialValid(pairs);
+        std::vector<double> serialClearance(pairs);
+        for (std::size_t i = 0; i < pairs; ++i)
+        {
+            serialMotion[i] = validator.checkMotion(states[2 * i].get(), states[2 * i + 1].get());
+            serialValid[i] = checker.isValid(states[2 * i].get());
+            serialClearance[i] = checker.clearance(states[2 * i].get());
+        }
+        const unsigned threads = 3;
+        std::vector<std::vector<int>> motion(threads, std::vector<int>(pairs)), valid = motion;
+        std::vector<std::vector<double>> clearance(threads, std::vector<double>(pairs));
+        std::vector<std::thread> pool;
+        for (unsigned t = 0; t < threads; ++t)
+            pool.emplace_back(
+                [&, t]
+                {
+                    for (std::size_t j = 0; j < pairs; ++j)
+                    {
+                        const std::size_t i = (j + t * pairs / threads) % pairs;
+                        motion[t][i] = validator.checkMotion(states[2 * i].get(), states[2 * i + 1].get());
+                        valid[t][i] = checker.isValid(states[2 * i].get());
+                        clearance[t][i] = checker.clearance(states[2 * i].get());
+                    }
+                });
+        for (auto &thread : pool)
+            thread.join();
+        for (unsigned t = 0; t < threads; ++t)
+        {
+            EXPECT_EQ(motion[t], serialMotion);
+            EXPECT_EQ(valid[t], serialValid);
+            EXPECT_EQ(clearance[t], serialClearance);
+        }
+        // Both outcomes occur, or the comparison says little.
+        EXPECT_GT(std::count(serialMotion.begin(), serialMotion.end(), 1), 0);
+        EXPECT_GT(std::count(serialMotion.begin(), serialMotion.end(), 0), 0);
+    }
+} // namespace crplan
