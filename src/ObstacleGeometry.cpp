@@ -71,7 +71,8 @@ namespace crplan
         {
             Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
             frame.translation() = origin;
-            frame.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), zAxis).toRotationMatrix();
+            if (!zAxis.isZero(0.0)) // a capsule with a == b is a sphere: any orientation
+                frame.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), zAxis).toRotationMatrix();
             return frame;
         }
 

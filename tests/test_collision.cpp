@@ -191,6 +191,7 @@ namespace crplan
                 {"sphere, contact", sphere({6, 0, 50}, 2), 0},
                 {"capsule, free", capsule({20, -10, 50}, {20, 10, 50}, 3), 20 - 3 - r},
                 {"capsule, contact", capsule({-10, 0, 50}, {10, 0, 50}, 3), 0},
+                {"capsule with a == b", capsule({20, 0, 50}, {20, 0, 50}, 5), 20 - 5 - r},
                 {"cube mesh, free", cubeMesh({20, 0, 50}, 10), 15 - r},
                 {"cube mesh, contact", cubeMesh({0, 3, 50}, 10), 0},
                 {"octomap cube, free", octomapObstacle(voxelCube(), 100), 15 - r},
