@@ -2,7 +2,7 @@
 // collision, SPEC §2/§5) on random limit-valid states of OctArm VI, and the clearance query:
 // in the thesis pipe scene (SPEC §7) and in the building map geb079 placed as the bundled
 // octarm6_geb079 scene places it (base in a corridor before a doorway). Both the analytic path
-// (the default) and FCL for everything; 1 and 2 threads sharing one checker.
+// (the default) and FCL for everything.
 #include "crplan/ArmValidityChecker.hpp"
 #include "crplan/Paths.hpp"
 #include "crplan/RobotLoader.hpp"
@@ -116,10 +116,15 @@ namespace
     }
 } // namespace
 
-BENCHMARK_CAPTURE(Validity, pipe_analytic, Place::Pipe, true)->Threads(1)->Threads(2)->UseRealTime();
-BENCHMARK_CAPTURE(Validity, pipe_fcl, Place::Pipe, false)->UseRealTime();
-BENCHMARK_CAPTURE(Validity, geb079_analytic, Place::Building, true)->Threads(1)->Threads(2)->UseRealTime();
-BENCHMARK_CAPTURE(Validity, geb079_fcl, Place::Building, false)->UseRealTime();
-BENCHMARK_CAPTURE(Clearance, pipe_analytic, Place::Pipe, true)->UseRealTime();
-BENCHMARK_CAPTURE(Clearance, geb079_analytic, Place::Building, true)->UseRealTime();
-BENCHMARK_CAPTURE(Clearance, geb079_fcl, Place::Building, false)->UseRealTime();
+// CPU time per check on one thread (the figures of benchmarks/README.md); the two-thread runs
+// share one checker and report wall-clock throughput.
+BENCHMARK_CAPTURE(Validity, pipe_analytic, Place::Pipe, true);
+BENCHMARK_CAPTURE(Validity, pipe_analytic, Place::Pipe, true)->Threads(2)->UseRealTime();
+BENCHMARK_CAPTURE(Validity, pipe_fcl, Place::Pipe, false);
+BENCHMARK_CAPTURE(Validity, geb079_analytic, Place::Building, true);
+BENCHMARK_CAPTURE(Validity, geb079_analytic, Place::Building, true)->Threads(2)->UseRealTime();
+BENCHMARK_CAPTURE(Validity, geb079_fcl, Place::Building, false);
+BENCHMARK_CAPTURE(Clearance, pipe_analytic, Place::Pipe, true);
+BENCHMARK_CAPTURE(Clearance, pipe_fcl, Place::Pipe, false);
+BENCHMARK_CAPTURE(Clearance, geb079_analytic, Place::Building, true);
+BENCHMARK_CAPTURE(Clearance, geb079_fcl, Place::Building, false);

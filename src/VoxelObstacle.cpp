@@ -21,9 +21,10 @@ namespace crplan
             return (0.5 * (a + b) - center).cwiseAbs() - 0.5 * (b - a).cwiseAbs() - Eigen::Vector3d::Constant(half);
         }
 
-        bool capsuleMeetsCube(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
+        Eigen::AlignedBox3d cube(const Eigen::Vector3d &center, double half)
         {
-            return axisGaps(local, k, center, half).maxCoeff() <= local.radius[k];
+            const Eigen::Vector3d h = Eigen::Vector3d::Constant(half);
+            return {center - h, center + h};
         }
 
         /// Lower bound on capsule k's clearance from anything inside the cube.
@@ -77,28 +78,29 @@ namespace crplan
         return tree_->isNodeOccupied(n.node);
     }
 
-    std::size_t VoxelObstacle::toLocal(BodyQuery &query) const
+    void VoxelObstacle::toLocal(BodyQuery &query) const
     {
         const CapsuleChain &body = query.body;
         LocalCapsules &local = query.local;
         local.points.resize(body.size() + 1);
         local.radius.resize(body.size());
+        local.boxes.resize(body.size());
         for (std::size_t k = 0; k <= body.size(); ++k)
             local.points[k] = toMap_ * body.backbone().points[k] / scale_;
-        query.indices.resize((tree_->getTreeDepth() + 1) * body.size());
-        std::size_t count = 0;
         for (std::size_t k = 0; k < body.size(); ++k)
         {
             local.radius[k] = body.radius(k) / scale_;
-            if (body.box(k).intersects(bounds_))
-                query.indices[count++] = std::uint32_t(k);
+            const Eigen::Vector3d r = Eigen::Vector3d::Constant(local.radius[k]);
+            const Eigen::Vector3d &a = local.points[k], &b = local.points[k + 1];
+            local.boxes[k] = Eigen::AlignedBox3d(a.cwiseMin(b) - r, a.cwiseMax(b) + r);
         }
-        return count;
+        query.indices.resize((tree_->getTreeDepth() + 1) * body.size());
     }
 
-    bool VoxelObstacle::touchesBelow(const Node &n, const LocalCapsules &local, std::uint32_t *active,
-                                     std::size_t count, std::size_t stride) const
+    bool VoxelObstacle::touchesBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
+                                     std::uint32_t *active, std::size_t count, std::size_t stride) const
     {
+        // `around` bounds the active capsules: it settles most children with one test.
         if (!occupied(n))
             return false;
         if (isLeaf(n))
@@ -114,11 +116,24 @@ namespace crplan
             if (!tree_->nodeChildExists(n.node, i))
                 continue;
             const Node c = child(n, i);
+            const Eigen::AlignedBox3d box = cube(c.center, c.half);
+            if (!box.intersects(around))
+                continue;
+            if (box.contains(around))
+            {
+                if (touchesBelow(c, local, around, active, count, stride))
+                    return true;
+                continue;
+            }
             std::size_t kept = 0;
+            Eigen::AlignedBox3d keptBox;
             for (std::size_t j = 0; j < count; ++j)
-                if (capsuleMeetsCube(local, active[j], c.center, c.half))
+                if (local.boxes[active[j]].intersects(box))
+                {
+                    keptBox.extend(local.boxes[active[j]]);
                     next[kept++] = active[j];
-            if (kept > 0 && touchesBelow(c, local, next, kept, stride))
+                }
+            if (kept > 0 && touchesBelow(c, local, keptBox, next, kept, stride))
                 return true;
         }
         return false;
@@ -128,36 +143,58 @@ namespace crplan
     {
         if (empty() || !query.body.bounds().intersects(bounds_))
             return false;
-        const std::size_t count = toLocal(query);
-        return count > 0 && touchesBelow(root(), query.local, query.indices.data(), count, query.body.size());
+        toLocal(query);
+        std::size_t count = 0;
+        Eigen::AlignedBox3d around;
+        for (std::size_t k = 0; k < query.body.size(); ++k)
+            if (query.body.box(k).intersects(bounds_))
+            {
+                query.indices[count++] = std::uint32_t(k);
+                around.extend(query.local.boxes[k]);
+            }
+        return count > 0 && touchesBelow(root(), query.local, around, query.indices.data(), count, query.body.size());
     }
 
-    void VoxelObstacle::nearestBelow(const Node &n, const LocalCapsules &local, std::size_t k, double &best) const
+    void VoxelObstacle::nearestBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
+                                     std::uint32_t *active, std::size_t count, std::size_t stride, double &best) const
     {
         if (isLeaf(n))
         {
-            best = std::min(best, capsuleCubeClearance(local, k, n.center, n.half));
+            for (std::size_t j = 0; j < count; ++j)
+                best = std::min(best, capsuleCubeClearance(local, active[j], n.center, n.half));
             return;
         }
-        // Branch and bound, nearer children first so that `best` shrinks early.
+        // Branch and bound. The active capsules lie in `around`, so its gap to a child bounds
+        // their clearance from it below; nearer children first, so that `best` shrinks early.
         std::array<std::pair<double, Node>, 8> children;
-        std::size_t count = 0;
+        std::size_t m = 0;
         for (unsigned i = 0; i < 8; ++i)
             if (tree_->nodeChildExists(n.node, i))
             {
                 const Node c = child(n, i);
-                if (!occupied(c))
+                const double gap = boxGap(cube(c.center, c.half), around);
+                if (gap >= best || !occupied(c))
                     continue;
-                const double bound = clearanceBound(local, k, c.center, c.half);
-                if (bound >= best)
-                    continue;
-                std::size_t j = count++; // insertion keeps them ordered by bound
-                for (; j > 0 && children[j - 1].first > bound; --j)
+                std::size_t j = m++; // insertion keeps them ordered by gap
+                for (; j > 0 && children[j - 1].first > gap; --j)
                     children[j] = children[j - 1];
-                children[j] = {bound, c};
+                children[j] = {gap, c};
             }
-        for (std::size_t j = 0; j < count && children[j].first < best; ++j)
-            nearestBelow(children[j].second, local, k, best);
+        std::uint32_t *next = active + stride; // the next level's slice of the scratch
+        for (std::size_t j = 0; j < m && children[j].first < best; ++j)
+        {
+            const Node &c = children[j].second;
+            std::size_t kept = 0;
+            Eigen::AlignedBox3d keptBox;
+            for (std::size_t q = 0; q < count; ++q)
+                if (clearanceBound(local, active[q], c.center, c.half) < best)
+                {
+                    keptBox.extend(local.boxes[active[q]]);
+                    next[kept++] = active[q];
+                }
+            if (kept > 0)
+                nearestBelow(c, local, keptBox, next, kept, stride, best);
+        }
     }
 
     double VoxelObstacle::clearance(BodyQuery &query, double bound) const
@@ -168,9 +205,14 @@ namespace crplan
         const Node top = root();
         if (!occupied(top))
             return bound;
+        Eigen::AlignedBox3d around;
+        for (std::size_t k = 0; k < query.body.size(); ++k)
+        {
+            query.indices[k] = std::uint32_t(k);
+            around.extend(query.local.boxes[k]);
+        }
         double best = bound / scale_;
-        for (std::size_t k = 0; k < query.body.size() && best > 0.0; ++k)
-            nearestBelow(top, query.local, k, best);
+        nearestBelow(top, query.local, around, query.indices.data(), query.body.size(), query.body.size(), best);
         return best * scale_;
     }
 

@@ -4,6 +4,8 @@
 #include "crplan/CapsuleChain.hpp"
 #include "crplan/FclBody.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cstdint>
 #include <vector>
 
@@ -14,6 +16,7 @@ namespace crplan
     {
         std::vector<Eigen::Vector3d> points; ///< backbone points; capsule k spans points[k], points[k+1]
         std::vector<double> radius;
+        std::vector<Eigen::AlignedBox3d> boxes; ///< of capsule k, grown by its radius
     };
 
     /// Working state of one query, owned by one thread at a time: the body and its FCL mirror.

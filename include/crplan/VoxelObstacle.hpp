@@ -41,11 +41,12 @@ namespace crplan
         bool isLeaf(const Node &n) const;
         bool occupied(const Node &n) const;
 
-        /// Expresses the body in the map's frame and units; returns the capsules near the map.
-        std::size_t toLocal(BodyQuery &query) const;
-        bool touchesBelow(const Node &n, const LocalCapsules &local, std::uint32_t *active, std::size_t count,
-                          std::size_t stride) const;
-        void nearestBelow(const Node &n, const LocalCapsules &local, std::size_t k, double &best) const;
+        /// Expresses the body in the map's frame and units, sizes the index scratch.
+        void toLocal(BodyQuery &query) const;
+        bool touchesBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
+                          std::uint32_t *active, std::size_t count, std::size_t stride) const;
+        void nearestBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
+                          std::uint32_t *active, std::size_t count, std::size_t stride, double &best) const;
 
         std::shared_ptr<const octomap::OcTree> tree_;
         Eigen::Isometry3d toMap_; ///< world → map frame (before dividing by the scale)
