@@ -1,7 +1,7 @@
 // Cost of reading the bundled scenes and of the exact geometry behind `crplan voxelize` and the
 // by-construction scene checks.
 #include "crplan/BodyClearance.hpp"
-#include "crplan/ObstacleGeometry.hpp"
+#include "crplan/PointObstacleDistance.hpp"
 #include "crplan/Paths.hpp"
 #include "crplan/SceneLoader.hpp"
 #include "crplan/Voxelizer.hpp"

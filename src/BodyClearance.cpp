@@ -1,6 +1,6 @@
 #include "crplan/BodyClearance.hpp"
 
-#include "crplan/ObstacleGeometry.hpp"
+#include "crplan/PointObstacleDistance.hpp"
 
 namespace crplan
 {

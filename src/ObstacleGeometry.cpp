@@ -1,162 +1,214 @@
 #include "crplan/ObstacleGeometry.hpp"
 
+#include "crplan/Error.hpp"
+
 #include <octomap/OcTree.h>
 
-#include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <limits>
+#include <sstream>
 
 namespace crplan
 {
     namespace
     {
-        double segmentDistance(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b)
+        const char *typeName(Obstacle::Type type)
         {
-            const Eigen::Vector3d ab = b - a;
-            const double length2 = ab.squaredNorm();
-            // a == b is a sphere: the projection parameter is then 0.
-            const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-            return (p - (a + t * ab)).norm();
-        }
-
-        /// Signed distance of a 2-D "box" with per-axis excess `excess` (negative inside).
-        template <int N> double boxSignedDistance(const Eigen::Matrix<double, N, 1> &excess)
-        {
-            return excess.cwiseMax(0.0).norm() + std::min(excess.maxCoeff(), 0.0);
-        }
-
-        double cylinderDistance(const Obstacle &c, const Eigen::Vector3d &p)
-        {
-            const Eigen::Vector3d rel = p - c.center;
-            const double along = rel.dot(c.axis);
-            const double radial = (rel - along * c.axis).norm();
-            if (c.isInfinite())
-                return radial - c.radius;
-            return boxSignedDistance<2>(Eigen::Vector2d(radial - c.radius, std::abs(along) - 0.5 * c.length));
-        }
-
-        double boxDistance(const Obstacle &box, const Eigen::Vector3d &p)
-        {
-            const Eigen::Vector3d local = box.pose.inverse() * p;
-            return boxSignedDistance<3>(local.cwiseAbs() - 0.5 * box.size);
-        }
-
-        /// Closest point of triangle abc to p (Voronoi regions of the vertices, edges and face).
-        Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
-                                          const Eigen::Vector3d &c)
-        {
-            const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-            const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-            if (d1 <= 0.0 && d2 <= 0.0)
-                return a;
-            const Eigen::Vector3d bp = p - b;
-            const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-            if (d3 >= 0.0 && d4 <= d3)
-                return b;
-            const Eigen::Vector3d cp = p - c;
-            const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-            if (d6 >= 0.0 && d5 <= d6)
-                return c;
-            const double vc = d1 * d4 - d3 * d2;
-            if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-                return a + d1 / (d1 - d3) * ab;
-            const double vb = d5 * d2 - d1 * d6;
-            if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-                return a + d2 / (d2 - d6) * ac;
-            const double va = d3 * d6 - d5 * d4;
-            if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
-                return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-            const double denominator = va + vb + vc;
-            if (!(denominator > 0.0))
-                return a; // degenerate (zero-area) triangle: its vertex regions cover it
-            return a + (vb / denominator) * ab + (vc / denominator) * ac;
-        }
-
-        /// Signed solid angle of triangle abc seen from the origin (Van Oosterom–Strackee).
-        double solidAngle(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c)
-        {
-            const double la = a.norm(), lb = b.norm(), lc = c.norm();
-            const double numerator = a.dot(b.cross(c));
-            const double denominator = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-            return 2.0 * std::atan2(numerator, denominator);
-        }
-
-        double meshDistance(const Obstacle &obstacle, const Eigen::Vector3d &p)
-        {
-            const TriangleMesh &mesh = *obstacle.mesh;
-            const Eigen::Vector3d local = obstacle.pose.inverse() * p / obstacle.scale;
-            double nearest2 = std::numeric_limits<double>::infinity();
-            double winding = 0.0;
-            for (const Eigen::Vector3i &t : mesh.triangles)
+            switch (type)
             {
-                const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-                nearest2 = std::min(nearest2, (closestOnTriangle(local, a, b, c) - local).squaredNorm());
-                winding += solidAngle(a - local, b - local, c - local);
+            case Obstacle::Type::Cylinder:
+                return "cylinder";
+            case Obstacle::Type::Box:
+                return "box";
+            case Obstacle::Type::Sphere:
+                return "sphere";
+            case Obstacle::Type::Capsule:
+                return "capsule";
+            case Obstacle::Type::Mesh:
+                return "mesh";
+            case Obstacle::Type::Octomap:
+                return "octomap";
             }
-            const double distance = obstacle.scale * std::sqrt(nearest2);
-            const bool inside = std::abs(winding) >= 2.0 * M_PI; // winding number ±1 is ±4π
-            return inside ? -distance : distance;
+            return "obstacle";
         }
 
-        /// Distance from p to the box spanned by the finest voxel centres of a leaf.
-        double leafCentresDistance(const Eigen::Vector3d &p, const Eigen::Vector3d &centre, double leafSize,
-                                   double resolution)
+        [[noreturn]] void reject(const Obstacle &o, const std::string &what)
         {
-            const double halfSpan = 0.5 * (leafSize - resolution);
-            const Eigen::Vector3d excess = ((p - centre).cwiseAbs().array() - halfSpan).max(0.0);
-            return excess.norm();
+            throw InputError("obstacle '" + describeObstacle(o) + "': " + what);
         }
 
-        bool octomapClear(const Obstacle &obstacle, const Eigen::Vector3d &point, double clearance)
+        void requireFinite(const Obstacle &o, const char *field, const Eigen::Vector3d &v)
         {
-            const octomap::OcTree &tree = *obstacle.octree;
-            const Eigen::Vector3d local = obstacle.pose.inverse() * point / obstacle.scale;
-            const double resolution = tree.getResolution();
-            const double reach = clearance / obstacle.scale + 0.5 * std::sqrt(3.0) * resolution;
-            // The key space covers ±32768 voxels; clamp so that a query box reaching past it
-            // still visits the voxels inside.
-            const double limit = 32767.0 * resolution;
-            const auto corner = [&](double sign)
+            if (!v.allFinite())
             {
-                const Eigen::Vector3d c = (local.array() + sign * reach).min(limit).max(-limit);
-                return octomap::point3d(float(c.x()), float(c.y()), float(c.z()));
-            };
-            for (auto it = tree.begin_leafs_bbx(corner(-1.0), corner(1.0)); it != tree.end_leafs_bbx(); ++it)
-            {
-                if (!tree.isNodeOccupied(*it))
-                    continue;
-                const Eigen::Vector3d centre(it.getX(), it.getY(), it.getZ());
-                if (leafCentresDistance(local, centre, it.getSize(), resolution) <= reach)
-                    return false;
+                std::ostringstream msg;
+                msg << field << " = (" << v.transpose() << ") must be finite";
+                reject(o, msg.str());
             }
-            return true;
         }
-    }  // namespace
 
-    double signedDistance(const Obstacle &obstacle, const Eigen::Vector3d &point)
+        void requirePositive(const Obstacle &o, const char *field, double value)
+        {
+            if (!std::isfinite(value) || value <= 0.0)
+                reject(o, std::string(field) + " = " + std::to_string(value) + " must be a finite number > 0");
+        }
+
+        void validateMesh(const Obstacle &o)
+        {
+            if (!o.mesh || o.mesh->triangles.empty())
+                reject(o, "mesh has no triangles (file '" + o.file + "')");
+            const auto vertexCount = int(o.mesh->vertices.size());
+            for (const auto &v : o.mesh->vertices)
+                requireFinite(o, "mesh vertex", v);
+            for (const auto &t : o.mesh->triangles)
+                if (t.minCoeff() < 0 || t.maxCoeff() >= vertexCount)
+                    reject(o, "triangle (" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " +
+                                  std::to_string(t[2]) + ") indexes beyond the " + std::to_string(vertexCount) +
+                                  " vertices");
+        }
+
+        Eigen::Isometry3d frameAt(const Eigen::Vector3d &origin, const Eigen::Vector3d &zAxis)
+        {
+            Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+            frame.translation() = origin;
+            if (!zAxis.isZero(0.0)) // a capsule with a == b is a sphere: any orientation
+                frame.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), zAxis).toRotationMatrix();
+            return frame;
+        }
+
+        Eigen::AlignedBox3d aroundPoints(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius)
+        {
+            const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
+            return {a.cwiseMin(b) - r, a.cwiseMax(b) + r};
+        }
+    } // namespace
+
+    std::string describeObstacle(const Obstacle &obstacle)
     {
-        switch (obstacle.type)
+        return obstacle.name.empty() ? typeName(obstacle.type) : obstacle.name;
+    }
+
+    void validateObstacle(const Obstacle &o)
+    {
+        requireFinite(o, "pose translation", o.pose.translation());
+        if (!o.pose.linear().allFinite() || !o.pose.linear().isUnitary(1e-9))
+            reject(o, "pose rotation must be a finite rotation matrix");
+        switch (o.type)
         {
-        case Obstacle::Type::Sphere:
-            return (point - obstacle.center).norm() - obstacle.radius;
-        case Obstacle::Type::Capsule:
-            return segmentDistance(point, obstacle.a, obstacle.b) - obstacle.radius;
         case Obstacle::Type::Cylinder:
-            return cylinderDistance(obstacle, point);
+            requireFinite(o, "center", o.center);
+            requireFinite(o, "axis", o.axis);
+            if (std::abs(o.axis.norm() - 1.0) > 1e-9)
+                reject(o, "axis must be a unit vector");
+            requirePositive(o, "radius", o.radius);
+            if (!(o.length > 0.0))
+                reject(o, "length = " + std::to_string(o.length) + " must be > 0 (or +inf)");
+            break;
         case Obstacle::Type::Box:
-            return boxDistance(obstacle, point);
+            requireFinite(o, "center", o.center);
+            for (int i = 0; i < 3; ++i)
+                requirePositive(o, "size", o.size[i]);
+            break;
+        case Obstacle::Type::Sphere:
+            requireFinite(o, "center", o.center);
+            requirePositive(o, "radius", o.radius);
+            break;
+        case Obstacle::Type::Capsule:
+            requireFinite(o, "a", o.a);
+            requireFinite(o, "b", o.b);
+            requirePositive(o, "radius", o.radius);
+            break;
         case Obstacle::Type::Mesh:
-            return meshDistance(obstacle, point);
+            requirePositive(o, "scale", o.scale);
+            validateMesh(o);
+            break;
         case Obstacle::Type::Octomap:
+            requirePositive(o, "scale", o.scale);
+            if (!o.octree)
+                reject(o, "octree not loaded (file '" + o.file + "')");
             break;
         }
-        throw std::invalid_argument("signedDistance: '" + obstacle.name + "' is an octomap (no exact surface)");
     }
 
-    bool isClear(const Obstacle &obstacle, const Eigen::Vector3d &point, double clearance)
+    Eigen::Isometry3d obstacleFrame(const Obstacle &o)
     {
-        if (obstacle.type == Obstacle::Type::Octomap)
-            return octomapClear(obstacle, point, clearance);
-        return signedDistance(obstacle, point) > clearance;
+        switch (o.type)
+        {
+        case Obstacle::Type::Cylinder:
+            return frameAt(o.center, o.axis);
+        case Obstacle::Type::Box:
+        {
+            Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+            frame.linear() = o.pose.linear();
+            frame.translation() = o.center;
+            return frame;
+        }
+        case Obstacle::Type::Sphere:
+            return Eigen::Isometry3d(Eigen::Translation3d(o.center));
+        case Obstacle::Type::Capsule:
+            return frameAt(0.5 * (o.a + o.b), o.b - o.a);
+        case Obstacle::Type::Mesh:
+        case Obstacle::Type::Octomap:
+            return o.pose;
+        }
+        return Eigen::Isometry3d::Identity();
     }
-}  // namespace crplan
+
+    Eigen::AlignedBox3d transformedBox(const Eigen::AlignedBox3d &local, const Eigen::Isometry3d &frame)
+    {
+        if (local.isEmpty())
+            return local;
+        const Eigen::Vector3d center = frame * local.center();
+        const Eigen::Vector3d half = frame.linear().cwiseAbs() * (0.5 * local.sizes());
+        return {center - half, center + half};
+    }
+
+    double boxGap(const Eigen::AlignedBox3d &a, const Eigen::AlignedBox3d &b)
+    {
+        return (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0).norm();
+    }
+
+    Eigen::AlignedBox3d obstacleBounds(const Obstacle &o)
+    {
+        switch (o.type)
+        {
+        case Obstacle::Type::Cylinder:
+        {
+            if (!std::isfinite(o.length))
+            {
+                const double inf = std::numeric_limits<double>::infinity();
+                return {Eigen::Vector3d::Constant(-inf), Eigen::Vector3d::Constant(inf)};
+            }
+            // End discs of radius r about the axis: per world axis the disc spans r·sqrt(1 − axis_i²).
+            const Eigen::Vector3d halfAxis = 0.5 * o.length * o.axis;
+            const Eigen::Vector3d disc = (Eigen::Vector3d::Ones() - o.axis.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt();
+            const Eigen::Vector3d half = halfAxis.cwiseAbs() + o.radius * disc;
+            return {o.center - half, o.center + half};
+        }
+        case Obstacle::Type::Box:
+            return transformedBox({-0.5 * o.size, 0.5 * o.size}, obstacleFrame(o));
+        case Obstacle::Type::Sphere:
+            return aroundPoints(o.center, o.center, o.radius);
+        case Obstacle::Type::Capsule:
+            return aroundPoints(o.a, o.b, o.radius);
+        case Obstacle::Type::Mesh:
+        {
+            Eigen::AlignedBox3d box;
+            if (o.mesh)
+                for (const auto &v : o.mesh->vertices)
+                    box.extend(o.pose * (o.scale * v));
+            return box;
+        }
+        case Obstacle::Type::Octomap:
+        {
+            if (!o.octree || o.octree->size() == 0)
+                return {};
+            Eigen::Vector3d lo, hi;
+            o.octree->getMetricMin(lo.x(), lo.y(), lo.z());
+            o.octree->getMetricMax(hi.x(), hi.y(), hi.z());
+            return transformedBox({o.scale * lo, o.scale * hi}, o.pose);
+        }
+        }
+        return {};
+    }
+} // namespace crplan

@@ -1,7 +1,7 @@
 #include "crplan/Voxelizer.hpp"
 
 #include "crplan/Error.hpp"
-#include "crplan/ObstacleGeometry.hpp"
+#include "crplan/PointObstacleDistance.hpp"
 
 #include <octomap/OcTree.h>
 

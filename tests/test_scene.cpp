@@ -1,5 +1,5 @@
 // Obstacle and scene bounding boxes (Scene.hpp) against the obstacles' own geometry.
-#include "crplan/ObstacleGeometry.hpp"
+#include "crplan/PointObstacleDistance.hpp"
 #include "crplan/Paths.hpp"
 #include "crplan/SceneLoader.hpp"
 

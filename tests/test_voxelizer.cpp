@@ -1,5 +1,5 @@
 // Voxelising obstacles into octrees, in-process and through `crplan voxelize`.
-#include "crplan/ObstacleGeometry.hpp"
+#include "crplan/PointObstacleDistance.hpp"
 #include "crplan/OctomapLoader.hpp"
 #include "crplan/Paths.hpp"
 #include "crplan/SceneLoader.hpp"
