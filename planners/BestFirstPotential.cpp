@@ -104,6 +104,7 @@ namespace crplan
         double bestDistance = field.goalDistance(nodes[0].config.xyz);
         Candidate candidate;
         candidate.xyz.resize(n);
+        const MotionCheck motionValid = motionCheck();
         while (!open.empty() && !ptc && expansions_ < settings_.maxIterations)
         {
             const std::size_t current = open.top().second;
@@ -121,7 +122,8 @@ namespace crplan
                 std::vector<Eigen::Vector3i> k = nodes[current].k;
                 for (std::size_t i = 0; i < n; ++i)
                     k[i] += lattice.offset(c, i);
-                if (!visited.emplace(keyOf(k), nodes.size()).second)
+                LatticeKey key = keyOf(k);
+                if (!visited.emplace(key, nodes.size()).second)
                     continue;
                 for (std::size_t i = 0; i < n; ++i)
                     candidate.xyz[i] = lattice.point(origin[i], k[i]);
@@ -129,6 +131,11 @@ namespace crplan
                 ++evaluations_;
                 if (!candidate.valid)
                     continue;
+                if (motionValid && !motionValid(nodes[current].config, candidate))
+                {
+                    visited.erase(key);  // it may still be reached from elsewhere
+                    continue;
+                }
                 nodes.push_back({candidate, std::move(k), long(current)});
                 const double distance = field.goalDistance(candidate.xyz);
                 if (distance < bestDistance)

@@ -26,6 +26,7 @@ namespace crplan
         GreedyOptions options;
         options.maxIterations = settings_.maxIterations;
         options.threads = settings_.threads;
+        options.motionValid = motionCheck();
         const GreedyResult walk = greedyWalk(field, lattice, problem.start, options, [&ptc] { return bool(ptc); });
         lastStop_ = walk.stop;
         iterations_ = walk.path.size();

@@ -118,7 +118,14 @@ namespace crplan
             }
             evaluateNeighbourhood(field, lattice, origin, k, shape, options.threads, candidates);
             result.evaluations += candidates.size();
-            const std::size_t best = choose(candidates, lattice.currentIndex());
+            std::size_t best = choose(candidates, lattice.currentIndex());
+            const Candidate &from = result.path.empty() ? start : result.path.back();
+            while (options.motionValid && best != lattice.currentIndex() && candidates[best].valid &&
+                   !options.motionValid(from, candidates[best]))
+            {
+                candidates[best].valid = false;
+                best = choose(candidates, lattice.currentIndex());
+            }
             if (!candidates[best].valid)
             {
                 result.stop = GreedyStop::Stuck;

@@ -1,6 +1,7 @@
 #include "crplan/planners/PotentialPlanner.hpp"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 
 namespace crplan
@@ -49,6 +50,18 @@ namespace crplan
         const bool exact = distance <= problem.tolerance;
         pdef_->addSolutionPath(path, !exact, exact ? 0.0 : distance, getName());
         return {true, !exact};
+    }
+
+    MotionCheck PotentialPlanner::motionCheck() const
+    {
+        if (settings_.thesisCompat)
+            return {};
+        return [this](const Candidate &from, const Candidate &to) {
+            ompl::base::ScopedState<> a(si_), b(si_);
+            context_->space()->fromShape(from.shape, a.get());
+            context_->space()->fromShape(to.shape, b.get());
+            return si_->checkMotion(a.get(), b.get());
+        };
     }
 
     void PotentialPlanner::getPlannerData(ompl::base::PlannerData &data) const

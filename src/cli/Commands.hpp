@@ -8,4 +8,12 @@ namespace crplan::cli
     void addKinematicsCommands(CLI::App &app);  // fk, ik
     void addBenchCommand(CLI::App &app);        // bench
     void addVoxelizeCommand(CLI::App &app);     // voxelize
+    void addPlanCommands(CLI::App &app);        // plan, planners
+
+    /// Thrown after a command has written its output, to end with a status other than 0 (e.g. a
+    /// plan that did not reach its goal).
+    struct ExitCode
+    {
+        int code;
+    };
 }  // namespace crplan::cli

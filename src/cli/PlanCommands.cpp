@@ -7,6 +7,7 @@
 #include "crplan/PlannerRegistry.hpp"
 #include "crplan/SceneLoader.hpp"
 
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <filesystem>
@@ -139,16 +140,20 @@ namespace crplan::cli
                 writeAtomically(o.out, pathJson(context->scene().robot, result.path).dump(1) + "\n");
             emit(o.json, summaryJson(result, seed), summaryText(result, seed));
             if (result.status != PlanStatus::Exact)
-                throw ExitCode(exitCodeOf(result.status));
+                throw ExitCode{exitCodeOf(result.status)};
         }
 
         void runPlanners(bool json)
         {
             nlohmann::ordered_json list = nlohmann::ordered_json::array();
             std::ostringstream text;
+            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // reading some defaults warns of no-op options
+            // Planners are made on a one-section, obstacle-free scene just to read their parameters.
             const Robot robot("probe", {{28.0, 42.0, 3.0, 6.0, 4.5}});
-            const Scene probe{"probe", robot, Motion::Spatial, {}, {{{{35, 0, 0}}, {{0, 0, 35}}}}, {},
-                              {{{{35, 0, 0}}, {{0, 0, 35}}}}, 15.0};
+            SceneConfiguration straight;
+            straight.shape = {{35.0, 0.0, 0.0}};
+            straight.xyz = forwardKinematics(robot, straight.shape);
+            const Scene probe{"probe", robot, Motion::Spatial, {}, straight, {}, straight, 15.0};
             const auto context = std::make_shared<const PlanningContext>(probe);
             for (const auto &entry : plannerCatalogue())
             {

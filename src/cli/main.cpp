@@ -14,10 +14,15 @@ int main(int argc, char **argv)
     crplan::cli::addKinematicsCommands(app);
     crplan::cli::addBenchCommand(app);
     crplan::cli::addVoxelizeCommand(app);
+    crplan::cli::addPlanCommands(app);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {
         app.parse(argc, argv);
+    }
+    catch (const crplan::cli::ExitCode &e)
+    {
+        return e.code;
     }
     catch (const CLI::ParseError &e)
     {

@@ -18,10 +18,16 @@ namespace crplan
 
     const char *toString(GreedyStop stop);
 
+    /// Whether the motion between two valid configurations is valid too.
+    using MotionCheck = std::function<bool(const Candidate &from, const Candidate &to)>;
+
     struct GreedyOptions
     {
         std::size_t maxIterations{1000};
         unsigned threads{0}; ///< candidate evaluation threads; 0 = hardware concurrency
+        /// When set, a chosen candidate whose motion from the current configuration is invalid is
+        /// excluded and the choice made again among the rest (the thesis checked states only).
+        MotionCheck motionValid;
     };
 
     struct GreedyResult

@@ -1,6 +1,7 @@
 #pragma once
 // What the lattice potential planners share: their context and settings, the path they found,
 // and how it is reported to OMPL (exact or approximate, truthfully).
+#include "crplan/planners/GreedyWalk.hpp"
 #include "crplan/planners/PotentialPlannerSettings.hpp"
 
 #include <ompl/base/Planner.h>
@@ -28,6 +29,10 @@ namespace crplan
         /// goal distance, and returns the matching status.
         ompl::base::PlannerStatus report(const std::vector<const Candidate *> &configurations,
                                          const PotentialField &field, const PotentialProblem &problem);
+
+        /// The space information's motion validator between two lattice configurations; empty in
+        /// thesis_compat mode, which, like the thesis, checks configurations only.
+        MotionCheck motionCheck() const;
 
         PlanningContextPtr context_;
         PotentialPlannerSettings settings_;
