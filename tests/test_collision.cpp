@@ -15,6 +15,7 @@
 #include "Randomized.hpp"
 
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <octomap/OcTree.h>
 
 #include <gtest/gtest.h>
@@ -341,11 +342,13 @@ namespace crplan
         const double r = 1.5;
         for (const auto &primitive : primitives)
         {
-            SCOPED_TRACE(describeObstacle(primitive) + (std::isfinite(primitive.length) ? "" : " (infinite)"));
+            const bool infinite = primitive.type == Obstacle::Type::Cylinder && !std::isfinite(primitive.length);
+            SCOPED_TRACE(describeObstacle(primitive) + (infinite ? " (infinite)" : ""));
             const PrimitiveObstacle analytic(primitive, 0);
             const auto reference = fclObject(primitive, clip);
             unsigned contacts = 0;
-            for (std::size_t i = 0; i < test::trials(3000); ++i)
+            const std::size_t count = test::trials(3000);
+            for (std::size_t i = 0; i < count; ++i)
             {
                 const Eigen::Vector3d a(rng.uniformReal(-15, 15), rng.uniformReal(-15, 15), rng.uniformReal(-15, 15));
                 const Eigen::Vector3d b =
@@ -366,7 +369,7 @@ namespace crplan
                 else if (expected == 0.0 && analytic.distance(a, b) < r - 1e-3)
                     ASSERT_TRUE(fclCollide(body, *reference)) << "segment " << i;
             }
-            EXPECT_GT(contacts, 30u);
+            EXPECT_GT(contacts, count / 100);
         }
     }
 
@@ -427,7 +430,8 @@ namespace crplan
         const CollisionWorld shrunk(sceneWith({sphere(center, radius - delta)}));
         ompl::RNG rng(5);
         unsigned hits = 0, misses = 0;
-        for (std::size_t i = 0; i < test::trials(4000); ++i)
+        const std::size_t count = test::trials(4000);
+        for (std::size_t i = 0; i < count; ++i)
         {
             const Shape shape = sampleShape(robot, rng);
             const bool hit = voxels.inCollision(shape.data());
@@ -438,8 +442,8 @@ namespace crplan
             hits += hit;
             misses += !hit;
         }
-        EXPECT_GT(hits, 100u);
-        EXPECT_GT(misses, 100u);
+        EXPECT_GT(hits, count / 40);
+        EXPECT_GT(misses, count / 40);
     }
 
     TEST(CollisionWorld, ConcurrentQueriesMatchSerialResults)
@@ -584,6 +588,27 @@ namespace crplan
         const Shape nan{{30, 0, 0}, {30, std::nan(""), 0}, {35, 0, 0}};
         EXPECT_THROW(world.inCollision(nan.data()), InputError);
         EXPECT_THROW((CollisionWorld(sceneWith({}), BodyOptions{0, false, true})), InputError);
+    }
+
+    TEST(FclGeometry, OctreeBoxFromContentAndInfiniteCylinderCoversTheClipBox)
+    {
+        const Eigen::AlignedBox3d clip(Eigen::Vector3d(-300, -200, -100), Eigen::Vector3d(300, 200, 400));
+        // fcl::OcTree alone would claim 2^16 voxels each way; the object's box is the occupied cube.
+        const auto voxels = fclObject(octomapObstacle(voxelCube(), 100), clip);
+        EXPECT_TRUE(voxels->getAABB().min_.isApprox(Eigen::Vector3d(15, -5, 45), 1e-9));
+        EXPECT_TRUE(voxels->getAABB().max_.isApprox(Eigen::Vector3d(25, 5, 55), 1e-9));
+        // The pipe, clipped: a finite piece on the same axis spanning the clip box.
+        const auto piece = fclObject(pipe(), clip);
+        const auto &cylinder = static_cast<const fcl::Cylinderd &>(*piece->collisionGeometry());
+        const Eigen::Vector3d center = piece->getTranslation();
+        EXPECT_EQ(cylinder.radius, 8.5);
+        EXPECT_NEAR(center.y(), -30, 1e-9);
+        EXPECT_NEAR(center.z(), 80, 1e-9);
+        EXPECT_NEAR(std::abs(piece->getRotation().col(2).x()), 1.0, 1e-12);
+        EXPECT_LE(center.x() - 0.5 * cylinder.lz, -300);
+        EXPECT_GE(center.x() + 0.5 * cylinder.lz, 300);
+        // An octree without occupied voxels has no FCL object (FCL would walk a null root).
+        EXPECT_EQ(fclObject(octomapObstacle(std::make_shared<octomap::OcTree>(0.1)), clip), nullptr);
     }
 
     TEST(SceneBounds, HoldsReachAndFiniteObstaclesButNotInfiniteOnes)

@@ -164,7 +164,8 @@ namespace crplan
         ScopedState<> state(problem.space);
         ompl::RNG rng(21);
         unsigned outside = 0, colliding = 0, valid = 0;
-        for (std::size_t i = 0; i < test::trials(5000); ++i)
+        const std::size_t count = test::trials(5000);
+        for (std::size_t i = 0; i < count; ++i)
         {
             Shape shape = sampleShape(robot, rng);
             if (i % 2)
@@ -181,9 +182,9 @@ namespace crplan
             colliding += limits && hit;
             valid += limits && !hit;
         }
-        EXPECT_GT(outside, 100u);
-        EXPECT_GT(colliding, 100u);
-        EXPECT_GT(valid, 100u);
+        EXPECT_GT(outside, count / 50);
+        EXPECT_GT(colliding, count / 50);
+        EXPECT_GT(valid, count / 50);
     }
 
     TEST(ArmValidityChecker, RejectsForeignSpacesAndRobots)
