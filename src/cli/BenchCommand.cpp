@@ -7,12 +7,12 @@
 #include "crplan/RobotLoader.hpp"
 #include "crplan/ShapeSampling.hpp"
 
+#include <time.h>
+
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <memory>
 #include <sstream>
-#include <thread>
 
 namespace crplan::cli
 {
@@ -42,17 +42,25 @@ namespace crplan::cli
             return Robot(base.name() + " x" + std::to_string(o.sections), sections);
         }
 
-        /// Median over `repeats` timings of `batch` calls of op(i); ns per call.
+        /// CPU time of the calling thread. On a machine shared with other jobs, wall-clock time
+        /// would also count the time spent waiting for a core.
+        double threadCpuNanoseconds()
+        {
+            timespec t{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+            return double(t.tv_sec) * 1e9 + double(t.tv_nsec);
+        }
+
+        /// Median over `repeats` timings (thread CPU time) of `batch` calls of op(i); ns per call.
         double medianNanoseconds(unsigned batch, unsigned repeats, const std::function<void(unsigned)> &op)
         {
             std::vector<double> times;
             for (unsigned r = 0; r < repeats; ++r)
             {
-                const auto t0 = std::chrono::steady_clock::now();
+                const double t0 = threadCpuNanoseconds();
                 for (unsigned i = 0; i < batch; ++i)
                     op(i);
-                const auto t1 = std::chrono::steady_clock::now();
-                times.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / batch);
+                times.push_back((threadCpuNanoseconds() - t0) / batch);
             }
             std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
             return times[times.size() / 2];
@@ -90,6 +98,7 @@ namespace crplan::cli
                     {"sections", n},
                     {"calls_per_repeat", o.batch},
                     {"repeats", o.repeats},
+                    {"clock", "thread CPU time"},
                     {"median_ns_per_call", perCall},
                     {"median_ns_per_section", perCall / double(n)},
                     {"checksum", sink}};
