@@ -89,15 +89,17 @@ namespace crplan
             }
             // eq. 38-47. θ = 2·atan2(r, z) equals acos(1 − κr) for z > 0 and 2π − acos(1 − κr) for
             // z <= 0 but keeps full precision for small and near-2π angles.
+            // κ = 2r/ρ² and s = θ/κ, with two divisions instead of six (they are on the chain
+            // of dependent operations from one section to the next).
             const double rho2 = r2 + z * z;
-            const double kappa = 2.0 * r / rho2;
+            const double rho = std::sqrt(rho2);
+            const double invR = 1.0 / r, invRho = 1.0 / rho;
             const double theta = 2.0 * std::atan2(r, z);
-            const double s = theta / kappa;
+            const double s = 0.5 * theta * rho2 * invR;
             if (!std::isfinite(s))
                 return IkFailure::NonFinite;  // ρ² or s overflowed: the point is ~1e154 cm away
-            const double rho = std::sqrt(rho2);
-            out = {s, kappa, std::atan2(y, x)};
-            bend = {x / r, y / r, r / rho, z / rho};
+            out = {s, 2.0 * (r * invRho) * invRho, std::atan2(y, x)};
+            bend = {x * invR, y * invR, r * invRho, z * invRho};
             return IkFailure::None;
         }
     }  // namespace
