@@ -69,6 +69,9 @@ namespace crplan
     /// Closed-form IK of one section from its end-point in the section's base frame (eq. 38-47).
     /// On the +z axis: κ = 0, s = z and φ = `phiIfStraight` (keeping the previous φ is kinder to
     /// planners). At the origin or on the −z axis: returns the failure, `out` untouched.
+    /// The solution has θ = s·κ in [0, 2π): an arc bent past a whole turn (the OctArm VI tip
+    /// reaches ≈ 8.1 rad within its limits) ends where that arc minus the turn ends, with the
+    /// same end frame, and solves to the shorter arc.
     IkFailure solveSection(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out,
                            const IkOptions &options = {});
 
