@@ -1,4 +1,4 @@
-#include "crplan/ObstacleGeometry.hpp"
+#include "crplan/ObstaclePlacement.hpp"
 
 #include "crplan/Error.hpp"
 
