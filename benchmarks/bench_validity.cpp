@@ -55,7 +55,7 @@ namespace
         return s;
     }
 
-    /// One checker and a pool of random limit-valid states, shared by a benchmark's threads.
+    /// One checker and a pool of random limit-valid states.
     struct Fixture
     {
         Fixture(Place place, bool analytic)
@@ -81,7 +81,7 @@ namespace
 
     const Fixture &fixture(Place place, bool analytic)
     {
-        // Built once, on first use (thread-safe initialisation), and shared by the threads.
+        // Built once, on first use, and kept for the repetitions.
         static const Fixture pipe(Place::Pipe, true), pipeFcl(Place::Pipe, false);
         if (place == Place::Pipe)
             return analytic ? pipe : pipeFcl;
@@ -97,7 +97,7 @@ namespace
             return;
         }
         const Fixture &f = fixture(place, analytic);
-        std::size_t i = std::size_t(loop.thread_index()) * 997;
+        std::size_t i = 0;
         for (auto _ : loop)
             benchmark::DoNotOptimize(query(*f.checker, f.states[i++ % f.states.size()].get()));
         loop.SetItemsProcessed(loop.iterations());
@@ -116,13 +116,11 @@ namespace
     }
 } // namespace
 
-// CPU time per check on one thread (the figures of benchmarks/README.md); the two-thread runs
-// share one checker and report wall-clock throughput.
+// CPU time per call on one thread (benchmarks/README.md); `crplan bench --kind validity
+// --threads N` measures several threads sharing one checker.
 BENCHMARK_CAPTURE(Validity, pipe_analytic, Place::Pipe, true);
-BENCHMARK_CAPTURE(Validity, pipe_analytic, Place::Pipe, true)->Threads(2)->UseRealTime();
 BENCHMARK_CAPTURE(Validity, pipe_fcl, Place::Pipe, false);
 BENCHMARK_CAPTURE(Validity, geb079_analytic, Place::Building, true);
-BENCHMARK_CAPTURE(Validity, geb079_analytic, Place::Building, true)->Threads(2)->UseRealTime();
 BENCHMARK_CAPTURE(Validity, geb079_fcl, Place::Building, false);
 BENCHMARK_CAPTURE(Clearance, pipe_analytic, Place::Pipe, true);
 BENCHMARK_CAPTURE(Clearance, pipe_fcl, Place::Pipe, false);
