@@ -3,7 +3,7 @@
 #include "crplan/AnalyticDistance.hpp"
 #include "crplan/Error.hpp"
 #include "crplan/FclObstacles.hpp"
-#include "crplan/ObstaclePlacement.hpp"
+#include "crplan/ObstacleGeometry.hpp"
 #include "crplan/PrimitiveObstacle.hpp"
 #include "crplan/VoxelObstacle.hpp"
 

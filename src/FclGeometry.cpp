@@ -1,6 +1,6 @@
 #include "crplan/FclGeometry.hpp"
 
-#include "crplan/ObstaclePlacement.hpp"
+#include "crplan/ObstacleGeometry.hpp"
 #include "crplan/OctreeGeometry.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>

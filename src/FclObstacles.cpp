@@ -1,7 +1,7 @@
 #include "crplan/FclObstacles.hpp"
 
 #include "crplan/FclGeometry.hpp"
-#include "crplan/ObstaclePlacement.hpp"
+#include "crplan/ObstacleGeometry.hpp"
 
 #include <algorithm>
 #include <limits>

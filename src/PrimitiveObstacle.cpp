@@ -1,7 +1,7 @@
 #include "crplan/PrimitiveObstacle.hpp"
 
 #include "crplan/AnalyticDistance.hpp"
-#include "crplan/ObstaclePlacement.hpp"
+#include "crplan/ObstacleGeometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "crplan/Scene.hpp"
 
-#include "crplan/ObstaclePlacement.hpp"
+#include "crplan/ObstacleGeometry.hpp"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #include "crplan/VoxelObstacle.hpp"
 
 #include "crplan/AnalyticDistance.hpp"
-#include "crplan/ObstaclePlacement.hpp"
+#include "crplan/ObstacleGeometry.hpp"
 #include "crplan/OctreeGeometry.hpp"
 
 #include <octomap/OcTree.h>

@@ -6,7 +6,7 @@
 #include "crplan/CapsuleChain.hpp"
 #include "crplan/Error.hpp"
 #include "crplan/FclGeometry.hpp"
-#include "crplan/ObstaclePlacement.hpp"
+#include "crplan/ObstacleGeometry.hpp"
 #include "crplan/Paths.hpp"
 #include "crplan/PrimitiveObstacle.hpp"
 #include "crplan/RobotLoader.hpp"

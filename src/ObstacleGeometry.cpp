@@ -1,4 +1,4 @@
-#include "crplan/ObstaclePlacement.hpp"
+#include "crplan/ObstacleGeometry.hpp"
 
 #include "crplan/Error.hpp"
 

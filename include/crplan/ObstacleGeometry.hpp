@@ -1,6 +1,6 @@
 #pragma once
-// Where a scene obstacle sits for the collision world: its local frame, its world bounding box,
-// and the checks that make it usable as collision geometry. Conventions (the scene data model):
+// Where a scene obstacle sits: its local frame, its world bounding box, and the checks that make
+// it usable as collision geometry. Conventions (the scene data model's fields):
 // - cylinder: axis `axis` through `center`, local z along the axis; length +inf = infinite;
 // - box: centred at `center`, edges `size` along the axes of pose.linear() (pose's translation unused);
 // - sphere: `center`, `radius`; capsule: segment a–b, `radius`, local z from a to b;
