@@ -1,6 +1,7 @@
 // `crplan bench --kind K`: median cost of the library's hot operations, measured in-process.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
+#include "ValidityBench.hpp"
 
 #include "crplan/Error.hpp"
 #include "crplan/Paths.hpp"
@@ -27,6 +28,9 @@ namespace crplan::cli
             unsigned repeats{25};
             unsigned seed{1};
             bool json{false};
+            std::string scene;   ///< validity only
+            unsigned threads{1}; ///< validity only
+            bool fcl{false};     ///< validity only
         };
 
         /// The robot under test: --robot (default: bundled OctArm VI), its sections repeated
@@ -117,7 +121,13 @@ namespace crplan::cli
     {
         auto o = std::make_shared<BenchOptions>();
         CLI::App *cmd = app.add_subcommand("bench", "measure median cost of kinematics and validity checks");
-        cmd->add_option("--kind", o->kind, "what to measure")->required()->check(CLI::IsMember({"fk", "ik"}));
+        cmd->add_option("--kind", o->kind, "what to measure")
+            ->required()
+            ->check(CLI::IsMember({"fk", "ik", "validity"}));
+        cmd->add_option("scene", o->scene, "scene file (--kind validity)")->check(CLI::ExistingFile);
+        cmd->add_option("--threads", o->threads, "threads sharing one checker (--kind validity)")
+            ->check(CLI::Range(1u, 256u));
+        cmd->add_flag("--fcl", o->fcl, "every obstacle through FCL (--kind validity)");
         cmd->add_option("--robot", o->robot, "robot YAML (default: bundled OctArm VI)")->check(CLI::ExistingFile);
         cmd->add_option("--sections", o->sections, "repeat the robot's sections to this many")
             ->check(CLI::Range(1u, 1000u));
@@ -127,7 +137,11 @@ namespace crplan::cli
         cmd->add_option("--seed", o->seed, "random seed");
         cmd->add_flag("--json", o->json, "print JSON");
         cmd->callback([o] {
-            const nlohmann::ordered_json result = benchKinematics(*o);
+            if ((o->kind == "validity") == o->scene.empty())
+                throw InputError("bench: a SCENE file is needed by, and only by, --kind validity");
+            const nlohmann::ordered_json result =
+                o->kind == "validity" ? benchValidity({o->scene, o->batch, o->repeats, o->seed, o->threads, o->fcl})
+                                      : benchKinematics(*o);
             emit(o->json, result, describe(result));
         });
     }

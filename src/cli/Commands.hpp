@@ -7,4 +7,5 @@ namespace crplan::cli
 {
     void addKinematicsCommands(CLI::App &app);  // fk, ik
     void addBenchCommand(CLI::App &app);        // bench
+    void addCheckCommand(CLI::App &app);        // check
 }  // namespace crplan::cli

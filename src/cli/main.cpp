@@ -13,6 +13,7 @@ int main(int argc, char **argv)
     app.require_subcommand(1);
     crplan::cli::addKinematicsCommands(app);
     crplan::cli::addBenchCommand(app);
+    crplan::cli::addCheckCommand(app);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {

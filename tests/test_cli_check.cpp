@@ -1,0 +1,109 @@
+// `crplan check` and `crplan bench --kind validity`, run as a subprocess on the bundled scenes:
+// the thesis' known clearance (SPEC §7), limit and collision verdicts, and clean failures.
+#include "CliRunner.hpp"
+
+#include "crplan/JonesLimits.hpp"
+#include "crplan/Paths.hpp"
+#include "crplan/RobotLoader.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace crplan
+{
+    namespace
+    {
+        using nlohmann::json;
+
+        const std::string pipeScene = bundledFile("octarm6_pipe.yaml");
+
+        json checkJson(const std::vector<std::string> &arguments)
+        {
+            std::vector<std::string> all{"check"};
+            all.insert(all.end(), arguments.begin(), arguments.end());
+            all.push_back("--json");
+            const test::CliResult r = test::runCrplan(all);
+            EXPECT_EQ(r.exitCode, 0) << r.describe();
+            return json::parse(r.out);
+        }
+    } // namespace
+
+    TEST(CliCheck, ThesisStartClearsThePipeBy17)
+    {
+        // Straight start, pipe axis 30 from the backbone in YZ: 30 − 8.5 − 4.5 (SPEC §7).
+        for (const std::vector<std::string> &configuration :
+             {std::vector<std::string>{"--xyz", "0 0 30; 0 0 66; 0 0 107"}, {"--skp", "30 0 0; 30 0 0; 35 0 0"}})
+        {
+            std::vector<std::string> arguments{pipeScene};
+            arguments.insert(arguments.end(), configuration.begin(), configuration.end());
+            const json out = checkJson(arguments);
+            EXPECT_TRUE(out.at("valid").get<bool>());
+            EXPECT_TRUE(out.at("within_limits").get<bool>());
+            EXPECT_FALSE(out.at("collision").get<bool>());
+            EXPECT_NEAR(out.at("clearance").get<double>(), 17.0, 1e-9);
+            const Robot robot = loadRobot(bundledFile("robots/octarm6.yaml"));
+            ASSERT_EQ(out.at("sections").size(), robot.size());
+            for (std::size_t i = 0; i < robot.size(); ++i)
+            {
+                EXPECT_TRUE(out["sections"][i].at("within_limits").get<bool>());
+                EXPECT_DOUBLE_EQ(out["sections"][i].at("kappa_max").get<double>(),
+                                 JonesLimits(robot.section(i)).kappaMax(i == 2 ? 35 : 30, 0));
+            }
+        }
+    }
+
+    TEST(CliCheck, CollisionAndLimitVerdicts)
+    {
+        // The tip's end-point 6.3 cm from the pipe's axis: inside the pipe.
+        const json into = checkJson({pipeScene, "--xyz", "0 -3 35; 0 -30 60; 0 -36 82"});
+        EXPECT_FALSE(into.at("valid").get<bool>());
+        EXPECT_TRUE(into.at("within_limits").get<bool>());
+        EXPECT_TRUE(into.at("collision").get<bool>());
+        EXPECT_EQ(into.at("clearance").get<double>(), 0.0);
+        // A base section shorter than l_min = 28: free of the pipe but outside the limits.
+        const json shortBase = checkJson({pipeScene, "--skp", "25 0 0; 30 0 0; 35 0 0"});
+        EXPECT_FALSE(shortBase.at("valid").get<bool>());
+        EXPECT_FALSE(shortBase.at("within_limits").get<bool>());
+        EXPECT_FALSE(shortBase.at("collision").get<bool>());
+        EXPECT_FALSE(shortBase["sections"][0].at("within_limits").get<bool>());
+        EXPECT_TRUE(shortBase["sections"][1].at("within_limits").get<bool>());
+    }
+
+    TEST(CliCheck, BadInputFailsCleanly)
+    {
+        const std::vector<std::vector<std::string>> bad = {
+            {"check", pipeScene},                                       // no configuration
+            {"check", pipeScene, "--skp", "30 0 0", "--xyz", "0 0 30"}, // both
+            {"check", pipeScene, "--skp", "30 0 0; 30 0 0"},            // too few rows
+            {"check", pipeScene, "--skp", "30 -0.1 0; 30 0 0; 35 0 0"}, // negative kappa
+            {"check", pipeScene, "--xyz", "0 0 0; 0 0 66; 0 0 107"},    // IK: at the base
+            {"check", pipeScene + ".missing", "--skp", "30 0 0; 30 0 0; 35 0 0"},
+            {"bench", "--kind", "validity"},      // no scene
+            {"bench", "--kind", "fk", pipeScene}, // scene where none is used
+        };
+        for (const auto &arguments : bad)
+        {
+            const test::CliResult r = test::runCrplan(arguments);
+            EXPECT_NE(r.exitCode, 0) << r.describe();
+            EXPECT_EQ(r.out, "") << r.describe();
+            EXPECT_NE(r.err, "") << r.describe();
+        }
+    }
+
+    TEST(CliBench, ValidityReportsARateAndTheValidFraction)
+    {
+        const test::CliResult r = test::runCrplan(
+            {"bench", "--kind", "validity", pipeScene, "--batch", "200", "--repeats", "3", "--threads", "2", "--json"});
+        ASSERT_EQ(r.exitCode, 0) << r.describe();
+        const json out = json::parse(r.out);
+        EXPECT_EQ(out.at("kind"), "validity");
+        EXPECT_EQ(out.at("threads"), 2);
+        EXPECT_EQ(out.at("checks_per_repeat"), 400);
+        EXPECT_GT(out.at("checks_per_second").get<double>(), 0.0);
+        EXPECT_GT(out.at("checks_per_cpu_second").get<double>(), 0.0);
+        // Limit-valid random states: some hit the pipe, most do not.
+        const double valid = out.at("valid_fraction").get<double>();
+        EXPECT_GT(valid, 0.5);
+        EXPECT_LT(valid, 1.0);
+    }
+} // namespace crplan
