@@ -48,15 +48,17 @@ namespace crplan
                 return {std::isfinite(lo) ? lo : 0.0, 1.0};
             return {lo, hi - lo};
         }
-    }  // namespace
+    } // namespace
 
     BestFirstPotential::BestFirstPotential(const ompl::base::SpaceInformationPtr &si, PlanningContextPtr context)
-      : PotentialPlanner(si, "best_first_potential", std::move(context), [] {
-          PotentialPlannerSettings defaults;
-          defaults.neighbourhood = "axis";
-          defaults.maxIterations = 200000;
-          return defaults;
-      }())
+        : PotentialPlanner(si, "best_first_potential", std::move(context),
+                           []
+                           {
+                               PotentialPlannerSettings defaults;
+                               defaults.neighbourhood = "axis";
+                               defaults.maxIterations = 200000;
+                               return defaults;
+                           }())
     {
         addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_); });
         addPlannerProgressProperty("evaluations INTEGER", [this] { return std::to_string(evaluations_); });
@@ -92,9 +94,8 @@ namespace crplan
         const Rescale limit = rescaleOf(neighbourhood, &Candidate::limit);
         const Rescale obstacleTerm = rescaleOf(neighbourhood, &Candidate::obstacle);
         const auto &w = settings_.potential.weights;
-        const auto priority = [&](const Candidate &c) {
-            return w.alpha * attractive(c.attractive) + w.beta * limit(c.limit) + w.lambda * obstacleTerm(c.obstacle);
-        };
+        const auto priority = [&](const Candidate &c)
+        { return w.alpha * attractive(c.attractive) + w.beta * limit(c.limit) + w.lambda * obstacleTerm(c.obstacle); };
 
         using Entry = std::pair<double, std::size_t>;
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
@@ -133,7 +134,7 @@ namespace crplan
                     continue;
                 if (motionValid && !motionValid(nodes[current].config, candidate))
                 {
-                    visited.erase(key);  // it may still be reached from elsewhere
+                    visited.erase(key); // it may still be reached from elsewhere
                     continue;
                 }
                 nodes.push_back({candidate, std::move(k), long(current)});
@@ -161,4 +162,4 @@ namespace crplan
                     exact ? "goal reached" : "goal not reached");
         return report(configurations, field, problem);
     }
-}  // namespace crplan
+} // namespace crplan

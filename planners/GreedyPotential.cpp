@@ -3,7 +3,7 @@
 namespace crplan
 {
     GreedyPotential::GreedyPotential(const ompl::base::SpaceInformationPtr &si, PlanningContextPtr context)
-      : PotentialPlanner(si, "greedy_potential", std::move(context), {})
+        : PotentialPlanner(si, "greedy_potential", std::move(context), {})
     {
         addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
         addPlannerProgressProperty("evaluations INTEGER", [this] { return std::to_string(evaluations_); });
@@ -37,4 +37,4 @@ namespace crplan
         OMPL_INFORM("%s: %zu configurations, stopped by %s", getName().c_str(), walk.path.size(), toString(walk.stop));
         return report(configurations, field, problem);
     }
-}  // namespace crplan
+} // namespace crplan

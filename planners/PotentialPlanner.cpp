@@ -8,7 +8,9 @@ namespace crplan
 {
     PotentialPlanner::PotentialPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name,
                                        PlanningContextPtr context, PotentialPlannerSettings defaults)
-      : ompl::base::Planner(si, name), context_(std::move(context)), settings_(std::move(defaults))
+        : ompl::base::Planner(si, name)
+        , context_(std::move(context))
+        , settings_(std::move(defaults))
     {
         specs_.approximateSolutions = true;
         declarePotentialParams(*this, settings_);
@@ -56,7 +58,8 @@ namespace crplan
     {
         if (settings_.thesisCompat)
             return {};
-        return [this](const Candidate &from, const Candidate &to) {
+        return [this](const Candidate &from, const Candidate &to)
+        {
             ompl::base::ScopedState<> a(si_), b(si_);
             context_->space()->fromShape(from.shape, a.get());
             context_->space()->fromShape(to.shape, b.get());
@@ -77,4 +80,4 @@ namespace crplan
             previous = s;
         }
     }
-}  // namespace crplan
+} // namespace crplan

@@ -16,18 +16,22 @@ namespace crplan
         {
             return v == ObstacleVariant::Obs1 ? "obs1" : "obs2";
         }
-    }  // namespace
+    } // namespace
 
     void declarePotentialParams(ompl::base::Planner &planner, PotentialPlannerSettings &s)
     {
         auto &params = planner.params();
         auto &w = s.potential.weights;
-        params.declareParam<double>("alpha", [&w](double v) { w.alpha = v; }, [&w] { return w.alpha; });
-        params.declareParam<double>("beta", [&w](double v) { w.beta = v; }, [&w] { return w.beta; });
-        params.declareParam<double>("lambda", [&w](double v) { w.lambda = v; }, [&w] { return w.lambda; });
+        params.declareParam<double>(
+            "alpha", [&w](double v) { w.alpha = v; }, [&w] { return w.alpha; });
+        params.declareParam<double>(
+            "beta", [&w](double v) { w.beta = v; }, [&w] { return w.beta; });
+        params.declareParam<double>(
+            "lambda", [&w](double v) { w.lambda = v; }, [&w] { return w.lambda; });
         params.declareParam<double>(
             "step",
-            [&s](double v) {
+            [&s](double v)
+            {
                 if (!(v > 0.0) || !std::isfinite(v))
                     throw InputError("step must be a finite number > 0");
                 s.step = v;
@@ -35,9 +39,10 @@ namespace crplan
             [&s] { return s.step; });
         params.declareParam<std::string>(
             "neighbourhood",
-            [&s](const std::string &v) {
+            [&s](const std::string &v)
+            {
                 if (v != "auto")
-                    parseNeighbourhood(v);  // validates
+                    parseNeighbourhood(v); // validates
                 s.neighbourhood = v;
             },
             [&s] { return s.neighbourhood; });
@@ -49,7 +54,8 @@ namespace crplan
             [&s] { return std::string(name(s.potential.obstacle)); });
         params.declareParam<int>(
             "k",
-            [&s](int v) {
+            [&s](int v)
+            {
                 if (v <= 0 || v % 2 != 0)
                     throw InputError("k must be a positive even integer (eq. 55)");
                 s.potential.k = v;
@@ -57,9 +63,10 @@ namespace crplan
             [&s] { return s.potential.k; });
         params.declareParam<unsigned>(
             "max_iterations", [&s](unsigned v) { s.maxIterations = v; }, [&s] { return unsigned(s.maxIterations); });
-        params.declareParam<bool>("thesis_compat", [&s](bool v) { s.thesisCompat = v; },
-                                  [&s] { return s.thesisCompat; });
-        params.declareParam<unsigned>("threads", [&s](unsigned v) { s.threads = v; }, [&s] { return s.threads; });
+        params.declareParam<bool>(
+            "thesis_compat", [&s](bool v) { s.thesisCompat = v; }, [&s] { return s.thesisCompat; });
+        params.declareParam<unsigned>(
+            "threads", [&s](unsigned v) { s.threads = v; }, [&s] { return s.threads; });
     }
 
     EndpointLattice latticeFor(const PlanningContext &context, const PotentialPlannerSettings &settings,
@@ -98,4 +105,4 @@ namespace crplan
         problem.tolerance = goal->getThreshold();
         return problem;
     }
-}  // namespace crplan
+} // namespace crplan

@@ -7,15 +7,13 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <limits>
-
 namespace crplan
 {
     EndpointGoal::EndpointGoal(const ompl::base::SpaceInformationPtr &si, Points endpoints, double tolerance)
-      : ompl::base::GoalSampleableRegion(si)
-      , space_(*si->getStateSpace()->as<ShapeStateSpace>())
-      , endpoints_(std::move(endpoints))
-      , exact_(inverseKinematics(space_.robot(), endpoints_))
+        : ompl::base::GoalSampleableRegion(si)
+        , space_(*si->getStateSpace()->as<ShapeStateSpace>())
+        , endpoints_(std::move(endpoints))
+        , exact_(inverseKinematics(space_.robot(), endpoints_))
     {
         if (!(tolerance > 0.0) || !std::isfinite(tolerance))
             throw InputError("goal tolerance must be a finite number > 0 (got " + std::to_string(tolerance) + ")");
@@ -66,6 +64,7 @@ namespace crplan
 
     unsigned int EndpointGoal::maxSampleCount() const
     {
-        return std::numeric_limits<unsigned int>::max();
+        // Finite: planners such as BIT* draw goal samples until this count is reached.
+        return kGoalSamples;
     }
-}  // namespace crplan
+} // namespace crplan

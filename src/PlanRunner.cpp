@@ -16,12 +16,12 @@ namespace crplan
     {
         switch (status)
         {
-            case PlanStatus::Exact:
-                return "exact";
-            case PlanStatus::Approximate:
-                return "approximate";
-            case PlanStatus::Failed:
-                return "failed";
+        case PlanStatus::Exact:
+            return "exact";
+        case PlanStatus::Approximate:
+            return "approximate";
+        case PlanStatus::Failed:
+            return "failed";
         }
         return "unknown";
     }
@@ -66,7 +66,7 @@ namespace crplan
             const Points xyz = forwardKinematics(scene.robot, shape);
             return endpointDistanceSum(xyz.data(), goal.data(), goal.size());
         }
-    }  // namespace
+    } // namespace
 
     std::string revalidate(const PlanningContext &context, const std::vector<Shape> &path)
     {
@@ -141,4 +141,4 @@ namespace crplan
             result.status = result.goalDistance <= scene.goalTolerance ? PlanStatus::Exact : PlanStatus::Approximate;
         return result;
     }
-}  // namespace crplan
+} // namespace crplan

@@ -10,7 +10,6 @@
 #include <ompl/geometric/planners/fmt/BFMT.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
-#include <ompl/geometric/planners/informedtrees/AITstar.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
@@ -47,15 +46,13 @@ namespace crplan
             Factory make;
         };
 
-        template <typename P>
-        Registered sampling(const char *name, const char *description)
+        template <typename P> Registered sampling(const char *name, const char *description)
         {
             return {{name, description},
                     [](const PlanningContextPtr &c) { return std::make_shared<P>(c->spaceInformation()); }};
         }
 
-        template <typename P>
-        Registered potential(const char *name, const char *description)
+        template <typename P> Registered potential(const char *name, const char *description)
         {
             return {{name, description},
                     [](const PlanningContextPtr &c) { return std::make_shared<P>(c->spaceInformation(), c); }};
@@ -93,7 +90,6 @@ namespace crplan
                 sampling<og::SST>("SST", "stable sparse RRT"),
                 sampling<og::BITstar>("BITstar", "batch informed trees"),
                 sampling<og::ABITstar>("ABITstar", "advanced BIT*"),
-                sampling<og::AITstar>("AITstar", "adaptively informed trees"),
             };
             return planners;
         }
@@ -105,11 +101,12 @@ namespace crplan
                 out << (out.tellp() > 0 ? ", " : "") << r.entry.name;
             return out.str();
         }
-    }  // namespace
+    } // namespace
 
     const std::vector<PlannerEntry> &plannerCatalogue()
     {
-        static const std::vector<PlannerEntry> catalogue = [] {
+        static const std::vector<PlannerEntry> catalogue = []
+        {
             std::vector<PlannerEntry> out;
             for (const auto &r : registry())
                 out.push_back(r.entry);
@@ -138,8 +135,8 @@ namespace crplan
                 std::ostringstream known;
                 for (const auto &n : names)
                     known << (known.tellp() > 0 ? ", " : "") << n;
-                throw InputError("planner " + planner.getName() + " has no parameter '" + key + "' (known: " +
-                                 known.str() + ")");
+                throw InputError("planner " + planner.getName() + " has no parameter '" + key +
+                                 "' (known: " + known.str() + ")");
             }
             bool accepted = false;
             std::string why;
@@ -154,8 +151,8 @@ namespace crplan
                 why = std::string(": ") + e.what();
             }
             if (!accepted)
-                throw InputError("planner " + planner.getName() + ": parameter " + key + " = '" + value +
-                                 "' rejected" + why);
+                throw InputError("planner " + planner.getName() + ": parameter " + key + " = '" + value + "' rejected" +
+                                 why);
         }
     }
 
@@ -165,4 +162,4 @@ namespace crplan
         planner.params().getParams(out);
         return out;
     }
-}  // namespace crplan
+} // namespace crplan

@@ -3,18 +3,22 @@
 #include "crplan/ArmMotionValidator.hpp"
 #include "crplan/ArmValidityChecker.hpp"
 #include "crplan/EndpointGoal.hpp"
+#include "crplan/SceneLoader.hpp"
+#include "crplan/ShapePathLength.hpp"
 
 #include <ompl/base/ScopedState.h>
 
 namespace crplan
 {
     PlanningContext::PlanningContext(Scene scene, PlanningOptions options)
-      : scene_(std::move(scene))
-      , options_(options)
-      , world_(std::make_shared<const CollisionWorld>(scene_, options.body))
-      , space_(std::make_shared<ShapeStateSpace>(scene_.robot, scene_.motion))
-      , si_(std::make_shared<ompl::base::SpaceInformation>(space_))
+        : scene_(std::move(scene))
+        , options_(options)
+        , world_(std::make_shared<const CollisionWorld>(scene_, options.body))
+        , space_(std::make_shared<ShapeStateSpace>(scene_.robot, scene_.motion))
+        , si_(std::make_shared<ompl::base::SpaceInformation>(space_))
     {
+        // The loader checked the limits; a start, waypoint or goal inside an obstacle is bad input too.
+        requireCollisionFree(scene_, [this](const Shape &shape) { return world_->inCollision(shape.data()); });
         si_->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si_, world_));
         si_->setMotionValidator(
             std::make_shared<ArmMotionValidator>(si_, MotionResolution::fractionOfExtent(options.motionResolution)));
@@ -28,6 +32,7 @@ namespace crplan
         space_->fromShape(start, s.get());
         pdef->addStartState(s);
         pdef->setGoal(std::make_shared<EndpointGoal>(si_, goal, scene_.goalTolerance));
+        pdef->setOptimizationObjective(std::make_shared<ShapePathLength>(si_));
         return pdef;
     }
-}  // namespace crplan
+} // namespace crplan

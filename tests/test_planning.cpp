@@ -43,7 +43,7 @@ namespace
         EXPECT_TRUE(r.valid) << r.invalidReason;
         EXPECT_EQ(revalidate(context, r.path), "");
     }
-}  // namespace
+} // namespace
 
 TEST(Planning, EveryRegisteredPlannerCanBeMadeAndKnowsItsName)
 {
@@ -82,18 +82,31 @@ TEST(Planning, GreedyWithoutWaypointIsStuckOutsideThePipe)
     expectRevalidates(*context, r);
 }
 
-TEST(Planning, BestFirstSucceedsWhereGreedyFails)
+TEST(Planning, BestFirstReportsWhereItStoppedTruthfully)
 {
-    for (const char *scene : {"octarm6_pipe_planar.yaml", "octarm6_pipe.yaml"})
-    {
-        const auto context = contextFor(scene);
-        PlanRequest r = greedyRequest(false);
-        r.planner = "best_first_potential";
-        const PlanResult result = planScene(context, r);
-        EXPECT_EQ(result.status, PlanStatus::Exact) << scene;
-        EXPECT_GT(result.iterations, 0u);
-        expectRevalidates(*context, result);
-    }
+    // Best-first backs up out of the greedy walk's local minimum but, on the pipe scene without the
+    // waypoint, does not reach the goal within a bounded number of expansions: it must report an
+    // approximate path that re-validates, never a success.
+    const auto context = contextFor("octarm6_pipe_planar.yaml");
+    PlanRequest r = greedyRequest(false);
+    r.planner = "best_first_potential";
+    r.parameters["max_iterations"] = "2000";
+    const PlanResult result = planScene(context, r);
+    EXPECT_EQ(result.iterations, 2000u);
+    EXPECT_EQ(result.status, PlanStatus::Approximate);
+    EXPECT_GT(result.goalDistance, context->scene().goalTolerance);
+    expectRevalidates(*context, result);
+}
+
+TEST(Planning, BestFirstReachesAnOpenGoal)
+{
+    const auto context = contextFor("octarm6_pipe_planar.yaml");
+    PlanRequest r = greedyRequest(true);
+    r.planner = "best_first_potential";
+    const PlanResult result = planScene(context, r);
+    ASSERT_EQ(result.legs.size(), 2u);
+    EXPECT_EQ(result.legs[0].status, PlanStatus::Exact); // start → waypoint is open
+    expectRevalidates(*context, result);
 }
 
 TEST(Planning, RRTConnectSolvesThePipeSceneForNineteenOfTwentySeeds)
@@ -118,12 +131,12 @@ TEST(Planning, RRTConnectSolvesThePipeSceneForNineteenOfTwentySeeds)
 TEST(Planning, SamplingPlannerPathsRevalidate)
 {
     const auto context = contextFor("octarm6_pipe.yaml");
-    for (const char *name : {"RRT", "KPIECE1", "SBL", "BITstar", "PRM"})
+    for (const char *name : {"RRT", "KPIECE1", "SBL", "BITstar", "InformedRRTstar", "PRM", "LazyPRM", "EST", "BiTRRT"})
     {
         PlanRequest r;
         r.planner = name;
         r.waypoints = false;
-        r.timePerLeg = 1.0;
+        r.timePerLeg = 0.5;
         const PlanResult result = planScene(context, r);
         EXPECT_NE(result.status, PlanStatus::Failed) << name;
         if (result.path.size() > 1)

@@ -25,9 +25,12 @@ namespace crplan
         void sampleGoal(ompl::base::State *state) const override;
         unsigned int maxSampleCount() const override;
 
+        /// How many goal states a planner may draw (OMPL treats it as the size of the goal set).
+        static constexpr unsigned int kGoalSamples = 100;
+
     private:
         const ShapeStateSpace &space_;
         Points endpoints_;
-        Shape exact_;  ///< IK of the goal end-points
+        Shape exact_; ///< IK of the goal end-points
     };
-}  // namespace crplan
+} // namespace crplan

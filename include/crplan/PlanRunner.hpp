@@ -11,9 +11,9 @@ namespace crplan
 {
     enum class PlanStatus
     {
-        Exact,        ///< the last configuration is within the goal tolerance and the path re-validates
-        Approximate,  ///< a valid path that ends outside the goal tolerance
-        Failed        ///< no path, or a path that does not re-validate
+        Exact,       ///< the last configuration is within the goal tolerance and the path re-validates
+        Approximate, ///< a valid path that ends outside the goal tolerance
+        Failed       ///< no path, or a path that does not re-validate
     };
 
     const char *toString(PlanStatus status);
@@ -22,18 +22,18 @@ namespace crplan
     {
         std::string planner;
         std::map<std::string, std::string> parameters;
-        double timePerLeg{5.0};  ///< seconds
-        bool waypoints{true};    ///< plan through the scene's waypoints
-        bool simplify{true};     ///< shortcut sampling planners' paths (deterministic: simplifyMax)
+        double timePerLeg{5.0}; ///< seconds
+        bool waypoints{true};   ///< plan through the scene's waypoints
+        bool simplify{true};    ///< shortcut sampling planners' paths (deterministic: simplifyMax)
     };
 
     struct LegResult
     {
-        std::string target;  ///< "waypoints[0]", "goal"
+        std::string target; ///< "waypoints[0]", "goal"
         PlanStatus status{PlanStatus::Failed};
         std::size_t states{0};
         double time{0.0};
-        double goalDistance{0.0};  ///< to this leg's target
+        double goalDistance{0.0}; ///< to this leg's target
         std::size_t iterations{0};
     };
 
@@ -41,12 +41,12 @@ namespace crplan
     {
         std::string planner;
         PlanStatus status{PlanStatus::Failed};
-        std::vector<Shape> path;  ///< every configuration, start first
+        std::vector<Shape> path; ///< every configuration, start first
         std::vector<LegResult> legs;
         double time{0.0};
-        double goalDistance{0.0};  ///< last configuration to the scene's goal
+        double goalDistance{0.0}; ///< last configuration to the scene's goal
         std::size_t iterations{0};
-        bool valid{false};         ///< every state and motion of `path` re-validated
+        bool valid{false}; ///< every state and motion of `path` re-validated
         std::string invalidReason;
     };
 
@@ -57,4 +57,4 @@ namespace crplan
     /// Re-validates a path: every state valid, every consecutive motion valid. Returns an empty
     /// string when valid, else what failed.
     std::string revalidate(const PlanningContext &context, const std::vector<Shape> &path);
-}  // namespace crplan
+} // namespace crplan

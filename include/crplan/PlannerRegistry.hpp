@@ -30,4 +30,4 @@ namespace crplan
 
     /// Parameter name → current value (the defaults on a fresh planner).
     std::map<std::string, std::string> plannerParameters(const ompl::base::Planner &planner);
-}  // namespace crplan
+} // namespace crplan

@@ -44,4 +44,4 @@ namespace crplan
     };
 
     using PlanningContextPtr = std::shared_ptr<const PlanningContext>;
-}  // namespace crplan
+} // namespace crplan

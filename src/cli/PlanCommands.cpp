@@ -147,7 +147,7 @@ namespace crplan::cli
         {
             nlohmann::ordered_json list = nlohmann::ordered_json::array();
             std::ostringstream text;
-            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // reading some defaults warns of no-op options
+            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); // reading some defaults warns of no-op options
             // Planners are made on a one-section, obstacle-free scene just to read their parameters.
             const Robot robot("probe", {{28.0, 42.0, 3.0, 6.0, 4.5}});
             SceneConfiguration straight;
@@ -165,7 +165,7 @@ namespace crplan::cli
             }
             emit(json, {{"planners", list}}, text.str());
         }
-    }  // namespace
+    } // namespace
 
     void addPlanCommands(CLI::App &app)
     {
@@ -187,4 +187,4 @@ namespace crplan::cli
         planners->add_flag("--json", *json, "print JSON");
         planners->callback([json] { runPlanners(*json); });
     }
-}  // namespace crplan::cli
+} // namespace crplan::cli

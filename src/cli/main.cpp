@@ -15,6 +15,7 @@ int main(int argc, char **argv)
     crplan::cli::addBenchCommand(app);
     crplan::cli::addVoxelizeCommand(app);
     crplan::cli::addPlanCommands(app);
+    crplan::cli::addCheckCommand(app);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {

@@ -24,4 +24,4 @@ namespace crplan
     private:
         std::size_t expansions_{0}, evaluations_{0};
     };
-}  // namespace crplan
+} // namespace crplan

@@ -25,4 +25,4 @@ namespace crplan
         GreedyStop lastStop_{GreedyStop::NoMove};
         std::size_t iterations_{0}, evaluations_{0};
     };
-}  // namespace crplan
+} // namespace crplan

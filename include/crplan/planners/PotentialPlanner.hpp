@@ -21,8 +21,8 @@ namespace crplan
         const PotentialPlannerSettings &settings() const { return settings_; }
 
     protected:
-        PotentialPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name,
-                         PlanningContextPtr context, PotentialPlannerSettings defaults);
+        PotentialPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name, PlanningContextPtr context,
+                         PotentialPlannerSettings defaults);
 
         /// Stores `configurations` (after the start) as the path, adds it to the problem as exact
         /// when its last configuration is within the goal tolerance, else approximate with that
@@ -41,4 +41,4 @@ namespace crplan
         void freePath();
         std::vector<ompl::base::State *> path_;
     };
-}  // namespace crplan
+} // namespace crplan

@@ -13,12 +13,12 @@ namespace crplan
 {
     struct PotentialPlannerSettings
     {
-        PotentialSettings potential;         ///< alpha, beta, lambda, attractive, obstacle, k
-        double step{1.0};                    ///< lattice δ (cm); the thesis does not state it
-        std::string neighbourhood{"auto"};   ///< full | planar_yz | axis | auto
-        bool thesisCompat{false};            ///< reproduce the thesis' own code (SPEC §6)
-        std::size_t maxIterations{1000};     ///< greedy: recorded configurations; best-first: expansions
-        unsigned threads{0};                 ///< candidate evaluation threads (0 = all cores)
+        PotentialSettings potential;       ///< alpha, beta, lambda, attractive, obstacle, k
+        double step{1.0};                  ///< lattice δ (cm); the thesis does not state it
+        std::string neighbourhood{"auto"}; ///< full | planar_yz | axis | auto
+        bool thesisCompat{false};          ///< reproduce the thesis' own code (SPEC §6)
+        std::size_t maxIterations{1000};   ///< greedy: recorded configurations; best-first: expansions
+        unsigned threads{0};               ///< candidate evaluation threads (0 = all cores)
     };
 
     /// Declares every field of `settings` on `planner`'s ParamSet.
@@ -42,4 +42,4 @@ namespace crplan
         double tolerance{0.0};
     };
     PotentialProblem potentialProblem(const PlanningContext &context, const ompl::base::ProblemDefinition &pdef);
-}  // namespace crplan
+} // namespace crplan
