@@ -472,10 +472,13 @@ namespace crplan
             EXPECT_EQ(outOfBounds, 0) << "of " << drawn;
         }
 
-        TEST_P(StateSpaces, PlanarStatesStayPlanar)
+        /// The same random robots, planar only.
+        class PlanarStateSpaces : public StateSpaces
         {
-            if (!planar())
-                GTEST_SKIP() << "planar mode only";
+        };
+
+        TEST_P(PlanarStateSpaces, StatesStayPlanar)
+        {
             ScopedState<ShapeStateSpace> a(shapes_), b(shapes_), m(shapes_);
             ScopedState<EndpointStateSpace> endpoint(endpoints_);
             const auto endpointSampler = endpoints_->allocDefaultStateSampler();
@@ -532,14 +535,19 @@ namespace crplan
             }
         }
 
+        std::string caseName(const ::testing::TestParamInfo<StateSpaces::ParamType> &info)
+        {
+            return std::to_string(std::get<0>(info.param)) + "Sections" +
+                   (std::get<1>(info.param) == Motion::PlanarYZ ? "Planar" : "Spatial");
+        }
+
         INSTANTIATE_TEST_SUITE_P(RandomRobots, StateSpaces,
                                  ::testing::Combine(::testing::Range(1, 7),
                                                     ::testing::Values(Motion::Spatial, Motion::PlanarYZ)),
-                                 [](const ::testing::TestParamInfo<StateSpaces::ParamType> &info)
-                                 {
-                                     return std::to_string(std::get<0>(info.param)) + "Sections" +
-                                            (std::get<1>(info.param) == Motion::PlanarYZ ? "Planar" : "Spatial");
-                                 });
+                                 caseName);
+        INSTANTIATE_TEST_SUITE_P(RandomRobots, PlanarStateSpaces,
+                                 ::testing::Combine(::testing::Range(1, 7), ::testing::Values(Motion::PlanarYZ)),
+                                 caseName);
 
         TEST(ShapeStateSpace, SpecInterpolationCanLeaveTheLimitsWhenLengthChanges)
         {
