@@ -74,12 +74,16 @@ namespace crplan
         bool equalStates(const ompl::base::State *state1, const ompl::base::State *state2) const override;
         /// SPEC §8: s and (κ cos φ, κ sin φ) linear in t. Where the interpolated bending vector is
         /// exactly zero, φ is taken from `from`. `state` may alias `from` or `to`.
+        /// Within the limits only while s is constant: actuator lengths (eq. 51-53) follow
+        /// l_j(t) = lerp(l_j) − t(1−t)·Δs·Δ(l_j/s), so long edges that change s can overshoot a limit.
         void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                          ompl::base::State *state) const override;
         unsigned int getSerializationLength() const override;
         void serialize(void *serialization, const ompl::base::State *state) const override;
         void deserialize(ompl::base::State *state, const void *serialization) const override;
-        /// Draws within the Jones limits; see ShapeStateSpace.cpp for the near and Gaussian variants.
+        /// Every draw is within the Jones limits. Uniform: crplan::sampleSection. Near / Gaussian:
+        /// per section, up to 16 perturbations of (s, w·b) (uniform in a box of half-width `distance`,
+        /// or N(0, stdDev)) until one is within the limits, else the centre clamped into them.
         ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
         ompl::base::State *allocState() const override;
         void freeState(ompl::base::State *state) const override;
