@@ -53,4 +53,4 @@ namespace
             benchmark::DoNotOptimize(voxelize(scene.obstacles, scene.bounds(), resolution));
     }
     BENCHMARK(VoxelizePipe)->Arg(20)->Arg(10)->Arg(5)->Unit(benchmark::kMillisecond);
-}  // namespace
+} // namespace

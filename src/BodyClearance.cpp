@@ -17,4 +17,4 @@ namespace crplan
         }
         return std::nullopt;
     }
-}  // namespace crplan
+} // namespace crplan

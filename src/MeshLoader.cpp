@@ -36,7 +36,7 @@ namespace crplan
                                            offset + int(face.mIndices[2]));
             }
         }
-    }  // namespace
+    } // namespace
 
     TriangleMesh loadMesh(const std::string &path)
     {
@@ -53,4 +53,4 @@ namespace crplan
             reject(path, "holds no triangle");
         return mesh;
     }
-}  // namespace crplan
+} // namespace crplan

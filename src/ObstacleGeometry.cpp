@@ -131,7 +131,7 @@ namespace crplan
             }
             return true;
         }
-    }  // namespace
+    } // namespace
 
     double signedDistance(const Obstacle &obstacle, const Eigen::Vector3d &point)
     {
@@ -159,4 +159,4 @@ namespace crplan
             return octomapClear(obstacle, point, clearance);
         return signedDistance(obstacle, point) > clearance;
     }
-}  // namespace crplan
+} // namespace crplan

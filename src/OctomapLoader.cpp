@@ -39,7 +39,7 @@ namespace crplan
             }
             reject(path, "unknown extension '" + extension + "' (expected .bt or .ot)");
         }
-    }  // namespace
+    } // namespace
 
     std::size_t occupiedLeafCount(const octomap::OcTree &tree)
     {
@@ -58,4 +58,4 @@ namespace crplan
             reject(path, "is empty (no occupied voxel)");
         return tree;
     }
-}  // namespace crplan
+} // namespace crplan

@@ -48,7 +48,7 @@ namespace crplan
             tree.getMetricMax(x1, y1, z1);
             return {Eigen::Vector3d(x0, y0, z0), Eigen::Vector3d(x1, y1, z1)};
         }
-    }  // namespace
+    } // namespace
 
     Eigen::AlignedBox3d Obstacle::bounds() const
     {
@@ -91,4 +91,4 @@ namespace crplan
                 box.extend(obstacle.bounds());
         return box;
     }
-}  // namespace crplan
+} // namespace crplan

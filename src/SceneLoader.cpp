@@ -253,7 +253,7 @@ namespace crplan
             }
             return c;
         }
-    }  // namespace
+    } // namespace
 
     Scene loadScene(const std::string &path)
     {
@@ -315,4 +315,4 @@ namespace crplan
             check(scene.waypoints[i], "waypoints[" + std::to_string(i) + "]");
         check(scene.goal, "goal");
     }
-}  // namespace crplan
+} // namespace crplan

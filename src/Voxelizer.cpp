@@ -37,7 +37,7 @@ namespace crplan
                             tree.setNodeValue(key, occupied, true);
                     }
         }
-    }  // namespace
+    } // namespace
 
     std::unique_ptr<octomap::OcTree> voxelize(const std::vector<Obstacle> &obstacles, const Eigen::AlignedBox3d &region,
                                               double resolution)
@@ -62,4 +62,4 @@ namespace crplan
         tree->prune();
         return tree;
     }
-}  // namespace crplan
+} // namespace crplan

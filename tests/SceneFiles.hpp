@@ -85,4 +85,4 @@ namespace crplan::test
                 EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' missing in: " << message;
         }
     }
-}  // namespace crplan::test
+} // namespace crplan::test

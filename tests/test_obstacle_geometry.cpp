@@ -57,7 +57,7 @@ namespace crplan
             o.scale = scale;
             return o;
         }
-    }  // namespace
+    } // namespace
 
     TEST(ObstacleGeometry, SphereAndCapsuleClosedForms)
     {
@@ -128,4 +128,4 @@ namespace crplan
         EXPECT_TRUE(isClear(map, {5, 5, 5 + 2.0 + halfDiagonal + 0.01}, 2.0));
         EXPECT_THROW(signedDistance(map, {0, 0, 0}), std::invalid_argument);
     }
-}  // namespace crplan
+} // namespace crplan

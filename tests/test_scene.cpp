@@ -36,7 +36,7 @@ namespace crplan
             EXPECT_TRUE(reached.min().isApprox(box.min(), tolerance)) << reached.min().transpose();
             EXPECT_TRUE(reached.max().isApprox(box.max(), tolerance)) << reached.max().transpose();
         }
-    }  // namespace
+    } // namespace
 
     TEST(SceneBounds, PrimitiveBoundsAreTight)
     {
@@ -79,4 +79,4 @@ namespace crplan
         const Eigen::Vector3d reach = Eigen::Vector3d::Constant(rubble.robot.reach());
         EXPECT_TRUE(bounds.contains(Eigen::AlignedBox3d(-reach, reach)));
     }
-}  // namespace crplan
+} // namespace crplan

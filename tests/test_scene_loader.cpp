@@ -87,7 +87,7 @@ namespace crplan
         {
             return robotLine() + "obstacles:\n  - " + obstacle + "\n" + kStartLine + kGoalLine;
         }
-    }  // namespace
+    } // namespace
 
     TEST(SceneLoader, ThesisPipeSceneMatchesSpec)
     {
@@ -460,4 +460,4 @@ namespace crplan
         expectInputError([&] { requireCollisionFree(blocked, blockedTouches); }, {"blocked.yaml", "goal", "collision"});
         expectInputError([&] { requireCollisionFree(pipe, [](const Shape &) { return true; }); }, {"start"});
     }
-}  // namespace crplan
+} // namespace crplan

@@ -40,7 +40,7 @@ namespace crplan
             return leaves;
         }
 
-    }  // namespace
+    } // namespace
 
     TEST(Voxelizer, PipeVoxelsHugTheCylinder)
     {
@@ -158,4 +158,4 @@ namespace crplan
         EXPECT_TRUE(badOutput.out.empty());
         EXPECT_NE(test::runCrplan({"voxelize", scenePath, "--resolution", "-1", "-o", out}).exitCode, 0);
     }
-}  // namespace crplan
+} // namespace crplan

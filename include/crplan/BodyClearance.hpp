@@ -21,4 +21,4 @@ namespace crplan
     std::optional<BodyContact> findBodyContact(const Robot &robot, const std::vector<Obstacle> &obstacles,
                                                const Shape &shape, double margin,
                                                const BackboneSampler &sampler = BackboneSampler());
-}  // namespace crplan
+} // namespace crplan

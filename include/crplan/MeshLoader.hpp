@@ -11,4 +11,4 @@ namespace crplan
     /// vertices merged). Throws InputError naming the file when it cannot be read, holds no
     /// triangle, or has a non-finite vertex.
     TriangleMesh loadMesh(const std::string &path);
-}  // namespace crplan
+} // namespace crplan

@@ -15,4 +15,4 @@ namespace crplan
     /// voxel centre lies within clearance + a voxel's half-diagonal (pruned leaves count as all
     /// their finest voxels).
     bool isClear(const Obstacle &obstacle, const Eigen::Vector3d &point, double clearance);
-}  // namespace crplan
+} // namespace crplan

@@ -17,4 +17,4 @@ namespace crplan
 
     /// Number of occupied leaves (pruned leaves count once, whatever their size).
     std::size_t occupiedLeafCount(const octomap::OcTree &tree);
-}  // namespace crplan
+} // namespace crplan

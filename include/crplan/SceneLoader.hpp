@@ -21,4 +21,4 @@ namespace crplan
     /// The collision half of scene validation: throws InputError naming the scene file and the
     /// configuration ("start", "waypoints[i]" or "goal") for which `inCollision` holds.
     void requireCollisionFree(const Scene &scene, const CollisionTest &inCollision);
-}  // namespace crplan
+} // namespace crplan

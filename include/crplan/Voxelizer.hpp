@@ -20,4 +20,4 @@ namespace crplan
     /// key range throw InputError.
     std::unique_ptr<octomap::OcTree> voxelize(const std::vector<Obstacle> &obstacles, const Eigen::AlignedBox3d &region,
                                               double resolution);
-}  // namespace crplan
+} // namespace crplan

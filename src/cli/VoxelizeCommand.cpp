@@ -68,7 +68,7 @@ namespace crplan::cli
             const nlohmann::ordered_json result = summary(o, region, *tree);
             emit(o.json, result, describe(result));
         }
-    }  // namespace
+    } // namespace
 
     void addVoxelizeCommand(CLI::App &app)
     {
@@ -81,4 +81,4 @@ namespace crplan::cli
         cmd->add_flag("--json", o->json, "print JSON");
         cmd->callback([o] { run(*o); });
     }
-}  // namespace crplan::cli
+} // namespace crplan::cli
