@@ -36,7 +36,6 @@ find_package(Boost 1.74 REQUIRED COMPONENTS serialization filesystem system)
 find_package(fcl REQUIRED)
 find_package(octomap REQUIRED)
 find_package(assimp REQUIRED)
-find_package(dynamicEDT3D REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -53,10 +52,10 @@ add_library(crplan::crplan ALIAS crplan)
 target_include_directories(crplan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  ${OMPL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS} ${DYNAMICEDT3D_INCLUDE_DIRS})
+  ${OMPL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(crplan
   PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${OCTOMAP_LIBRARIES} yaml-cpp Threads::Threads
-  PRIVATE ${DYNAMICEDT3D_LIBRARIES} assimp::assimp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  PRIVATE assimp::assimp)
 target_compile_definitions(crplan PUBLIC CRPLAN_OMPL_VERSION="${OMPL_VERSION}")
 target_compile_definitions(crplan PRIVATE
   CRPLAN_SOURCE_ENVIRONMENTS="${CMAKE_CURRENT_SOURCE_DIR}/environments"

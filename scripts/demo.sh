@@ -1,15 +1,25 @@
 #!/usr/bin/env bash
-# The main job: installs dependencies, builds, and runs crplan on the bundled default scene
-# (the thesis' OctArm VI and pipe, SPEC §7). Outputs go to out/.
+# The main job: installs dependencies, builds, and plans the bundled default scene (the thesis'
+# OctArm VI and pipe, SPEC §7) with the greedy potential-field planner and with RRTConnect.
+# Paths and summaries go to out/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh" -DCRPLAN_BUILD_TESTS=OFF -DCRPLAN_BUILD_BENCHMARKS=OFF >/dev/null
 crplan="$root/build/release/crplan"
-robot="$root/environments/robots/octarm6.yaml"
+scene="$root/environments/octarm6_pipe.yaml"
+out="$root/out"
+mkdir -p "$out"
 
-echo "== OctArm VI start configuration (SPEC §7): forward kinematics and Jones limits"
-"$crplan" fk --robot "$robot" --skp "30 0 0; 30 0 0; 35 0 0"
+echo "== OctArm VI start configuration (SPEC §7): kinematics, Jones limits, clearance in the pipe scene"
+"$crplan" check "$scene" --xyz "0 0 30; 0 0 66; 0 0 107"
 echo
-echo "== Inverse kinematics of the thesis goal end-points"
-"$crplan" ik --robot "$robot" --xyz "0 -3 35; 0 -29 58; 0 -65 81"
+for planner in greedy_potential RRTConnect; do
+  echo "== plan $scene with $planner (start → waypoint → goal)"
+  status=0
+  "$crplan" plan "$scene" --planner "$planner" --seed 1 --out "$out/pipe_$planner.json" || status=$?
+  # 0: goal reached; 3: a valid path that stops short of the goal; anything else is an error.
+  [ "$status" -eq 0 ] || [ "$status" -eq 3 ] || exit "$status"
+  echo "   path: $out/pipe_$planner.json"
+  echo
+done

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libompl-dev ompl-demos          # planners, state spaces, benchmarking (+ ompl_benchmark_statistics)
   libfcl-dev libccd-dev           # collision and distance queries
-  liboctomap-dev libdynamicedt3d-dev  # voxel maps and their Euclidean distance transform
+  liboctomap-dev                  # voxel maps
   libeigen3-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev                 # robot, scene and benchmark files
   libassimp-dev                   # mesh obstacles (STL, ASCII and binary)
