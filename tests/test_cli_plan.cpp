@@ -1,0 +1,127 @@
+// `crplan plan` and `crplan planners` as a user runs them: summary JSON, path file, exit codes,
+// determinism for a fixed seed, bad input.
+#include "CliRunner.hpp"
+#include "TempDir.hpp"
+
+#include "crplan/Paths.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+using crplan::test::runCrplan;
+
+namespace
+{
+    std::string slurp(const std::string &path)
+    {
+        std::ifstream in(path);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    const std::string pipe = crplan::bundledFile("octarm6_pipe.yaml");
+}  // namespace
+
+TEST(CliPlan, SummaryAndPathFileHaveTheDocumentedShape)
+{
+    crplan::test::TempDir dir;
+    const std::string out = dir.file("path.json");
+    const auto r = runCrplan({"plan", pipe, "--planner", "RRTConnect", "--seed", "5", "--out", out, "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const auto summary = nlohmann::json::parse(r.out);
+    for (const char *key : {"planner", "status", "states", "time_s", "goal_distance", "iterations"})
+        EXPECT_TRUE(summary.contains(key)) << key;
+    EXPECT_EQ(summary["status"], "exact");
+    EXPECT_EQ(summary["valid"], true);
+    EXPECT_LE(summary["goal_distance"].get<double>(), 15.0);
+    const auto path = nlohmann::json::parse(slurp(out));
+    ASSERT_EQ(path["states"].size(), summary["states"].get<std::size_t>());
+    for (const auto &state : path["states"])
+    {
+        ASSERT_EQ(state["skp"].size(), 3u);
+        ASSERT_EQ(state["xyz"].size(), 3u);
+    }
+    // The path starts at the scene's start end-points.
+    EXPECT_NEAR(path["states"][0]["xyz"][2][2].get<double>(), 107.0, 1e-9);
+}
+
+TEST(CliPlan, SameSeedSamePath)
+{
+    crplan::test::TempDir dir;
+    const std::string a = dir.file("a.json"), b = dir.file("b.json");
+    for (const auto &out : {a, b})
+        ASSERT_EQ(runCrplan({"plan", pipe, "--planner", "RRTConnect", "--seed", "11", "--out", out}).exitCode, 0);
+    EXPECT_EQ(slurp(a), slurp(b));
+    EXPECT_FALSE(slurp(a).empty());
+}
+
+TEST(CliPlan, ApproximateResultsExitThreeAndSaySo)
+{
+    // Greedy without the waypoint stops outside the pipe (SPEC §7).
+    const auto r = runCrplan(
+        {"plan", crplan::bundledFile("octarm6_pipe_planar.yaml"), "--planner", "greedy_potential", "--no-waypoints",
+         "--json"});
+    EXPECT_EQ(r.exitCode, 3) << r.describe();
+    EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "approximate");
+}
+
+TEST(CliPlan, BadInputFailsCleanly)
+{
+    crplan::test::TempDir dir;
+    const std::string out = dir.file("never.json");
+    const std::vector<std::vector<std::string>> cases = {
+        {"plan", pipe, "--planner", "NoSuchPlanner", "--out", out},
+        {"plan", pipe, "--planner", "RRT", "--set", "range", "--out", out},
+        {"plan", pipe, "--planner", "RRT", "--set", "no_such=1", "--out", out},
+        {"plan", pipe, "--planner", "greedy_potential", "--set", "k=3", "--out", out},
+        {"plan", pipe, "--planner", "RRT", "--time", "-1", "--out", out},
+        {"plan", dir.file("missing.yaml"), "--planner", "RRT", "--out", out},
+    };
+    for (const auto &args : cases)
+    {
+        const auto r = runCrplan(args);
+        EXPECT_NE(r.exitCode, 0) << r.describe();
+        EXPECT_NE(r.exitCode, 3) << r.describe();
+        EXPECT_TRUE(r.out.empty()) << r.describe();
+        EXPECT_FALSE(r.err.empty()) << r.describe();
+        EXPECT_FALSE(std::ifstream(out).good()) << "half-written " << out;
+    }
+}
+
+TEST(CliPlan, ACollidingStartIsRejectedNamingIt)
+{
+    crplan::test::TempDir dir;
+    const std::string scene = dir.write("colliding.yaml",
+                                        "robot: " + crplan::bundledFile("robots/octarm6.yaml") +
+                                            "\nobstacles:\n  - {type: sphere, center: [0, 0, 50], radius: 3}\n"
+                                            "start: {xyz: [[0, 0, 30], [0, 0, 66], [0, 0, 107]]}\n"
+                                            "goal: {xyz: [[0, -3, 35], [0, -29, 58], [0, -65, 81]]}\n");
+    const auto r = runCrplan({"plan", scene, "--planner", "RRT"});
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find("colliding.yaml"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("start"), std::string::npos) << r.err;
+}
+
+TEST(CliPlan, PlannersListsEveryPlannerWithItsParameters)
+{
+    const auto r = runCrplan({"planners", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const auto list = nlohmann::json::parse(r.out)["planners"];
+    std::set<std::string> names;
+    for (const auto &p : list)
+        names.insert(p["name"].get<std::string>());
+    for (const char *required : {"greedy_potential", "best_first_potential", "RRT", "RRTConnect", "RRTstar",
+                                 "InformedRRTstar", "BiTRRT", "TRRT", "PRM", "LazyPRM", "KPIECE1", "BKPIECE1",
+                                 "LBKPIECE1", "EST", "SBL", "BITstar"})
+        EXPECT_TRUE(names.count(required)) << required;
+    for (const auto &p : list)
+        if (p["name"] == "greedy_potential")
+            for (const char *param : {"alpha", "beta", "lambda", "step", "neighbourhood", "attractive", "obstacle",
+                                      "k", "max_iterations", "thesis_compat"})
+                EXPECT_TRUE(p["parameters"].contains(param)) << param;
+}
