@@ -12,26 +12,6 @@ namespace crplan
 {
     namespace
     {
-        const char *typeName(Obstacle::Type type)
-        {
-            switch (type)
-            {
-            case Obstacle::Type::Cylinder:
-                return "cylinder";
-            case Obstacle::Type::Box:
-                return "box";
-            case Obstacle::Type::Sphere:
-                return "sphere";
-            case Obstacle::Type::Capsule:
-                return "capsule";
-            case Obstacle::Type::Mesh:
-                return "mesh";
-            case Obstacle::Type::Octomap:
-                return "octomap";
-            }
-            return "obstacle";
-        }
-
         [[noreturn]] void reject(const Obstacle &o, const std::string &what)
         {
             throw InputError("obstacle '" + describeObstacle(o) + "': " + what);
@@ -85,7 +65,7 @@ namespace crplan
 
     std::string describeObstacle(const Obstacle &obstacle)
     {
-        return obstacle.name.empty() ? typeName(obstacle.type) : obstacle.name;
+        return obstacle.name.empty() ? toString(obstacle.type) : obstacle.name;
     }
 
     void validateObstacle(const Obstacle &o)

@@ -24,14 +24,14 @@ namespace
         return s.str();
     }
 
-    const std::string pipe = crplan::bundledFile("octarm6_pipe.yaml");
-}  // namespace
+    const std::string pipeScene = crplan::bundledFile("octarm6_pipe.yaml");
+} // namespace
 
 TEST(CliPlan, SummaryAndPathFileHaveTheDocumentedShape)
 {
     crplan::test::TempDir dir;
     const std::string out = dir.file("path.json");
-    const auto r = runCrplan({"plan", pipe, "--planner", "RRTConnect", "--seed", "5", "--out", out, "--json"});
+    const auto r = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "5", "--out", out, "--json"});
     ASSERT_EQ(r.exitCode, 0) << r.describe();
     const auto summary = nlohmann::json::parse(r.out);
     for (const char *key : {"planner", "status", "states", "time_s", "goal_distance", "iterations"})
@@ -55,7 +55,7 @@ TEST(CliPlan, SameSeedSamePath)
     crplan::test::TempDir dir;
     const std::string a = dir.file("a.json"), b = dir.file("b.json");
     for (const auto &out : {a, b})
-        ASSERT_EQ(runCrplan({"plan", pipe, "--planner", "RRTConnect", "--seed", "11", "--out", out}).exitCode, 0);
+        ASSERT_EQ(runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "11", "--out", out}).exitCode, 0);
     EXPECT_EQ(slurp(a), slurp(b));
     EXPECT_FALSE(slurp(a).empty());
 }
@@ -63,9 +63,8 @@ TEST(CliPlan, SameSeedSamePath)
 TEST(CliPlan, ApproximateResultsExitThreeAndSaySo)
 {
     // Greedy without the waypoint stops outside the pipe (SPEC §7).
-    const auto r = runCrplan(
-        {"plan", crplan::bundledFile("octarm6_pipe_planar.yaml"), "--planner", "greedy_potential", "--no-waypoints",
-         "--json"});
+    const auto r = runCrplan({"plan", crplan::bundledFile("octarm6_pipe_planar.yaml"), "--planner", "greedy_potential",
+                              "--no-waypoints", "--json"});
     EXPECT_EQ(r.exitCode, 3) << r.describe();
     EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "approximate");
 }
@@ -75,11 +74,11 @@ TEST(CliPlan, BadInputFailsCleanly)
     crplan::test::TempDir dir;
     const std::string out = dir.file("never.json");
     const std::vector<std::vector<std::string>> cases = {
-        {"plan", pipe, "--planner", "NoSuchPlanner", "--out", out},
-        {"plan", pipe, "--planner", "RRT", "--set", "range", "--out", out},
-        {"plan", pipe, "--planner", "RRT", "--set", "no_such=1", "--out", out},
-        {"plan", pipe, "--planner", "greedy_potential", "--set", "k=3", "--out", out},
-        {"plan", pipe, "--planner", "RRT", "--time", "-1", "--out", out},
+        {"plan", pipeScene, "--planner", "NoSuchPlanner", "--out", out},
+        {"plan", pipeScene, "--planner", "RRT", "--set", "range", "--out", out},
+        {"plan", pipeScene, "--planner", "RRT", "--set", "no_such=1", "--out", out},
+        {"plan", pipeScene, "--planner", "greedy_potential", "--set", "k=3", "--out", out},
+        {"plan", pipeScene, "--planner", "RRT", "--time", "-1", "--out", out},
         {"plan", dir.file("missing.yaml"), "--planner", "RRT", "--out", out},
     };
     for (const auto &args : cases)
@@ -96,11 +95,11 @@ TEST(CliPlan, BadInputFailsCleanly)
 TEST(CliPlan, ACollidingStartIsRejectedNamingIt)
 {
     crplan::test::TempDir dir;
-    const std::string scene = dir.write("colliding.yaml",
-                                        "robot: " + crplan::bundledFile("robots/octarm6.yaml") +
-                                            "\nobstacles:\n  - {type: sphere, center: [0, 0, 50], radius: 3}\n"
-                                            "start: {xyz: [[0, 0, 30], [0, 0, 66], [0, 0, 107]]}\n"
-                                            "goal: {xyz: [[0, -3, 35], [0, -29, 58], [0, -65, 81]]}\n");
+    const std::string scene =
+        dir.write("colliding.yaml", "robot: " + crplan::bundledFile("robots/octarm6.yaml") +
+                                        "\nobstacles:\n  - {type: sphere, center: [0, 0, 50], radius: 3}\n"
+                                        "start: {xyz: [[0, 0, 30], [0, 0, 66], [0, 0, 107]]}\n"
+                                        "goal: {xyz: [[0, -3, 35], [0, -29, 58], [0, -65, 81]]}\n");
     const auto r = runCrplan({"plan", scene, "--planner", "RRT"});
     EXPECT_NE(r.exitCode, 0);
     EXPECT_NE(r.err.find("colliding.yaml"), std::string::npos) << r.err;
@@ -115,13 +114,13 @@ TEST(CliPlan, PlannersListsEveryPlannerWithItsParameters)
     std::set<std::string> names;
     for (const auto &p : list)
         names.insert(p["name"].get<std::string>());
-    for (const char *required : {"greedy_potential", "best_first_potential", "RRT", "RRTConnect", "RRTstar",
-                                 "InformedRRTstar", "BiTRRT", "TRRT", "PRM", "LazyPRM", "KPIECE1", "BKPIECE1",
-                                 "LBKPIECE1", "EST", "SBL", "BITstar"})
+    for (const char *required :
+         {"greedy_potential", "best_first_potential", "RRT", "RRTConnect", "RRTstar", "InformedRRTstar", "BiTRRT",
+          "TRRT", "PRM", "LazyPRM", "KPIECE1", "BKPIECE1", "LBKPIECE1", "EST", "SBL", "BITstar"})
         EXPECT_TRUE(names.count(required)) << required;
     for (const auto &p : list)
         if (p["name"] == "greedy_potential")
-            for (const char *param : {"alpha", "beta", "lambda", "step", "neighbourhood", "attractive", "obstacle",
-                                      "k", "max_iterations", "thesis_compat"})
+            for (const char *param : {"alpha", "beta", "lambda", "step", "neighbourhood", "attractive", "obstacle", "k",
+                                      "max_iterations", "thesis_compat"})
                 EXPECT_TRUE(p["parameters"].contains(param)) << param;
 }
