@@ -1,53 +1,196 @@
 #include "crplan/planners/BestFirstPotential.hpp"
 
-#include "crplan/planners/GreedyWalk.hpp"
+#include "crplan/Error.hpp"
+#include "crplan/LatticeKey.hpp"
 
-#include <algorithm>
-#include <limits>
-#include <map>
+#include <cmath>
+#include <functional>
 #include <queue>
+#include <tuple>
+#include <unordered_set>
 
 namespace crplan
 {
     namespace
     {
+        using LatticePoint = std::vector<Eigen::Vector3i>;
+
+        /// Every move of the lattice but the null one; planar scenes keep only the moves within the
+        /// base YZ plane (SPEC §6: the planar experiments move y and z only).
+        std::vector<LatticePoint> movesOf(const EndpointLattice &lattice, std::size_t sections, bool planar)
+        {
+            std::vector<LatticePoint> moves;
+            for (std::size_t c = 0; c < lattice.size(); ++c)
+            {
+                if (c == lattice.currentIndex())
+                    continue;
+                LatticePoint move(sections);
+                bool inPlane = true;
+                for (std::size_t i = 0; i < sections; ++i)
+                {
+                    move[i] = lattice.offset(c, i);
+                    inPlane = inPlane && move[i].x() == 0;
+                }
+                if (inPlane || !planar)
+                    moves.push_back(std::move(move));
+            }
+            return moves;
+        }
+
         struct Node
         {
+            LatticePoint k;
             Candidate config;
-            std::vector<Eigen::Vector3i> k;
-            long parent{-1};
+            std::size_t parent;
+            double length;      ///< g: Σ over the moves from the start of Σ_i ‖Δp_i‖ (cm)
+            bool motionChecked; ///< the motion from the parent is known to be valid
         };
 
-        using LatticeKey = std::vector<int>;
-
-        LatticeKey keyOf(const std::vector<Eigen::Vector3i> &k)
+        struct OpenEntry
         {
-            LatticeKey key;
-            for (const auto &v : k)
-                key.insert(key.end(), {v.x(), v.y(), v.z()});
-            return key;
-        }
-
-        /// eq. 58-60's affine rescaling of one term, frozen: U ↦ (U − min)/(max − min).
-        struct Rescale
-        {
-            double min{0.0}, range{1.0};
-            double operator()(double u) const { return (u - min) / range; }
+            double priority, potential;
+            std::size_t node;
+            bool operator>(const OpenEntry &o) const
+            {
+                return std::tie(priority, potential, node) > std::tie(o.priority, o.potential, o.node);
+            }
         };
 
-        Rescale rescaleOf(const std::vector<Candidate> &candidates, double Candidate::*term)
+        struct SearchOptions
         {
-            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-            for (const Candidate &c : candidates)
-                if (c.valid)
+            PotentialWeights weights;
+            double heuristicWeight;
+            std::size_t maxExpansions;
+            MotionCheck motionValid; ///< empty: configurations only (thesis_compat)
+            bool planar;
+        };
+
+        class LatticeSearch
+        {
+        public:
+            LatticeSearch(const PotentialField &field, const EndpointLattice &lattice, const PotentialProblem &problem,
+                          SearchOptions options)
+                : field_(field)
+                , lattice_(lattice)
+                , problem_(problem)
+                , options_(std::move(options))
+                , moves_(movesOf(lattice, problem.goal.size(), options_.planar))
+            {
+                Node start{LatticePoint(problem.goal.size(), Eigen::Vector3i::Zero()), problem.start, 0, 0.0, true};
+                field_.evaluate(problem.start.shape.data(), start.config);
+                visited_.emplace(start.k);
+                bestDistance_ = field_.goalDistance(start.config.xyz);
+                if (bestDistance_ <= problem_.tolerance)
+                    reached_ = true;
+                push(std::move(start));
+            }
+
+            void run(const ompl::base::PlannerTerminationCondition &ptc)
+            {
+                while (!reached_ && !open_.empty() && expansions_ < options_.maxExpansions && !ptc)
                 {
-                    lo = std::min(lo, c.*term);
-                    hi = std::max(hi, c.*term);
+                    const std::size_t current = open_.top().node;
+                    open_.pop();
+                    if (accept(current))
+                        expand(current);
                 }
-            if (!(hi > lo))
-                return {std::isfinite(lo) ? lo : 0.0, 1.0};
-            return {lo, hi - lo};
-        }
+            }
+
+            bool reached() const { return reached_; }
+            std::size_t expansions() const { return expansions_; }
+            std::size_t evaluations() const { return evaluations_; }
+
+            /// The configurations after the start up to the goal, or else up to the accepted
+            /// configuration nearest to it.
+            std::vector<const Candidate *> path() const
+            {
+                std::vector<const Candidate *> configurations;
+                for (std::size_t i = best_; i != 0; i = nodes_[i].parent)
+                    configurations.push_back(&nodes_[i].config);
+                return {configurations.rbegin(), configurations.rend()};
+            }
+
+        private:
+            /// eq. 48 in raw units.
+            double potential(const Candidate &c) const
+            {
+                const PotentialWeights &w = options_.weights;
+                return w.alpha * c.attractive + (w.beta > 0.0 ? w.beta * c.limit : 0.0) +
+                       (w.lambda > 0.0 ? w.lambda * c.obstacle : 0.0);
+            }
+
+            void push(Node node)
+            {
+                const double u = potential(node.config);
+                open_.push({node.length + options_.heuristicWeight * u, u, nodes_.size()});
+                nodes_.push_back(std::move(node));
+            }
+
+            /// Lazy motion check; a configuration reached by an invalid motion leaves the visited
+            /// set, as another parent may still reach it validly.
+            bool accept(std::size_t index)
+            {
+                Node &node = nodes_[index];
+                if (!node.motionChecked)
+                {
+                    if (options_.motionValid && !options_.motionValid(nodes_[node.parent].config, node.config))
+                    {
+                        visited_.erase(LatticeKey(node.k));
+                        return false;
+                    }
+                    node.motionChecked = true;
+                }
+                const double distance = field_.goalDistance(node.config.xyz);
+                if (distance < bestDistance_ || index == 0)
+                {
+                    bestDistance_ = distance;
+                    best_ = index;
+                }
+                reached_ = distance <= problem_.tolerance;
+                return !reached_;
+            }
+
+            void expand(std::size_t current)
+            {
+                ++expansions_;
+                const std::size_t n = problem_.goal.size();
+                for (const LatticePoint &move : moves_)
+                {
+                    Node next{nodes_[current].k, {}, current, 0.0, false};
+                    for (std::size_t i = 0; i < n; ++i)
+                        next.k[i] += move[i];
+                    if (!visited_.emplace(next.k).second)
+                        continue;
+                    next.config.xyz.resize(n);
+                    for (std::size_t i = 0; i < n; ++i)
+                        next.config.xyz[i] = lattice_.point(problem_.start.xyz[i], next.k[i]);
+                    field_.evaluate(nodes_[current].config.shape.data(), next.config);
+                    ++evaluations_;
+                    if (!next.config.valid)
+                        continue;
+                    const Candidate &from = nodes_[current].config;
+                    next.length =
+                        nodes_[current].length + endpointDistanceSum(from.xyz.data(), next.config.xyz.data(), n);
+                    const bool goal = field_.goalDistance(next.config.xyz) <= problem_.tolerance;
+                    push(std::move(next));
+                    // A goal configuration ends the search as soon as its motion is valid.
+                    if (goal && (accept(nodes_.size() - 1), reached_))
+                        return;
+                }
+            }
+
+            const PotentialField &field_;
+            const EndpointLattice &lattice_;
+            const PotentialProblem &problem_;
+            SearchOptions options_;
+            std::vector<LatticePoint> moves_;
+            std::vector<Node> nodes_;
+            std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open_;
+            std::unordered_set<LatticeKey, LatticeKey::Hash> visited_;
+            std::size_t best_{0}, expansions_{0}, evaluations_{0};
+            double bestDistance_{0.0};
+            bool reached_{false};
+        };
     } // namespace
 
     BestFirstPotential::BestFirstPotential(const ompl::base::SpaceInformationPtr &si, PlanningContextPtr context)
@@ -55,11 +198,21 @@ namespace crplan
                            []
                            {
                                PotentialPlannerSettings defaults;
-                               defaults.neighbourhood = "axis";
+                               defaults.step = 6.0;
+                               defaults.potential.attractive = AttractiveVariant::Eq50;
                                defaults.maxIterations = 200000;
                                return defaults;
                            }())
     {
+        params().declareParam<double>(
+            "heuristic_weight",
+            [this](double w)
+            {
+                if (!(w > 0.0) || !std::isfinite(w))
+                    throw InputError("heuristic_weight must be a finite number > 0");
+                heuristicWeight_ = w;
+            },
+            [this] { return heuristicWeight_; });
         addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_); });
         addPlannerProgressProperty("evaluations INTEGER", [this] { return std::to_string(evaluations_); });
     }
@@ -78,88 +231,19 @@ namespace crplan
         const auto obstacle = obstacleTermFor(*context_, settings_);
         const PotentialField field(context_->scene().robot, problem.goal, *obstacle, settings_.potential,
                                    context_->options().body.samplesPerSection);
-        const EndpointLattice lattice = latticeFor(*context_, settings_, Neighbourhood::Axis);
-        const std::size_t n = problem.goal.size();
-        const Points &origin = problem.start.xyz;
-
-        std::vector<Node> nodes;
-        nodes.push_back({problem.start, std::vector<Eigen::Vector3i>(n, Eigen::Vector3i::Zero()), -1});
-        field.evaluate(problem.start.shape.data(), nodes[0].config);
-
-        // Freeze eq. 58-60's rescaling on the start's neighbourhood.
-        std::vector<Candidate> neighbourhood;
-        evaluateNeighbourhood(field, lattice, origin, nodes[0].k, problem.start.shape, settings_.threads,
-                              neighbourhood);
-        const Rescale attractive = rescaleOf(neighbourhood, &Candidate::attractive);
-        const Rescale limit = rescaleOf(neighbourhood, &Candidate::limit);
-        const Rescale obstacleTerm = rescaleOf(neighbourhood, &Candidate::obstacle);
-        const auto &w = settings_.potential.weights;
-        const auto priority = [&](const Candidate &c)
-        { return w.alpha * attractive(c.attractive) + w.beta * limit(c.limit) + w.lambda * obstacleTerm(c.obstacle); };
-
-        using Entry = std::pair<double, std::size_t>;
-        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-        std::map<LatticeKey, std::size_t> visited{{keyOf(nodes[0].k), 0}};
-        open.push({priority(nodes[0].config), 0});
-        std::size_t best = 0, reached = std::numeric_limits<std::size_t>::max();
-        double bestDistance = field.goalDistance(nodes[0].config.xyz);
-        Candidate candidate;
-        candidate.xyz.resize(n);
-        const MotionCheck motionValid = motionCheck();
-        while (!open.empty() && !ptc && expansions_ < settings_.maxIterations)
-        {
-            const std::size_t current = open.top().second;
-            open.pop();
-            if (field.goalDistance(nodes[current].config.xyz) <= problem.tolerance)
-            {
-                reached = current;
-                break;
-            }
-            ++expansions_;
-            for (std::size_t c = 0; c < lattice.size(); ++c)
-            {
-                if (c == lattice.currentIndex())
-                    continue;
-                std::vector<Eigen::Vector3i> k = nodes[current].k;
-                for (std::size_t i = 0; i < n; ++i)
-                    k[i] += lattice.offset(c, i);
-                LatticeKey key = keyOf(k);
-                if (!visited.emplace(key, nodes.size()).second)
-                    continue;
-                for (std::size_t i = 0; i < n; ++i)
-                    candidate.xyz[i] = lattice.point(origin[i], k[i]);
-                field.evaluate(nodes[current].config.shape.data(), candidate);
-                ++evaluations_;
-                if (!candidate.valid)
-                    continue;
-                if (motionValid && !motionValid(nodes[current].config, candidate))
-                {
-                    visited.erase(key); // it may still be reached from elsewhere
-                    continue;
-                }
-                nodes.push_back({candidate, std::move(k), long(current)});
-                const double distance = field.goalDistance(candidate.xyz);
-                if (distance < bestDistance)
-                {
-                    bestDistance = distance;
-                    best = nodes.size() - 1;
-                }
-                open.push({priority(candidate), nodes.size() - 1});
-            }
-        }
-
-        const bool exact = reached != std::numeric_limits<std::size_t>::max();
-        const std::size_t last = exact ? reached : best;
-        std::vector<std::size_t> chain;
-        for (long i = long(last); i >= 0; i = nodes[std::size_t(i)].parent)
-            chain.push_back(std::size_t(i));
-        std::reverse(chain.begin(), chain.end());
-
-        std::vector<const Candidate *> configurations;
-        for (std::size_t j = 1; j < chain.size(); ++j)
-            configurations.push_back(&nodes[chain[j]].config);
+        const bool planar = context_->scene().motion == Motion::PlanarYZ;
+        // auto: 9^n in-plane moves for planar scenes, 6n axis moves for spatial ones (27^n would
+        // cost ~60 ms per expansion).
+        const EndpointLattice lattice =
+            latticeFor(*context_, settings_, planar ? Neighbourhood::PlanarYZ : Neighbourhood::Axis);
+        LatticeSearch search(field, lattice, problem,
+                             {settings_.potential.weights, heuristicWeight_, settings_.maxIterations, motionCheck(),
+                              planar});
+        search.run(ptc);
+        expansions_ = search.expansions();
+        evaluations_ = search.evaluations();
         OMPL_INFORM("%s: %zu expansions, %zu evaluations, %s", getName().c_str(), expansions_, evaluations_,
-                    exact ? "goal reached" : "goal not reached");
-        return report(configurations, field, problem);
+                    search.reached() ? "goal reached" : "goal not reached");
+        return report(search.path(), field, problem);
     }
 } // namespace crplan

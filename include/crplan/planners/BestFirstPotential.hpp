@@ -6,10 +6,13 @@
 
 namespace crplan
 {
-    /// Priority: eq. 48's weighted sum with each term rescaled by the min/max of eq. 58-60 taken once
-    /// over the start's neighbourhood and then frozen, so priorities stay comparable across the
-    /// whole search (per-neighbourhood normalisation would not be). Default lattice: axis (6n
-    /// neighbours per expansion).
+    /// Weighted A* on the lattice. Priority f = g + w·U: U is eq. 48's total potential in raw units
+    /// (α·U_attr + β·U_limit + λ·U_obs, attractive eq. 50 by default, so U is in cm), g the path's
+    /// length so far, Σ_i ‖Δp_i‖ over its lattice moves (the eq. 50 metric), w = `heuristic_weight`.
+    /// With β = λ = 0, U is a consistent lower bound on the remaining length; g is what lets the
+    /// search back out of a basin of U (a pure U priority must flood the whole basin first). Equal
+    /// priorities go to the lower potential, then to the configuration found first. Motions are
+    /// checked lazily, when a configuration is expanded (or accepted as the goal).
     class BestFirstPotential : public PotentialPlanner
     {
     public:
@@ -22,6 +25,7 @@ namespace crplan
         std::size_t evaluations() const { return evaluations_; }
 
     private:
+        double heuristicWeight_{16.0};
         std::size_t expansions_{0}, evaluations_{0};
     };
 } // namespace crplan
