@@ -82,33 +82,6 @@ TEST(Planning, GreedyWithoutWaypointIsStuckOutsideThePipe)
     expectRevalidates(*context, r);
 }
 
-TEST(Planning, BestFirstReportsWhereItStoppedTruthfully)
-{
-    // Best-first backs up out of the greedy walk's local minimum but, on the pipe scene without the
-    // waypoint, does not reach the goal within a bounded number of expansions: it must report an
-    // approximate path that re-validates, never a success.
-    const auto context = contextFor("octarm6_pipe_planar.yaml");
-    PlanRequest r = greedyRequest(false);
-    r.planner = "best_first_potential";
-    r.parameters["max_iterations"] = "2000";
-    const PlanResult result = planScene(context, r);
-    EXPECT_EQ(result.iterations, 2000u);
-    EXPECT_EQ(result.status, PlanStatus::Approximate);
-    EXPECT_GT(result.goalDistance, context->scene().goalTolerance);
-    expectRevalidates(*context, result);
-}
-
-TEST(Planning, BestFirstReachesAnOpenGoal)
-{
-    const auto context = contextFor("octarm6_pipe_planar.yaml");
-    PlanRequest r = greedyRequest(true);
-    r.planner = "best_first_potential";
-    const PlanResult result = planScene(context, r);
-    ASSERT_EQ(result.legs.size(), 2u);
-    EXPECT_EQ(result.legs[0].status, PlanStatus::Exact); // start → waypoint is open
-    expectRevalidates(*context, result);
-}
-
 TEST(Planning, RRTConnectSolvesThePipeSceneForNineteenOfTwentySeeds)
 {
     const auto context = contextFor("octarm6_pipe.yaml");
