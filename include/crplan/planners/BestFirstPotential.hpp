@@ -8,11 +8,19 @@ namespace crplan
 {
     /// Weighted A* on the lattice. Priority f = g + w·U: U is eq. 48's total potential in raw units
     /// (α·U_attr + β·U_limit + λ·U_obs, attractive eq. 50 by default, so U is in cm), g the path's
-    /// length so far, Σ_i ‖Δp_i‖ over its lattice moves (the eq. 50 metric), w = `heuristic_weight`.
-    /// With β = λ = 0, U is a consistent lower bound on the remaining length; g is what lets the
-    /// search back out of a basin of U (a pure U priority must flood the whole basin first). Equal
-    /// priorities go to the lower potential, then to the configuration found first. Motions are
-    /// checked lazily, when a configuration is expanded (or accepted as the goal).
+    /// length so far, Σ_i ‖Δp_i‖ over its lattice moves (the eq. 50 metric), w = `heuristic_weight`
+    /// (default 16). With β = λ = 0, U is a consistent lower bound on the remaining length.
+    /// Equal priorities go to the lower potential, then to the configuration found first. Motions
+    /// are checked lazily, when a configuration is expanded (or accepted as the goal).
+    ///
+    /// Why not U alone (SPEC §7 pipe without waypoint): the way under the pipe first raises U above
+    /// its start value (the middle end-point has to swing to +y), so a U-ordered search must flood
+    /// every configuration below that saddle — nearly all of the 6-D/9-D reachable lattice — before
+    /// it backs out; at δ = 1 that is far beyond 200,000 expansions. What makes it affordable: a
+    /// coarser lattice (default δ = 6 cm), the 9^n in-plane neighbourhood in planar scenes (its
+    /// diagonal moves pass under the pipe where axis moves at δ ≥ 5 do not). g does not cut the
+    /// expansions much; it keeps the path short (spatial: 71 states at w = 16, 121 for w → ∞).
+    /// Measured figures: benchmarks/README.md.
     class BestFirstPotential : public PotentialPlanner
     {
     public:
