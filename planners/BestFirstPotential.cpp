@@ -42,8 +42,13 @@ namespace crplan
             LatticePoint k;
             Candidate config;
             std::size_t parent;
-            double length;      ///< g: Σ over the moves from the start of Σ_i ‖Δp_i‖ (cm)
-            bool motionChecked; ///< the motion from the parent is known to be valid
+            double length; ///< g: Σ over the moves from the start of Σ_i ‖Δp_i‖ (cm)
+            enum class MoveState
+            {
+                Unchecked,
+                Valid,
+                Invalid
+            } move; ///< of the move from the parent
         };
 
         struct OpenEntry
@@ -76,12 +81,12 @@ namespace crplan
                 , options_(std::move(options))
                 , moves_(movesOf(lattice, problem.goal.size(), options_.planar))
             {
-                Node start{LatticePoint(problem.goal.size(), Eigen::Vector3i::Zero()), problem.start, 0, 0.0, true};
+                Node start{LatticePoint(problem.goal.size(), Eigen::Vector3i::Zero()), problem.start, 0, 0.0,
+                           Node::MoveState::Valid};
                 field_.evaluate(problem.start.shape.data(), start.config);
                 visited_.emplace(start.k);
                 bestDistance_ = field_.goalDistance(start.config.xyz);
-                if (bestDistance_ <= problem_.tolerance)
-                    reached_ = true;
+                reached_ = bestDistance_ <= problem_.tolerance;
                 push(std::move(start));
             }
 
@@ -91,7 +96,7 @@ namespace crplan
                 {
                     const std::size_t current = open_.top().node;
                     open_.pop();
-                    if (accept(current))
+                    if (admit(current) && !reached_)
                         expand(current);
                 }
             }
@@ -126,28 +131,31 @@ namespace crplan
                 nodes_.push_back(std::move(node));
             }
 
-            /// Lazy motion check; a configuration reached by an invalid motion leaves the visited
-            /// set, as another parent may still reach it validly.
-            bool accept(std::size_t index)
+            /// Checks the move from the parent, once (lazily: most generated configurations are never
+            /// expanded), then records the configuration as the nearest to the goal or the goal
+            /// itself. A configuration reached by an invalid move leaves the visited set, as another
+            /// parent may still reach it validly.
+            bool admit(std::size_t index)
             {
                 Node &node = nodes_[index];
-                if (!node.motionChecked)
+                if (node.move == Node::MoveState::Unchecked)
                 {
-                    if (options_.motionValid && !options_.motionValid(nodes_[node.parent].config, node.config))
-                    {
+                    const bool valid =
+                        !options_.motionValid || options_.motionValid(nodes_[node.parent].config, node.config);
+                    node.move = valid ? Node::MoveState::Valid : Node::MoveState::Invalid;
+                    if (!valid)
                         visited_.erase(LatticeKey(node.k));
-                        return false;
-                    }
-                    node.motionChecked = true;
                 }
+                if (node.move == Node::MoveState::Invalid)
+                    return false;
                 const double distance = field_.goalDistance(node.config.xyz);
-                if (distance < bestDistance_ || index == 0)
+                if (distance < bestDistance_)
                 {
                     bestDistance_ = distance;
                     best_ = index;
                 }
                 reached_ = distance <= problem_.tolerance;
-                return !reached_;
+                return true;
             }
 
             void expand(std::size_t current)
@@ -156,7 +164,7 @@ namespace crplan
                 const std::size_t n = problem_.goal.size();
                 for (const LatticePoint &move : moves_)
                 {
-                    Node next{nodes_[current].k, {}, current, 0.0, false};
+                    Node next{nodes_[current].k, {}, current, 0.0, Node::MoveState::Unchecked};
                     for (std::size_t i = 0; i < n; ++i)
                         next.k[i] += move[i];
                     if (!visited_.emplace(next.k).second)
@@ -173,8 +181,8 @@ namespace crplan
                         nodes_[current].length + endpointDistanceSum(from.xyz.data(), next.config.xyz.data(), n);
                     const bool goal = field_.goalDistance(next.config.xyz) <= problem_.tolerance;
                     push(std::move(next));
-                    // A goal configuration ends the search as soon as its motion is valid.
-                    if (goal && (accept(nodes_.size() - 1), reached_))
+                    // A goal configuration ends the search as soon as its move is valid.
+                    if (goal && admit(nodes_.size() - 1) && reached_)
                         return;
                 }
             }
