@@ -100,7 +100,7 @@ namespace crplan
         {
             LegResult leg;
             leg.target = target.name;
-            const ompl::base::ProblemDefinitionPtr pdef = context->problem(result.path.back(), target.config->xyz);
+            const ompl::base::ProblemDefinitionPtr pdef = context->problem(result.path.back(), target.config->xyz, request.objective);
             planner->clear();
             planner->setProblemDefinition(pdef);
             if (!setUp)

@@ -4,7 +4,6 @@
 #include "crplan/ArmValidityChecker.hpp"
 #include "crplan/EndpointGoal.hpp"
 #include "crplan/SceneLoader.hpp"
-#include "crplan/ShapePathLength.hpp"
 
 #include <ompl/base/ScopedState.h>
 
@@ -25,14 +24,15 @@ namespace crplan
         si_->setup();
     }
 
-    ompl::base::ProblemDefinitionPtr PlanningContext::problem(const Shape &start, const Points &goal) const
+    ompl::base::ProblemDefinitionPtr PlanningContext::problem(const Shape &start, const Points &goal,
+                                                              PathObjective objective) const
     {
         auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si_);
         ompl::base::ScopedState<> s(si_);
         space_->fromShape(start, s.get());
         pdef->addStartState(s);
         pdef->setGoal(std::make_shared<EndpointGoal>(si_, goal, scene_.goalTolerance));
-        pdef->setOptimizationObjective(std::make_shared<ShapePathLength>(si_));
+        pdef->setOptimizationObjective(makeObjective(objective, si_));
         return pdef;
     }
 } // namespace crplan

@@ -25,6 +25,7 @@ namespace crplan
         double timePerLeg{5.0}; ///< seconds
         bool waypoints{true};   ///< plan through the scene's waypoints
         bool simplify{true};    ///< shortcut sampling planners' paths (deterministic: simplifyMax)
+        PathObjective objective{PathObjective::PathLength}; ///< what optimising planners minimise
     };
 
     struct LegResult

@@ -2,6 +2,7 @@
 // Everything a planner needs for one scene: the scene, its collision world, the ShapeStateSpace
 // and an OMPL SpaceInformation with the arm's validity checker and motion validator.
 #include "crplan/CollisionWorld.hpp"
+#include "crplan/PathObjectives.hpp"
 #include "crplan/Scene.hpp"
 #include "crplan/ShapeStateSpace.hpp"
 
@@ -32,8 +33,9 @@ namespace crplan
         const PlanningOptions &options() const { return options_; }
 
         /// A problem from the shape `start` to the end-points `goal` with the scene's tolerance
-        /// (an EndpointGoal).
-        ompl::base::ProblemDefinitionPtr problem(const Shape &start, const Points &goal) const;
+        /// (an EndpointGoal), optimising `objective`.
+        ompl::base::ProblemDefinitionPtr problem(const Shape &start, const Points &goal,
+                                                 PathObjective objective = PathObjective::PathLength) const;
 
     private:
         Scene scene_;

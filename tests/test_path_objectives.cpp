@@ -1,0 +1,163 @@
+// OMPL objectives for the path measures: motion costs against hand computations, path costs
+// against measurePath, names, and RRT* actually optimising the workspace path length.
+#include "SceneFiles.hpp"
+
+#include "crplan/JonesLimits.hpp"
+#include "crplan/PathMeasures.hpp"
+#include "crplan/PathObjectives.hpp"
+#include "crplan/Paths.hpp"
+#include "crplan/PlannerRegistry.hpp"
+#include "crplan/PlanningContext.hpp"
+#include "crplan/SceneLoader.hpp"
+
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <cmath>
+
+using namespace crplan;
+
+namespace
+{
+    PlanningContextPtr pipeContext()
+    {
+        static const PlanningContextPtr context =
+            std::make_shared<const PlanningContext>(loadScene(bundledFile("octarm6_pipe.yaml")));
+        return context;
+    }
+
+    /// Three limit-valid OctArm VI configurations, bent differently.
+    std::vector<Shape> handMadePath()
+    {
+        return {{{30, 0, 0}, {30, 0, 0}, {35, 0, 0}},
+                {{32, 0.02, 0.5}, {31, 0.01, -1.0}, {36, 0.015, 2.0}},
+                {{34, 0.03, 1.5}, {29, 0.02, -2.0}, {38, 0.0, 0.0}}};
+    }
+
+    ompl::geometric::PathGeometric asOmplPath(const PlanningContext &context, const std::vector<Shape> &shapes)
+    {
+        ompl::geometric::PathGeometric path(context.spaceInformation());
+        ompl::base::ScopedState<> state(context.spaceInformation());
+        for (const Shape &shape : shapes)
+        {
+            context.space()->fromShape(shape, state.get());
+            path.append(state.get());
+        }
+        return path;
+    }
+
+    /// ‖ΔQ^XYZ‖ from forward kinematics, written out (eq. 63).
+    double endpointChange(const Robot &robot, const Shape &a, const Shape &b)
+    {
+        const Points pa = forwardKinematics(robot, a), pb = forwardKinematics(robot, b);
+        double squared = 0.0;
+        for (std::size_t i = 0; i < pa.size(); ++i)
+            squared += (pa[i] - pb[i]).squaredNorm();
+        return std::sqrt(squared);
+    }
+
+    /// Σ_j |Δl_j| from the Jones actuator lengths (eq. 51-53).
+    double actuatorChange(const Robot &robot, const Shape &a, const Shape &b)
+    {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < robot.size(); ++i)
+        {
+            const JonesLimits limits(robot.section(i));
+            const auto la = limits.actuatorLengths(a[i]), lb = limits.actuatorLengths(b[i]);
+            for (int j = 0; j < 3; ++j)
+                sum += std::abs(la[j] - lb[j]);
+        }
+        return sum;
+    }
+
+    double motionCost(PathObjective objective, const PlanningContext &context, const Shape &a, const Shape &b)
+    {
+        const auto obj = makeObjective(objective, context.spaceInformation());
+        ompl::base::ScopedState<> sa(context.spaceInformation()), sb(context.spaceInformation());
+        context.space()->fromShape(a, sa.get());
+        context.space()->fromShape(b, sb.get());
+        return obj->motionCost(sa.get(), sb.get()).value();
+    }
+} // namespace
+
+TEST(PathObjectives, MotionCostsAreTheHandComputedSteps)
+{
+    const auto context = pipeContext();
+    const Robot &robot = context->scene().robot;
+    const auto path = handMadePath();
+    for (std::size_t i = 1; i < path.size(); ++i)
+    {
+        const double workspace = endpointChange(robot, path[i - 1], path[i]);
+        const double actuators = actuatorChange(robot, path[i - 1], path[i]);
+        ASSERT_GT(workspace, 1.0);
+        ASSERT_GT(actuators, 1.0);
+        EXPECT_NEAR(motionCost(PathObjective::WorkspaceLength, *context, path[i - 1], path[i]), workspace, 1e-9);
+        EXPECT_NEAR(motionCost(PathObjective::ActuatorChange, *context, path[i - 1], path[i]), actuators, 1e-9);
+    }
+}
+
+TEST(PathObjectives, PathCostsEqualTheMeasures)
+{
+    const auto context = pipeContext();
+    const auto shapes = handMadePath();
+    auto path = asOmplPath(*context, shapes);
+    const auto obstacle = makeClearancePotential(context->world(), ObstacleVariant::Obs1);
+    const PathMeasures m = measurePath(context->scene().robot, shapes, *obstacle);
+    const auto &si = context->spaceInformation();
+    EXPECT_NEAR(path.cost(makeObjective(PathObjective::WorkspaceLength, si)).value(), m.eta1, 1e-9 * m.eta1);
+    EXPECT_NEAR(path.cost(makeObjective(PathObjective::ActuatorChange, si)).value(), m.eta4, 1e-9 * m.eta4);
+    EXPECT_NEAR(path.cost(makeObjective(PathObjective::PathLength, si)).value(), path.length(), 1e-9);
+
+    // Clearance: the least body clearance over the path's motions (OMPL's minimax costs count each
+    // motion's end and intermediate states, so the start does not count), never above any of theirs.
+    const double pathClearance = path.cost(makeObjective(PathObjective::Clearance, si)).value();
+    for (std::size_t i = 1; i < path.getStateCount(); ++i)
+        EXPECT_LE(pathClearance, si->getStateValidityChecker()->clearance(path.getState(i)) + 1e-9);
+    EXPECT_GT(pathClearance, 0.0);
+}
+
+TEST(PathObjectives, NamesRoundTripAndUnknownNamesAreRejected)
+{
+    for (PathObjective objective : allPathObjectives())
+        EXPECT_EQ(parsePathObjective(toString(objective)), objective);
+    test::expectInputError([] { parsePathObjective("shortest"); }, {"'shortest'", "workspace_length", "clearance"});
+}
+
+TEST(PathObjectives, ProblemsCarryTheRequestedObjective)
+{
+    const auto context = pipeContext();
+    const Scene &scene = context->scene();
+    const auto pdef = context->problem(scene.start.shape, scene.goal.xyz, PathObjective::ActuatorChange);
+    const auto path = asOmplPath(*context, handMadePath());
+    EXPECT_NEAR(path.cost(pdef->getOptimizationObjective()).value(),
+                path.cost(makeObjective(PathObjective::ActuatorChange, context->spaceInformation())).value(), 1e-12);
+}
+
+// RRT* minimising η1 must end with a path no longer in η1 than RRTConnect's unsimplified one: a raw
+// RRTConnect path zig-zags through configuration space, and RRT*'s rewiring only ever shortens its
+// best path. Both solve the leg start → waypoints[0] easily.
+TEST(PathObjectives, RrtStarOnWorkspaceLengthBeatsRawRrtConnect)
+{
+    const auto context = pipeContext();
+    const Scene &scene = context->scene();
+    const auto obstacle = makeClearancePotential(context->world(), ObstacleVariant::Obs1);
+    const auto eta1Of = [&](const std::string &name, double seconds)
+    {
+        const auto pdef =
+            context->problem(scene.start.shape, scene.waypoints.at(0).xyz, PathObjective::WorkspaceLength);
+        const auto planner = makePlanner(name, context);
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+        EXPECT_TRUE(planner->solve(seconds)) << name;
+        EXPECT_TRUE(pdef->hasExactSolution()) << name;
+        const auto &path = static_cast<const ompl::geometric::PathGeometric &>(*pdef->getSolutionPath());
+        std::vector<Shape> shapes;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            shapes.push_back(context->space()->toShape(path.getState(i)));
+        return measurePath(scene.robot, shapes, *obstacle).eta1;
+    };
+    const double connect = eta1Of("RRTConnect", 1.0);
+    const double star = eta1Of("RRTstar", 0.5);
+    EXPECT_LE(star, connect);
+}
