@@ -10,8 +10,6 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -26,6 +24,7 @@ namespace crplan::cli
             std::vector<std::string> set;
             double time{5.0};
             long seed{-1};
+            std::string objective{"path_length"};
             bool noWaypoints{false};
             bool noSimplify{false};
             std::string out;
@@ -64,19 +63,6 @@ namespace crplan::cli
                 states.push_back({{"skp", rows(skp)}, {"xyz", rows(forwardKinematics(robot, shape))}});
             }
             return {{"states", states}};
-        }
-
-        /// Writes through a temporary file and a rename, so a failure never leaves half a file.
-        void writeAtomically(const std::string &path, const std::string &text)
-        {
-            const std::string temporary = path + ".partial";
-            {
-                std::ofstream out(temporary, std::ios::trunc);
-                out << text;
-                if (!out.flush())
-                    throw InputError("--out " + path + ": cannot write");
-            }
-            std::filesystem::rename(temporary, path);
         }
 
         nlohmann::ordered_json summaryJson(const PlanResult &r, long seed)
@@ -135,6 +121,7 @@ namespace crplan::cli
             request.timePerLeg = o.time;
             request.waypoints = !o.noWaypoints;
             request.simplify = !o.noSimplify;
+            request.objective = parsePathObjective(o.objective);
             const PlanResult result = planScene(context, request);
             if (!o.out.empty() && result.path.size() > 1)
                 writeAtomically(o.out, pathJson(context->scene().robot, result.path).dump(1) + "\n");
@@ -176,6 +163,9 @@ namespace crplan::cli
         plan->add_option("--set", o->set, "planner parameter key=value (repeatable)");
         plan->add_option("--time", o->time, "time limit per leg, seconds (default 5)");
         plan->add_option("--seed", o->seed, "random seed (same seed, same path)")->check(CLI::Range(0L, 4294967295L));
+        plan->add_option("--objective", o->objective,
+                         "what optimising planners minimise: path_length (default), workspace_length, "
+                         "actuator_change, clearance");
         plan->add_flag("--no-waypoints", o->noWaypoints, "plan straight from start to goal");
         plan->add_flag("--no-simplify", o->noSimplify, "keep sampling planners' raw paths");
         plan->add_option("--out", o->out, "write the path as JSON");
