@@ -23,23 +23,13 @@ namespace crplan
         /// thesis' own on-axis threshold (SPEC §3), loose enough for φ typed as 1.5707963.
         constexpr double planarTolerance = 1e-4;
 
-        /// Resolves a file key against the scene's directory; fails unless the file exists.
-        std::string resolveFile(const yaml::Field &field, const fs::path &directory)
-        {
-            const fs::path given = field.toString();
-            const fs::path path = given.is_absolute() ? given : directory / given;
-            if (!fs::is_regular_file(path))
-                field.fail("no such file '" + path.string() + "'");
-            return fs::absolute(path).lexically_normal().string();
-        }
-
         Robot readRobot(const yaml::Field &field, const fs::path &directory)
         {
             if (field.node.IsMap())
                 return parseRobot(field);
             if (!field.node.IsScalar())
                 field.fail("expected a robot file path or an inline robot mapping");
-            return loadRobot(resolveFile(field, directory));
+            return loadRobot(field.toExistingFile(directory));
         }
 
         Eigen::Vector3d readRpy(const yaml::Field &parent)
@@ -103,7 +93,7 @@ namespace crplan
             o.pose = readPlacement(field).transform();
             o.scale = field.has("scale") ? field.child("scale").toPositive() : 1.0;
             const yaml::Field file = field.child("file");
-            o.file = resolveFile(file, directory);
+            o.file = file.toExistingFile(directory);
             try
             {
                 if (o.type == Obstacle::Type::Mesh)

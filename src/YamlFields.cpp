@@ -3,6 +3,7 @@
 #include "crplan/Error.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace crplan::yaml
@@ -182,6 +183,15 @@ namespace crplan::yaml
         for (std::size_t i = 0; i < n; ++i)
             out.push_back(item(i).toVector3());
         return out;
+    }
+
+    std::string Field::toExistingFile(const std::string &directory) const
+    {
+        const std::filesystem::path given = toString();
+        const std::filesystem::path path = given.is_absolute() ? given : std::filesystem::path(directory) / given;
+        if (!std::filesystem::is_regular_file(path))
+            fail("no such file '" + path.string() + "'");
+        return std::filesystem::absolute(path).lexically_normal().string();
     }
 
     Field loadFile(const std::string &path)

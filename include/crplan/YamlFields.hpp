@@ -40,6 +40,9 @@ namespace crplan::yaml
         std::string toString() const;
         Eigen::Vector3d toVector3() const;  ///< sequence of 3 finite numbers
         std::vector<Eigen::Vector3d> toVector3List() const;
+        /// A file name, resolved against `directory` when relative; fails unless the file exists.
+        /// Returns the absolute, normalised path.
+        std::string toExistingFile(const std::string &directory) const;
     };
 
     /// Parses a file; throws InputError for unreadable files or YAML syntax errors.
