@@ -1,0 +1,55 @@
+#pragma once
+// Counting the state validity checks a planner makes while it solves: a checker that forwards to
+// another and counts, and a planner that forwards to another and keeps the count of its last
+// solve(). ompl::tools::Benchmark checks each solution itself after solve(), on the same thread,
+// so the count has to be taken at the end of solve() to exclude those checks.
+#include <ompl/base/Planner.h>
+#include <ompl/base/StateValidityChecker.h>
+
+#include <atomic>
+#include <memory>
+
+namespace crplan
+{
+    class CountingValidityChecker : public ompl::base::StateValidityChecker
+    {
+    public:
+        CountingValidityChecker(const ompl::base::SpaceInformationPtr &si, ompl::base::StateValidityCheckerPtr inner);
+
+        bool isValid(const ompl::base::State *state) const override;
+        bool isValid(const ompl::base::State *state, double &dist) const override;
+        double clearance(const ompl::base::State *state) const override;
+
+        /// The validity checks since the last reset (clearance queries are not counted).
+        std::size_t count() const { return count_.load(std::memory_order_relaxed); }
+        void reset() { count_.store(0, std::memory_order_relaxed); }
+
+    private:
+        ompl::base::StateValidityCheckerPtr inner_;
+        mutable std::atomic<std::size_t> count_{0};
+    };
+
+    /// Behaves as `inner` (same space information, specs, parameters and progress properties)
+    /// under the name `name`.
+    class CheckCountingPlanner : public ompl::base::Planner
+    {
+    public:
+        CheckCountingPlanner(ompl::base::PlannerPtr inner, std::shared_ptr<CountingValidityChecker> counter,
+                             const std::string &name);
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef) override;
+        void setup() override;
+        void clear() override;
+        void checkValidity() override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /// Validity checks made during the last solve().
+        std::size_t checksInLastSolve() const { return checks_; }
+
+    private:
+        ompl::base::PlannerPtr inner_;
+        std::shared_ptr<CountingValidityChecker> counter_;
+        std::size_t checks_{0};
+    };
+} // namespace crplan

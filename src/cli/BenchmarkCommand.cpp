@@ -1,0 +1,151 @@
+// `crplan benchmark CONFIG.yaml --out DIR [--shard K/N]`: an OMPL benchmark of a scene's planners,
+// written as OMPL's log, and (with ompl_benchmark_statistics installed) a Planner Arena database.
+#include "CliSupport.hpp"
+#include "Commands.hpp"
+#include "Subprocess.hpp"
+
+#include "crplan/BenchmarkRun.hpp"
+#include "crplan/Error.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <tuple>
+
+namespace crplan::cli
+{
+    namespace
+    {
+        namespace fs = std::filesystem;
+
+        struct BenchmarkOptions
+        {
+            std::string config;
+            std::string out;
+            std::string shard{"1/1"};
+        };
+
+        constexpr const char *statisticsTool = "ompl_benchmark_statistics";
+
+        void reportRun(const RunReport &r)
+        {
+            std::cerr << "[" << r.done << "/" << r.total << "] " << r.planner << " run " << r.run << ": "
+                      << (r.solved ? "solved" : "not solved") << " in " << r.time << " s\n";
+        }
+
+        std::string readWhole(const std::string &path)
+        {
+            std::ifstream in(path);
+            std::ostringstream text;
+            text << in.rdbuf();
+            return text.str();
+        }
+
+        /// Runs the tool on `argv`; returns its exit status and output.
+        std::pair<int, std::string> runTool(const std::vector<std::string> &argv, const fs::path &messages)
+        {
+            const int status = runProgram(argv, messages.string());
+            std::string output = readWhole(messages.string());
+            fs::remove(messages);
+            return {status, std::move(output)};
+        }
+
+        /// Builds DIR/<stem>.db from the log, and DIR/<stem>.pdf (the tool's plots) when the tool can
+        /// plot (it offers --plot only with matplotlib), through temporary names; returns what it wrote.
+        std::vector<std::string> writeDatabase(const std::string &tool, const fs::path &dir, const std::string &stem)
+        {
+            const fs::path partial = dir / (stem + ".partial.db"), messages = dir / (stem + ".partial.txt");
+            const fs::path db = dir / (stem + ".db"), pdf = dir / (stem + ".pdf");
+            const std::vector<std::string> argv{tool, "-d", partial.string(), (dir / (stem + ".log")).string()};
+            std::vector<std::string> withPlots = argv;
+            withPlots.push_back("--plot");
+            auto [status, output] = runTool(withPlots, messages);
+            const bool plotted = status == 0;
+            if (!plotted && output.find("unrecognized arguments: --plot") != std::string::npos)
+            {
+                std::cerr << "crplan: " << statisticsTool << " cannot plot (python3-matplotlib missing): no "
+                          << pdf.filename().string() << "\n";
+                std::tie(status, output) = runTool(argv, messages);
+            }
+            if (status != 0)
+            {
+                fs::remove(partial);
+                throw std::runtime_error(std::string(statisticsTool) + " failed (exit status " + std::to_string(status) +
+                                 "):\n" + output);
+            }
+            fs::rename(partial, db);
+            if (!plotted)
+                return {db.string()};
+            fs::rename(fs::path(partial).replace_extension(".pdf"), pdf);
+            return {db.string(), pdf.string()};
+        }
+
+        double median(std::vector<double> values)
+        {
+            std::sort(values.begin(), values.end());
+            const std::size_t n = values.size();
+            return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+        }
+
+        /// Per planner: solved runs and the median time of the solved ones.
+        std::string summaryText(const ompl::tools::Benchmark::CompleteExperiment &experiment)
+        {
+            std::ostringstream out;
+            for (const auto &planner : experiment.planners)
+            {
+                std::vector<double> times;
+                for (const auto &run : planner.runs)
+                    if (run.at("solved BOOLEAN") == "1")
+                        times.push_back(std::stod(run.at("time REAL")));
+                out << planner.name << ": " << times.size() << "/" << planner.runs.size() << " solved";
+                if (!times.empty())
+                    out << ", median time " << median(times) << " s";
+                out << "\n";
+            }
+            return out.str();
+        }
+
+        void runBenchmarkCommand(const BenchmarkOptions &o)
+        {
+            const Shard shard = parseShard(o.shard);
+            const BenchmarkConfig config = loadBenchmarkConfig(o.config);
+            const fs::path dir = o.out;
+            std::error_code error;
+            fs::create_directories(dir, error);
+            if (!fs::is_directory(dir))
+                throw InputError("--out " + o.out + ": cannot create the directory");
+
+            const std::string stem = outputStem(config, shard);
+            const BenchmarkResult result = runBenchmark(config, shard, reportRun);
+            std::vector<std::string> written{(dir / (stem + ".log")).string()};
+            writeAtomically(written.back(), result.log);
+            if (const std::string tool = findOnPath(statisticsTool); !tool.empty())
+            {
+                const auto more = writeDatabase(tool, dir, stem);
+                written.insert(written.end(), more.begin(), more.end());
+            }
+            else
+                std::cerr << "crplan: " << statisticsTool << " is not on PATH (Debian package ompl-demos): no "
+                          << stem << ".db\n";
+
+            std::ostringstream text;
+            text << summaryText(result.experiment);
+            for (const std::string &file : written)
+                text << "wrote " << file << "\n";
+            emit(false, {}, text.str());
+        }
+    } // namespace
+
+    void addBenchmarkCommand(CLI::App &app)
+    {
+        auto o = std::make_shared<BenchmarkOptions>();
+        CLI::App *cmd = app.add_subcommand("benchmark", "OMPL benchmark of planners on a scene (Planner Arena)");
+        cmd->add_option("config", o->config, "benchmark YAML (see benchmarks/README.md)")->required();
+        cmd->add_option("--out", o->out, "output directory")->required();
+        cmd->add_option("--shard", o->shard, "run only the K-th of N slices of the runs: K/N");
+        cmd->callback([o] { runBenchmarkCommand(*o); });
+    }
+} // namespace crplan::cli
