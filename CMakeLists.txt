@@ -55,7 +55,7 @@ target_include_directories(crplan PUBLIC
   ${OMPL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(crplan
   PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${OCTOMAP_LIBRARIES} yaml-cpp Threads::Threads
-  PRIVATE assimp::assimp)
+  PRIVATE assimp::assimp PkgConfig::CAIRO)
 target_compile_definitions(crplan PUBLIC CRPLAN_OMPL_VERSION="${OMPL_VERSION}")
 target_compile_definitions(crplan PRIVATE
   CRPLAN_SOURCE_ENVIRONMENTS="${CMAKE_CURRENT_SOURCE_DIR}/environments"

@@ -1,0 +1,145 @@
+// Result pictures (Charts.hpp): file formats and sizes, markers where the projection puts them,
+// bad input rejected with nothing written.
+#include "PngImage.hpp"
+#include "TempDir.hpp"
+
+#include "crplan/Charts.hpp"
+#include "crplan/Error.hpp"
+#include "crplan/WeightOctantLayout.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using crplan::test::PngImage;
+
+namespace
+{
+    std::string head(const std::string &path, std::size_t bytes)
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::string text(bytes, '\0');
+        in.read(text.data(), std::streamsize(bytes));
+        text.resize(std::size_t(in.gcount()));
+        return text;
+    }
+
+    std::string whole(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    /// A small sweep: a grid of weight vectors, valid when λ is the largest component.
+    std::vector<crplan::WeightOutcome> sweep()
+    {
+        std::vector<crplan::WeightOutcome> out;
+        for (int i = 0; i <= 6; ++i)
+            for (int j = 0; j <= 6 - i; ++j)
+            {
+                const double a = i, b = j, l = 6 - i - j;
+                out.push_back({a, b, l, l >= std::max(a, b)});
+            }
+        return out;
+    }
+
+    std::vector<crplan::PlannerOutcome> comparison()
+    {
+        return {{"greedy_potential", 10, 7, {0.1, 0.2, 0.15, 0.3, 0.12, 0.2, 0.22}, {{"eta1", {80, 90, 85}}, {"eta4", {40, 41}}}},
+                {"RRTConnect", 10, 10, std::vector<double>(10, 0.05), {{"eta1", {120, 140}}}},
+                {"PRM", 4, 0, {}, {}}};
+    }
+
+    const std::string pngSignature("\x89PNG\r\n\x1a\n", 8);
+} // namespace
+
+TEST(Charts, WeightOctantWritesEachFormatAtItsSize)
+{
+    crplan::test::TempDir dir;
+    const auto png = dir.file("w.png"), svg = dir.file("w.svg"), pdf = dir.file("w.pdf");
+    for (const auto &path : {png, svg, pdf})
+        crplan::drawWeightOctant(sweep(), "weights", path);
+    EXPECT_EQ(head(png, 8), pngSignature);
+    const PngImage image(png);
+    EXPECT_EQ(image.width(), crplan::weightOctantWidth);
+    EXPECT_EQ(image.height(), crplan::weightOctantHeight);
+    const std::string svgText = whole(svg);
+    EXPECT_NE(svgText.find("<svg"), std::string::npos);
+    EXPECT_NE(svgText.find("width=\"" + std::to_string(crplan::weightOctantWidth) + "pt\""), std::string::npos);
+    EXPECT_EQ(head(pdf, 5), "%PDF-");
+    EXPECT_NE(whole(pdf).find("/MediaBox [ 0 0 " + std::to_string(crplan::weightOctantWidth) + " " +
+                              std::to_string(crplan::weightOctantHeight) + " ]"),
+              std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(png + ".partial"));
+}
+
+TEST(Charts, ValidMarkerSitsWhereTheProjectionPutsItsWeight)
+{
+    crplan::test::TempDir dir;
+    const auto png = dir.file("w.png");
+    // The thesis reference vector (cos π/16, 0, sin π/16), valid; an invalid one far from it.
+    const double a = std::cos(M_PI / 16), l = std::sin(M_PI / 16);
+    // The invalid one lies between grid lines (azimuth 37.5°, polar angle 52.5°).
+    const double phi = 37.5 * M_PI / 180, theta = 52.5 * M_PI / 180;
+    const Eigen::Vector3d off(std::cos(phi) * std::sin(theta), std::sin(phi) * std::sin(theta), std::cos(theta));
+    crplan::drawWeightOctant({{a, 0.0, l, true}, {off.x(), off.y(), off.z(), false}}, "two weights", png);
+    const PngImage image(png);
+    const crplan::OctantProjection view(image.width(), image.height());
+    const auto c = crplan::validWeightColour;
+    const Eigen::Vector2d valid = view.toPixel(Eigen::Vector3d(a, 0.0, l));
+    EXPECT_TRUE(crplan::test::near(image.at(valid.x(), valid.y()), c.r, c.g, c.b));
+    // The invalid marker is a ring: its centre stays background, its rim has the invalid colour.
+    const Eigen::Vector2d invalid = view.toPixel(off);
+    EXPECT_TRUE(crplan::test::near(image.at(invalid.x(), invalid.y()), 1, 1, 1));
+    const auto r = crplan::invalidWeightColour;
+    EXPECT_TRUE(crplan::test::near(image.at(invalid.x() + 5.0, invalid.y()), r.r, r.g, r.b, 40));
+    // A weight given unnormalised lands at the same place as its unit vector.
+    const Eigen::Vector2d scaled = view.toPixel(Eigen::Vector3d(3 * a, 0.0, 3 * l).normalized());
+    EXPECT_LT((scaled - valid).norm(), 1e-9);
+}
+
+TEST(Charts, PlannerComparisonWritesEachFormatAtItsSize)
+{
+    crplan::test::TempDir dir;
+    const auto png = dir.file("c.png"), svg = dir.file("c.svg"), pdf = dir.file("c.pdf");
+    for (const auto &path : {png, svg, pdf})
+        crplan::drawPlannerComparison(comparison(), "planners", path);
+    EXPECT_EQ(head(png, 8), pngSignature);
+    const PngImage image(png);
+    EXPECT_EQ(image.width(), crplan::plannerComparisonWidth);
+    EXPECT_EQ(image.height(), crplan::plannerComparisonHeight);
+    EXPECT_NE(whole(svg).find("<svg"), std::string::npos);
+    EXPECT_EQ(head(pdf, 5), "%PDF-");
+}
+
+TEST(Charts, BadInputThrowsAndWritesNothing)
+{
+    crplan::test::TempDir dir;
+    const auto nothingAt = [&](const std::string &path) {
+        return !std::filesystem::exists(path) && !std::filesystem::exists(path + ".partial");
+    };
+    for (const std::string name : {"w.jpg", "w", "w.png.txt"})
+    {
+        EXPECT_THROW(crplan::drawWeightOctant(sweep(), "t", dir.file(name)), crplan::InputError) << name;
+        EXPECT_THROW(crplan::drawPlannerComparison(comparison(), "t", dir.file(name)), crplan::InputError) << name;
+        EXPECT_TRUE(nothingAt(dir.file(name)));
+    }
+    EXPECT_THROW(crplan::drawWeightOctant(sweep(), "t", dir.file("missing/w.png")), crplan::InputError);
+    const auto png = dir.file("bad.png");
+    EXPECT_THROW(crplan::drawWeightOctant({{NAN, 0, 1, true}}, "t", png), crplan::InputError);
+    EXPECT_THROW(crplan::drawWeightOctant({{-1, 0, 1, true}}, "t", png), crplan::InputError);
+    EXPECT_THROW(crplan::drawWeightOctant({{0, 0, 0, false}}, "t", png), crplan::InputError);
+    auto tooMany = comparison();
+    tooMany[0].solved = 11;
+    EXPECT_THROW(crplan::drawPlannerComparison(tooMany, "t", png), crplan::InputError);
+    auto notFinite = comparison();
+    notFinite[1].measures[0].second.push_back(INFINITY);
+    EXPECT_THROW(crplan::drawPlannerComparison(notFinite, "t", png), crplan::InputError);
+    EXPECT_THROW(crplan::drawPlannerComparison({}, "t", png), crplan::InputError);
+    EXPECT_TRUE(nothingAt(png));
+}
