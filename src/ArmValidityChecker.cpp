@@ -7,15 +7,6 @@ namespace crplan
 {
     namespace
     {
-        const ShapeStateSpace &shapeSpace(const ompl::base::SpaceInformationPtr &si)
-        {
-            const auto *space = dynamic_cast<const ShapeStateSpace *>(si->getStateSpace().get());
-            if (space == nullptr)
-                throw InputError("arm validity checker: the state space '" + si->getStateSpace()->getName() +
-                                 "' is not a ShapeStateSpace");
-            return *space;
-        }
-
         bool sameSections(const Robot &a, const Robot &b)
         {
             if (a.size() != b.size())
@@ -34,7 +25,7 @@ namespace crplan
     ArmValidityChecker::ArmValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                            std::shared_ptr<const CollisionWorld> world)
         : ompl::base::StateValidityChecker(si)
-        , space_(shapeSpace(si))
+        , space_(requireShapeStateSpace(*si->getStateSpace(), "arm validity checker"))
         , world_(std::move(world))
     {
         if (!world_)

@@ -1,6 +1,7 @@
 #include "crplan/ShapeStateSpace.hpp"
 
 #include "crplan/BendingVector.hpp"
+#include "crplan/Error.hpp"
 
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/StateSampler.h>
@@ -378,5 +379,13 @@ namespace crplan
     void ShapeStateSpace::registerProjections()
     {
         registerDefaultProjection(std::make_shared<TipProjection>(this));
+    }
+
+    const ShapeStateSpace &requireShapeStateSpace(const ompl::base::StateSpace &space, const std::string &user)
+    {
+        const auto *shapes = dynamic_cast<const ShapeStateSpace *>(&space);
+        if (shapes == nullptr)
+            throw InputError(user + ": the state space '" + space.getName() + "' is not a ShapeStateSpace");
+        return *shapes;
     }
 } // namespace crplan

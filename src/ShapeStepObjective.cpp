@@ -1,27 +1,13 @@
 #include "crplan/ShapeStepObjective.hpp"
 
-#include "crplan/Error.hpp"
-
 #include <ompl/base/samplers/informed/RejectionInfSampler.h>
 
 namespace crplan
 {
-    namespace
-    {
-        const ShapeStateSpace &requireShapeSpace(const ompl::base::SpaceInformationPtr &si)
-        {
-            const auto *space = dynamic_cast<const ShapeStateSpace *>(si->getStateSpace().get());
-            if (space == nullptr)
-                throw InputError("objective: the state space '" + si->getStateSpace()->getName() +
-                                 "' is not a ShapeStateSpace");
-            return *space;
-        }
-    } // namespace
-
     ShapeStepObjective::ShapeStepObjective(const ompl::base::SpaceInformationPtr &si, std::string description,
                                            ShapeStep step)
         : ompl::base::OptimizationObjective(si)
-        , space_(requireShapeSpace(si))
+        , space_(requireShapeStateSpace(*si->getStateSpace(), "objective"))
         , step_(std::move(step))
     {
         description_ = std::move(description);

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -272,10 +273,12 @@ TEST(CliBenchmark, WritesTheLogWithoutTheToolAndRejectsBadInput)
     std::vector<std::string> written;
     for (const auto &entry : std::filesystem::directory_iterator(dir.file("out")))
         written.push_back(entry.path().filename().string());
-    EXPECT_EQ(written, std::vector<std::string>{"cli.log"});
+    std::sort(written.begin(), written.end());
+    EXPECT_EQ(written, (std::vector<std::string>{"cli.log", "cli.png"})); // the log and the comparison chart
     EXPECT_NE(ok.err.find("[1/1] RRTConnect run 0"), std::string::npos) << ok.err; // progress on stderr
     EXPECT_NE(ok.err.find("ompl_benchmark_statistics is not on PATH"), std::string::npos) << ok.err;
-    EXPECT_NE(ok.out.find("geometric_RRTConnect: "), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("RRTConnect: "), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("/1 solved"), std::string::npos) << ok.out;
 
     const std::string bad = dir.write("bad.yaml", "name: bad\nscene: " + pipeScene + "\nplanners: [{planner: RRT}]\nruns: -2\n");
     const auto rejected = test::runCrplan({"benchmark", bad, "--out", dir.file("bad")});
@@ -305,4 +308,24 @@ TEST(BenchmarkConfig, BundledConfigsLoadAndThePipeOneHasEveryPlanner)
         EXPECT_EQ(planners, catalogue) << name;
     }
     EXPECT_EQ(scenes.size(), 5u);
+}
+
+TEST_F(BenchmarkLog, OutcomesCountTheSolvedRunsAndTheirMeasures)
+{
+    const auto outcomes = plannerOutcomes(result_->experiment);
+    ASSERT_EQ(outcomes.size(), 2u);
+    EXPECT_EQ(outcomes[0].planner, "RRTConnect");
+    EXPECT_EQ(outcomes[1].planner, "greedy");
+    for (std::size_t p = 0; p < outcomes.size(); ++p)
+    {
+        std::size_t solved = 0;
+        for (const auto &run : result_->experiment.planners[p].runs)
+            solved += run.at("solved BOOLEAN") == "1";
+        EXPECT_EQ(outcomes[p].runs, 2u);
+        EXPECT_EQ(outcomes[p].solved, solved);
+        EXPECT_EQ(outcomes[p].solveTimes.size(), solved);
+        ASSERT_EQ(outcomes[p].measures.size(), 6u);
+        EXPECT_EQ(outcomes[p].measures[0].first, "eta1");
+        EXPECT_EQ(outcomes[p].measures[0].second.size(), solved);
+    }
 }

@@ -1,5 +1,6 @@
 // OMPL objectives for the path measures: motion costs against hand computations, path costs
 // against measurePath, names, and RRT* actually optimising the workspace path length.
+#include "CliRunner.hpp"
 #include "SceneFiles.hpp"
 
 #include "crplan/JonesLimits.hpp"
@@ -132,6 +133,15 @@ TEST(PathObjectives, ProblemsCarryTheRequestedObjective)
     const auto path = asOmplPath(*context, handMadePath());
     EXPECT_NEAR(path.cost(pdef->getOptimizationObjective()).value(),
                 path.cost(makeObjective(PathObjective::ActuatorChange, context->spaceInformation())).value(), 1e-12);
+}
+
+TEST(PathObjectives, PlanRejectsAnUnknownObjectiveNamingIt)
+{
+    const auto r = test::runCrplan({"plan", bundledFile("octarm6_pipe.yaml"), "--planner", "RRTConnect", "--objective",
+                                    "shortest", "--time", "0.1"});
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("unknown objective 'shortest'"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 // RRT* minimising η1 must end with a path no longer in η1 than RRTConnect's unsimplified one: a raw

@@ -2,6 +2,7 @@
 // Running a benchmark file with ompl::tools::Benchmark: one problem of the scene (start → the
 // config's leg), every configured planner, `runs` runs each, optionally only one shard of them.
 #include "crplan/BenchmarkConfig.hpp"
+#include "crplan/Charts.hpp"
 
 #include <ompl/tools/benchmark/Benchmark.h>
 
@@ -56,4 +57,8 @@ namespace crplan
     /// targets and parameter names or values throw InputError naming the file and key, before
     /// anything runs.
     BenchmarkResult runBenchmark(const BenchmarkConfig &config, Shard shard, const ProgressReport &progress = {});
+
+    /// Per planner (named without OMPL's "geometric_" prefix): runs, solved runs, the solved runs'
+    /// times and their finite η1…η6, for drawPlannerComparison.
+    std::vector<PlannerOutcome> plannerOutcomes(const ompl::tools::Benchmark::CompleteExperiment &experiment);
 } // namespace crplan

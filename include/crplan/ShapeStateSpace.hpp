@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <ompl/base/StateSpace.h>
 
+#include <string>
 #include <vector>
 
 namespace crplan
@@ -111,4 +112,7 @@ namespace crplan
         Motion motion_;
         std::vector<SectionData> sections_;
     };
+
+    /// `space` as a ShapeStateSpace; throws InputError naming `user` when it is another space.
+    const ShapeStateSpace &requireShapeStateSpace(const ompl::base::StateSpace &space, const std::string &user);
 } // namespace crplan

@@ -90,19 +90,14 @@ namespace crplan::cli
             return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
         }
 
-        /// Per planner: solved runs and the median time of the solved ones.
-        std::string summaryText(const ompl::tools::Benchmark::CompleteExperiment &experiment)
+        std::string summaryText(const std::vector<PlannerOutcome> &outcomes)
         {
             std::ostringstream out;
-            for (const auto &planner : experiment.planners)
+            for (const PlannerOutcome &o : outcomes)
             {
-                std::vector<double> times;
-                for (const auto &run : planner.runs)
-                    if (run.at("solved BOOLEAN") == "1")
-                        times.push_back(std::stod(run.at("time REAL")));
-                out << planner.name << ": " << times.size() << "/" << planner.runs.size() << " solved";
-                if (!times.empty())
-                    out << ", median time " << median(times) << " s";
+                out << o.planner << ": " << o.solved << "/" << o.runs << " solved";
+                if (!o.solveTimes.empty())
+                    out << ", median time " << median(o.solveTimes) << " s";
                 out << "\n";
             }
             return out.str();
@@ -131,8 +126,11 @@ namespace crplan::cli
                 std::cerr << "crplan: " << statisticsTool << " is not on PATH (Debian package ompl-demos): no "
                           << stem << ".db\n";
 
+            const std::vector<PlannerOutcome> outcomes = plannerOutcomes(result.experiment);
+            written.push_back((dir / (stem + ".png")).string());
+            drawPlannerComparison(outcomes, stem + ": " + fs::path(config.scene).filename().string(), written.back());
             std::ostringstream text;
-            text << summaryText(result.experiment);
+            text << summaryText(outcomes);
             for (const std::string &file : written)
                 text << "wrote " << file << "\n";
             emit(false, {}, text.str());
