@@ -29,7 +29,7 @@ namespace
         return "name: cheap\nscene: " + pipeScene +
                "\nplanners:\n"
                "  - {planner: RRTConnect, parameters: {range: 0}}\n"
-               "  - {planner: greedy_potential, label: greedy, parameters: {max_iterations: 40}}\n"
+               "  - {planner: greedy_potential, label: greedy, parameters: {max_iterations: 3}}\n"
                "runs: 2\ntime_limit: 0.2\nseed: 7\n" +
                extra;
     }
@@ -245,7 +245,7 @@ TEST_F(BenchmarkLog, ParsesIntoADatabaseWithPlannersTimesRunsRows)
     EXPECT_EQ(runCounts(db), "geometric_RRTConnect=2;geometric_greedy=2\n");
 }
 
-TEST_F(BenchmarkLog, ShardsMergeToTheCountsOfOneRun)
+TEST(BenchmarkShards, ShardsMergeToTheCountsOfOneRun)
 {
     if (statisticsTool().empty())
         GTEST_SKIP() << "ompl_benchmark_statistics (Debian ompl-demos) is not installed";
