@@ -78,6 +78,19 @@ namespace crplan
             }
         }
 
+        /// What the log's experiment properties record beyond OMPL's own (columns of Planner Arena's
+        /// experiments table).
+        void describeExperiment(ompl::tools::Benchmark &benchmark, const BenchmarkConfig &config, Shard shard,
+                                RunRange range)
+        {
+            benchmark.addExperimentParameter("scene", "TEXT", config.scene);
+            benchmark.addExperimentParameter("leg", "TEXT", config.leg);
+            benchmark.addExperimentParameter("objective", "TEXT", toString(config.objective));
+            benchmark.addExperimentParameter("first_run", "INTEGER", std::to_string(range.first));
+            benchmark.addExperimentParameter("shard", "TEXT",
+                                             std::to_string(shard.index) + "/" + std::to_string(shard.count));
+        }
+
         /// Debian's OMPL build leaves OMPL_VERSION empty, so the log's first line lacks the version
         /// that ompl_benchmark_statistics and Planner Arena read from it.
         std::string withOmplVersion(const std::string &log)
@@ -141,12 +154,7 @@ namespace crplan
         ompl::tools::Benchmark benchmark(setup, config.name);
         for (const BenchmarkPlanner &spec : config.planners)
             benchmark.addPlanner(makeConfiguredPlanner(spec, context, counter));
-        benchmark.addExperimentParameter("scene", "TEXT", config.scene);
-        benchmark.addExperimentParameter("leg", "TEXT", config.leg);
-        benchmark.addExperimentParameter("objective", "TEXT", toString(config.objective));
-        benchmark.addExperimentParameter("first_run", "INTEGER", std::to_string(range.first));
-        benchmark.addExperimentParameter("shard", "TEXT",
-                                         std::to_string(shard.index) + "/" + std::to_string(shard.count));
+        describeExperiment(benchmark, config, shard, range);
 
         const auto obstacle = makeClearancePotential(context->world(), ObstacleVariant::Obs1);
         const std::size_t total = config.planners.size() * range.count;
