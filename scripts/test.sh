@@ -3,5 +3,6 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
-dir="$("$root/scripts/build.sh" | tail -n 1)"
-ctest --test-dir "$dir" --output-on-failure -j"$(nproc)"
+# Tests and benchmarks on explicitly: the demo configures the same build directory without them.
+dir="$("$root/scripts/build.sh" -DCRPLAN_BUILD_TESTS=ON -DCRPLAN_BUILD_BENCHMARKS=ON | tail -n 1)"
+ctest --test-dir "$dir" --output-on-failure --no-tests=error -j"$(nproc)"

@@ -144,30 +144,32 @@ TEST(PathObjectives, PlanRejectsAnUnknownObjectiveNamingIt)
     EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
-// RRT* minimising η1 must end with a path no longer in η1 than RRTConnect's unsimplified one: a raw
-// RRTConnect path zig-zags through configuration space, and RRT*'s rewiring only ever shortens its
-// best path. Both solve the leg start → waypoints[0] easily.
-TEST(PathObjectives, RrtStarOnWorkspaceLengthBeatsRawRrtConnect)
+// RRT* minimising η1 reports the cost of each better solution it finds: those costs never increase,
+// and its final path's η1 is the last one reported, no more than the first. A property of the
+// algorithm and of the objective being η1, not of a lucky seed.
+TEST(PathObjectives, RrtStarImprovesWorkspaceLength)
 {
     const auto context = pipeContext();
     const Scene &scene = context->scene();
+    const auto pdef = context->problem(scene.start.shape, scene.waypoints.at(0).xyz, PathObjective::WorkspaceLength);
+    std::vector<double> reported;
+    pdef->setIntermediateSolutionCallback([&](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &,
+                                              const ompl::base::Cost cost) { reported.push_back(cost.value()); });
+    const auto planner = makePlanner("RRTstar", context);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    ASSERT_TRUE(planner->solve(0.5));
+    ASSERT_TRUE(pdef->hasExactSolution());
+    ASSERT_FALSE(reported.empty());
+    for (std::size_t i = 1; i < reported.size(); ++i)
+        EXPECT_LE(reported[i], reported[i - 1]) << i;
+
+    const auto &path = static_cast<const ompl::geometric::PathGeometric &>(*pdef->getSolutionPath());
+    std::vector<Shape> shapes;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        shapes.push_back(context->space()->toShape(path.getState(i)));
     const auto obstacle = makeClearancePotential(context->world(), ObstacleVariant::Obs1);
-    const auto eta1Of = [&](const std::string &name, double seconds)
-    {
-        const auto pdef =
-            context->problem(scene.start.shape, scene.waypoints.at(0).xyz, PathObjective::WorkspaceLength);
-        const auto planner = makePlanner(name, context);
-        planner->setProblemDefinition(pdef);
-        planner->setup();
-        EXPECT_TRUE(planner->solve(seconds)) << name;
-        EXPECT_TRUE(pdef->hasExactSolution()) << name;
-        const auto &path = static_cast<const ompl::geometric::PathGeometric &>(*pdef->getSolutionPath());
-        std::vector<Shape> shapes;
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-            shapes.push_back(context->space()->toShape(path.getState(i)));
-        return measurePath(scene.robot, shapes, *obstacle).eta1;
-    };
-    const double connect = eta1Of("RRTConnect", 1.0);
-    const double star = eta1Of("RRTstar", 0.5);
-    EXPECT_LE(star, connect);
+    const double eta1 = measurePath(scene.robot, shapes, *obstacle).eta1;
+    EXPECT_NEAR(eta1, reported.back(), 1e-9 * eta1);
+    EXPECT_LE(eta1, reported.front() * (1.0 + 1e-9));
 }
