@@ -22,7 +22,7 @@ namespace
         std::vector<Points> endpoints;
 
         explicit Workload(std::size_t sections)
-            : robot(octArmRepeated(sections))
+            : robot(withSectionsRepeated(loadRobot(bundledFile("robots/octarm6.yaml")), sections))
         {
             ompl::RNG rng(1);
             for (std::size_t i = 0; i < configurations; ++i)
@@ -30,15 +30,6 @@ namespace
                 shapes.push_back(sampleShape(robot, rng));
                 endpoints.push_back(forwardKinematics(robot, shapes.back()));
             }
-        }
-
-        static Robot octArmRepeated(std::size_t sections)
-        {
-            const Robot octArm = loadRobot(bundledFile("robots/octarm6.yaml"));
-            std::vector<SectionParams> params;
-            for (std::size_t i = 0; i < sections; ++i)
-                params.push_back(octArm.section(i % octArm.size()));
-            return Robot("OctArm VI x" + std::to_string(sections), params);
         }
     };
 

@@ -1,5 +1,7 @@
 #include "crplan/planners/GreedyWalk.hpp"
 
+#include "crplan/planners/PrefixTreeEvaluator.hpp"
+
 #include <algorithm>
 #include <set>
 #include <thread>
@@ -44,17 +46,6 @@ namespace crplan
             return flat;
         }
 
-        /// The thesis' choice rule: the current candidate is the initial best; scanning in order,
-        /// a total that is smaller or equal replaces it.
-        std::size_t choose(const std::vector<Candidate> &candidates, std::size_t current)
-        {
-            std::size_t best = current;
-            for (std::size_t c = 0; c < candidates.size(); ++c)
-                if (candidates[c].valid && (!candidates[best].valid || candidates[c].total <= candidates[best].total))
-                    best = c;
-            return best;
-        }
-
         unsigned workerCount(unsigned requested, std::size_t candidates)
         {
             const unsigned available = requested ? requested : std::max(1u, std::thread::hardware_concurrency());
@@ -63,35 +54,53 @@ namespace crplan
         }
     } // namespace
 
-    void evaluateNeighbourhood(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
-                               const LatticePoint &k, const Shape &currentShape, unsigned threads,
-                               std::vector<Candidate> &out)
+    namespace
     {
-        const std::size_t n = origin.size();
-        out.resize(lattice.size());
-        const auto work = [&](std::size_t begin, std::size_t end)
+        void evaluateEachCandidate(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
+                                   const LatticePoint &k, const Shape &currentShape, unsigned workers,
+                                   std::vector<Candidate> &out)
         {
-            for (std::size_t c = begin; c < end; ++c)
+            const std::size_t n = origin.size();
+            out.resize(lattice.size());
+            const auto work = [&](std::size_t begin, std::size_t end)
             {
-                Candidate &cand = out[c];
-                cand.xyz.resize(n);
-                for (std::size_t i = 0; i < n; ++i)
-                    cand.xyz[i] = lattice.point(origin[i], k[i] + lattice.offset(c, i));
-                field.evaluate(currentShape.data(), cand);
-            }
-        };
-        const unsigned workers = workerCount(threads, out.size());
-        if (workers == 1)
-            work(0, out.size());
-        else
-        {
-            std::vector<std::thread> pool;
+                for (std::size_t c = begin; c < end; ++c)
+                {
+                    Candidate &cand = out[c];
+                    cand.xyz.resize(n);
+                    for (std::size_t i = 0; i < n; ++i)
+                        cand.xyz[i] = lattice.point(origin[i], k[i] + lattice.offset(c, i));
+                    field.evaluate(currentShape.data(), cand);
+                }
+            };
+            std::vector<std::thread> helpers;
             const std::size_t chunk = (out.size() + workers - 1) / workers;
-            for (unsigned w = 0; w < workers; ++w)
-                pool.emplace_back(work, std::min(out.size(), w * chunk), std::min(out.size(), (w + 1) * chunk));
-            for (auto &t : pool)
+            for (unsigned w = 1; w < workers; ++w)
+                helpers.emplace_back(work, std::min(out.size(), w * chunk), std::min(out.size(), (w + 1) * chunk));
+            work(0, std::min(out.size(), chunk));
+            for (auto &t : helpers)
                 t.join();
         }
+    } // namespace
+
+    std::size_t chooseCandidate(const std::vector<Candidate> &candidates, std::size_t current)
+    {
+        std::size_t best = current;
+        for (std::size_t c = 0; c < candidates.size(); ++c)
+            if (candidates[c].valid && (!candidates[best].valid || candidates[c].total <= candidates[best].total))
+                best = c;
+        return best;
+    }
+
+    void evaluateNeighbourhood(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
+                               const LatticePoint &k, const Shape &currentShape, unsigned threads,
+                               std::vector<Candidate> &out, NeighbourhoodEvaluation how)
+    {
+        const unsigned workers = workerCount(threads, lattice.size());
+        if (how == NeighbourhoodEvaluation::PrefixTree && prefixTreeApplies(lattice))
+            evaluatePrefixTree(field, lattice, origin, k, currentShape, workers, out);
+        else
+            evaluateEachCandidate(field, lattice, origin, k, currentShape, workers, out);
         field.score(out);
     }
 
@@ -116,15 +125,15 @@ namespace crplan
                 result.stop = GreedyStop::Terminated;
                 break;
             }
-            evaluateNeighbourhood(field, lattice, origin, k, shape, options.threads, candidates);
+            evaluateNeighbourhood(field, lattice, origin, k, shape, options.threads, candidates, options.evaluation);
             result.evaluations += candidates.size();
-            std::size_t best = choose(candidates, lattice.currentIndex());
+            std::size_t best = chooseCandidate(candidates, lattice.currentIndex());
             const Candidate &from = result.path.empty() ? start : result.path.back();
             while (options.motionValid && best != lattice.currentIndex() && candidates[best].valid &&
                    !options.motionValid(from, candidates[best]))
             {
                 candidates[best].valid = false;
-                best = choose(candidates, lattice.currentIndex());
+                best = chooseCandidate(candidates, lattice.currentIndex());
             }
             if (!candidates[best].valid)
             {

@@ -64,7 +64,13 @@ namespace crplan
         params.declareParam<unsigned>(
             "max_iterations", [&s](unsigned v) { s.maxIterations = v; }, [&s] { return unsigned(s.maxIterations); });
         params.declareParam<bool>(
-            "thesis_compat", [&s](bool v) { s.thesisCompat = v; }, [&s] { return s.thesisCompat; });
+            "thesis_compat",
+            [&s](bool v)
+            {
+                s.thesisCompat = v;
+                s.potential.ik = v ? IkVariant::Thesis : IkVariant::HalfAngle; // the thesis' own IK (SPEC §6)
+            },
+            [&s] { return s.thesisCompat; });
         params.declareParam<unsigned>(
             "threads", [&s](unsigned v) { s.threads = v; }, [&s] { return s.threads; });
     }

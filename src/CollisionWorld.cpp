@@ -189,6 +189,19 @@ namespace crplan
             model->clearances(*lease, out);
     }
 
+    bool CollisionWorld::measuresChains() const
+    {
+        return std::all_of(impl_->models.begin(), impl_->models.end(),
+                           [](const auto &model) { return model->measuresChains(); });
+    }
+
+    void CollisionWorld::lowerObstacleClearances(const Eigen::Vector3d *points, std::size_t count, double radius,
+                                                 double *out) const
+    {
+        for (const auto &model : impl_->models)
+            model->lowerClearances(points, count, radius, out);
+    }
+
     double CollisionWorld::selfClearance(const SectionShape *shape) const
     {
         const Impl::Lease lease(*impl_, shape);

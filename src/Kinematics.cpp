@@ -1,5 +1,6 @@
 #include "crplan/Kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace crplan
@@ -68,8 +69,8 @@ namespace crplan
         /// geometry instead of recomputed from (s, κ, φ): the chord from the base makes half the
         /// subtended angle with the start tangent, so sin(θ/2) = r/ρ and cos(θ/2) = z/ρ, with
         /// r = sqrt(x² + y²) and ρ the chord length.
-        IkFailure solveLocal(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, Bend &bend,
-                             const IkOptions &options)
+        IkFailure solveHalfAngle(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, Bend &bend,
+                                 const IkOptions &options)
         {
             const double x = local.x(), y = local.y(), z = local.z();
             if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
@@ -101,6 +102,43 @@ namespace crplan
             out = {s, 2.0 * (r * invRho) * invRho, std::atan2(y, x)};
             bend = {x * invR, y * invR, r * invRho, z * invRho};
             return IkFailure::None;
+        }
+
+        /// The thesis' own solve (SPEC §3 eq. 38-47 in acos form, §6 "IK on-axis test"); the bend
+        /// is recomputed from the solution, as its forward kinematics did.
+        IkFailure solveThesis(const Eigen::Vector3d &local, SectionShape &out, Bend &bend)
+        {
+            const double x = local.x(), y = local.y(), z = local.z();
+            if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+                return IkFailure::NonFinite;
+            if (std::abs(x) < 1e-4 && std::abs(y) < 1e-4)
+            {
+                // The thesis' full-circle placeholder for z = 0 (and z < 0) is rejected instead.
+                if (z > 0.0)
+                {
+                    out = {z, 0.0, 0.0};
+                    bend = {};
+                    return IkFailure::None;
+                }
+                return z < 0.0 ? IkFailure::OnNegativeAxis : IkFailure::AtOrigin;
+            }
+            const double r = std::sqrt(x * x + y * y);
+            const double kappa = 2.0 * r / (x * x + y * y + z * z);
+            const double principal = std::acos(std::max(-1.0, 1.0 - kappa * r)); // rounding can pass −1
+            const double theta = z > 0.0 ? principal : 2.0 * M_PI - principal;
+            const double s = theta / kappa;
+            if (!std::isfinite(s))
+                return IkFailure::NonFinite;
+            out = {s, kappa, std::atan2(y, x)};
+            bend = bendOf(theta, out.phi);
+            return IkFailure::None;
+        }
+
+        IkFailure solveLocal(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, Bend &bend,
+                             const IkOptions &options)
+        {
+            return options.variant == IkVariant::Thesis ? solveThesis(local, out, bend)
+                                                        : solveHalfAngle(local, phiIfStraight, out, bend, options);
         }
     }  // namespace
 
@@ -153,24 +191,34 @@ namespace crplan
         return solveLocal(local, phiIfStraight, out, unused, options);
     }
 
+    IkFailure solveChainSection(const Eigen::Vector3d &endpoint, double deadLength, double phiIfStraight,
+                                Frame &frame, SectionShape &out, const IkOptions &options)
+    {
+        const Eigen::Vector3d local = frame.R.transpose() * (endpoint - frame.p);
+        Bend bend;
+        const IkFailure failure = solveLocal(local, phiIfStraight, out, bend, options);
+        if (failure != IkFailure::None)
+            return failure;
+        frame.R = frame.R * rotation(bend);
+        frame.p = endpoint + deadLength * frame.R.col(2);
+        return IkFailure::None;
+    }
+
     IkFailure inverseKinematics(const Robot &robot, const Eigen::Vector3d *endpoints, SectionShape *out,
                                 std::size_t *failedSection, const SectionShape *previous, const IkOptions &options)
     {
         Frame frame = baseFrame(robot);
         for (std::size_t i = 0; i < robot.size(); ++i)
         {
-            const Eigen::Vector3d local = frame.R.transpose() * (endpoints[i] - frame.p);
             const double phiIfStraight = previous ? previous[i].phi : 0.0;
-            Bend bend;
-            const IkFailure failure = solveLocal(local, phiIfStraight, out[i], bend, options);
+            const IkFailure failure =
+                solveChainSection(endpoints[i], robot.section(i).dead_length, phiIfStraight, frame, out[i], options);
             if (failure != IkFailure::None)
             {
                 if (failedSection)
                     *failedSection = i;
                 return failure;
             }
-            frame.R = frame.R * rotation(bend);
-            frame.p = endpoints[i] + robot.section(i).dead_length * frame.R.col(2);
         }
         return IkFailure::None;
     }

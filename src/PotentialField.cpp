@@ -34,15 +34,27 @@ namespace crplan
         out.attractive = attractivePotential(out.xyz.data(), goal_.data(), goal_.size(), settings_.attractive);
         out.limit = out.obstacle = out.total = inf;
         out.valid = false;
-        if (inverseKinematics(robot_, out.xyz.data(), out.shape.data(), nullptr, previous) != IkFailure::None)
+        if (inverseKinematics(robot_, out.xyz.data(), out.shape.data(), nullptr, previous, ikOptions()) !=
+            IkFailure::None)
             return;
-        out.limit = limitPotential(robot_, out.shape.data(), settings_.k);
-        if (!std::isfinite(out.limit))
+        const double limit = limitPotential(robot_, out.shape.data(), settings_.k);
+        if (!std::isfinite(limit))
             return;
         thread_local Backbone backbone;
         sampler_.sample(robot_, out.shape.data(), backbone);
-        out.obstacle = obstacle_.evaluate(out.shape.data(), backbone);
-        out.valid = std::isfinite(out.obstacle);
+        const double obstacle = obstacle_.evaluate(out.shape.data(), backbone);
+        if (!std::isfinite(obstacle))
+            return;
+        out.limit = limit;
+        out.obstacle = obstacle;
+        out.valid = true;
+    }
+
+    IkOptions PotentialField::ikOptions() const
+    {
+        IkOptions options;
+        options.variant = settings_.ik;
+        return options;
     }
 
     void PotentialField::score(std::vector<Candidate> &candidates) const

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace crplan
 {
@@ -13,18 +14,32 @@ namespace crplan
     {
         constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-        /// Mean z of the body samples, base origin excluded (eq. 62).
-        double meanSampleHeight(const Backbone &backbone)
+        /// Sum of the body samples' z, base origin excluded (for eq. 62's mean).
+        double sampleHeightSum(const Backbone &backbone)
         {
             double sum = 0.0;
             for (std::size_t k = 1; k < backbone.points.size(); ++k)
                 sum += backbone.points[k].z();
-            return sum / double(backbone.points.size() - 1);
+            return sum;
         }
 
-        double obs2Term(ObstacleVariant variant, const Backbone &backbone)
+        /// eq. 62's addition to OBS1: the mean z of the body samples.
+        double obs2Term(ObstacleVariant variant, double heightSum, std::size_t samples)
         {
-            return variant == ObstacleVariant::Obs2 ? meanSampleHeight(backbone) : 0.0;
+            return variant == ObstacleVariant::Obs2 ? heightSum / double(samples) : 0.0;
+        }
+
+        /// eq. 56/57 over per-obstacle distances: Σ 1/d, +inf once one is within `contact`.
+        double inverseDistanceSum(const double *distances, std::size_t count, double contact)
+        {
+            double u = 0.0;
+            for (std::size_t o = 0; o < count; ++o)
+            {
+                if (distances[o] <= contact)
+                    return kInfinity;
+                u += 1.0 / distances[o];
+            }
+            return u;
         }
 
         class ClearancePotential final : public ObstaclePotential
@@ -41,14 +56,24 @@ namespace crplan
                 thread_local std::vector<double> clearances;
                 clearances.resize(world_.obstacleCount());
                 world_.obstacleClearances(shape, clearances.data());
-                double u = 0.0;
-                for (double c : clearances)
-                {
-                    if (c <= 0.0)
-                        return kInfinity;
-                    u += 1.0 / c;
-                }
-                return u + obs2Term(variant_, backbone);
+                return fromMinima(clearances.data(), sampleHeightSum(backbone), backbone.points.size() - 1);
+            }
+
+            bool sectionwise(unsigned samplesPerSection) const override
+            {
+                return world_.measuresChains() && world_.options().samplesPerSection == samplesPerSection;
+            }
+            std::size_t minimaCount() const override { return world_.obstacleCount(); }
+            bool lowerMinima(const Eigen::Vector3d *points, std::size_t count, double radius,
+                             double *minima) const override
+            {
+                world_.lowerObstacleClearances(points, count, radius, minima);
+                return std::all_of(minima, minima + minimaCount(), [](double c) { return c > 0.0; });
+            }
+            double fromMinima(const double *minima, double heightSum, std::size_t samples) const override
+            {
+                const double u = inverseDistanceSum(minima, minimaCount(), 0.0);
+                return std::isfinite(u) ? u + obs2Term(variant_, heightSum, samples) : u;
             }
 
         private:
@@ -60,6 +85,12 @@ namespace crplan
         {
             Eigen::Vector3d point, direction;
             double contactDistance;
+
+            double distance(const Eigen::Vector3d &p) const
+            {
+                const Eigen::Vector3d v = p - point;
+                return (v - v.dot(direction) * direction).norm();
+            }
         };
 
         class ThesisPotential final : public ObstaclePotential
@@ -73,27 +104,67 @@ namespace crplan
 
             double evaluate(const SectionShape *, const Backbone &backbone) const override
             {
-                double u = 0.0;
-                for (const Axis &axis : axes_)
+                thread_local std::vector<double> nearest;
+                nearest.assign(axes_.size(), kInfinity);
+                lowerMinima(backbone.points.data(), backbone.points.size(), 0.0, nearest.data());
+                return fromMinima(nearest.data(), sampleHeightSum(backbone), backbone.points.size() - 1);
+            }
+
+            bool sectionwise(unsigned) const override { return true; }
+            std::size_t minimaCount() const override { return axes_.size(); }
+            bool lowerMinima(const Eigen::Vector3d *points, std::size_t count, double,
+                             double *nearest) const override
+            {
+                // Points only (no capsules); points[0] is not a sample of these sections.
+                bool clear = true;
+                for (std::size_t a = 0; a < axes_.size(); ++a)
                 {
-                    double nearest = kInfinity;
-                    for (std::size_t k = 1; k < backbone.points.size(); ++k)
-                    {
-                        const Eigen::Vector3d v = backbone.points[k] - axis.point;
-                        nearest = std::min(nearest, (v - v.dot(axis.direction) * axis.direction).norm());
-                    }
-                    if (nearest - 1e-6 <= axis.contactDistance)
-                        return kInfinity;
-                    u += 1.0 / nearest;
+                    for (std::size_t k = 1; k < count; ++k)
+                        nearest[a] = std::min(nearest[a], axes_[a].distance(points[k]));
+                    clear = clear && !inContact(a, nearest[a]);
                 }
-                return u + obs2Term(variant_, backbone);
+                return clear;
+            }
+            double fromMinima(const double *nearest, double heightSum, std::size_t samples) const override
+            {
+                double u = 0.0;
+                for (std::size_t a = 0; a < axes_.size(); ++a)
+                {
+                    if (inContact(a, nearest[a]))
+                        return kInfinity;
+                    u += 1.0 / nearest[a];
+                }
+                return u + obs2Term(variant_, heightSum, samples);
             }
 
         private:
+            /// SPEC §6: contact when min_j d_j − 1e-6 ≤ cylinder radius + arm radius.
+            bool inContact(std::size_t a, double nearest) const { return nearest - 1e-6 <= axes_[a].contactDistance; }
+
             std::vector<Axis> axes_;
             ObstacleVariant variant_;
         };
     } // namespace
+
+    bool ObstaclePotential::sectionwise(unsigned) const
+    {
+        return false;
+    }
+
+    std::size_t ObstaclePotential::minimaCount() const
+    {
+        return 0;
+    }
+
+    bool ObstaclePotential::lowerMinima(const Eigen::Vector3d *, std::size_t, double, double *) const
+    {
+        throw std::logic_error("this obstacle potential has no section-by-section form");
+    }
+
+    double ObstaclePotential::fromMinima(const double *, double, std::size_t) const
+    {
+        throw std::logic_error("this obstacle potential has no section-by-section form");
+    }
 
     AttractiveVariant parseAttractiveVariant(const std::string &name)
     {
@@ -113,36 +184,43 @@ namespace crplan
         throw InputError("obstacle potential '" + name + "': expected obs1 or obs2");
     }
 
+    double attractiveTerm(const Eigen::Vector3d &point, const Eigen::Vector3d &goal, AttractiveVariant variant)
+    {
+        return variant == AttractiveVariant::Eq50 ? (point - goal).norm() : (point - goal).squaredNorm();
+    }
+
+    double attractiveFromSum(double sum, AttractiveVariant variant)
+    {
+        return variant == AttractiveVariant::Eq50 ? sum : std::sqrt(sum);
+    }
+
     double attractivePotential(const Eigen::Vector3d *points, const Eigen::Vector3d *goal, std::size_t n,
                                AttractiveVariant variant)
     {
-        if (variant == AttractiveVariant::Eq50)
-            return endpointDistanceSum(points, goal, n);
-        double squared = 0.0;
+        double sum = 0.0;
         for (std::size_t i = 0; i < n; ++i)
-            squared += (points[i] - goal[i]).squaredNorm();
-        return std::sqrt(squared);
+            sum += attractiveTerm(points[i], goal[i], variant);
+        return attractiveFromSum(sum, variant);
     }
 
     double endpointDistanceSum(const Eigen::Vector3d *a, const Eigen::Vector3d *b, std::size_t n)
     {
-        double sum = 0.0;
-        for (std::size_t i = 0; i < n; ++i)
-            sum += (a[i] - b[i]).norm();
-        return sum;
+        return attractivePotential(a, b, n, AttractiveVariant::Eq50);
+    }
+
+    double sectionLimitTerm(const SectionParams &params, const SectionShape &shape, int k)
+    {
+        if (!JonesLimits(params).contains(shape))
+            return kInfinity;
+        const double x = 2.0 * (shape.s - params.midLength()) / (params.l_max - params.l_min);
+        return std::pow(x, k);
     }
 
     double limitPotential(const Robot &robot, const SectionShape *shape, int k)
     {
         double u = 0.0;
-        for (std::size_t i = 0; i < robot.size(); ++i)
-        {
-            const SectionParams &p = robot.section(i);
-            if (!JonesLimits(p).contains(shape[i]))
-                return kInfinity;
-            const double x = 2.0 * (shape[i].s - p.midLength()) / (p.l_max - p.l_min);
-            u += std::pow(x, k);
-        }
+        for (std::size_t i = 0; i < robot.size() && std::isfinite(u); ++i)
+            u += sectionLimitTerm(robot.section(i), shape[i], k);
         return u;
     }
 

@@ -75,4 +75,20 @@ namespace crplan
     {
         out[sceneIndex_] = clearance(query, std::numeric_limits<double>::infinity());
     }
+
+    void PrimitiveObstacle::lowerClearances(const Eigen::Vector3d *points, std::size_t count, double radius,
+                                            double *out) const
+    {
+        double &best = out[sceneIndex_];
+        const Eigen::Vector3d grow = Eigen::Vector3d::Constant(radius);
+        for (std::size_t k = 0; k + 1 < count && best > 0.0; ++k)
+        {
+            const Eigen::Vector3d &a = points[k], &b = points[k + 1];
+            // As clearance(): the grown capsule's box gap bounds its clearance below (compared
+            // squared: no square root for the capsules it rules out).
+            const Eigen::Vector3d gap = (a.cwiseMin(b) - grow - bounds_.max()).cwiseMax(bounds_.min() - a.cwiseMax(b) - grow);
+            if (gap.cwiseMax(0.0).squaredNorm() < best * best)
+                best = std::min(best, std::max(0.0, distance(a, b) - radius));
+        }
+    }
 } // namespace crplan

@@ -78,4 +78,12 @@ namespace crplan
             r += s.l_max + s.dead_length;
         return r;
     }
+
+    Robot withSectionsRepeated(const Robot &robot, std::size_t count)
+    {
+        std::vector<SectionParams> sections;
+        for (std::size_t i = 0; i < count; ++i)
+            sections.push_back(robot.section(i % robot.size()));
+        return Robot(robot.name() + " x" + std::to_string(count), std::move(sections), robot.basePose());
+    }
 }  // namespace crplan

@@ -30,6 +30,11 @@ namespace crplan
         /// InputError unless one shape per section is given.
         Backbone sample(const Robot &robot, const Shape &shape) const;
 
+        /// The pointsPerSection() samples of one section (arc samples, then the dead length's
+        /// midpoint and end) into `out`, the section starting at `frame`, which is then advanced to
+        /// the next section's base. sample() is this, section after section, from the robot's base.
+        void sampleSection(const SectionShape &shape, double deadLength, Frame &frame, Eigen::Vector3d *out) const;
+
     private:
         unsigned m_;
     };

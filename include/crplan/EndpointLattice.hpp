@@ -27,7 +27,14 @@ namespace crplan
 
         std::size_t size() const { return size_; }
         double step() const { return step_; }
+        /// The offsets' directions (columns): the robot base frame's axes.
+        const Eigen::Matrix3d &axes() const { return axes_; }
         Neighbourhood neighbourhood() const { return neighbourhood_; }
+
+        /// Full and planar neighbourhoods are products of per-section variants: candidate
+        /// c = Σ_i d_i·V^i with section i's digit d_i < V = variantsPerSection() (27 or 9), and
+        /// offset(c, i) depends on d_i only. 0 for the axis neighbourhood, which is not a product.
+        std::size_t variantsPerSection() const { return digitBase_; }
 
         /// Index of the all-zero-offset candidate (the current configuration).
         std::size_t currentIndex() const { return current_; }

@@ -59,11 +59,21 @@ namespace crplan
     /// per section is given.
     std::vector<SectionFrames> sectionFrames(const Robot &robot, const Shape &shape);
 
+    /// Which closed form solves a section.
+    enum class IkVariant
+    {
+        HalfAngle, ///< θ = 2·atan2(r, z), exact for small and near-2π angles (the default)
+        Thesis     ///< the thesis' code (SPEC §3, §6): θ = acos(1 − κr) (2π − … for z ≤ 0), and
+                   ///< on the axis when |x| < 1e−4 and |y| < 1e−4, then φ = 0, κ = 0, s = z
+    };
+
     /// Options of the closed-form IK.
     struct IkOptions
     {
         /// A local end-point with sqrt(x²+y²) at most this (cm) is on the section's axis (κ = 0).
+        /// HalfAngle only; the Thesis variant has its own test.
         double onAxisTolerance{1e-12};
+        IkVariant variant{IkVariant::HalfAngle};
     };
 
     /// Closed-form IK of one section from its end-point in the section's base frame (eq. 38-47).
@@ -74,6 +84,12 @@ namespace crplan
     /// same end frame, and solves to the shorter arc.
     IkFailure solveSection(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out,
                            const IkOptions &options = {});
+
+    /// One step of the multi-section IK (SPEC §3): solves the section whose base frame is `frame`
+    /// and whose arc ends at the world point `endpoint`, then advances `frame` to the end of its
+    /// dead length (the next section's base). On failure `out` and `frame` are untouched.
+    IkFailure solveChainSection(const Eigen::Vector3d &endpoint, double deadLength, double phiIfStraight,
+                                Frame &frame, SectionShape &out, const IkOptions &options = {});
 
     /// Multi-section IK (SPEC §3): world end-points → shapes, solving section by section in the
     /// frame left by the previous section's dead length. `previous` (optional, robot.size()

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace crplan
@@ -54,5 +55,16 @@ namespace crplan
 
         /// Each covered obstacle's clearance, written to out[its scene index].
         virtual void clearances(BodyQuery &query, double *out) const = 0;
+
+        /// Whether lowerClearances() is available: the body can then be measured a part at a time.
+        virtual bool measuresChains() const { return false; }
+
+        /// For the capsules of radius `radius` between consecutive `points` (count ≥ 2), lowers
+        /// out[scene index] of each covered obstacle to its clearance where that is smaller.
+        /// Only where measuresChains().
+        virtual void lowerClearances(const Eigen::Vector3d *, std::size_t, double, double *) const
+        {
+            throw std::logic_error("this obstacle model measures whole bodies only");
+        }
     };
 } // namespace crplan

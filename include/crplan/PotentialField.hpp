@@ -21,6 +21,7 @@ namespace crplan
         AttractiveVariant attractive{AttractiveVariant::Eq49};
         ObstacleVariant obstacle{ObstacleVariant::Obs1};
         int k{2}; ///< eq. 55 exponent, positive and even
+        IkVariant ik{IkVariant::HalfAngle}; ///< Thesis in thesis_compat mode (SPEC §6)
     };
 
     /// One evaluated configuration.
@@ -43,9 +44,13 @@ namespace crplan
         const Robot &robot() const { return robot_; }
         const Points &goal() const { return goal_; }
         const PotentialSettings &settings() const { return settings_; }
+        const ObstaclePotential &obstacle() const { return obstacle_; }
+        const BackboneSampler &sampler() const { return sampler_; }
+        IkOptions ikOptions() const;
 
         /// Raw terms of the configuration `out.xyz` (IK from it, φ of straight sections from
-        /// `previous`). Invalid configurations get infinite limit and obstacle terms.
+        /// `previous`). Invalid configurations get infinite limit and obstacle terms (the
+        /// attractive term is always computed).
         void evaluate(const SectionShape *previous, Candidate &out) const;
 
         /// eq. 58-60 over the valid candidates, then eq. 48 into each candidate's total.

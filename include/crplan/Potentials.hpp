@@ -30,9 +30,17 @@ namespace crplan
     double attractivePotential(const Eigen::Vector3d *points, const Eigen::Vector3d *goal, std::size_t n,
                                AttractiveVariant variant);
 
+    /// eq. 49 / 50 a section at a time: attractivePotential = attractiveFromSum(Σ_i attractiveTerm(p_i, g_i)),
+    /// summed in section order.
+    double attractiveTerm(const Eigen::Vector3d &point, const Eigen::Vector3d &goal, AttractiveVariant variant);
+    double attractiveFromSum(double sum, AttractiveVariant variant);
+
     /// eq. 55: Σ_i (2(s_i − s_mid,i)/(l_max,i − l_min,i))^k, +inf when a section leaves its limits.
     /// `k` must be a positive even integer.
     double limitPotential(const Robot &robot, const SectionShape *shape, int k);
+
+    /// One section's term of eq. 55 (+inf outside its limits); limitPotential sums them in order.
+    double sectionLimitTerm(const SectionParams &params, const SectionShape &shape, int k);
 
     /// Sum over sections of end-point distances (the goal test of SPEC §6).
     double endpointDistanceSum(const Eigen::Vector3d *a, const Eigen::Vector3d *b, std::size_t n);
@@ -44,6 +52,23 @@ namespace crplan
         virtual ~ObstaclePotential() = default;
         /// `backbone` is the configuration's body samples (BackboneSampler with m = 16).
         virtual double evaluate(const SectionShape *shape, const Backbone &backbone) const = 0;
+
+        // Optional section-by-section form, so that configurations sharing their first sections
+        // share the work on them: U_obs = fromMinima(minima, …) after lowerMinima() over every
+        // section in order, the minima starting at +inf. It must equal evaluate().
+
+        /// Whether the section-by-section form is available for bodies sampled with
+        /// `samplesPerSection` arc points per section.
+        virtual bool sectionwise(unsigned samplesPerSection) const;
+        /// Running minima it keeps (one per obstacle, say).
+        virtual std::size_t minimaCount() const;
+        /// Lowers `minima` by one section: `points[0]` is the previous section's last backbone point
+        /// (the base origin for section 1), then this section's `count − 1` samples; `radius` is the
+        /// section's. False on contact: every configuration sharing these sections is in contact.
+        virtual bool lowerMinima(const Eigen::Vector3d *points, std::size_t count, double radius,
+                                 double *minima) const;
+        /// U_obs from the whole body's minima and the sum of its samples' z (base origin excluded).
+        virtual double fromMinima(const double *minima, double heightSum, std::size_t samples) const;
     };
 
     /// eq. 56/57 with d = clearance of the arm's capsule body: Σ_obstacles 1 / clearance_o;

@@ -20,6 +20,9 @@ namespace crplan
         bool touches(BodyQuery &query) const override;
         double clearance(BodyQuery &query, double bound) const override;
         void clearances(BodyQuery &query, double *out) const override;
+        bool measuresChains() const override { return true; }
+        void lowerClearances(const Eigen::Vector3d *points, std::size_t count, double radius,
+                             double *out) const override;
 
     private:
         Obstacle::Type type_;

@@ -58,4 +58,8 @@ namespace crplan
         BasePose basePose_;
         Eigen::Isometry3d base_{Eigen::Isometry3d::Identity()};
     };
+
+    /// `robot`'s sections repeated cyclically to `count` sections (benchmarks of longer chains),
+    /// named "<name> x<count>", on the same base pose. InputError when `count` is 0.
+    Robot withSectionsRepeated(const Robot &robot, std::size_t count);
 }  // namespace crplan

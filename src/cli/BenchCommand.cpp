@@ -1,6 +1,7 @@
 // `crplan bench --kind K`: median cost of the library's hot operations, measured in-process.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
+#include "GreedyStepBench.hpp"
 #include "ValidityBench.hpp"
 
 #include "crplan/Error.hpp"
@@ -28,9 +29,10 @@ namespace crplan::cli
             unsigned repeats{25};
             unsigned seed{1};
             bool json{false};
-            std::string scene;   ///< validity only
-            unsigned threads{1}; ///< validity only
+            std::string scene;   ///< validity and greedy-step only
+            unsigned threads{1}; ///< validity and greedy-step only
             bool fcl{false};     ///< validity only
+            GreedyStepBenchOptions greedy; ///< greedy-step only (scene and threads from above)
         };
 
         /// The robot under test: --robot (default: bundled OctArm VI), its sections repeated
@@ -38,12 +40,7 @@ namespace crplan::cli
         Robot benchRobot(const BenchOptions &o)
         {
             const Robot base = loadRobot(o.robot.empty() ? bundledFile("robots/octarm6.yaml") : o.robot);
-            if (o.sections == 0)
-                return base;
-            std::vector<SectionParams> sections;
-            for (unsigned i = 0; i < o.sections; ++i)
-                sections.push_back(base.section(i % base.size()));
-            return Robot(base.name() + " x" + std::to_string(o.sections), sections);
+            return o.sections == 0 ? base : withSectionsRepeated(base, o.sections);
         }
 
         /// CPU time of the calling thread. On a machine shared with other jobs, wall-clock time
@@ -123,11 +120,19 @@ namespace crplan::cli
         CLI::App *cmd = app.add_subcommand("bench", "measure median cost of kinematics and validity checks");
         cmd->add_option("--kind", o->kind, "what to measure")
             ->required()
-            ->check(CLI::IsMember({"fk", "ik", "validity"}));
-        cmd->add_option("scene", o->scene, "scene file (--kind validity)")->check(CLI::ExistingFile);
-        cmd->add_option("--threads", o->threads, "threads sharing one checker (--kind validity)")
+            ->check(CLI::IsMember({"fk", "ik", "validity", "greedy-step"}));
+        // No ExistingFile check: loadScene names a missing file as bad input (exit 2).
+        cmd->add_option("scene", o->scene, "scene file (--kind validity, greedy-step)");
+        cmd->add_option("--threads", o->threads,
+                        "threads sharing one checker (--kind validity), evaluating candidates (greedy-step)")
             ->check(CLI::Range(1u, 256u));
         cmd->add_flag("--fcl", o->fcl, "every obstacle through FCL (--kind validity)");
+        cmd->add_option("--neighbourhood", o->greedy.neighbourhood,
+                        "full | planar_yz | axis | auto (--kind greedy-step; default auto)");
+        cmd->add_option("--iterations", o->greedy.iterations, "greedy iterations timed (--kind greedy-step)")
+            ->check(CLI::Range(1u, 100000u));
+        cmd->add_flag("--per-candidate", o->greedy.perCandidate,
+                      "evaluate every candidate from scratch, not by shared prefixes (--kind greedy-step)");
         cmd->add_option("--robot", o->robot, "robot YAML (default: bundled OctArm VI)")->check(CLI::ExistingFile);
         cmd->add_option("--sections", o->sections, "repeat the robot's sections to this many")
             ->check(CLI::Range(1u, 1000u));
@@ -137,11 +142,20 @@ namespace crplan::cli
         cmd->add_option("--seed", o->seed, "random seed");
         cmd->add_flag("--json", o->json, "print JSON");
         cmd->callback([o] {
-            if ((o->kind == "validity") == o->scene.empty())
-                throw InputError("bench: a SCENE file is needed by, and only by, --kind validity");
-            const nlohmann::ordered_json result =
-                o->kind == "validity" ? benchValidity({o->scene, o->batch, o->repeats, o->seed, o->threads, o->fcl})
-                                      : benchKinematics(*o);
+            const bool needsScene = o->kind == "validity" || o->kind == "greedy-step";
+            if (needsScene == o->scene.empty())
+                throw InputError("bench: a SCENE file is needed by, and only by, --kind validity and greedy-step");
+            nlohmann::ordered_json result;
+            if (o->kind == "validity")
+                result = benchValidity({o->scene, o->batch, o->repeats, o->seed, o->threads, o->fcl});
+            else if (o->kind == "greedy-step")
+            {
+                o->greedy.scene = o->scene;
+                o->greedy.threads = o->threads;
+                result = benchGreedyStep(o->greedy);
+            }
+            else
+                result = benchKinematics(*o);
             emit(o->json, result, describe(result));
         });
     }

@@ -21,10 +21,18 @@ namespace crplan
     /// Whether the motion between two valid configurations is valid too.
     using MotionCheck = std::function<bool(const Candidate &from, const Candidate &to)>;
 
+    /// How a neighbourhood is evaluated; both give the same candidates.
+    enum class NeighbourhoodEvaluation
+    {
+        PrefixTree,  ///< shared section prefixes (PrefixTreeEvaluator.hpp); per candidate for the axis lattice
+        PerCandidate ///< PotentialField::evaluate on every candidate: the straightforward reference
+    };
+
     struct GreedyOptions
     {
         std::size_t maxIterations{1000};
         unsigned threads{0}; ///< candidate evaluation threads; 0 = hardware concurrency
+        NeighbourhoodEvaluation evaluation{NeighbourhoodEvaluation::PrefixTree};
         /// When set, a chosen candidate whose motion from the current configuration is invalid is
         /// excluded and the choice made again among the rest (the thesis checked states only).
         MotionCheck motionValid;
@@ -43,9 +51,15 @@ namespace crplan
     GreedyResult greedyWalk(const PotentialField &field, const EndpointLattice &lattice, const Candidate &start,
                             const GreedyOptions &options, const std::function<bool()> &terminate = {});
 
+    /// The thesis' choice rule (SPEC §6): the candidate `current` is the initial best; scanning in
+    /// order, a valid candidate whose total is smaller or equal replaces it.
+    std::size_t chooseCandidate(const std::vector<Candidate> &candidates, std::size_t current);
+
     /// Evaluates every candidate of the neighbourhood of the lattice point `k` (3 integers per
-    /// section) around `origin`, in parallel over `threads`, then scores them.
+    /// section) around `origin`, in parallel over `threads` (0 = hardware concurrency; small
+    /// neighbourhoods use fewer), then scores them.
     void evaluateNeighbourhood(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
                                const std::vector<Eigen::Vector3i> &k, const Shape &currentShape, unsigned threads,
-                               std::vector<Candidate> &out);
+                               std::vector<Candidate> &out,
+                               NeighbourhoodEvaluation how = NeighbourhoodEvaluation::PrefixTree);
 } // namespace crplan

@@ -1,0 +1,22 @@
+#pragma once
+// Evaluating a whole lattice neighbourhood (SPEC §6) as a tree of shared section prefixes: the
+// candidates of a full or planar neighbourhood are every combination of per-section variants, and
+// IK (SPEC §3), joint limits (eq. 55), body samples (SPEC §2) and the obstacle minima (eq. 56/57)
+// of sections 1…i depend on those sections' end-points only. So 27 + 27² + 27³ section solves
+// replace 3·27³, a prefix that is invalid prunes its subtree, and each candidate only adds its last
+// section. Results equal PotentialField::evaluate on every candidate.
+#include "crplan/PotentialField.hpp"
+
+namespace crplan
+{
+    /// Whether evaluatePrefixTree handles this lattice (full and planar neighbourhoods).
+    bool prefixTreeApplies(const EndpointLattice &lattice);
+
+    /// Raw terms of every candidate of the neighbourhood of the lattice point `k` (3 integers per
+    /// section) around `origin`, into out[c] in the lattice's order, as PotentialField::evaluate
+    /// with `currentShape` as `previous` gives them; `workers` threads share the top-level
+    /// subtrees. Not scored. Needs prefixTreeApplies(lattice).
+    void evaluatePrefixTree(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
+                            const std::vector<Eigen::Vector3i> &k, const Shape &currentShape, unsigned workers,
+                            std::vector<Candidate> &out);
+} // namespace crplan

@@ -1,0 +1,186 @@
+// The prefix-tree neighbourhood evaluation against the straightforward per-candidate one: same
+// candidates, validity, raw terms and choice, and the same greedy walks to the bit.
+#include "crplan/CollisionWorld.hpp"
+#include "crplan/Paths.hpp"
+#include "crplan/SceneLoader.hpp"
+#include "crplan/planners/GreedyWalk.hpp"
+#include "crplan/planners/PrefixTreeEvaluator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+using namespace crplan;
+
+namespace
+{
+    using LatticePoint = std::vector<Eigen::Vector3i>;
+
+    struct Variant
+    {
+        bool thesis; ///< thesis_compat: axis-distance obstacle term and the thesis' IK
+        ObstacleVariant obstacle;
+        AttractiveVariant attractive;
+    };
+
+    /// A scene with its obstacle term and field for one variant.
+    struct FieldSetup
+    {
+        FieldSetup(const std::string &sceneFile, const Variant &v, const Points &goal)
+            : scene(loadScene(bundledFile(sceneFile)))
+            , world(scene)
+            , obstacle(v.thesis ? makeThesisPotential(scene, v.obstacle) : makeClearancePotential(world, v.obstacle))
+            , field(scene.robot, goal, *obstacle, settings(v))
+        {
+        }
+
+        static PotentialSettings settings(const Variant &v)
+        {
+            PotentialSettings s;
+            s.weights = {std::cos(M_PI / 16), 0.3, std::sin(M_PI / 16)};
+            s.attractive = v.attractive;
+            s.obstacle = v.obstacle;
+            s.ik = v.thesis ? IkVariant::Thesis : IkVariant::HalfAngle;
+            return s;
+        }
+
+        Scene scene;
+        CollisionWorld world;
+        std::unique_ptr<ObstaclePotential> obstacle;
+        PotentialField field;
+    };
+
+    bool near(double a, double b)
+    {
+        if (std::isinf(a) || std::isinf(b))
+            return a == b;
+        return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a));
+    }
+
+    /// Both evaluations of the neighbourhood of `k` around `origin`; counts its valid candidates.
+    std::size_t expectAgreement(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
+                                const LatticePoint &k, const Shape &current)
+    {
+        std::vector<Candidate> reference, tree;
+        evaluateNeighbourhood(field, lattice, origin, k, current, 1, reference, NeighbourhoodEvaluation::PerCandidate);
+        evaluateNeighbourhood(field, lattice, origin, k, current, 2, tree, NeighbourhoodEvaluation::PrefixTree);
+        EXPECT_EQ(reference.size(), lattice.size());
+        EXPECT_EQ(tree.size(), lattice.size());
+        std::size_t valid = 0, mismatches = 0;
+        for (std::size_t c = 0; c < reference.size() && c < tree.size(); ++c)
+        {
+            const Candidate &r = reference[c], &t = tree[c];
+            bool same = r.valid == t.valid && r.xyz == t.xyz && near(r.attractive, t.attractive) &&
+                        near(r.limit, t.limit) && near(r.obstacle, t.obstacle) && near(r.total, t.total);
+            for (std::size_t i = 0; same && r.valid && i < r.shape.size(); ++i)
+                same = near(r.shape[i].s, t.shape[i].s) && near(r.shape[i].kappa, t.shape[i].kappa) &&
+                       near(r.shape[i].phi, t.shape[i].phi);
+            if (!same && mismatches++ == 0)
+                ADD_FAILURE() << "candidate " << c << ": valid " << r.valid << " / " << t.valid << ", attractive "
+                              << r.attractive << " / " << t.attractive << ", limit " << r.limit << " / " << t.limit
+                              << ", obstacle " << r.obstacle << " / " << t.obstacle;
+            valid += r.valid;
+        }
+        EXPECT_EQ(mismatches, 0u);
+        EXPECT_EQ(chooseCandidate(reference, lattice.currentIndex()), chooseCandidate(tree, lattice.currentIndex()));
+        return valid;
+    }
+
+    /// Neighbourhoods at the scene's start (straight sections at their limits) and around its
+    /// first waypoint (the tip near the pipe), the latter also a few lattice steps away.
+    void expectAgreementAround(const FieldSetup &s, Neighbourhood neighbourhood)
+    {
+        const EndpointLattice lattice(s.scene.robot.size(), 1.0, neighbourhood);
+        const SceneConfiguration &waypoint = s.scene.waypoints.front();
+        const LatticePoint zero(3, Eigen::Vector3i::Zero());
+        const LatticePoint away{{0, 1, -1}, {0, -2, 0}, {0, 1, 2}};
+        const std::size_t candidates = 3 * lattice.size();
+        std::size_t valid = expectAgreement(s.field, lattice, s.scene.start.xyz, zero, s.scene.start.shape);
+        valid += expectAgreement(s.field, lattice, waypoint.xyz, zero, waypoint.shape);
+        valid += expectAgreement(s.field, lattice, waypoint.xyz, away, waypoint.shape);
+        // Both kinds occur, or the comparison would prove little.
+        EXPECT_GT(valid, 0u);
+        EXPECT_LT(valid, candidates);
+    }
+
+    const std::vector<Variant> allVariants = {
+        {true, ObstacleVariant::Obs1, AttractiveVariant::Eq49},
+        {true, ObstacleVariant::Obs2, AttractiveVariant::Eq50},
+        {false, ObstacleVariant::Obs1, AttractiveVariant::Eq49},
+        {false, ObstacleVariant::Obs2, AttractiveVariant::Eq50},
+    };
+} // namespace
+
+TEST(PrefixTree, AppliesToProductNeighbourhoodsOnly)
+{
+    EXPECT_TRUE(prefixTreeApplies(EndpointLattice(3, 1.0, Neighbourhood::Full)));
+    EXPECT_TRUE(prefixTreeApplies(EndpointLattice(3, 1.0, Neighbourhood::PlanarYZ)));
+    EXPECT_FALSE(prefixTreeApplies(EndpointLattice(3, 1.0, Neighbourhood::Axis)));
+}
+
+TEST(PrefixTree, AgreesWithPerCandidateEvaluationSpatial)
+{
+    for (const Variant &v : {allVariants[0], allVariants[3]})
+    {
+        const Points goal = loadScene(bundledFile("octarm6_pipe.yaml")).goal.xyz;
+        expectAgreementAround(FieldSetup("octarm6_pipe.yaml", v, goal), Neighbourhood::Full);
+    }
+}
+
+TEST(PrefixTree, AgreesWithPerCandidateEvaluationPlanarAndAxis)
+{
+    for (const Variant &v : allVariants)
+    {
+        const FieldSetup s("octarm6_pipe_planar.yaml", v, loadScene(bundledFile("octarm6_pipe_planar.yaml")).goal.xyz);
+        expectAgreementAround(s, Neighbourhood::PlanarYZ);
+        expectAgreementAround(s, Neighbourhood::Axis);
+    }
+}
+
+TEST(PrefixTree, AgreesWhereTheObstacleTermNeedsTheWholeBody)
+{
+    // The rubble scene has a mesh: its clearance is measured per whole body, at the tree's leaves.
+    const Variant v{false, ObstacleVariant::Obs1, AttractiveVariant::Eq49};
+    const Scene rubble = loadScene(bundledFile("octarm6_rubble.yaml"));
+    const FieldSetup s("octarm6_rubble.yaml", v, rubble.goal.xyz);
+    ASSERT_FALSE(s.obstacle->sectionwise(16));
+    const EndpointLattice lattice(s.scene.robot.size(), 1.0, Neighbourhood::PlanarYZ);
+    const std::size_t valid = expectAgreement(s.field, lattice, s.scene.start.xyz, LatticePoint(3, Eigen::Vector3i::Zero()),
+                                              s.scene.start.shape);
+    EXPECT_GT(valid, 0u);
+}
+
+TEST(PrefixTree, GreedyWalksAreIdenticalToTheBit)
+{
+    for (const Variant &v : {allVariants[0], allVariants[2]})
+        for (const char *file : {"octarm6_pipe_planar.yaml", "octarm6_pipe.yaml"})
+        {
+            const Scene scene = loadScene(bundledFile(file));
+            const FieldSetup s(file, v, scene.waypoints.front().xyz);
+            const bool planar = scene.motion == Motion::PlanarYZ;
+            const EndpointLattice lattice(3, 1.0, planar ? Neighbourhood::PlanarYZ : Neighbourhood::Full);
+            Candidate start{scene.start.xyz, scene.start.shape, true};
+            GreedyOptions options;
+            options.maxIterations = planar ? 60 : 6;
+            options.threads = 2;
+            options.evaluation = NeighbourhoodEvaluation::PerCandidate;
+            const GreedyResult reference = greedyWalk(s.field, lattice, start, options);
+            options.evaluation = NeighbourhoodEvaluation::PrefixTree;
+            const GreedyResult tree = greedyWalk(s.field, lattice, start, options);
+            EXPECT_EQ(reference.stop, tree.stop) << file;
+            ASSERT_EQ(reference.path.size(), tree.path.size()) << file;
+            EXPECT_GT(reference.path.size(), 3u) << file;
+            for (std::size_t j = 0; j < reference.path.size(); ++j)
+            {
+                EXPECT_EQ(reference.path[j].xyz, tree.path[j].xyz) << file << " step " << j;
+                EXPECT_EQ(reference.path[j].total, tree.path[j].total) << file << " step " << j;
+                for (std::size_t i = 0; i < 3; ++i)
+                {
+                    EXPECT_EQ(reference.path[j].shape[i].s, tree.path[j].shape[i].s);
+                    EXPECT_EQ(reference.path[j].shape[i].kappa, tree.path[j].shape[i].kappa);
+                    EXPECT_EQ(reference.path[j].shape[i].phi, tree.path[j].shape[i].phi);
+                }
+            }
+        }
+}
