@@ -49,8 +49,9 @@ namespace crplan
         unsigned workerCount(unsigned requested, std::size_t candidates)
         {
             const unsigned available = requested ? requested : std::max(1u, std::thread::hardware_concurrency());
-            // Small neighbourhoods are not worth a thread each.
-            return unsigned(std::min<std::size_t>(available, std::max<std::size_t>(1, candidates / 64)));
+            // Starting a thread costs tens of µs, a planar neighbourhood (729) is evaluated in a few
+            // hundred: only large neighbourhoods are worth sharing out.
+            return unsigned(std::min<std::size_t>(available, std::max<std::size_t>(1, candidates / 4096)));
         }
     } // namespace
 

@@ -29,12 +29,19 @@ namespace crplan
         }
     } // namespace
 
-    double segmentPointDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p)
+    double segmentPointDistanceSquared(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p)
     {
         const Eigen::Vector3d u = b - a;
         const double uu = u.squaredNorm();
-        const double t = uu > 0.0 ? clamp01((p - a).dot(u) / uu) : 0.0;
-        return (a + t * u - p).norm();
+        const double along = (p - a).dot(u);
+        // The clamped ends need no division (along/uu would clamp to the same 0 or 1).
+        const double t = !(uu > 0.0) || along <= 0.0 ? 0.0 : along >= uu ? 1.0 : clamp01(along / uu);
+        return (a + t * u - p).squaredNorm();
+    }
+
+    double segmentPointDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p)
+    {
+        return std::sqrt(segmentPointDistanceSquared(a, b, p));
     }
 
     double segmentSegmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c,
@@ -64,10 +71,16 @@ namespace crplan
     double segmentLineDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &point,
                                const Eigen::Vector3d &direction)
     {
+        return std::sqrt(segmentLineDistanceSquared(a, b, point, direction));
+    }
+
+    double segmentLineDistanceSquared(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &point,
+                                      const Eigen::Vector3d &direction)
+    {
         // Projected along the line, the line is a point and the segment stays a segment.
         const Eigen::Vector3d pa = a - point, pb = b - point;
-        return segmentPointDistance(pa - pa.dot(direction) * direction, pb - pb.dot(direction) * direction,
-                                    Eigen::Vector3d::Zero());
+        return segmentPointDistanceSquared(pa - pa.dot(direction) * direction, pb - pb.dot(direction) * direction,
+                                           Eigen::Vector3d::Zero());
     }
 
     double segmentBoxDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &half)

@@ -81,14 +81,23 @@ namespace crplan
     {
         double &best = out[sceneIndex_];
         const Eigen::Vector3d grow = Eigen::Vector3d::Constant(radius);
+        const bool line = type_ == Obstacle::Type::Cylinder && infinite_;
+        double nearestSquared = std::numeric_limits<double>::infinity(); // infinite cylinders: to their axis
         for (std::size_t k = 0; k + 1 < count && best > 0.0; ++k)
         {
             const Eigen::Vector3d &a = points[k], &b = points[k + 1];
             // As clearance(): the grown capsule's box gap bounds its clearance below (compared
             // squared: no square root for the capsules it rules out).
-            const Eigen::Vector3d gap = (a.cwiseMin(b) - grow - bounds_.max()).cwiseMax(bounds_.min() - a.cwiseMax(b) - grow);
-            if (gap.cwiseMax(0.0).squaredNorm() < best * best)
+            const Eigen::Vector3d gap =
+                (a.cwiseMin(b) - grow - bounds_.max()).cwiseMax(bounds_.min() - a.cwiseMax(b) - grow);
+            if (!(gap.cwiseMax(0.0).squaredNorm() < best * best))
+                continue;
+            if (line) // the square root is monotonic: the root of the least square is the least root
+                nearestSquared = std::min(nearestSquared, segmentLineDistanceSquared(a, b, center_, axis_));
+            else
                 best = std::min(best, std::max(0.0, distance(a, b) - radius));
         }
+        if (line)
+            best = std::min(best, std::max(0.0, std::sqrt(nearestSquared) - radius_ - radius));
     }
 } // namespace crplan

@@ -10,6 +10,12 @@ namespace crplan
     /// Distance from segment [a, b] to point p.
     double segmentPointDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p);
 
+    /// The squares of segmentPointDistance and segmentLineDistance (those are their square roots):
+    /// a minimum over many segments can be taken squared and rooted once, to the same value.
+    double segmentPointDistanceSquared(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p);
+    double segmentLineDistanceSquared(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &point,
+                                      const Eigen::Vector3d &direction);
+
     /// Distance between segments [a, b] and [c, d].
     double segmentSegmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c,
                                   const Eigen::Vector3d &d);
