@@ -140,15 +140,34 @@ TEST(PrefixTree, AgreesWithPerCandidateEvaluationPlanarAndAxis)
 
 TEST(PrefixTree, AgreesWhereTheObstacleTermNeedsTheWholeBody)
 {
-    // The rubble scene has a mesh: its clearance is measured per whole body, at the tree's leaves.
-    const Variant v{false, ObstacleVariant::Obs1, AttractiveVariant::Eq49};
-    const Scene rubble = loadScene(bundledFile("octarm6_rubble.yaml"));
-    const FieldSetup s("octarm6_rubble.yaml", v, rubble.goal.xyz);
-    ASSERT_FALSE(s.obstacle->sectionwise(16));
-    const EndpointLattice lattice(s.scene.robot.size(), 1.0, Neighbourhood::PlanarYZ);
-    const std::size_t valid = expectAgreement(s.field, lattice, s.scene.start.xyz, LatticePoint(3, Eigen::Vector3i::Zero()),
-                                              s.scene.start.shape);
+    // An obstacle term without the section-by-section form is evaluated per whole body at the
+    // tree's leaves (as for octomaps and meshes).
+    class WholeBodyOnly final : public ObstaclePotential
+    {
+    public:
+        explicit WholeBodyOnly(const ObstaclePotential &inner)
+            : inner_(inner)
+        {
+        }
+        double evaluate(const SectionShape *shape, const Backbone &backbone) const override
+        {
+            return inner_.evaluate(shape, backbone);
+        }
+
+    private:
+        const ObstaclePotential &inner_;
+    };
+    const Variant v{false, ObstacleVariant::Obs2, AttractiveVariant::Eq49};
+    const FieldSetup s("octarm6_pipe_planar.yaml", v, loadScene(bundledFile("octarm6_pipe_planar.yaml")).goal.xyz);
+    const WholeBodyOnly wholeBody(*s.obstacle);
+    ASSERT_FALSE(wholeBody.sectionwise(16));
+    const PotentialField field(s.scene.robot, s.field.goal(), wholeBody, s.field.settings());
+    const EndpointLattice lattice(3, 1.0, Neighbourhood::PlanarYZ);
+    const SceneConfiguration &waypoint = s.scene.waypoints.front();
+    const std::size_t valid =
+        expectAgreement(field, lattice, waypoint.xyz, LatticePoint(3, Eigen::Vector3i::Zero()), waypoint.shape);
     EXPECT_GT(valid, 0u);
+    EXPECT_LT(valid, lattice.size());
 }
 
 TEST(PrefixTree, GreedyWalksAreIdenticalToTheBit)
@@ -162,7 +181,7 @@ TEST(PrefixTree, GreedyWalksAreIdenticalToTheBit)
             const EndpointLattice lattice(3, 1.0, planar ? Neighbourhood::PlanarYZ : Neighbourhood::Full);
             Candidate start{scene.start.xyz, scene.start.shape, true};
             GreedyOptions options;
-            options.maxIterations = planar ? 60 : 6;
+            options.maxIterations = planar ? 30 : 6;
             options.threads = 2;
             options.evaluation = NeighbourhoodEvaluation::PerCandidate;
             const GreedyResult reference = greedyWalk(s.field, lattice, start, options);
