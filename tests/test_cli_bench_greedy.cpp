@@ -12,12 +12,10 @@ namespace crplan
     {
         using nlohmann::json;
 
-        json benchJson(const std::vector<std::string> &arguments)
+        json benchJson(std::vector<std::string> arguments)
         {
-            std::vector<std::string> all{"bench", "--kind", "greedy-step"};
-            all.insert(all.end(), arguments.begin(), arguments.end());
-            all.push_back("--json");
-            const test::CliResult r = test::runCrplan(all);
+            arguments.insert(arguments.begin(), {"bench", "--kind", "greedy-step", "--json"});
+            const test::CliResult r = test::runCrplan(arguments);
             EXPECT_EQ(r.exitCode, 0) << r.describe();
             return json::parse(r.out);
         }
