@@ -17,9 +17,9 @@ namespace crplan
             Frame ikFrame;   ///< section i+1's base as the IK chain reaches it (SPEC §3)
             Frame bodyFrame; ///< the same as the body sampler reaches it (SPEC §2)
             Eigen::Vector3d lastSample{Eigen::Vector3d::Zero()}; ///< where the next section's capsules start
-            double attractive{0.0}; ///< partial sum of eq. 49/50
-            double limit{0.0};      ///< partial sum of eq. 55
-            double height{0.0};     ///< partial sum of the samples' z (eq. 62)
+            double attractive{0.0};                              ///< partial sum of eq. 49/50
+            double limit{0.0};                                   ///< partial sum of eq. 55
+            double height{0.0};                                  ///< partial sum of the samples' z (eq. 62)
             bool valid{true};
         };
 
@@ -108,8 +108,8 @@ namespace crplan
                     next.height += samples_[j].z();
                 next.lastSample = samples_.back();
                 std::copy_n(minima(i), in_.minimaCount, minima(i + 1));
-                next.valid = in_.field.obstacle().lowerMinima(samples_.data(), samples_.size(), section.radius,
-                                                              minima(i + 1));
+                next.valid =
+                    in_.field.obstacle().lowerMinima(samples_.data(), samples_.size(), section.radius, minima(i + 1));
             }
 
             /// Section i's IK; the last section's end frame is not needed.
@@ -138,10 +138,11 @@ namespace crplan
                 c.valid = false;
                 if (!leaf.valid)
                     return;
-                const double obstacle = in_.sectionwise ? in_.field.obstacle().fromMinima(
-                                                              minima(in_.sections), leaf.height,
-                                                              in_.sections * in_.field.sampler().pointsPerSection())
-                                                        : wholeBodyObstacle();
+                const double obstacle =
+                    in_.sectionwise
+                        ? in_.field.obstacle().fromMinima(minima(in_.sections), leaf.height,
+                                                          in_.sections * in_.field.sampler().pointsPerSection())
+                        : wholeBodyObstacle();
                 if (!std::isfinite(obstacle))
                     return;
                 c.limit = leaf.limit;
@@ -170,7 +171,8 @@ namespace crplan
         TreeInputs treeInputs(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
                               const std::vector<Eigen::Vector3i> &k, const Shape &currentShape)
         {
-            TreeInputs in{field, currentShape, field.ikOptions(), origin.size(), lattice.variantsPerSection(), false, 0, {}, {}};
+            TreeInputs in{
+                field, currentShape, field.ikOptions(), origin.size(), lattice.variantsPerSection(), false, 0, {}, {}};
             in.sectionwise = field.obstacle().sectionwise(field.sampler().samplesPerSection());
             in.minimaCount = in.sectionwise ? field.obstacle().minimaCount() : 0;
             for (std::size_t i = 0, place = 1; i < in.sections; ++i, place *= in.variants)

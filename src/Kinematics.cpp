@@ -191,8 +191,8 @@ namespace crplan
         return solveLocal(local, phiIfStraight, out, unused, options);
     }
 
-    IkFailure solveChainSection(const Eigen::Vector3d &endpoint, double deadLength, double phiIfStraight,
-                                Frame &frame, SectionShape &out, const IkOptions &options)
+    IkFailure solveChainSection(const Eigen::Vector3d &endpoint, double deadLength, double phiIfStraight, Frame &frame,
+                                SectionShape &out, const IkOptions &options)
     {
         const Eigen::Vector3d local = frame.R.transpose() * (endpoint - frame.p);
         Bend bend;

@@ -112,8 +112,7 @@ namespace crplan
 
             bool sectionwise(unsigned) const override { return true; }
             std::size_t minimaCount() const override { return axes_.size(); }
-            bool lowerMinima(const Eigen::Vector3d *points, std::size_t count, double,
-                             double *nearest) const override
+            bool lowerMinima(const Eigen::Vector3d *points, std::size_t count, double, double *nearest) const override
             {
                 // Points only (no capsules); points[0] is not a sample of these sections.
                 bool clear = true;

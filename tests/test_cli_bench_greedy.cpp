@@ -23,8 +23,8 @@ namespace crplan
 
     TEST(CliBenchGreedy, PlanarStepsReportTheirMedian)
     {
-        const json out = benchJson({bundledFile("octarm6_pipe.yaml"), "--neighbourhood", "planar_yz", "--iterations",
-                                    "5", "--threads", "2"});
+        const json out = benchJson(
+            {bundledFile("octarm6_pipe.yaml"), "--neighbourhood", "planar_yz", "--iterations", "5", "--threads", "2"});
         EXPECT_EQ(out.at("kind"), "greedy-step");
         EXPECT_EQ(out.at("neighbourhood"), "planar_yz");
         EXPECT_EQ(out.at("candidates"), 729);
@@ -39,8 +39,7 @@ namespace crplan
 
     TEST(CliBenchGreedy, SpatialByDefaultInASpatialScene)
     {
-        const json out =
-            benchJson({bundledFile("octarm6_pipe.yaml"), "--iterations", "1", "--per-candidate"});
+        const json out = benchJson({bundledFile("octarm6_pipe.yaml"), "--iterations", "1", "--per-candidate"});
         EXPECT_EQ(out.at("neighbourhood"), "full");
         EXPECT_EQ(out.at("candidates"), 19683);
         EXPECT_EQ(out.at("evaluation"), "per-candidate");

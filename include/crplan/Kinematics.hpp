@@ -88,8 +88,8 @@ namespace crplan
     /// One step of the multi-section IK (SPEC §3): solves the section whose base frame is `frame`
     /// and whose arc ends at the world point `endpoint`, then advances `frame` to the end of its
     /// dead length (the next section's base). On failure `out` and `frame` are untouched.
-    IkFailure solveChainSection(const Eigen::Vector3d &endpoint, double deadLength, double phiIfStraight,
-                                Frame &frame, SectionShape &out, const IkOptions &options = {});
+    IkFailure solveChainSection(const Eigen::Vector3d &endpoint, double deadLength, double phiIfStraight, Frame &frame,
+                                SectionShape &out, const IkOptions &options = {});
 
     /// Multi-section IK (SPEC §3): world end-points → shapes, solving section by section in the
     /// frame left by the previous section's dead length. `previous` (optional, robot.size()

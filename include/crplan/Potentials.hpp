@@ -65,8 +65,7 @@ namespace crplan
         /// Lowers `minima` by one section: `points[0]` is the previous section's last backbone point
         /// (the base origin for section 1), then this section's `count − 1` samples; `radius` is the
         /// section's. False on contact: every configuration sharing these sections is in contact.
-        virtual bool lowerMinima(const Eigen::Vector3d *points, std::size_t count, double radius,
-                                 double *minima) const;
+        virtual bool lowerMinima(const Eigen::Vector3d *points, std::size_t count, double radius, double *minima) const;
         /// U_obs from the whole body's minima and the sum of its samples' z (base origin excluded).
         virtual double fromMinima(const double *minima, double heightSum, std::size_t samples) const;
     };

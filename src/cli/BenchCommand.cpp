@@ -141,22 +141,24 @@ namespace crplan::cli
             ->check(CLI::Range(1u, 100000u));
         cmd->add_option("--seed", o->seed, "random seed");
         cmd->add_flag("--json", o->json, "print JSON");
-        cmd->callback([o] {
-            const bool needsScene = o->kind == "validity" || o->kind == "greedy-step";
-            if (needsScene == o->scene.empty())
-                throw InputError("bench: a SCENE file is needed by, and only by, --kind validity and greedy-step");
-            nlohmann::ordered_json result;
-            if (o->kind == "validity")
-                result = benchValidity({o->scene, o->batch, o->repeats, o->seed, o->threads, o->fcl});
-            else if (o->kind == "greedy-step")
+        cmd->callback(
+            [o]
             {
-                o->greedy.scene = o->scene;
-                o->greedy.threads = o->threads;
-                result = benchGreedyStep(o->greedy);
-            }
-            else
-                result = benchKinematics(*o);
-            emit(o->json, result, describe(result));
-        });
+                const bool needsScene = o->kind == "validity" || o->kind == "greedy-step";
+                if (needsScene == o->scene.empty())
+                    throw InputError("bench: a SCENE file is needed by, and only by, --kind validity and greedy-step");
+                nlohmann::ordered_json result;
+                if (o->kind == "validity")
+                    result = benchValidity({o->scene, o->batch, o->repeats, o->seed, o->threads, o->fcl});
+                else if (o->kind == "greedy-step")
+                {
+                    o->greedy.scene = o->scene;
+                    o->greedy.threads = o->threads;
+                    result = benchGreedyStep(o->greedy);
+                }
+                else
+                    result = benchKinematics(*o);
+                emit(o->json, result, describe(result));
+            });
     }
 }  // namespace crplan::cli
