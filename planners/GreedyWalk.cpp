@@ -1,5 +1,6 @@
 #include "crplan/planners/GreedyWalk.hpp"
 
+#include "crplan/LatticeKey.hpp"
 #include "crplan/planners/PrefixTreeEvaluator.hpp"
 
 #include <algorithm>
@@ -36,14 +37,6 @@ namespace crplan
             for (std::size_t i = 0; i < k.size(); ++i)
                 next[i] = k[i] + lattice.offset(c, i);
             return next;
-        }
-
-        std::vector<int> flatten(const LatticePoint &k)
-        {
-            std::vector<int> flat;
-            for (const auto &v : k)
-                flat.insert(flat.end(), {v.x(), v.y(), v.z()});
-            return flat;
         }
 
         unsigned workerCount(unsigned requested, std::size_t candidates)
@@ -112,7 +105,7 @@ namespace crplan
         const Points &origin = start.xyz;
         LatticePoint k(origin.size(), Eigen::Vector3i::Zero());
         Shape shape = start.shape;
-        std::set<std::vector<int>> recorded;
+        std::set<LatticeKey> recorded;
         std::vector<Candidate> candidates;
         while (true)
         {
@@ -148,7 +141,7 @@ namespace crplan
                 result.stop = GreedyStop::NoMove;
                 break;
             }
-            if (!recorded.insert(flatten(next)).second)
+            if (!recorded.insert(LatticeKey(next)).second)
             {
                 result.stop = GreedyStop::Repeat;
                 break;

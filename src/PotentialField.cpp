@@ -7,6 +7,11 @@
 
 namespace crplan
 {
+    PotentialWeights thesisReferenceWeights()
+    {
+        return {std::cos(M_PI / 16), 0.0, std::sin(M_PI / 16)};
+    }
+
     PotentialField::PotentialField(const Robot &robot, Points goal, const ObstaclePotential &obstacle,
                                    PotentialSettings settings, unsigned samplesPerSection)
         : robot_(robot)

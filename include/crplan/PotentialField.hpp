@@ -15,6 +15,9 @@ namespace crplan
         double lambda{0.0}; ///< obstacles
     };
 
+    /// The weights of the thesis' reference run (SPEC §6): (cos π/16, 0, sin π/16), on the unit sphere.
+    PotentialWeights thesisReferenceWeights();
+
     struct PotentialSettings
     {
         PotentialWeights weights;

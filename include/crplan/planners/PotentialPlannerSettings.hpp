@@ -13,7 +13,9 @@ namespace crplan
 {
     struct PotentialPlannerSettings
     {
-        PotentialSettings potential;       ///< alpha, beta, lambda, attractive, obstacle, k
+        /// alpha, beta, lambda (default the thesis' reference vector (cos π/16, 0, sin π/16) of SPEC §6),
+        /// attractive, obstacle, k
+        PotentialSettings potential{thesisReferenceWeights()};
         double step{1.0};                  ///< lattice δ (cm); the thesis does not state it
         std::string neighbourhood{"auto"}; ///< full | planar_yz | axis | auto
         bool thesisCompat{false};          ///< reproduce the thesis' own code (SPEC §6)
