@@ -6,6 +6,8 @@
 #include "crplan/PlanRunner.hpp"
 #include "crplan/PlannerRegistry.hpp"
 #include "crplan/SceneLoader.hpp"
+#include "crplan/SceneRenderer.hpp"
+#include "crplan/ImageCanvas.hpp"
 
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -29,6 +31,7 @@ namespace crplan::cli
             bool noWaypoints{false};
             bool noSimplify{false};
             std::string out;
+            std::string render;
             bool json{false};
         };
 
@@ -128,6 +131,8 @@ namespace crplan::cli
                 ompl::RNG::setSeed(std::uint_fast32_t(o.seed));
             if (!(o.time > 0.0) || !std::isfinite(o.time))
                 throw InputError("--time must be a finite number of seconds > 0");
+            if (!o.render.empty())
+                imageFormatOf(o.render); // a bad extension fails before planning
             auto context = std::make_shared<const PlanningContext>(loadScene(o.scene));
             PlanRequest request;
             request.planner = o.planner;
@@ -138,6 +143,13 @@ namespace crplan::cli
             const PlanResult result = planScene(context, request);
             if (!o.out.empty() && result.path.size() > 1)
                 writeAtomically(o.out, pathJson(context->scene().robot, result.path).dump(1) + "\n");
+            if (!o.render.empty())
+            {
+                RenderOptions picture;
+                picture.title = o.scene + ": " + result.planner + ", " + toString(result.status) + ", " +
+                                std::to_string(result.path.size()) + " states";
+                renderScene(context->scene(), result.path, picture, o.render);
+            }
             emit(o.json, summaryJson(result, seed), summaryText(result, seed));
             if (result.status != PlanStatus::Exact)
                 throw ExitCode{exitCodeOf(result.status)};
@@ -179,6 +191,7 @@ namespace crplan::cli
         plan->add_flag("--no-waypoints", o->noWaypoints, "plan straight from start to goal");
         plan->add_flag("--no-simplify", o->noSimplify, "keep sampling planners' raw paths");
         plan->add_option("--out", o->out, "write the path as JSON");
+        plan->add_option("--render", o->render, "draw the scene and the path (.png, .svg or .pdf; yz view)");
         plan->add_flag("--json", o->json, "print the summary as JSON");
         plan->callback([o] { runPlan(*o); });
 

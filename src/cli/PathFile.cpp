@@ -1,0 +1,94 @@
+#include "PathFile.hpp"
+
+#include "crplan/Error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+
+namespace crplan::cli
+{
+    namespace
+    {
+        /// Agreement asked of a stored end-point with forward kinematics of the stored shape (cm);
+        /// the writer prints doubles exactly, so only a different robot exceeds it.
+        constexpr double endpointTolerance = 1e-6;
+
+        Eigen::Vector3d row(const nlohmann::json &value, const std::string &where)
+        {
+            if (!value.is_array() || value.size() != 3)
+                throw InputError(where + ": expected an array of 3 numbers");
+            Eigen::Vector3d out;
+            for (int i = 0; i < 3; ++i)
+            {
+                const auto &v = value[std::size_t(i)];
+                if (!v.is_number() || !std::isfinite(v.get<double>()))
+                    throw InputError(where + "[" + std::to_string(i) + "]: " + v.dump() + " is not a finite number");
+                out[i] = v.get<double>();
+            }
+            return out;
+        }
+
+        const nlohmann::json &rows(const nlohmann::json &state, const char *key, const Robot &robot,
+                                   const std::string &where)
+        {
+            const auto &value = state.at(key);
+            if (!value.is_array())
+                throw InputError(where + ": expected an array");
+            robot.expectOnePerSection(value.size(), where);
+            return value;
+        }
+
+        Shape readState(const Robot &robot, const nlohmann::json &state, const std::string &where)
+        {
+            if (!state.is_object() || !state.contains("skp"))
+                throw InputError(where + ": expected an object with \"skp\"");
+            const auto &skp = rows(state, "skp", robot, where + ".skp");
+            Shape shape;
+            for (std::size_t j = 0; j < skp.size(); ++j)
+            {
+                const std::string entry = where + ".skp[" + std::to_string(j) + "]";
+                const Eigen::Vector3d v = row(skp[j], entry);
+                if (!(v[0] > 0.0) || v[1] < 0.0)
+                    throw InputError(entry + ": need s > 0 and kappa >= 0");
+                shape.push_back({v[0], v[1], v[2]});
+            }
+            if (state.contains("xyz"))
+            {
+                const auto &xyz = rows(state, "xyz", robot, where + ".xyz");
+                const Points ends = forwardKinematics(robot, shape);
+                for (std::size_t j = 0; j < xyz.size(); ++j)
+                {
+                    const std::string entry = where + ".xyz[" + std::to_string(j) + "]";
+                    if ((row(xyz[j], entry) - ends[j]).norm() > endpointTolerance)
+                        throw InputError(entry + ": not where forward kinematics of the skp row puts it on " +
+                                         robot.name() + " (a path for another robot?)");
+                }
+            }
+            return shape;
+        }
+    } // namespace
+
+    std::vector<Shape> readPathFile(const Robot &robot, const std::string &path)
+    {
+        std::ifstream in(path);
+        if (!in)
+            throw InputError("--path " + path + ": cannot read");
+        nlohmann::json root;
+        try
+        {
+            root = nlohmann::json::parse(in);
+        }
+        catch (const nlohmann::json::exception &e)
+        {
+            throw InputError("--path " + path + ": not valid JSON (" + e.what() + ")");
+        }
+        if (!root.is_object() || !root.contains("states") || !root["states"].is_array() || root["states"].empty())
+            throw InputError("--path " + path + ": expected {\"states\": [...]} with at least one state");
+        std::vector<Shape> states;
+        for (std::size_t i = 0; i < root["states"].size(); ++i)
+            states.push_back(readState(robot, root["states"][i], path + ": states[" + std::to_string(i) + "]"));
+        return states;
+    }
+} // namespace crplan::cli

@@ -1,0 +1,16 @@
+#pragma once
+// Reading the path files `crplan plan --out` writes: {"states": [{"skp": [[s, kappa, phi], …],
+// "xyz": [[x, y, z], …]}, …]}.
+#include "crplan/Kinematics.hpp"
+
+#include <string>
+#include <vector>
+
+namespace crplan::cli
+{
+    /// Every state's shape. InputError naming the file and the entry (states[i].skp[j]) when the
+    /// file is unreadable or not JSON, a state has the wrong section count, a value is not a
+    /// finite number, s <= 0 or kappa < 0, or a state's `xyz` (when given) is not where forward
+    /// kinematics puts `skp` on this robot (a path for another robot).
+    std::vector<Shape> readPathFile(const Robot &robot, const std::string &path);
+} // namespace crplan::cli

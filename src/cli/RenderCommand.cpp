@@ -1,0 +1,76 @@
+// `crplan render SCENE [--path PATH.json] [--view yz|xz|xy|iso] [--frames K] [--size WxH] -o OUT`:
+// a picture of a scene and, optionally, a planned path.
+#include "Commands.hpp"
+#include "PathFile.hpp"
+
+#include "crplan/Error.hpp"
+#include "crplan/ImageCanvas.hpp"
+#include "crplan/SceneLoader.hpp"
+#include "crplan/SceneRenderer.hpp"
+
+#include <memory>
+#include <regex>
+
+namespace crplan::cli
+{
+    namespace
+    {
+        struct RenderCliOptions
+        {
+            std::string scene;
+            std::string path;
+            std::string view{"yz"};
+            std::string frames{"8"};
+            std::string size{"1200x900"};
+            std::string output;
+        };
+
+        /// "WxH", each side 1 … ImageCanvas::maxSide.
+        std::pair<int, int> parseSize(const std::string &text)
+        {
+            std::smatch m;
+            const std::string limit = std::to_string(ImageCanvas::maxSide);
+            if (std::regex_match(text, m, std::regex("([0-9]{1,6})x([0-9]{1,6})")))
+            {
+                const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+                if (w >= 1 && h >= 1 && w <= ImageCanvas::maxSide && h <= ImageCanvas::maxSide)
+                    return {w, h};
+            }
+            throw InputError("--size '" + text + "': expected WxH with 1 <= W, H <= " + limit);
+        }
+
+        std::size_t parseFrames(const std::string &text)
+        {
+            if (std::regex_match(text, std::regex("[0-9]{1,4}")))
+                if (const int k = std::stoi(text); k >= 1 && k <= 1000)
+                    return std::size_t(k);
+            throw InputError("--frames '" + text + "': expected a whole number 1 … 1000");
+        }
+
+        void run(const RenderCliOptions &o)
+        {
+            // Everything given on the command line is checked before the scene is read.
+            imageFormatOf(o.output);
+            RenderOptions options;
+            options.view = parseView(o.view);
+            std::tie(options.width, options.height) = parseSize(o.size);
+            options.frames = parseFrames(o.frames);
+            const Scene scene = loadScene(o.scene);
+            const std::vector<Shape> path = o.path.empty() ? std::vector<Shape>{} : readPathFile(scene.robot, o.path);
+            renderScene(scene, path, options, o.output);
+        }
+    } // namespace
+
+    void addRenderCommand(CLI::App &app)
+    {
+        auto o = std::make_shared<RenderCliOptions>();
+        CLI::App *cmd = app.add_subcommand("render", "draw a scene and a path as PNG, SVG or PDF");
+        cmd->add_option("scene", o->scene, "scene YAML")->required();
+        cmd->add_option("--path", o->path, "path JSON (as `crplan plan --out` writes it)");
+        cmd->add_option("--view", o->view, "yz, xz, xy (world axes, cm) or iso (default yz)");
+        cmd->add_option("--frames", o->frames, "configurations of the path shown, equidistant by index (default 8)");
+        cmd->add_option("--size", o->size, "WxH pixels (PNG) or points (SVG, PDF), default 1200x900");
+        cmd->add_option("-o,--output", o->output, "output picture: .png, .svg or .pdf")->required();
+        cmd->callback([o] { run(*o); });
+    }
+} // namespace crplan::cli
