@@ -146,22 +146,26 @@ namespace crplan
             }
         };
 
-        void fillOutline(cairo_t *cr, const Outline &outline)
+        void traceOutline(cairo_t *cr, const Outline &outline)
         {
+            cairo_new_sub_path(cr);
             for (const auto &p : outline)
                 cairo_line_to(cr, p.x(), p.y());
             cairo_close_path(cr);
         }
 
+        /// Filled one by one (a closed mesh's front and back faces would cancel under any fill
+        /// rule), then edged.
         void paintOutlines(cairo_t *cr, const std::vector<Outline> &outlines, double edgeWidth)
         {
+            setColour(cr, obstacleColour);
             for (const auto &o : outlines)
             {
-                cairo_new_sub_path(cr);
-                fillOutline(cr, o);
+                traceOutline(cr, o);
+                cairo_fill(cr);
             }
-            setColour(cr, obstacleColour);
-            cairo_fill_preserve(cr);
+            for (const auto &o : outlines)
+                traceOutline(cr, o);
             setColour(cr, obstacleEdgeColour);
             cairo_set_line_width(cr, edgeWidth);
             cairo_stroke(cr);

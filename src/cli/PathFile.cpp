@@ -88,7 +88,7 @@ namespace crplan::cli
             throw InputError("--path " + path + ": expected {\"states\": [...]} with at least one state");
         std::vector<Shape> states;
         for (std::size_t i = 0; i < root["states"].size(); ++i)
-            states.push_back(readState(robot, root["states"][i], path + ": states[" + std::to_string(i) + "]"));
+            states.push_back(readState(robot, root["states"][i], "--path " + path + ": states[" + std::to_string(i) + "]"));
         return states;
     }
 } // namespace crplan::cli
