@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: installs dependencies, builds, and plans the bundled default scene (the thesis'
 # OctArm VI and pipe, SPEC §7) with the greedy potential-field planner and with RRTConnect.
-# Paths and summaries go to out/.
+# Paths, summaries and pictures go to out/; the pictures are also copied to docs/ (shown in the README).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
@@ -17,9 +17,11 @@ echo
 for planner in greedy_potential RRTConnect; do
   echo "== plan $scene with $planner (start → waypoint → goal)"
   status=0
-  "$crplan" plan "$scene" --planner "$planner" --seed 1 --out "$out/pipe_$planner.json" || status=$?
+  "$crplan" plan "$scene" --planner "$planner" --seed 1 --out "$out/pipe_$planner.json" \
+    --render "$out/pipe_$planner.png" || status=$?
   # 0: goal reached; 3: a valid path that stops short of the goal; anything else is an error.
   [ "$status" -eq 0 ] || [ "$status" -eq 3 ] || exit "$status"
-  echo "   path: $out/pipe_$planner.json"
+  echo "   path: $out/pipe_$planner.json, picture: $out/pipe_$planner.png"
+  cp "$out/pipe_$planner.png" "$root/docs/pipe_$planner.png"
   echo
 done

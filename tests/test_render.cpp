@@ -258,7 +258,7 @@ TEST(CliRender, DrawsAScenePathFileAtTheGivenSize)
     EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
 }
 
-TEST(CliRender, BadInputExitsWithTwoAndWritesNothing)
+TEST(CliRender, BadPathFilesExitWithTwoAndWriteNothing)
 {
     crplan::test::TempDir dir;
     const auto &scene = pipe();
@@ -280,6 +280,13 @@ TEST(CliRender, BadInputExitsWithTwoAndWritesNothing)
         EXPECT_EQ(r.exitCode, 2) << what << "\n" << r.describe();
         EXPECT_NE(r.err.find("--path"), std::string::npos) << what << "\n" << r.err;
     }
+    EXPECT_TRUE(nothingAt(out));
+}
+
+TEST(CliRender, BadOptionsExitWithTwoAndWriteNothing)
+{
+    crplan::test::TempDir dir;
+    const std::string out = dir.file("r.png");
     const std::vector<std::vector<std::string>> badOptions{
         {"--view", "side"},   {"--size", "0x100"}, {"--size", "100000x100"}, {"--size", "big"},
         {"--frames", "0"},    {"--frames", "x"},  {"-o", dir.file("r.gif")}, {"-o", dir.file("no/dir/r.png")}};

@@ -146,7 +146,7 @@ namespace crplan::cli
             if (!o.render.empty())
             {
                 RenderOptions picture;
-                picture.title = o.scene + ": " + result.planner + ", " + toString(result.status) + ", " +
+                picture.title = std::filesystem::path(o.scene).filename().string() + ": " + result.planner + ", " + toString(result.status) + ", " +
                                 std::to_string(result.path.size()) + " states";
                 renderScene(context->scene(), result.path, picture, o.render);
             }
