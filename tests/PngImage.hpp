@@ -1,10 +1,12 @@
 #pragma once
-// Reads a PNG back (through cairo) for tests that look at pixels and sizes of drawn pictures.
+// Reads pictures back for tests: PNG pixels and sizes (through cairo), the bytes of SVG/PDF files.
 #include <cairo.h>
 
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -58,5 +60,14 @@ namespace crplan::test
             return std::abs(channel - int(std::lround(255.0 * expected))) <= tolerance;
         };
         return close(pixel.r, r) && close(pixel.g, g) && close(pixel.b, b);
+    }
+
+    /// The first `bytes` bytes of a file (fewer if it is shorter); every byte when bytes = npos.
+    inline std::string fileStart(const std::string &path, std::size_t bytes = std::string::npos)
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str().substr(0, bytes);
     }
 } // namespace crplan::test

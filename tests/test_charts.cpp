@@ -11,28 +11,32 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <functional>
 
 using crplan::test::PngImage;
 
 namespace
 {
-    std::string head(const std::string &path, std::size_t bytes)
-    {
-        std::ifstream in(path, std::ios::binary);
-        std::string text(bytes, '\0');
-        in.read(text.data(), std::streamsize(bytes));
-        text.resize(std::size_t(in.gcount()));
-        return text;
-    }
+    using crplan::test::fileStart;
 
-    std::string whole(const std::string &path)
+    /// The same picture as PNG, SVG and PDF, each at the chart's size.
+    void expectEachFormat(const std::function<void(const std::string &)> &draw, int width, int height)
     {
-        std::ifstream in(path, std::ios::binary);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
+        crplan::test::TempDir dir;
+        const auto png = dir.file("c.png"), svg = dir.file("c.svg"), pdf = dir.file("c.pdf");
+        for (const auto &path : {png, svg, pdf})
+            draw(path);
+        EXPECT_EQ(fileStart(png, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+        const PngImage image(png);
+        EXPECT_EQ(image.width(), width);
+        EXPECT_EQ(image.height(), height);
+        const std::string svgText = fileStart(svg);
+        EXPECT_NE(svgText.find("<svg"), std::string::npos);
+        EXPECT_NE(svgText.find("width=\"" + std::to_string(width) + "pt\""), std::string::npos);
+        EXPECT_EQ(fileStart(pdf, 5), "%PDF-");
+        EXPECT_NE(fileStart(pdf).find("/MediaBox [ 0 0 " + std::to_string(width) + " " + std::to_string(height) + " ]"),
+                  std::string::npos);
+        EXPECT_FALSE(std::filesystem::exists(png + ".partial"));
     }
 
     /// A small sweep: a grid of weight vectors, valid when λ is the largest component.
@@ -54,28 +58,12 @@ namespace
                 {"RRTConnect", 10, 10, std::vector<double>(10, 0.05), {{"eta1", {120, 140}}}},
                 {"PRM", 4, 0, {}, {}}};
     }
-
-    const std::string pngSignature("\x89PNG\r\n\x1a\n", 8);
 } // namespace
 
 TEST(Charts, WeightOctantWritesEachFormatAtItsSize)
 {
-    crplan::test::TempDir dir;
-    const auto png = dir.file("w.png"), svg = dir.file("w.svg"), pdf = dir.file("w.pdf");
-    for (const auto &path : {png, svg, pdf})
-        crplan::drawWeightOctant(sweep(), "weights", path);
-    EXPECT_EQ(head(png, 8), pngSignature);
-    const PngImage image(png);
-    EXPECT_EQ(image.width(), crplan::weightOctantWidth);
-    EXPECT_EQ(image.height(), crplan::weightOctantHeight);
-    const std::string svgText = whole(svg);
-    EXPECT_NE(svgText.find("<svg"), std::string::npos);
-    EXPECT_NE(svgText.find("width=\"" + std::to_string(crplan::weightOctantWidth) + "pt\""), std::string::npos);
-    EXPECT_EQ(head(pdf, 5), "%PDF-");
-    EXPECT_NE(whole(pdf).find("/MediaBox [ 0 0 " + std::to_string(crplan::weightOctantWidth) + " " +
-                              std::to_string(crplan::weightOctantHeight) + " ]"),
-              std::string::npos);
-    EXPECT_FALSE(std::filesystem::exists(png + ".partial"));
+    expectEachFormat([](const std::string &path) { crplan::drawWeightOctant(sweep(), "weights", path); },
+                     crplan::weightOctantWidth, crplan::weightOctantHeight);
 }
 
 TEST(Charts, ValidMarkerSitsWhereTheProjectionPutsItsWeight)
@@ -105,16 +93,8 @@ TEST(Charts, ValidMarkerSitsWhereTheProjectionPutsItsWeight)
 
 TEST(Charts, PlannerComparisonWritesEachFormatAtItsSize)
 {
-    crplan::test::TempDir dir;
-    const auto png = dir.file("c.png"), svg = dir.file("c.svg"), pdf = dir.file("c.pdf");
-    for (const auto &path : {png, svg, pdf})
-        crplan::drawPlannerComparison(comparison(), "planners", path);
-    EXPECT_EQ(head(png, 8), pngSignature);
-    const PngImage image(png);
-    EXPECT_EQ(image.width(), crplan::plannerComparisonWidth);
-    EXPECT_EQ(image.height(), crplan::plannerComparisonHeight);
-    EXPECT_NE(whole(svg).find("<svg"), std::string::npos);
-    EXPECT_EQ(head(pdf, 5), "%PDF-");
+    expectEachFormat([](const std::string &path) { crplan::drawPlannerComparison(comparison(), "planners", path); },
+                     crplan::plannerComparisonWidth, crplan::plannerComparisonHeight);
 }
 
 TEST(Charts, BadInputThrowsAndWritesNothing)

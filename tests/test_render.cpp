@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
+#include <memory>
 
 using crplan::test::near;
 using crplan::test::PngImage;
@@ -54,12 +54,25 @@ namespace
         return near(pixel, c.r, c.g, c.b, tolerance);
     }
 
-    std::string head(const std::string &path, std::size_t bytes)
+    /// A picture drawn as PNG and read back, with the projection it was drawn with.
+    struct Rendered
     {
-        std::ifstream in(path, std::ios::binary);
-        std::string text(bytes, '\0');
-        in.read(text.data(), std::streamsize(bytes));
-        return text;
+        crplan::SceneProjection projection;
+        std::unique_ptr<PngImage> image;
+
+        crplan::test::Rgb at(const Eigen::Vector3d &world) const
+        {
+            const Eigen::Vector2d p = projection.toPixel(world);
+            return image->at(p.x(), p.y());
+        }
+    };
+
+    Rendered render(const crplan::Scene &scene, const std::vector<crplan::Shape> &path, const crplan::RenderOptions &o)
+    {
+        const crplan::test::TempDir dir;
+        const std::string png = dir.file("picture.png");
+        crplan::renderScene(scene, path, o, png);
+        return {crplan::sceneProjection(scene, path, o), std::make_unique<PngImage>(png)};
     }
 
     /// A path file as `crplan plan --out` writes it (skp rows only, or with xyz).
@@ -100,85 +113,58 @@ TEST(Render, PicturesHaveTheStatedSizeInEachFormat)
     EXPECT_EQ(image.height(), 207);
     crplan::renderScene(pipe(), {}, o, dir.file("a.svg"));
     crplan::renderScene(pipe(), {}, o, dir.file("a.pdf"));
-    EXPECT_EQ(head(dir.file("a.pdf"), 5), "%PDF-");
-    std::ifstream svg(dir.file("a.svg"));
-    const std::string svgText((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(crplan::test::fileStart(dir.file("a.pdf"), 5), "%PDF-");
+    const std::string svgText = crplan::test::fileStart(dir.file("a.svg"));
     EXPECT_NE(svgText.find("<svg"), std::string::npos);
     EXPECT_NE(svgText.find("width=\"321pt\""), std::string::npos);
 }
 
 TEST(Render, StartSectionsAreDrawnInTheirColoursWhereForwardKinematicsPutsThem)
 {
-    crplan::test::TempDir dir;
     for (const auto view : {crplan::View::YZ, crplan::View::XZ})
     {
-        const auto o = options(view);
-        const std::string png = dir.file(std::string(crplan::toString(view)) + ".png");
-        crplan::renderScene(pipe(), {}, o, png);
-        const PngImage image(png);
-        const auto projection = crplan::sceneProjection(pipe(), {}, o);
+        const auto picture = render(pipe(), {}, options(view));
         const auto mids = midArcPoints(pipe().robot, pipe().start.shape);
         for (std::size_t j = 0; j < mids.size(); ++j)
-        {
-            const Eigen::Vector2d p = projection.toPixel(mids[j]);
-            EXPECT_TRUE(isColour(image.at(p.x(), p.y()), crplan::sectionColour(j)))
+            EXPECT_TRUE(isColour(picture.at(mids[j]), crplan::sectionColour(j)))
                 << crplan::toString(view) << " section " << j + 1;
-        }
     }
 }
 
 TEST(Render, PathEndIsDrawnSolidInSectionColours)
 {
-    crplan::test::TempDir dir;
     const auto &scene = pipe();
     const std::vector<crplan::Shape> path{scene.start.shape, scene.waypoints[0].shape, scene.goal.shape};
-    const auto o = options(crplan::View::YZ);
-    crplan::renderScene(scene, path, o, dir.file("p.png"));
-    const PngImage image(dir.file("p.png"));
-    const auto projection = crplan::sceneProjection(scene, path, o);
+    const auto picture = render(scene, path, options(crplan::View::YZ));
     const auto mids = midArcPoints(scene.robot, path.back());
     for (std::size_t j = 0; j < mids.size(); ++j)
-    {
-        const Eigen::Vector2d p = projection.toPixel(mids[j]);
-        EXPECT_TRUE(isColour(image.at(p.x(), p.y()), crplan::sectionColour(j))) << "section " << j + 1;
-    }
+        EXPECT_TRUE(isColour(picture.at(mids[j]), crplan::sectionColour(j))) << "section " << j + 1;
 }
 
 TEST(Render, ObstaclesWhereTheyAreAndBackgroundElsewhere)
 {
-    crplan::test::TempDir dir;
     const auto &pipeAxis = pipe().obstacles[0].center; // (0, -30, 80), along x
     for (const auto view : {crplan::View::YZ, crplan::View::XZ})
     {
-        const auto o = options(view);
-        const std::string png = dir.file(std::string(crplan::toString(view)) + ".png");
-        crplan::renderScene(pipe(), {}, o, png);
-        const PngImage image(png);
-        const auto projection = crplan::sceneProjection(pipe(), {}, o);
+        const auto picture = render(pipe(), {}, options(view));
         // On the pipe's axis, away from the arm (x = -100 is still inside the scene bounds).
-        const Eigen::Vector2d onAxis = projection.toPixel(pipeAxis + Eigen::Vector3d(-100, 0, 0));
-        EXPECT_TRUE(isColour(image.at(onAxis.x(), onAxis.y()), crplan::obstacleColour)) << crplan::toString(view);
-        const Eigen::Vector2d empty = projection.toPixel(Eigen::Vector3d(100, 100, -100));
-        EXPECT_TRUE(isColour(image.at(empty.x(), empty.y()), crplan::backgroundColour)) << crplan::toString(view);
+        EXPECT_TRUE(isColour(picture.at(pipeAxis + Eigen::Vector3d(-100, 0, 0)), crplan::obstacleColour))
+            << crplan::toString(view);
+        EXPECT_TRUE(isColour(picture.at(Eigen::Vector3d(100, 100, -100)), crplan::backgroundColour))
+            << crplan::toString(view);
     }
 }
 
 TEST(Render, OctomapVoxelsAreShadedWhereThePipeIs)
 {
-    crplan::test::TempDir dir;
     const auto scene = crplan::loadScene(crplan::bundledFile("octarm6_pipe_octomap.yaml"));
-    const auto o = options(crplan::View::YZ);
-    crplan::renderScene(scene, {}, o, dir.file("o.png"));
-    const PngImage image(dir.file("o.png"));
-    const auto projection = crplan::sceneProjection(scene, {}, o);
-    const Eigen::Vector2d axis = projection.toPixel(Eigen::Vector3d(0, -30, 80));
-    const auto pixel = image.at(axis.x(), axis.y());
+    const auto picture = render(scene, {}, options(crplan::View::YZ));
+    const auto pixel = picture.at(Eigen::Vector3d(0, -30, 80));
     // Grey (the obstacle colour blended over white by voxel count), clearly not background.
     EXPECT_LE(std::abs(pixel.r - pixel.g) + std::abs(pixel.g - pixel.b), 2);
     EXPECT_LT(pixel.r, 230);
     EXPECT_GE(pixel.r, int(255 * crplan::obstacleColour.r) - 2);
-    const Eigen::Vector2d empty = projection.toPixel(Eigen::Vector3d(0, 100, -100));
-    EXPECT_TRUE(isColour(image.at(empty.x(), empty.y()), crplan::backgroundColour));
+    EXPECT_TRUE(isColour(picture.at(Eigen::Vector3d(0, 100, -100)), crplan::backgroundColour));
 }
 
 TEST(Render, EveryViewOfEveryBundledScene)
