@@ -23,7 +23,7 @@ namespace crplan
     {
     public:
         /// Largest accepted width or height (pixels for PNG, points for SVG/PDF).
-        static constexpr int maxSide = 16384;
+        static constexpr int maxSide = 8192;
 
         /// InputError on an unknown extension, a size outside 1…maxSide or a temporary file that
         /// cannot be created next to `outPath`.

@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <regex>
+#include <tuple>
 
 namespace crplan::cli
 {
