@@ -17,6 +17,7 @@ int main(int argc, char **argv)
     crplan::cli::addPlanCommands(app);
     crplan::cli::addCheckCommand(app);
     crplan::cli::addBenchmarkCommand(app);
+    crplan::cli::addRenderCommand(app);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {
