@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -101,5 +103,21 @@ namespace crplan::cli
         const std::string out = asJson ? json.dump(2) + "\n" : text;
         std::fwrite(out.data(), 1, out.size(), stdout);
         std::fflush(stdout);
+    }
+
+    void writeAtomically(const std::string &path, const std::string &text)
+    {
+        const std::string temporary = path + ".partial";
+        {
+            std::ofstream out(temporary, std::ios::trunc);
+            out << text;
+            if (!out.flush())
+            {
+                std::error_code ignored;
+                std::filesystem::remove(temporary, ignored);
+                throw InputError("--out " + path + ": cannot write");
+            }
+        }
+        std::filesystem::rename(temporary, path);
     }
 }  // namespace crplan::cli

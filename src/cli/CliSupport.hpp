@@ -25,4 +25,8 @@ namespace crplan::cli
     /// Prints `json` (pretty) or `text` on stdout in one write, so that a failure before this
     /// point leaves stdout empty.
     void emit(bool asJson, const nlohmann::ordered_json &json, const std::string &text);
+
+    /// Writes through a temporary file and a rename, so a failure never leaves half a file;
+    /// InputError naming `path` when it cannot be written.
+    void writeAtomically(const std::string &path, const std::string &text);
 }  // namespace crplan::cli

@@ -10,6 +10,7 @@ namespace crplan::cli
     void addVoxelizeCommand(CLI::App &app);     // voxelize
     void addPlanCommands(CLI::App &app);        // plan, planners
     void addCheckCommand(CLI::App &app);        // check
+    void addThesisSweepCommand(CLI::App &app);  // thesis-sweep
 
     /// Thrown after a command has written its output, to end with a status other than 0 (e.g. a
     /// plan that did not reach its goal).

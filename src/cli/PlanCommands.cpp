@@ -10,8 +10,6 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -64,19 +62,6 @@ namespace crplan::cli
                 states.push_back({{"skp", rows(skp)}, {"xyz", rows(forwardKinematics(robot, shape))}});
             }
             return {{"states", states}};
-        }
-
-        /// Writes through a temporary file and a rename, so a failure never leaves half a file.
-        void writeAtomically(const std::string &path, const std::string &text)
-        {
-            const std::string temporary = path + ".partial";
-            {
-                std::ofstream out(temporary, std::ios::trunc);
-                out << text;
-                if (!out.flush())
-                    throw InputError("--out " + path + ": cannot write");
-            }
-            std::filesystem::rename(temporary, path);
         }
 
         nlohmann::ordered_json summaryJson(const PlanResult &r, long seed)

@@ -16,6 +16,7 @@ int main(int argc, char **argv)
     crplan::cli::addVoxelizeCommand(app);
     crplan::cli::addPlanCommands(app);
     crplan::cli::addCheckCommand(app);
+    crplan::cli::addThesisSweepCommand(app);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {
