@@ -10,7 +10,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -21,10 +20,7 @@ namespace
 {
     std::string slurp(const std::string &path)
     {
-        std::ifstream in(path);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
+        return crplan::test::detail::readWhole(path);
     }
 
     /// CSV rows as cells, header first.
