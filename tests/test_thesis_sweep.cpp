@@ -1,8 +1,10 @@
 // The thesis experiment (SPEC §7): its 64 weight vectors, the sweep runner and `crplan thesis-sweep`.
 #include "CliRunner.hpp"
+#include "PngImage.hpp"
 #include "SceneFiles.hpp"
 #include "TempDir.hpp"
 
+#include "crplan/Charts.hpp"
 #include "crplan/ThesisExperiment.hpp"
 
 #include <gtest/gtest.h>
@@ -161,6 +163,9 @@ TEST(CliThesisSweep, SubsetWritesOneRowPerWeightAndCountsTheValidOnes)
     EXPECT_EQ(rows[3][0], "55");
     EXPECT_EQ(summary["valid_count"].get<std::size_t>(), validRows);
     EXPECT_EQ(summary["runs_count"].get<std::size_t>(), 3u);
+    const test::PngImage picture(one.file("weights.png"));
+    EXPECT_EQ(picture.width(), weightOctantWidth);
+    EXPECT_EQ(picture.height(), weightOctantHeight);
     // The thread count changes nothing but the times.
     EXPECT_EQ(withoutTimes(rows), withoutTimes(readCsv(two.file("runs.csv"))));
 }

@@ -1,8 +1,9 @@
 // `crplan thesis-sweep`: the thesis experiment (SPEC §7) over its 64 weight vectors, written as
-// DIR/runs.csv and DIR/summary.json.
+// DIR/runs.csv, DIR/summary.json and DIR/weights.png.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 
+#include "crplan/Charts.hpp"
 #include "crplan/Error.hpp"
 #include "crplan/ThesisExperiment.hpp"
 
@@ -116,6 +117,20 @@ namespace crplan::cli
                     {"runs", runs}};
         }
 
+        /// The thesis' Figs 4.5–4.10 for this sweep.
+        void drawOutcomes(const SweepSettings &settings, const SweepResult &result, const std::string &path)
+        {
+            std::vector<WeightOutcome> outcomes;
+            for (const SweepRun &r : result.runs)
+                outcomes.push_back({r.weights.alpha, r.weights.beta, r.weights.lambda, r.valid()});
+            std::ostringstream title;
+            title << toString(settings.experiment) << ", " << settings.attractive << ", " << settings.obstacle
+                  << ", step " << settings.step << (settings.thesisCompat ? ", thesis-compat" : "")
+                  << (settings.waypoint ? "" : ", no waypoint") << ": " << result.validCount() << " of "
+                  << result.runs.size() << " valid";
+            drawWeightOctant(outcomes, title.str(), path);
+        }
+
         void reportProgress(const SweepRun &r, std::size_t done, std::size_t total)
         {
             std::ostringstream line;
@@ -145,6 +160,7 @@ namespace crplan::cli
             const std::filesystem::path dir(o.out);
             writeAtomically((dir / "runs.csv").string(), runsCsv(result));
             writeAtomically((dir / "summary.json").string(), summaryJson(settings, result).dump(2) + "\n");
+            drawOutcomes(settings, result, (dir / "weights.png").string());
             std::cerr << result.validCount() << " of " << result.runs.size() << " runs valid, " << result.time
                       << " s\n";
         }
@@ -162,7 +178,7 @@ namespace crplan::cli
         cmd->add_flag("--no-waypoint", o->noWaypoint, "plan straight from start to goal");
         cmd->add_option("--threads", o->threads, "runs in parallel (default: hardware concurrency)");
         cmd->add_option("--weights", o->weights, "only these weight indices, e.g. 0,7,63 (default all 64)");
-        cmd->add_option("--out", o->out, "output directory (runs.csv, summary.json)")->required();
+        cmd->add_option("--out", o->out, "output directory (runs.csv, summary.json, weights.png)")->required();
         cmd->callback([o] { runSweep(*o); });
     }
 } // namespace crplan::cli
