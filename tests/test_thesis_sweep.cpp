@@ -51,8 +51,8 @@ namespace
         return rows;
     }
 
-    /// Planar weights whose runs end within ~50 iterations per leg (cheap under ASan too), out of
-    /// order: two reach the goal, 55 does not.
+    /// Planar weights whose runs end within ~50 iterations per leg (cheap under ASan too, with the
+    /// thesis' cheaper body model), out of order: two reach the goal, 55 does not.
     const std::string cheapSubset = "55,0,9";
 } // namespace
 
@@ -139,8 +139,8 @@ TEST(CliThesisSweep, SubsetWritesOneRowPerWeightAndCountsTheValidOnes)
     for (const auto *dir : {&one, &two})
     {
         const std::string threads = dir == &one ? "1" : "2";
-        const auto r = runCrplan({"thesis-sweep", "--experiment", "planar", "--weights", cheapSubset, "--threads",
-                                  threads, "--out", dir->path().string()});
+        const auto r = runCrplan({"thesis-sweep", "--experiment", "planar", "--thesis-compat", "--weights", cheapSubset,
+                                  "--threads", threads, "--out", dir->path().string()});
         ASSERT_EQ(r.exitCode, 0) << r.describe();
         EXPECT_NE(r.err.find("[3/3]"), std::string::npos) << r.err;
     }
