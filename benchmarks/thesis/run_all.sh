@@ -8,8 +8,9 @@
 #
 # Environment: CRPLAN (the binary, default build/release/crplan), THREADS (default nproc),
 # EXPERIMENTS (default "planar spatial"), STEPS (δ values of the sensitivity sweep, default
-# "0.5 2 4"; δ = 1 is the main run), MODES (default "default thesis-compat": the project's capsule
-# body with motion checks, and the thesis' own point body and axis distance), FORCE=1 re-runs.
+# "0.5 2 4"; empty: none; δ = 1 is the main run), MODES (default "default thesis-compat": the
+# project's capsule body with motion checks, and the thesis' own point body and axis distance),
+# FORCE=1 re-runs finished experiments.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -17,7 +18,7 @@ crplan=${CRPLAN:-$here/../../build/release/crplan}
 results=${1:-$here/results}
 threads=${THREADS:-$(nproc)}
 experiments=${EXPERIMENTS:-planar spatial}
-steps=${STEPS:-0.5 2 4}
+steps=${STEPS-0.5 2 4}
 modes=${MODES:-default thesis-compat}
 
 mkdir -p "$results"/{default,thesis-compat}
