@@ -112,7 +112,11 @@ namespace crplan::cli
             std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
             out << text;
             if (!out.flush())
+            {
+                std::error_code ignored;
+                std::filesystem::remove(temporary, ignored);
                 throw InputError(path + ": cannot write");
+            }
         }
         std::filesystem::rename(temporary, path);
     }

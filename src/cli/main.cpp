@@ -18,6 +18,7 @@ int main(int argc, char **argv)
     crplan::cli::addCheckCommand(app);
     crplan::cli::addBenchmarkCommand(app);
     crplan::cli::addRenderCommand(app);
+    crplan::cli::addThesisSweepCommand(app);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {
