@@ -79,13 +79,15 @@ TEST(CliPlan, BadInputFailsCleanly)
         {"plan", pipeScene, "--planner", "RRT", "--set", "no_such=1", "--out", out},
         {"plan", pipeScene, "--planner", "greedy_potential", "--set", "k=3", "--out", out},
         {"plan", pipeScene, "--planner", "RRT", "--time", "-1", "--out", out},
+        {"plan", pipeScene, "--planner", "RRT", "--time", "abc", "--out", out},
+        {"plan", pipeScene, "--planner", "RRT", "--seed", "x", "--out", out},
+        {"plan", pipeScene, "--planner", "RRT", "--no-such-option", "--out", out},
         {"plan", dir.file("missing.yaml"), "--planner", "RRT", "--out", out},
     };
     for (const auto &args : cases)
     {
         const auto r = runCrplan(args);
-        EXPECT_NE(r.exitCode, 0) << r.describe();
-        EXPECT_NE(r.exitCode, 3) << r.describe();
+        EXPECT_EQ(r.exitCode, 2) << r.describe(); // bad input, usage errors included
         EXPECT_TRUE(r.out.empty()) << r.describe();
         EXPECT_FALSE(r.err.empty()) << r.describe();
         EXPECT_FALSE(std::ifstream(out).good()) << "half-written " << out;

@@ -30,7 +30,8 @@ int main(int argc, char **argv)
     }
     catch (const CLI::ParseError &e)
     {
-        return app.exit(e);
+        // CLI11 prints the message (or the help); a usage error is bad input like any other: 2.
+        return app.exit(e) == 0 ? 0 : 2;
     }
     catch (const crplan::InputError &e)
     {
