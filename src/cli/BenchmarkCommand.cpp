@@ -107,11 +107,8 @@ namespace crplan::cli
         {
             const Shard shard = parseShard(o.shard);
             const BenchmarkConfig config = loadBenchmarkConfig(o.config);
+            prepareOutputDirectory(o.out);
             const fs::path dir = o.out;
-            std::error_code error;
-            fs::create_directories(dir, error);
-            if (!fs::is_directory(dir))
-                throw InputError("--out " + o.out + ": cannot create the directory");
 
             const std::string stem = outputStem(config, shard);
             const BenchmarkResult result = runBenchmark(config, shard, reportRun);

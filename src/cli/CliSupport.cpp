@@ -120,4 +120,16 @@ namespace crplan::cli
         }
         std::filesystem::rename(temporary, path);
     }
+
+    void prepareOutputDirectory(const std::string &dir)
+    {
+        std::error_code error;
+        std::filesystem::create_directories(dir, error);
+        if (error || !std::filesystem::is_directory(dir))
+            throw InputError("--out " + dir + ": cannot create the directory" +
+                             (error ? " (" + error.message() + ")" : ""));
+        const std::string probe = (std::filesystem::path(dir) / ".crplan-write-probe").string();
+        writeAtomically(probe, "");
+        std::filesystem::remove(probe);
+    }
 }  // namespace crplan::cli

@@ -29,4 +29,8 @@ namespace crplan::cli
     /// Writes `text` to `path` through a temporary file and a rename, so a failure never leaves
     /// half a file; throws InputError naming the path when it cannot be written.
     void writeAtomically(const std::string &path, const std::string &text);
+
+    /// Creates the output directory `dir` (given as --out) if needed and proves it writable, so
+    /// that long work never runs for nothing; InputError naming it otherwise.
+    void prepareOutputDirectory(const std::string &dir);
 }  // namespace crplan::cli

@@ -47,19 +47,6 @@ namespace crplan::cli
             return indices;
         }
 
-        /// Creates DIR if needed and proves it writable, so that a sweep never runs for nothing.
-        void prepareOutputDirectory(const std::string &dir)
-        {
-            std::error_code error;
-            std::filesystem::create_directories(dir, error);
-            if (error || !std::filesystem::is_directory(dir))
-                throw InputError("--out " + dir + ": cannot create the directory" +
-                                 (error ? " (" + error.message() + ")" : ""));
-            const std::string probe = (std::filesystem::path(dir) / ".crplan-write-probe").string();
-            writeAtomically(probe, "");
-            std::filesystem::remove(probe);
-        }
-
         std::string runsCsv(const SweepResult &result)
         {
             std::ostringstream csv;
