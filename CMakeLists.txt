@@ -61,6 +61,12 @@ target_compile_definitions(crplan PRIVATE
   CRPLAN_SOURCE_ENVIRONMENTS="${CMAKE_CURRENT_SOURCE_DIR}/environments"
   CRPLAN_INSTALLED_ENVIRONMENTS="${CMAKE_INSTALL_FULL_DATADIR}/crplan/environments")
 target_compile_options(crplan PRIVATE -Wall -Wextra)
+# Floating-point exceptions are never unmasked here, so comparisons may be evaluated
+# speculatively: GCC then turns the branch-free min/max of the distance loops into vector
+# selects. Results are unchanged (this is not -ffast-math); Clang assumes it by default.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(crplan PRIVATE -fno-trapping-math)
+endif()
 set_target_properties(crplan PROPERTIES EXPORT_NAME crplan)
 
 file(GLOB CRPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)

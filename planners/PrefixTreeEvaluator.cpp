@@ -48,18 +48,40 @@ namespace crplan
                 , minima_((in.sections + 1) * in.minimaCount, kInfinity)
                 , digits_(in.sections)
                 , shape_(in.sections)
+                , bends_(in.sections)
                 , samples_(in.field.sampler().pointsPerSection() + 1)
             {
                 levels_[0].ikFrame = levels_[0].bodyFrame = {robot_.base().rotation(), robot_.base().translation()};
                 levels_[0].lastSample = robot_.base().translation();
             }
 
-            /// Every candidate whose section 1 takes variant `d`.
-            void walkSubtree(std::size_t d)
+            /// Every candidate whose section 2 takes variant `d` (the one-section arm: candidate d).
+            /// Workers share out section 2's variants rather than section 1's, so that one share's
+            /// candidates lie in blocks of V consecutive entries and two workers rarely write to
+            /// the same cache line; each worker solves the V first sections once, up front.
+            void walkShare(std::size_t d)
             {
-                digits_[0] = d;
-                extend(0, d);
-                descend(1, d, in_.variants);
+                if (in_.sections == 1)
+                {
+                    digits_[0] = d;
+                    extend(0, d);
+                    emit(d);
+                    return;
+                }
+                if (first_.empty())
+                    solveFirstSections();
+                for (std::size_t d1 = 0; d1 < in_.variants; ++d1)
+                {
+                    const FirstSection &f = first_[d1];
+                    levels_[1] = f.prefix;
+                    std::copy(f.minima.begin(), f.minima.end(), minima(1));
+                    shape_[0] = f.shape;
+                    bends_[0] = f.bend;
+                    digits_[0] = d1;
+                    digits_[1] = d;
+                    extend(1, d);
+                    descend(2, d1 + d * in_.variants, in_.variants * in_.variants);
+                }
             }
 
         private:
@@ -94,7 +116,7 @@ namespace crplan
                 next.valid = solve(i, in_.endpoints[i * in_.variants + d]) == IkFailure::None;
                 if (!next.valid)
                     return;
-                next.limit = parent.limit + sectionLimitTerm(section, shape_[i], in_.field.settings().k);
+                next.limit = parent.limit + sectionLimitTerm(section, shape_[i], bends_[i], in_.field.settings().k);
                 next.valid = std::isfinite(next.limit);
                 if (!next.valid || !in_.sectionwise)
                     return;
@@ -102,7 +124,7 @@ namespace crplan
                 const BackboneSampler &sampler = in_.field.sampler();
                 next.bodyFrame = parent.bodyFrame;
                 samples_[0] = parent.lastSample;
-                sampler.sampleSection(shape_[i], section.dead_length, next.bodyFrame, samples_.data() + 1);
+                sampler.sampleSection(shape_[i], bends_[i], section.dead_length, next.bodyFrame, samples_.data() + 1);
                 next.height = parent.height;
                 for (std::size_t j = 1; j < samples_.size(); ++j)
                     next.height += samples_[j].z();
@@ -118,10 +140,28 @@ namespace crplan
                 const Frame &base = levels_[i].ikFrame;
                 const double phi = in_.current[i].phi;
                 if (i + 1 == in_.sections)
-                    return solveSection(base.R.transpose() * (endpoint - base.p), phi, shape_[i], in_.ik);
+                    return solveSection(base.R.transpose() * (endpoint - base.p), phi, shape_[i], bends_[i], in_.ik);
                 levels_[i + 1].ikFrame = base;
                 return solveChainSection(endpoint, robot_.section(i).dead_length, phi, levels_[i + 1].ikFrame,
-                                         shape_[i], in_.ik);
+                                         shape_[i], bends_[i], in_.ik);
+            }
+
+            /// The state after section 1 at each of its variants.
+            struct FirstSection
+            {
+                Prefix prefix;
+                std::vector<double> minima;
+                SectionShape shape;
+                SectionBend bend;
+            };
+
+            void solveFirstSections()
+            {
+                for (std::size_t d = 0; d < in_.variants; ++d)
+                {
+                    extend(0, d);
+                    first_.push_back({levels_[1], {minima(1), minima(1) + in_.minimaCount}, shape_[0], bends_[0]});
+                }
             }
 
             void emit(std::size_t index)
@@ -153,7 +193,7 @@ namespace crplan
             /// For obstacle terms without a section-by-section form.
             double wholeBodyObstacle()
             {
-                in_.field.sampler().sample(robot_, shape_.data(), backbone_);
+                in_.field.sampler().sample(robot_, shape_.data(), backbone_, bends_.data());
                 return in_.field.obstacle().evaluate(shape_.data(), backbone_);
             }
 
@@ -164,8 +204,10 @@ namespace crplan
             std::vector<double> minima_; ///< per level, minimaCount each
             std::vector<std::size_t> digits_;
             Shape shape_;
+            std::vector<SectionBend> bends_; ///< shape_'s, as the IK gave them
             Points samples_; ///< the previous last sample, then one section's samples
             Backbone backbone_;
+            std::vector<FirstSection> first_;
         };
 
         TreeInputs treeInputs(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
@@ -203,12 +245,12 @@ namespace crplan
             c.xyz.resize(in.sections);
             c.shape.resize(in.sections);
         }
-        std::atomic<std::size_t> nextSubtree{0};
+        std::atomic<std::size_t> nextShare{0};
         const auto work = [&]
         {
             TreeWalker walker(in, out);
-            for (std::size_t d; (d = nextSubtree.fetch_add(1)) < in.variants;)
-                walker.walkSubtree(d);
+            for (std::size_t d; (d = nextShare.fetch_add(1)) < in.variants;)
+                walker.walkShare(d);
         };
         std::vector<std::thread> helpers;
         for (unsigned w = 1; w < workers; ++w)

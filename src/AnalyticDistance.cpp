@@ -68,21 +68,6 @@ namespace crplan
         return (w + s * u - t * v).norm();
     }
 
-    double segmentLineDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &point,
-                               const Eigen::Vector3d &direction)
-    {
-        return std::sqrt(segmentLineDistanceSquared(a, b, point, direction));
-    }
-
-    double segmentLineDistanceSquared(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &point,
-                                      const Eigen::Vector3d &direction)
-    {
-        // Projected along the line, the line is a point and the segment stays a segment.
-        const Eigen::Vector3d pa = a - point, pb = b - point;
-        return segmentPointDistanceSquared(pa - pa.dot(direction) * direction, pb - pb.dot(direction) * direction,
-                                           Eigen::Vector3d::Zero());
-    }
-
     double segmentBoxDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &half)
     {
         // The squared distance is a sum of per-axis terms max(0, |x_i(t)| − h_i)², quadratic in t

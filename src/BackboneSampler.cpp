@@ -13,13 +13,8 @@ namespace crplan
             throw InputError("backbone sampler: samples per section must be at least 1");
     }
 
-    namespace
-    {
-        /// sin(x)/x, exact to rounding near 0.
-        double sinc(double x) { return std::abs(x) < 1e-4 ? 1.0 - x * x / 6.0 : std::sin(x) / x; }
-    }  // namespace
-
-    void BackboneSampler::sample(const Robot &robot, const SectionShape *shape, Backbone &out) const
+    void BackboneSampler::sample(const Robot &robot, const SectionShape *shape, Backbone &out,
+                                 const SectionBend *bends) const
     {
         const std::size_t total = 1 + robot.size() * pointsPerSection();
         out.points.resize(total);
@@ -29,34 +24,42 @@ namespace crplan
         out.section[0] = 0;
         for (std::size_t i = 0, k = 1; i < robot.size(); ++i, k += pointsPerSection())
         {
-            sampleSection(shape[i], robot.section(i).dead_length, frame, &out.points[k]);
+            sampleSection(shape[i], bends ? bends[i] : sectionBend(shape[i]), robot.section(i).dead_length, frame,
+                          &out.points[k]);
             std::fill_n(out.section.begin() + std::ptrdiff_t(k), pointsPerSection(), unsigned(i));
         }
     }
 
-    void BackboneSampler::sampleSection(const SectionShape &sh, double deadLength, Frame &frame,
+    void BackboneSampler::sampleSection(const SectionShape &shape, double deadLength, Frame &frame,
                                         Eigen::Vector3d *out) const
+    {
+        sampleSection(shape, sectionBend(shape), deadLength, frame, out);
+    }
+
+    void BackboneSampler::sampleSection(const SectionShape &sh, const SectionBend &bend, double deadLength,
+                                        Frame &frame, Eigen::Vector3d *out) const
     {
         // Consecutive arc samples (eq. 33 at t = j/m) are joined by chords of length
         // 2·sin(δ/2)/κ = (s/m)·sinc(δ/2), δ = θ/m, pointing (j − ½)·δ away from the base
-        // tangent within the bending plane: one rotation per step instead of trigonometry per
-        // sample, and no division by κ.
-        const double step = sh.theta() / m_;
-        const double chord = sh.s / m_ * sinc(0.5 * step);
-        const Eigen::Vector3d bend = frame.R * Eigen::Vector3d(std::cos(sh.phi), std::sin(sh.phi), 0.0);
+        // tangent within the bending plane: one sincos of δ/2 and one rotation per step instead of
+        // trigonometry per sample, and no division by κ.
+        const double half = 0.5 * sh.theta() / m_;
+        const double sinHalf = std::sin(half), cosHalf = std::cos(half);
+        const double chord = sh.s / m_ * (std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : sinHalf / half);
+        const double cosStep = 1.0 - 2.0 * sinHalf * sinHalf, sinStep = 2.0 * sinHalf * cosHalf;
+        const Eigen::Vector3d toBend = bend.cosPhi * frame.R.col(0) + bend.sinPhi * frame.R.col(1);
         const Eigen::Vector3d tangent = frame.R.col(2);
-        const double cosStep = std::cos(step), sinStep = std::sin(step);
-        double c = std::cos(0.5 * step), s = std::sin(0.5 * step);
+        double c = cosHalf, s = sinHalf;
         Eigen::Vector3d p = frame.p;
         for (unsigned j = 0; j < m_; ++j)
         {
-            p += chord * (s * bend + c * tangent);
+            p += chord * (s * toBend + c * tangent);
             out[j] = p;
             const double next = c * cosStep - s * sinStep;
             s = s * cosStep + c * sinStep;
             c = next;
         }
-        frame.R = frame.R * sectionRotation(sh);
+        frame.R = frame.R * sectionRotation(bend);
         out[m_] = p + 0.5 * deadLength * frame.R.col(2);
         out[m_ + 1] = p + deadLength * frame.R.col(2);
         frame.p = out[m_ + 1];

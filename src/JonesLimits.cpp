@@ -38,7 +38,14 @@ namespace crplan
 
     std::array<double, 3> JonesLimits::actuatorFactors(double phi)
     {
-        return {-std::sin(phi), std::sin(M_PI / 3.0 + phi), -std::cos(M_PI / 6.0 + phi)};
+        return actuatorFactors(std::cos(phi), std::sin(phi));
+    }
+
+    std::array<double, 3> JonesLimits::actuatorFactors(double cosPhi, double sinPhi)
+    {
+        // sin(π/3 + φ) and −cos(π/6 + φ) by the angle-sum formulas.
+        const double root3Half = 0.5 * std::sqrt(3.0);
+        return {-sinPhi, root3Half * cosPhi + 0.5 * sinPhi, 0.5 * sinPhi - root3Half * cosPhi};
     }
 
     std::array<double, 3> JonesLimits::actuatorLengths(const SectionShape &shape) const
@@ -52,11 +59,15 @@ namespace crplan
 
     double JonesLimits::kappaMax(double s, double phi) const
     {
+        return kappaMax(s, actuatorFactors(phi));
+    }
+
+    double JonesLimits::kappaMax(double s, const std::array<double, 3> &f) const
+    {
         if (!(s >= p_.l_min && s <= p_.l_max))
             return 0.0;
         // The longest actuator reaches l_max at (l_max − s)/(s·d·f_max), the shortest reaches
         // l_min at (l_min − s)/(s·d·f_min); κ_max is the smaller one (SPEC §4's two branches).
-        const auto f = actuatorFactors(phi);
         const double fMax = std::max({f[0], f[1], f[2]});
         const double fMin = std::min({f[0], f[1], f[2]});
         const double byLong = (p_.l_max - s) / (s * p_.d * fMax);
@@ -92,9 +103,19 @@ namespace crplan
 
     bool JonesLimits::contains(const SectionShape &shape) const
     {
+        return contains(shape, actuatorFactors(shape.phi));
+    }
+
+    bool JonesLimits::contains(const SectionShape &shape, const SectionBend &bend) const
+    {
+        return contains(shape, actuatorFactors(bend.cosPhi, bend.sinPhi));
+    }
+
+    bool JonesLimits::contains(const SectionShape &shape, const std::array<double, 3> &factors) const
+    {
         // NaN fails every comparison below, so non-finite shapes are rejected too.
         return shape.kappa >= 0.0 && shape.s >= p_.l_min && shape.s <= p_.l_max &&
-               shape.kappa <= kappaMax(shape.s, shape.phi) && std::isfinite(shape.phi);
+               shape.kappa <= kappaMax(shape.s, factors) && std::isfinite(shape.phi);
     }
 
     bool withinLimits(const Robot &robot, const SectionShape *shape)

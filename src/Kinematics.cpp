@@ -7,18 +7,10 @@ namespace crplan
 {
     namespace
     {
-        /// What a section's end transform is made of, in half-angle form: 1 − cos θ = 2·sin²(θ/2)
-        /// and sin θ = 2·sin(θ/2)·cos(θ/2) keep full precision as θ → 0, and one sincos of φ and
-        /// one of θ/2 serve both the end-point (eq. 33) and the rotation (eq. 37).
-        struct Bend
-        {
-            double cosPhi{1.0};
-            double sinPhi{0.0};
-            double sinHalf{0.0};  ///< sin(θ/2)
-            double cosHalf{1.0};  ///< cos(θ/2)
-        };
-
-        Bend bendOf(double theta, double phi)
+        // Half-angle form: 1 − cos θ = 2·sin²(θ/2) and sin θ = 2·sin(θ/2)·cos(θ/2) keep full
+        // precision as θ → 0, and one sincos of φ and one of θ/2 serve both the end-point
+        // (eq. 33) and the rotation (eq. 37).
+        SectionBend bendOf(double theta, double phi)
         {
             // sin and cos of one argument compile to a single sincos call.
             return {std::cos(phi), std::sin(phi), std::sin(0.5 * theta), std::cos(0.5 * theta)};
@@ -26,7 +18,7 @@ namespace crplan
 
         /// eq. 33 for an arc of length `arc` subtending θ = 2·`half`. Written as arc·sin(θ/2)/(θ/2)
         /// rather than 1/κ so that it stays accurate for tiny (even subnormal) κ.
-        Eigen::Vector3d arcPoint(const Bend &b, double arc, double half)
+        Eigen::Vector3d arcPoint(const SectionBend &b, double arc, double half)
         {
             if (half == 0.0)
                 return {0.0, 0.0, arc};
@@ -36,7 +28,7 @@ namespace crplan
         }
 
         /// Rodrigues' formula for θ about k = (−sin φ, cos φ, 0), expanded (eq. 37).
-        Eigen::Matrix3d rotation(const Bend &b)
+        Eigen::Matrix3d rotation(const SectionBend &b)
         {
             const double v = 2.0 * b.sinHalf * b.sinHalf;  // 1 − cos θ
             const double ct = 1.0 - v, st = 2.0 * b.sinHalf * b.cosHalf;
@@ -53,7 +45,7 @@ namespace crplan
         Eigen::Vector3d advance(Frame &frame, const SectionShape &shape, double deadLength)
         {
             const double theta = shape.theta();
-            const Bend bend = bendOf(theta, shape.phi);
+            const SectionBend bend = bendOf(theta, shape.phi);
             const Eigen::Vector3d end = frame.apply(arcPoint(bend, shape.s, 0.5 * theta));
             frame.R = frame.R * rotation(bend);
             frame.p = end + deadLength * frame.R.col(2);
@@ -69,7 +61,7 @@ namespace crplan
         /// geometry instead of recomputed from (s, κ, φ): the chord from the base makes half the
         /// subtended angle with the start tangent, so sin(θ/2) = r/ρ and cos(θ/2) = z/ρ, with
         /// r = sqrt(x² + y²) and ρ the chord length.
-        IkFailure solveHalfAngle(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, Bend &bend,
+        IkFailure solveHalfAngle(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, SectionBend &bend,
                                  const IkOptions &options)
         {
             const double x = local.x(), y = local.y(), z = local.z();
@@ -106,7 +98,7 @@ namespace crplan
 
         /// The thesis' own solve (SPEC §3 eq. 38-47 in acos form, §6 "IK on-axis test"); the bend
         /// is recomputed from the solution, as its forward kinematics did.
-        IkFailure solveThesis(const Eigen::Vector3d &local, SectionShape &out, Bend &bend)
+        IkFailure solveThesis(const Eigen::Vector3d &local, SectionShape &out, SectionBend &bend)
         {
             const double x = local.x(), y = local.y(), z = local.z();
             if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
@@ -134,7 +126,7 @@ namespace crplan
             return IkFailure::None;
         }
 
-        IkFailure solveLocal(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, Bend &bend,
+        IkFailure solveLocal(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, SectionBend &bend,
                              const IkOptions &options)
         {
             return options.variant == IkVariant::Thesis ? solveThesis(local, out, bend)
@@ -149,9 +141,19 @@ namespace crplan
         return arcPoint(bendOf(theta, shape.phi), arc, 0.5 * theta);
     }
 
+    SectionBend sectionBend(const SectionShape &shape)
+    {
+        return bendOf(shape.theta(), shape.phi);
+    }
+
     Eigen::Matrix3d sectionRotation(const SectionShape &shape)
     {
-        return rotation(bendOf(shape.theta(), shape.phi));
+        return rotation(sectionBend(shape));
+    }
+
+    Eigen::Matrix3d sectionRotation(const SectionBend &bend)
+    {
+        return rotation(bend);
     }
 
     void forwardKinematics(const Robot &robot, const SectionShape *shape, Eigen::Vector3d *out)
@@ -187,15 +189,27 @@ namespace crplan
     IkFailure solveSection(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out,
                            const IkOptions &options)
     {
-        Bend unused;
-        return solveLocal(local, phiIfStraight, out, unused, options);
+        SectionBend unused;
+        return solveSection(local, phiIfStraight, out, unused, options);
+    }
+
+    IkFailure solveSection(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, SectionBend &bend,
+                           const IkOptions &options)
+    {
+        return solveLocal(local, phiIfStraight, out, bend, options);
     }
 
     IkFailure solveChainSection(const Eigen::Vector3d &endpoint, double deadLength, double phiIfStraight, Frame &frame,
                                 SectionShape &out, const IkOptions &options)
     {
+        SectionBend unused;
+        return solveChainSection(endpoint, deadLength, phiIfStraight, frame, out, unused, options);
+    }
+
+    IkFailure solveChainSection(const Eigen::Vector3d &endpoint, double deadLength, double phiIfStraight, Frame &frame,
+                                SectionShape &out, SectionBend &bend, const IkOptions &options)
+    {
         const Eigen::Vector3d local = frame.R.transpose() * (endpoint - frame.p);
-        Bend bend;
         const IkFailure failure = solveLocal(local, phiIfStraight, out, bend, options);
         if (failure != IkFailure::None)
             return failure;
@@ -205,14 +219,16 @@ namespace crplan
     }
 
     IkFailure inverseKinematics(const Robot &robot, const Eigen::Vector3d *endpoints, SectionShape *out,
-                                std::size_t *failedSection, const SectionShape *previous, const IkOptions &options)
+                                std::size_t *failedSection, const SectionShape *previous, const IkOptions &options,
+                                SectionBend *bends)
     {
         Frame frame = baseFrame(robot);
+        SectionBend bend;
         for (std::size_t i = 0; i < robot.size(); ++i)
         {
             const double phiIfStraight = previous ? previous[i].phi : 0.0;
-            const IkFailure failure =
-                solveChainSection(endpoints[i], robot.section(i).dead_length, phiIfStraight, frame, out[i], options);
+            const IkFailure failure = solveChainSection(endpoints[i], robot.section(i).dead_length, phiIfStraight,
+                                                        frame, out[i], bends ? bends[i] : bend, options);
             if (failure != IkFailure::None)
             {
                 if (failedSection)

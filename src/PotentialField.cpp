@@ -39,14 +39,18 @@ namespace crplan
         out.attractive = attractivePotential(out.xyz.data(), goal_.data(), goal_.size(), settings_.attractive);
         out.limit = out.obstacle = out.total = inf;
         out.valid = false;
-        if (inverseKinematics(robot_, out.xyz.data(), out.shape.data(), nullptr, previous, ikOptions()) !=
-            IkFailure::None)
+        // The bends the IK reads off the end-points serve the limits and the body, as in the
+        // prefix tree (PrefixTreeEvaluator.hpp), which gives the same values to the bit.
+        thread_local std::vector<SectionBend> bends;
+        bends.resize(robot_.size());
+        if (inverseKinematics(robot_, out.xyz.data(), out.shape.data(), nullptr, previous, ikOptions(),
+                              bends.data()) != IkFailure::None)
             return;
-        const double limit = limitPotential(robot_, out.shape.data(), settings_.k);
+        const double limit = limitPotential(robot_, out.shape.data(), settings_.k, bends.data());
         if (!std::isfinite(limit))
             return;
         thread_local Backbone backbone;
-        sampler_.sample(robot_, out.shape.data(), backbone);
+        sampler_.sample(robot_, out.shape.data(), backbone, bends.data());
         const double obstacle = obstacle_.evaluate(out.shape.data(), backbone);
         if (!std::isfinite(obstacle))
             return;
@@ -64,22 +68,20 @@ namespace crplan
 
     void PotentialField::score(std::vector<Candidate> &candidates) const
     {
-        constexpr double inf = std::numeric_limits<double>::infinity();
-        std::vector<double> attractive, limit, obstacle;
+        // Only valid candidates take part in the min/max of eq. 58-60 (their terms are finite).
+        PotentialRange attractive, limit, obstacle;
         for (const Candidate &c : candidates)
-        {
-            // Only valid candidates take part in the min/max of eq. 58-60.
-            attractive.push_back(c.valid ? c.attractive : inf);
-            limit.push_back(c.valid ? c.limit : inf);
-            obstacle.push_back(c.valid ? c.obstacle : inf);
-        }
-        normalisePotentials(attractive);
-        normalisePotentials(limit);
-        normalisePotentials(obstacle);
+            if (c.valid)
+            {
+                attractive.include(c.attractive);
+                limit.include(c.limit);
+                obstacle.include(c.obstacle);
+            }
         const auto &w = settings_.weights;
-        for (std::size_t i = 0; i < candidates.size(); ++i)
-            candidates[i].total =
-                candidates[i].valid ? w.alpha * attractive[i] + w.beta * limit[i] + w.lambda * obstacle[i] : inf;
+        for (Candidate &c : candidates)
+            c.total = c.valid ? w.alpha * attractive.normalised(c.attractive) + w.beta * limit.normalised(c.limit) +
+                                    w.lambda * obstacle.normalised(c.obstacle)
+                              : std::numeric_limits<double>::infinity();
     }
 
     double PotentialField::goalDistance(const Points &xyz) const

@@ -54,8 +54,16 @@ namespace crplan
             double evaluate(const SectionShape *shape, const Backbone &backbone) const override
             {
                 thread_local std::vector<double> clearances;
-                clearances.resize(world_.obstacleCount());
-                world_.obstacleClearances(shape, clearances.data());
+                clearances.assign(world_.obstacleCount(), kInfinity);
+                const Robot &robot = world_.robot();
+                const std::size_t perSection = world_.options().samplesPerSection + 2;
+                if (world_.measuresChains() && backbone.points.size() == 1 + robot.size() * perSection)
+                    // The capsules of the given backbone, section by section, as lowerMinima takes them.
+                    for (std::size_t i = 0; i < robot.size(); ++i)
+                        world_.lowerObstacleClearances(&backbone.points[i * perSection], perSection + 1,
+                                                       robot.section(i).radius, clearances.data());
+                else
+                    world_.obstacleClearances(shape, clearances.data());
                 return fromMinima(clearances.data(), sampleHeightSum(backbone), backbone.points.size() - 1);
             }
 
@@ -207,19 +215,41 @@ namespace crplan
         return attractivePotential(a, b, n, AttractiveVariant::Eq50);
     }
 
+    namespace
+    {
+        /// x^k, k > 0, by repeated squaring: for k = 2 exactly x·x, with no library call.
+        double integerPower(double x, int k)
+        {
+            double result = 1.0;
+            for (; k > 0; k >>= 1, x *= x)
+                if (k & 1)
+                    result *= x;
+            return result;
+        }
+
+        /// eq. 55's term of a section within its limits.
+        double limitTermWithin(const SectionParams &params, const SectionShape &shape, int k)
+        {
+            return integerPower(2.0 * (shape.s - params.midLength()) / (params.l_max - params.l_min), k);
+        }
+    } // namespace
+
     double sectionLimitTerm(const SectionParams &params, const SectionShape &shape, int k)
     {
-        if (!JonesLimits(params).contains(shape))
-            return kInfinity;
-        const double x = 2.0 * (shape.s - params.midLength()) / (params.l_max - params.l_min);
-        return std::pow(x, k);
+        return JonesLimits(params).contains(shape) ? limitTermWithin(params, shape, k) : kInfinity;
     }
 
-    double limitPotential(const Robot &robot, const SectionShape *shape, int k)
+    double sectionLimitTerm(const SectionParams &params, const SectionShape &shape, const SectionBend &bend, int k)
+    {
+        return JonesLimits(params).contains(shape, bend) ? limitTermWithin(params, shape, k) : kInfinity;
+    }
+
+    double limitPotential(const Robot &robot, const SectionShape *shape, int k, const SectionBend *bends)
     {
         double u = 0.0;
         for (std::size_t i = 0; i < robot.size() && std::isfinite(u); ++i)
-            u += sectionLimitTerm(robot.section(i), shape[i], k);
+            u += bends ? sectionLimitTerm(robot.section(i), shape[i], bends[i], k)
+                       : sectionLimitTerm(robot.section(i), shape[i], k);
         return u;
     }
 
@@ -246,16 +276,11 @@ namespace crplan
 
     void normalisePotentials(std::vector<double> &values)
     {
-        double lo = kInfinity, hi = -kInfinity;
-        for (double v : values)
-            if (std::isfinite(v))
-            {
-                lo = std::min(lo, v);
-                hi = std::max(hi, v);
-            }
-        const double range = hi - lo;
+        PotentialRange range;
+        for (const double v : values)
+            range.include(v);
         for (double &v : values)
             if (std::isfinite(v))
-                v = range > 0.0 ? (v - lo) / range : 0.0;
+                v = range.normalised(v);
     }
 } // namespace crplan

@@ -13,8 +13,8 @@ namespace crplan
         : type_(obstacle.type)
         , infinite_(!std::isfinite(obstacle.length))
         , toLocal_(obstacleFrame(obstacle).inverse())
+        , across_(toLocal_.matrix().topRows<2>())
         , center_(obstacle.center)
-        , axis_(obstacle.axis)
         , a_(obstacle.a)
         , b_(obstacle.b)
         , half_(0.5 * obstacle.size)
@@ -36,7 +36,10 @@ namespace crplan
         {
         case Obstacle::Type::Cylinder:
             if (infinite_)
-                return std::max(0.0, segmentLineDistance(a, b, center_, axis_) - radius_);
+            {
+                const Eigen::Vector2d p = across(a), q = across(b);
+                return std::max(0.0, std::sqrt(segmentOriginDistanceSquared(p.x(), p.y(), q.x(), q.y())) - radius_);
+            }
             return segmentCylinderDistance(toLocal_ * a, toLocal_ * b, radius_, halfLength_);
         case Obstacle::Type::Box:
             return segmentBoxDistance(toLocal_ * a, toLocal_ * b, half_);
@@ -80,9 +83,13 @@ namespace crplan
                                             double *out) const
     {
         double &best = out[sceneIndex_];
+        if (type_ == Obstacle::Type::Cylinder && infinite_)
+        {
+            // The square root is monotonic: the root of the least square is the least root.
+            best = std::min(best, std::max(0.0, std::sqrt(chainAxisDistanceSquared(points, count)) - radius_ - radius));
+            return;
+        }
         const Eigen::Vector3d grow = Eigen::Vector3d::Constant(radius);
-        const bool line = type_ == Obstacle::Type::Cylinder && infinite_;
-        double nearestSquared = std::numeric_limits<double>::infinity(); // infinite cylinders: to their axis
         for (std::size_t k = 0; k + 1 < count && best > 0.0; ++k)
         {
             const Eigen::Vector3d &a = points[k], &b = points[k + 1];
@@ -90,14 +97,37 @@ namespace crplan
             // squared: no square root for the capsules it rules out).
             const Eigen::Vector3d gap =
                 (a.cwiseMin(b) - grow - bounds_.max()).cwiseMax(bounds_.min() - a.cwiseMax(b) - grow);
-            if (!(gap.cwiseMax(0.0).squaredNorm() < best * best))
-                continue;
-            if (line) // the square root is monotonic: the root of the least square is the least root
-                nearestSquared = std::min(nearestSquared, segmentLineDistanceSquared(a, b, center_, axis_));
-            else
+            if (gap.cwiseMax(0.0).squaredNorm() < best * best)
                 best = std::min(best, std::max(0.0, distance(a, b) - radius));
         }
-        if (line)
-            best = std::min(best, std::max(0.0, std::sqrt(nearestSquared) - radius_ - radius));
+    }
+
+    Eigen::Vector2d PrimitiveObstacle::across(const Eigen::Vector3d &p) const
+    {
+        return across_ * p.homogeneous();
+    }
+
+    double PrimitiveObstacle::chainAxisDistanceSquared(const Eigen::Vector3d *points, std::size_t count) const
+    {
+        // Each point projected across the axis once, then the segments in blocks of plain arrays,
+        // a loop the compiler vectorises; the minimum is taken after it.
+        constexpr std::size_t block = 32;
+        double x[block], y[block], squared[block];
+        double nearest = std::numeric_limits<double>::infinity();
+        for (std::size_t first = 0; first + 1 < count; first += block - 1)
+        {
+            const std::size_t n = std::min(block, count - first);
+            for (std::size_t k = 0; k < n; ++k)
+            {
+                const Eigen::Vector2d q = across(points[first + k]);
+                x[k] = q.x();
+                y[k] = q.y();
+            }
+            for (std::size_t k = 0; k + 1 < n; ++k)
+                squared[k] = segmentOriginDistanceSquared(x[k], y[k], x[k + 1], y[k + 1]);
+            for (std::size_t k = 0; k + 1 < n; ++k)
+                nearest = std::min(nearest, squared[k]);
+        }
+        return nearest;
     }
 } // namespace crplan

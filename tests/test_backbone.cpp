@@ -3,6 +3,7 @@
 #include "Randomized.hpp"
 
 #include "crplan/BackboneSampler.hpp"
+#include "crplan/JonesLimits.hpp"
 #include "crplan/Paths.hpp"
 #include "crplan/RobotLoader.hpp"
 #include "crplan/ShapeSampling.hpp"
@@ -76,6 +77,39 @@ namespace crplan
                 const unsigned j = 1 + unsigned(rng.uniformInt(0, int(m) - 1));
                 const Eigen::Vector3d expected = frames[i].base.apply(sectionPoint(shape[i], double(j) / m));
                 EXPECT_LE((b.points[pointIndex(sampler, i, j)] - expected).norm(), 1e-12);
+            }
+        }
+    }
+
+    TEST(BackboneSampler, BendsFromTheIkGiveTheSameBody)
+    {
+        // The potentials sample the body with the bends the IK reads off the end-points (no
+        // trigonometry); that body is the one sampled from the shape, to rounding, and the limits
+        // judge the shape the same way with those bends.
+        ompl::RNG rng(33);
+        const BackboneSampler sampler;
+        for (int n = 0; n < 500; ++n)
+        {
+            const Robot robot = n == 0 ? octArm() : test::randomRobot(rng);
+            Shape shape = sampleShape(robot, rng);
+            if (n % 5 == 1)
+                shape[0].kappa = 0.0; // straight: the IK's bend is the identity whatever φ
+            const Points xyz = forwardKinematics(robot, shape);
+            Shape solved(robot.size());
+            std::vector<SectionBend> bends(robot.size());
+            ASSERT_EQ(inverseKinematics(robot, xyz.data(), solved.data(), nullptr, shape.data(), {}, bends.data()),
+                      IkFailure::None);
+            Backbone viaIk;
+            sampler.sample(robot, solved.data(), viaIk, bends.data());
+            const Backbone viaShape = sampler.sample(robot, shape);
+            ASSERT_EQ(viaIk.points.size(), viaShape.points.size());
+            for (std::size_t k = 0; k < viaIk.points.size(); ++k)
+                ASSERT_LE((viaIk.points[k] - viaShape.points[k]).norm(), 1e-9) << "robot " << n << " point " << k;
+            for (std::size_t i = 0; i < robot.size(); ++i)
+            {
+                EXPECT_LE((sectionRotation(bends[i]) - sectionRotation(solved[i])).norm(), 1e-12);
+                const JonesLimits limits(robot.section(i));
+                EXPECT_EQ(limits.contains(solved[i], bends[i]), limits.contains(solved[i]));
             }
         }
     }

@@ -407,6 +407,55 @@ namespace crplan
         EXPECT_LT(collisions, count - count / 20);
     }
 
+    TEST(CollisionWorld, SectionBySectionClearancesEqualTheWholeBodys)
+    {
+        // lowerObstacleClearances over each section's capsules (as the potentials take them) gives
+        // obstacleClearances: to the bit on the body sampled from the shape, and to rounding on the
+        // body sampled with the bends the IK reads off the shape's end-points.
+        const std::vector<Obstacle> obstacles = {pipe(), cylinder({30, 20, 60}, {0, 1, 0.3}, 6, 30),
+                                                 box({-35, 10, 70}, {20, 15, 10}, 0.4), sphere({10, 40, 90}, 12),
+                                                 capsule({-20, -40, 40}, {20, -50, 100}, 5)};
+        const CollisionWorld world(sceneWith(obstacles));
+        ASSERT_TRUE(world.measuresChains());
+        const Robot robot = octarm();
+        const BackboneSampler sampler(world.options().samplesPerSection);
+        const std::size_t perSection = sampler.pointsPerSection();
+        const auto sectionBySection = [&](const Backbone &backbone)
+        {
+            std::vector<double> minima(obstacles.size(), inf);
+            for (std::size_t i = 0; i < robot.size(); ++i)
+                world.lowerObstacleClearances(&backbone.points[i * perSection], perSection + 1,
+                                              robot.section(i).radius, minima.data());
+            return minima;
+        };
+        ompl::RNG rng(5);
+        unsigned contacts = 0;
+        const std::size_t count = test::trials(2000);
+        for (unsigned i = 0; i < count; ++i)
+        {
+            const Shape shape = sampleShape(robot, rng);
+            std::vector<double> whole(obstacles.size());
+            world.obstacleClearances(shape.data(), whole.data());
+            EXPECT_EQ(sectionBySection(sampler.sample(robot, shape)), whole) << "shape " << i;
+
+            Shape solved(robot.size());
+            std::vector<SectionBend> bends(robot.size());
+            const Points xyz = forwardKinematics(robot, shape);
+            ASSERT_EQ(inverseKinematics(robot, xyz.data(), solved.data(), nullptr, shape.data(), {}, bends.data()),
+                      IkFailure::None);
+            Backbone viaIk;
+            sampler.sample(robot, solved.data(), viaIk, bends.data());
+            const std::vector<double> minima = sectionBySection(viaIk);
+            // Arcs bent past a whole turn solve to the shorter arc: compare with the solution's body.
+            world.obstacleClearances(solved.data(), whole.data());
+            for (std::size_t j = 0; j < obstacles.size(); ++j)
+                ASSERT_NEAR(minima[j], whole[j], 1e-9) << "shape " << i << " obstacle " << j;
+            contacts += *std::min_element(minima.begin(), minima.end()) == 0.0;
+        }
+        EXPECT_GT(contacts, count / 20);
+        EXPECT_LT(contacts, count - count / 20);
+    }
+
     TEST(CollisionWorld, VoxelisedPrimitiveAgreesExceptWithinOneVoxel)
     {
         // Voxels whose centre lies in a sphere of radius R: their union V satisfies

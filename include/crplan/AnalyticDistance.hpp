@@ -5,24 +5,35 @@
 // the solid. Box and cylinder forms take the segment in the solid's own frame.
 #include <Eigen/Core>
 
+#include <algorithm>
+
 namespace crplan
 {
     /// Distance from segment [a, b] to point p.
     double segmentPointDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p);
 
-    /// The squares of segmentPointDistance and segmentLineDistance (those are their square roots):
-    /// a minimum over many segments can be taken squared and rooted once, to the same value.
+    /// The square of segmentPointDistance: a minimum over many segments can be taken squared and
+    /// rooted once, to the same value.
     double segmentPointDistanceSquared(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p);
-    double segmentLineDistanceSquared(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &point,
-                                      const Eigen::Vector3d &direction);
+
+    /// Squared distance from the origin to the planar segment [(ax, ay), (bx, by)]. Seen along an
+    /// infinite line, the line is a point and a segment stays a segment: with both ends in
+    /// coordinates across the line, this is the squared segment–line distance. Inline and
+    /// branch-free, so that loops over many segments vectorise.
+    inline double segmentOriginDistanceSquared(double ax, double ay, double bx, double by)
+    {
+        const double ux = bx - ax, uy = by - ay;
+        const double uu = ux * ux + uy * uy;
+        // t = clamp(−a·u / u·u, 0, 1), the clamp taken before the division (0 for a point segment).
+        const double along = std::min(std::max(-(ax * ux + ay * uy), 0.0), uu);
+        const double t = along / (uu > 0.0 ? uu : 1.0);
+        const double ex = ax + t * ux, ey = ay + t * uy;
+        return ex * ex + ey * ey;
+    }
 
     /// Distance between segments [a, b] and [c, d].
     double segmentSegmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c,
                                   const Eigen::Vector3d &d);
-
-    /// Distance from segment [a, b] to the infinite line through `point` along the unit vector `direction`.
-    double segmentLineDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &point,
-                               const Eigen::Vector3d &direction);
 
     /// Distance from segment [a, b] to the solid box [−half, half] (axis-aligned, centred at the origin).
     double segmentBoxDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &half);

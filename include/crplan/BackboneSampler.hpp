@@ -25,8 +25,10 @@ namespace crplan
         /// Points per section including the two dead-length points.
         unsigned pointsPerSection() const { return m_ + 2; }
 
-        /// Fills `out` (reusing its storage) with the backbone of `shape`.
-        void sample(const Robot &robot, const SectionShape *shape, Backbone &out) const;
+        /// Fills `out` (reusing its storage) with the backbone of `shape`; `bends` (optional) are
+        /// the shapes' bends as the IK gave them.
+        void sample(const Robot &robot, const SectionShape *shape, Backbone &out,
+                    const SectionBend *bends = nullptr) const;
         /// InputError unless one shape per section is given.
         Backbone sample(const Robot &robot, const Shape &shape) const;
 
@@ -34,6 +36,9 @@ namespace crplan
         /// midpoint and end) into `out`, the section starting at `frame`, which is then advanced to
         /// the next section's base. sample() is this, section after section, from the robot's base.
         void sampleSection(const SectionShape &shape, double deadLength, Frame &frame, Eigen::Vector3d *out) const;
+        /// The same with the shape's bend given (as the IK returns it), saving its trigonometry.
+        void sampleSection(const SectionShape &shape, const SectionBend &bend, double deadLength, Frame &frame,
+                           Eigen::Vector3d *out) const;
 
     private:
         unsigned m_;

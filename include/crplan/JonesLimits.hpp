@@ -38,6 +38,7 @@ namespace crplan
 
         /// f = (−sin φ, sin(π/3 + φ), −cos(π/6 + φ)): actuator offsets per unit κ·d (eq. 51-53).
         static std::array<double, 3> actuatorFactors(double phi);
+        static std::array<double, 3> actuatorFactors(double cosPhi, double sinPhi);
 
         /// l_j = s·(1 + κ·d·f_j).
         std::array<double, 3> actuatorLengths(const SectionShape &shape) const;
@@ -51,11 +52,16 @@ namespace crplan
         double kappaBound() const;
 
         bool contains(const SectionShape &shape) const;
+        /// The same with cos φ and sin φ taken from `bend` (as the IK returns it) instead of computed.
+        bool contains(const SectionShape &shape, const SectionBend &bend) const;
         SectionLimitReport report(const SectionShape &shape) const;
 
         const SectionParams &params() const { return p_; }
 
     private:
+        double kappaMax(double s, const std::array<double, 3> &factors) const;
+        bool contains(const SectionShape &shape, const std::array<double, 3> &factors) const;
+
         SectionParams p_;
     };
 

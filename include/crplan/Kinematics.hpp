@@ -37,8 +37,22 @@ namespace crplan
     /// End-point of a section in its base frame (eq. 33).
     inline Eigen::Vector3d sectionEndpoint(const SectionShape &shape) { return sectionPoint(shape, 1.0); }
 
+    /// What a section's end transform (eq. 33, 37) takes besides s, in half-angle form: cos and
+    /// sin of φ and of θ/2. The IK reads it off the end-point's geometry without trigonometry;
+    /// sectionBend() computes it from a shape.
+    struct SectionBend
+    {
+        double cosPhi{1.0};
+        double sinPhi{0.0};
+        double sinHalf{0.0}; ///< sin(θ/2)
+        double cosHalf{1.0}; ///< cos(θ/2)
+    };
+
+    SectionBend sectionBend(const SectionShape &shape);
+
     /// Rotation from a section's base frame to its end frame: θ about k = (−sin φ, cos φ, 0) (eq. 37).
     Eigen::Matrix3d sectionRotation(const SectionShape &shape);
+    Eigen::Matrix3d sectionRotation(const SectionBend &bend);
 
     /// Frames along the chain, per section: where it starts, where its arc ends, where its
     /// dead length ends (the next section's base).
@@ -84,19 +98,27 @@ namespace crplan
     /// same end frame, and solves to the shorter arc.
     IkFailure solveSection(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out,
                            const IkOptions &options = {});
+    /// The same, also giving the solution's bend (for the half-angle variant read off the
+    /// end-point; a straight section's bend is the identity whatever its φ).
+    IkFailure solveSection(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, SectionBend &bend,
+                           const IkOptions &options = {});
 
     /// One step of the multi-section IK (SPEC §3): solves the section whose base frame is `frame`
     /// and whose arc ends at the world point `endpoint`, then advances `frame` to the end of its
     /// dead length (the next section's base). On failure `out` and `frame` are untouched.
     IkFailure solveChainSection(const Eigen::Vector3d &endpoint, double deadLength, double phiIfStraight, Frame &frame,
                                 SectionShape &out, const IkOptions &options = {});
+    /// The same, also giving the solution's bend (see solveSection).
+    IkFailure solveChainSection(const Eigen::Vector3d &endpoint, double deadLength, double phiIfStraight, Frame &frame,
+                                SectionShape &out, SectionBend &bend, const IkOptions &options = {});
 
     /// Multi-section IK (SPEC §3): world end-points → shapes, solving section by section in the
     /// frame left by the previous section's dead length. `previous` (optional, robot.size()
-    /// entries) supplies φ for straight sections. Returns the first failure and its section.
+    /// entries) supplies φ for straight sections; `bends` (optional, robot.size() entries)
+    /// receives each solution's bend. Returns the first failure and its section.
     IkFailure inverseKinematics(const Robot &robot, const Eigen::Vector3d *endpoints, SectionShape *out,
                                 std::size_t *failedSection = nullptr, const SectionShape *previous = nullptr,
-                                const IkOptions &options = {});
+                                const IkOptions &options = {}, SectionBend *bends = nullptr);
 
     /// Throwing convenience form: IkError names the section and the reason; InputError unless
     /// one end-point per section is given.

@@ -5,6 +5,9 @@
 #include "crplan/CollisionWorld.hpp"
 #include "crplan/Scene.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,11 +39,13 @@ namespace crplan
     double attractiveFromSum(double sum, AttractiveVariant variant);
 
     /// eq. 55: Σ_i (2(s_i − s_mid,i)/(l_max,i − l_min,i))^k, +inf when a section leaves its limits.
-    /// `k` must be a positive even integer.
-    double limitPotential(const Robot &robot, const SectionShape *shape, int k);
+    /// `k` must be a positive even integer. `bends` (optional) are the shapes' bends as the IK gave them.
+    double limitPotential(const Robot &robot, const SectionShape *shape, int k, const SectionBend *bends = nullptr);
 
     /// One section's term of eq. 55 (+inf outside its limits); limitPotential sums them in order.
     double sectionLimitTerm(const SectionParams &params, const SectionShape &shape, int k);
+    /// The same with the shape's bend given (as the IK returns it), saving its trigonometry.
+    double sectionLimitTerm(const SectionParams &params, const SectionShape &shape, const SectionBend &bend, int k);
 
     /// Sum over sections of end-point distances (the goal test of SPEC §6).
     double endpointDistanceSum(const Eigen::Vector3d *a, const Eigen::Vector3d *b, std::size_t n);
@@ -79,6 +84,28 @@ namespace crplan
     /// cylinder radius + arm radius, U_obs = Σ_cylinders 1 / min_j d_j (+ mean z for OBS2).
     /// Throws InputError when the scene has obstacles other than cylinders.
     std::unique_ptr<ObstaclePotential> makeThesisPotential(const Scene &scene, ObstacleVariant variant);
+
+    /// eq. 58-60's range of one potential over a neighbourhood: the least and greatest finite value.
+    struct PotentialRange
+    {
+        double lo{std::numeric_limits<double>::infinity()};
+        double hi{-std::numeric_limits<double>::infinity()};
+
+        void include(double value)
+        {
+            if (std::isfinite(value))
+            {
+                lo = std::min(lo, value);
+                hi = std::max(hi, value);
+            }
+        }
+        /// (U − min)/(max − min) for a finite value; 0 on a plateau.
+        double normalised(double value) const
+        {
+            const double range = hi - lo;
+            return range > 0.0 ? (value - lo) / range : 0.0;
+        }
+    };
 
     /// eq. 58-60 in place: finite values map to (U − min)/(max − min) over the finite ones;
     /// infinite values stay infinite; a plateau (max = min) maps to 0, so that term does not

@@ -25,10 +25,16 @@ namespace crplan
                              double *out) const override;
 
     private:
+        /// Coordinates across a cylinder's axis (its frame's x and y): the axis is the origin.
+        Eigen::Vector2d across(const Eigen::Vector3d &p) const;
+        /// Least squared distance from an infinite cylinder's axis to the chain points[0…count−1].
+        double chainAxisDistanceSquared(const Eigen::Vector3d *points, std::size_t count) const;
+
         Obstacle::Type type_;
         bool infinite_;
         Eigen::Isometry3d toLocal_; ///< world → the obstacle's frame
-        Eigen::Vector3d center_, axis_, a_, b_, half_;
+        Eigen::Matrix<double, 2, 4> across_; ///< toLocal_'s x and y rows
+        Eigen::Vector3d center_, a_, b_, half_;
         double radius_, halfLength_;
         Eigen::AlignedBox3d bounds_;
         std::size_t sceneIndex_;
