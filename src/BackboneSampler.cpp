@@ -47,18 +47,36 @@ namespace crplan
         const double sinHalf = std::sin(half), cosHalf = std::cos(half);
         const double chord = sh.s / m_ * (std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : sinHalf / half);
         const double cosStep = 1.0 - 2.0 * sinHalf * sinHalf, sinStep = 2.0 * sinHalf * cosHalf;
-        const Eigen::Vector3d toBend = bend.cosPhi * frame.R.col(0) + bend.sinPhi * frame.R.col(1);
-        const Eigen::Vector3d tangent = frame.R.col(2);
-        double c = cosHalf, s = sinHalf;
-        Eigen::Vector3d p = frame.p;
-        for (unsigned j = 0; j < m_; ++j)
+        const Eigen::Vector3d toBend = chord * (bend.cosPhi * frame.R.col(0) + bend.sinPhi * frame.R.col(1));
+        const Eigen::Vector3d along = chord * frame.R.col(2);
+        const auto rotate = [&](double &c, double &s)
         {
-            p += chord * (s * toBend + c * tangent);
-            out[j] = p;
             const double next = c * cosStep - s * sinStep;
             s = s * cosStep + c * sinStep;
             c = next;
+        };
+        // For even m two independent chains, from the base and from the middle chord (at θ/2 + δ/2,
+        // the bend giving θ/2), run side by side; the second is offset by the middle point after.
+        const unsigned split = m_ % 2 == 0 ? m_ / 2 : m_;
+        double c = cosHalf, s = sinHalf;
+        double cMid = bend.cosHalf * cosHalf - bend.sinHalf * sinHalf;
+        double sMid = bend.sinHalf * cosHalf + bend.cosHalf * sinHalf;
+        Eigen::Vector3d p = frame.p, q = Eigen::Vector3d::Zero();
+        for (unsigned j = 0; j < split; ++j)
+        {
+            p += s * toBend + c * along;
+            out[j] = p;
+            rotate(c, s);
+            if (split < m_)
+            {
+                q += sMid * toBend + cMid * along;
+                out[split + j] = q;
+                rotate(cMid, sMid);
+            }
         }
+        for (unsigned j = split; j < m_; ++j)
+            out[j] += p;
+        p = out[m_ - 1];
         frame.R = frame.R * sectionRotation(bend);
         out[m_] = p + 0.5 * deadLength * frame.R.col(2);
         out[m_ + 1] = p + deadLength * frame.R.col(2);

@@ -1,6 +1,7 @@
 #include "crplan/PrimitiveObstacle.hpp"
 
 #include "crplan/AnalyticDistance.hpp"
+#include "crplan/HotLoop.hpp"
 #include "crplan/ObstacleGeometry.hpp"
 
 #include <algorithm>
@@ -107,13 +108,15 @@ namespace crplan
         return across_ * p.homogeneous();
     }
 
-    double PrimitiveObstacle::chainAxisDistanceSquared(const Eigen::Vector3d *points, std::size_t count) const
+    CRPLAN_HOT_LOOP double PrimitiveObstacle::chainAxisDistanceSquared(const Eigen::Vector3d *points,
+                                                                       std::size_t count) const
     {
         // Each point projected across the axis once, then the segments in blocks of plain arrays,
         // a loop the compiler vectorises; the minimum is taken after it.
         constexpr std::size_t block = 32;
         double x[block], y[block], squared[block];
-        double nearest = std::numeric_limits<double>::infinity();
+        double nearest[4];
+        std::fill_n(nearest, 4, std::numeric_limits<double>::infinity());
         for (std::size_t first = 0; first + 1 < count; first += block - 1)
         {
             const std::size_t n = std::min(block, count - first);
@@ -125,9 +128,10 @@ namespace crplan
             }
             for (std::size_t k = 0; k + 1 < n; ++k)
                 squared[k] = segmentOriginDistanceSquared(x[k], y[k], x[k + 1], y[k + 1]);
+            // Four running minima: independent comparisons instead of one chain of them.
             for (std::size_t k = 0; k + 1 < n; ++k)
-                nearest = std::min(nearest, squared[k]);
+                nearest[k % 4] = std::min(nearest[k % 4], squared[k]);
         }
-        return nearest;
+        return std::min(std::min(nearest[0], nearest[1]), std::min(nearest[2], nearest[3]));
     }
 } // namespace crplan
