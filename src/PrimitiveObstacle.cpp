@@ -103,11 +103,6 @@ namespace crplan
         }
     }
 
-    Eigen::Vector2d PrimitiveObstacle::across(const Eigen::Vector3d &p) const
-    {
-        return across_ * p.homogeneous();
-    }
-
     CRPLAN_HOT_LOOP double PrimitiveObstacle::chainAxisDistanceSquared(const Eigen::Vector3d *points,
                                                                        std::size_t count) const
     {

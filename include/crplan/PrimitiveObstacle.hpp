@@ -26,7 +26,7 @@ namespace crplan
 
     private:
         /// Coordinates across a cylinder's axis (its frame's x and y): the axis is the origin.
-        Eigen::Vector2d across(const Eigen::Vector3d &p) const;
+        Eigen::Vector2d across(const Eigen::Vector3d &p) const { return across_ * p.homogeneous(); }
         /// Least squared distance from an infinite cylinder's axis to the chain points[0…count−1].
         double chainAxisDistanceSquared(const Eigen::Vector3d *points, std::size_t count) const;
 
