@@ -42,38 +42,33 @@ namespace crplan
         unsigned workerCount(unsigned requested, std::size_t candidates)
         {
             const unsigned available = requested ? requested : std::max(1u, std::thread::hardware_concurrency());
-            // Starting a thread costs tens of µs, a planar neighbourhood (729) is evaluated in a few
-            // hundred: only large neighbourhoods are worth sharing out.
-            return unsigned(std::min<std::size_t>(available, std::max<std::size_t>(1, candidates / 4096)));
+            // Waking a worker costs some µs: a few hundred candidates at least per worker.
+            return unsigned(std::min<std::size_t>(available, std::max<std::size_t>(1, candidates / 256)));
         }
     } // namespace
 
     namespace
     {
         void evaluateEachCandidate(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
-                                   const LatticePoint &k, const Shape &currentShape, unsigned workers,
+                                   const LatticePoint &k, const Shape &currentShape, WorkerTeam &team,
                                    std::vector<Candidate> &out)
         {
             const std::size_t n = origin.size();
             out.resize(lattice.size());
-            const auto work = [&](std::size_t begin, std::size_t end)
-            {
-                for (std::size_t c = begin; c < end; ++c)
+            const std::size_t chunk = (out.size() + team.size() - 1) / team.size();
+            team.run(
+                [&](unsigned w)
                 {
-                    Candidate &cand = out[c];
-                    cand.xyz.resize(n);
-                    for (std::size_t i = 0; i < n; ++i)
-                        cand.xyz[i] = lattice.point(origin[i], k[i] + lattice.offset(c, i));
-                    field.evaluate(currentShape.data(), cand);
-                }
-            };
-            std::vector<std::thread> helpers;
-            const std::size_t chunk = (out.size() + workers - 1) / workers;
-            for (unsigned w = 1; w < workers; ++w)
-                helpers.emplace_back(work, std::min(out.size(), w * chunk), std::min(out.size(), (w + 1) * chunk));
-            work(0, std::min(out.size(), chunk));
-            for (auto &t : helpers)
-                t.join();
+                    const std::size_t begin = std::min(out.size(), w * chunk), end = std::min(out.size(), begin + chunk);
+                    for (std::size_t c = begin; c < end; ++c)
+                    {
+                        Candidate &cand = out[c];
+                        cand.xyz.resize(n);
+                        for (std::size_t i = 0; i < n; ++i)
+                            cand.xyz[i] = lattice.point(origin[i], k[i] + lattice.offset(c, i));
+                        field.evaluate(currentShape.data(), cand);
+                    }
+                });
         }
     } // namespace
 
@@ -90,11 +85,18 @@ namespace crplan
                                const LatticePoint &k, const Shape &currentShape, unsigned threads,
                                std::vector<Candidate> &out, NeighbourhoodEvaluation how)
     {
-        const unsigned workers = workerCount(threads, lattice.size());
+        WorkerTeam team(workerCount(threads, lattice.size()));
+        evaluateNeighbourhood(field, lattice, origin, k, currentShape, team, out, how);
+    }
+
+    void evaluateNeighbourhood(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
+                               const LatticePoint &k, const Shape &currentShape, WorkerTeam &team,
+                               std::vector<Candidate> &out, NeighbourhoodEvaluation how)
+    {
         if (how == NeighbourhoodEvaluation::PrefixTree && prefixTreeApplies(lattice))
-            evaluatePrefixTree(field, lattice, origin, k, currentShape, workers, out);
+            evaluatePrefixTree(field, lattice, origin, k, currentShape, team, out);
         else
-            evaluateEachCandidate(field, lattice, origin, k, currentShape, workers, out);
+            evaluateEachCandidate(field, lattice, origin, k, currentShape, team, out);
         field.score(out);
     }
 
@@ -107,6 +109,7 @@ namespace crplan
         Shape shape = start.shape;
         std::set<LatticeKey> recorded;
         std::vector<Candidate> candidates;
+        WorkerTeam team(workerCount(options.threads, lattice.size()));
         while (true)
         {
             if (result.path.size() >= options.maxIterations)
@@ -119,7 +122,7 @@ namespace crplan
                 result.stop = GreedyStop::Terminated;
                 break;
             }
-            evaluateNeighbourhood(field, lattice, origin, k, shape, options.threads, candidates, options.evaluation);
+            evaluateNeighbourhood(field, lattice, origin, k, shape, team, candidates, options.evaluation);
             result.evaluations += candidates.size();
             std::size_t best = chooseCandidate(candidates, lattice.currentIndex());
             const Candidate &from = result.path.empty() ? start : result.path.back();

@@ -3,7 +3,6 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 namespace crplan
 {
@@ -235,7 +234,7 @@ namespace crplan
     }
 
     void evaluatePrefixTree(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
-                            const std::vector<Eigen::Vector3i> &k, const Shape &currentShape, unsigned workers,
+                            const std::vector<Eigen::Vector3i> &k, const Shape &currentShape, WorkerTeam &team,
                             std::vector<Candidate> &out)
     {
         const TreeInputs in = treeInputs(field, lattice, origin, k, currentShape);
@@ -246,17 +245,12 @@ namespace crplan
             c.shape.resize(in.sections);
         }
         std::atomic<std::size_t> nextShare{0};
-        const auto work = [&]
-        {
-            TreeWalker walker(in, out);
-            for (std::size_t d; (d = nextShare.fetch_add(1)) < in.variants;)
-                walker.walkShare(d);
-        };
-        std::vector<std::thread> helpers;
-        for (unsigned w = 1; w < workers; ++w)
-            helpers.emplace_back(work);
-        work();
-        for (auto &t : helpers)
-            t.join();
+        team.run(
+            [&](unsigned)
+            {
+                TreeWalker walker(in, out);
+                for (std::size_t d; (d = nextShare.fetch_add(1)) < in.variants;)
+                    walker.walkShare(d);
+            });
     }
 } // namespace crplan

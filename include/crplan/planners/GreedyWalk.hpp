@@ -2,6 +2,7 @@
 // The thesis' greedy potential-field walk on the end-point lattice (SPEC §6), independent of OMPL
 // so it can be tested against hand computations; the GreedyPotential planner wraps it.
 #include "crplan/PotentialField.hpp"
+#include "crplan/planners/WorkerTeam.hpp"
 
 #include <functional>
 
@@ -60,6 +61,11 @@ namespace crplan
     /// neighbourhoods use fewer), then scores them.
     void evaluateNeighbourhood(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
                                const std::vector<Eigen::Vector3i> &k, const Shape &currentShape, unsigned threads,
+                               std::vector<Candidate> &out,
+                               NeighbourhoodEvaluation how = NeighbourhoodEvaluation::PrefixTree);
+    /// The same on the workers of `team`, all of them.
+    void evaluateNeighbourhood(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
+                               const std::vector<Eigen::Vector3i> &k, const Shape &currentShape, WorkerTeam &team,
                                std::vector<Candidate> &out,
                                NeighbourhoodEvaluation how = NeighbourhoodEvaluation::PrefixTree);
 } // namespace crplan

@@ -6,6 +6,7 @@
 // replace 3·27³, a prefix that is invalid prunes its subtree, and each candidate only adds its last
 // section. Results equal PotentialField::evaluate on every candidate.
 #include "crplan/PotentialField.hpp"
+#include "crplan/planners/WorkerTeam.hpp"
 
 namespace crplan
 {
@@ -14,9 +15,9 @@ namespace crplan
 
     /// Raw terms of every candidate of the neighbourhood of the lattice point `k` (3 integers per
     /// section) around `origin`, into out[c] in the lattice's order, as PotentialField::evaluate
-    /// with `currentShape` as `previous` gives them; `workers` threads share the top-level
+    /// with `currentShape` as `previous` gives them, to the bit; the team's workers share the
     /// subtrees. Not scored. Needs prefixTreeApplies(lattice).
     void evaluatePrefixTree(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
-                            const std::vector<Eigen::Vector3i> &k, const Shape &currentShape, unsigned workers,
+                            const std::vector<Eigen::Vector3i> &k, const Shape &currentShape, WorkerTeam &team,
                             std::vector<Candidate> &out);
 } // namespace crplan
