@@ -9,6 +9,7 @@ namespace crplan
     namespace
     {
         constexpr double kInfinity = std::numeric_limits<double>::infinity();
+        constexpr std::size_t kFirstSectionBlocks = 3; ///< per share of the work (TreeWalker::walkShare)
 
         /// What the candidates starting with the same sections 1…i share: the state after them.
         struct Prefix
@@ -54,22 +55,30 @@ namespace crplan
                 levels_[0].lastSample = robot_.base().translation();
             }
 
-            /// Every candidate whose section 2 takes variant `d` (the one-section arm: candidate d).
-            /// Workers share out section 2's variants rather than section 1's, so that one share's
-            /// candidates lie in blocks of V consecutive entries and two workers rarely write to
-            /// the same cache line; each worker solves the V first sections once, up front.
-            void walkShare(std::size_t d)
+            /// How many shares walkShare() takes.
+            std::size_t shareCount() const
+            {
+                return in_.sections == 1 ? in_.variants : in_.variants * kFirstSectionBlocks;
+            }
+
+            /// The candidates of one share: section 2 at one variant and section 1 at a third of
+            /// its variants (the one-section arm: one candidate). Section 2 is the major part, so
+            /// that one share's candidates lie in runs of V/3 consecutive entries and two workers
+            /// rarely write to the same cache line; each worker solves the V first sections once.
+            void walkShare(std::size_t share)
             {
                 if (in_.sections == 1)
                 {
-                    digits_[0] = d;
-                    extend(0, d);
-                    emit(d);
+                    digits_[0] = share;
+                    extend(0, share);
+                    emit(share);
                     return;
                 }
                 if (first_.empty())
                     solveFirstSections();
-                for (std::size_t d1 = 0; d1 < in_.variants; ++d1)
+                const std::size_t d = share / kFirstSectionBlocks, block = share % kFirstSectionBlocks;
+                const std::size_t v = in_.variants;
+                for (std::size_t d1 = block * v / kFirstSectionBlocks; d1 < (block + 1) * v / kFirstSectionBlocks; ++d1)
                 {
                     const FirstSection &f = first_[d1];
                     levels_[1] = f.prefix;
@@ -121,9 +130,16 @@ namespace crplan
                     return;
                 // The section's body: its samples, its capsules from the previous section's last sample.
                 const BackboneSampler &sampler = in_.field.sampler();
-                next.bodyFrame = parent.bodyFrame;
                 samples_[0] = parent.lastSample;
-                sampler.sampleSection(shape_[i], bends_[i], section.dead_length, next.bodyFrame, samples_.data() + 1);
+                if (i + 1 == in_.sections)
+                    sampler.sampleLastSection(shape_[i], bends_[i], section.dead_length, parent.bodyFrame,
+                                              samples_.data() + 1);
+                else
+                {
+                    next.bodyFrame = parent.bodyFrame;
+                    sampler.sampleSection(shape_[i], bends_[i], section.dead_length, next.bodyFrame,
+                                          samples_.data() + 1);
+                }
                 next.height = parent.height;
                 for (std::size_t j = 1; j < samples_.size(); ++j)
                     next.height += samples_[j].z();
@@ -249,8 +265,8 @@ namespace crplan
             [&](unsigned)
             {
                 TreeWalker walker(in, out);
-                for (std::size_t d; (d = nextShare.fetch_add(1)) < in.variants;)
-                    walker.walkShare(d);
+                for (std::size_t share; (share = nextShare.fetch_add(1)) < walker.shareCount();)
+                    walker.walkShare(share);
             });
     }
 } // namespace crplan

@@ -36,8 +36,16 @@ namespace crplan
         sampleSection(shape, sectionBend(shape), deadLength, frame, out);
     }
 
-    void BackboneSampler::sampleSection(const SectionShape &sh, const SectionBend &bend, double deadLength,
+    void BackboneSampler::sampleSection(const SectionShape &shape, const SectionBend &bend, double deadLength,
                                         Frame &frame, Eigen::Vector3d *out) const
+    {
+        sampleLastSection(shape, bend, deadLength, frame, out);
+        frame.R = frame.R * sectionRotation(bend);
+        frame.p = out[m_ + 1];
+    }
+
+    void BackboneSampler::sampleLastSection(const SectionShape &sh, const SectionBend &bend, double deadLength,
+                                            const Frame &frame, Eigen::Vector3d *out) const
     {
         // Consecutive arc samples (eq. 33 at t = j/m) are joined by chords of length
         // 2·sin(δ/2)/κ = (s/m)·sinc(δ/2), δ = θ/m, pointing (j − ½)·δ away from the base
@@ -47,8 +55,8 @@ namespace crplan
         const double sinHalf = std::sin(half), cosHalf = std::cos(half);
         const double chord = sh.s / m_ * (std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : sinHalf / half);
         const double cosStep = 1.0 - 2.0 * sinHalf * sinHalf, sinStep = 2.0 * sinHalf * cosHalf;
-        const Eigen::Vector3d toBend = chord * (bend.cosPhi * frame.R.col(0) + bend.sinPhi * frame.R.col(1));
-        const Eigen::Vector3d along = chord * frame.R.col(2);
+        const Eigen::Vector3d bending = bend.cosPhi * frame.R.col(0) + bend.sinPhi * frame.R.col(1);
+        const Eigen::Vector3d toBend = chord * bending, along = chord * frame.R.col(2);
         const auto rotate = [&](double &c, double &s)
         {
             const double next = c * cosStep - s * sinStep;
@@ -76,11 +84,11 @@ namespace crplan
         }
         for (unsigned j = split; j < m_; ++j)
             out[j] += p;
-        p = out[m_ - 1];
-        frame.R = frame.R * sectionRotation(bend);
-        out[m_] = p + 0.5 * deadLength * frame.R.col(2);
-        out[m_ + 1] = p + deadLength * frame.R.col(2);
-        frame.p = out[m_ + 1];
+        // The dead length along the end tangent, cos θ·t + sin θ·b (eq. 37's last column).
+        const double sinTheta = 2.0 * bend.sinHalf * bend.cosHalf, cosTheta = 1.0 - 2.0 * bend.sinHalf * bend.sinHalf;
+        const Eigen::Vector3d endTangent = sinTheta * bending + cosTheta * frame.R.col(2);
+        out[m_] = out[m_ - 1] + 0.5 * deadLength * endTangent;
+        out[m_ + 1] = out[m_ - 1] + deadLength * endTangent;
     }
 
     Backbone BackboneSampler::sample(const Robot &robot, const Shape &shape) const

@@ -39,6 +39,9 @@ namespace crplan
         /// The same with the shape's bend given (as the IK returns it), saving its trigonometry.
         void sampleSection(const SectionShape &shape, const SectionBend &bend, double deadLength, Frame &frame,
                            Eigen::Vector3d *out) const;
+        /// The same samples without advancing the frame, for a section with none after it.
+        void sampleLastSection(const SectionShape &shape, const SectionBend &bend, double deadLength,
+                               const Frame &frame, Eigen::Vector3d *out) const;
 
     private:
         unsigned m_;
