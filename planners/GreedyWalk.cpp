@@ -110,6 +110,7 @@ namespace crplan
         std::set<LatticeKey> recorded;
         std::vector<Candidate> candidates;
         WorkerTeam team(workerCount(options.threads, lattice.size()));
+        result.workers = team.size();
         while (true)
         {
             if (result.path.size() >= options.maxIterations)

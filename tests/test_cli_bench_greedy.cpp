@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <thread>
+
 namespace crplan
 {
     namespace
@@ -44,7 +47,8 @@ namespace crplan
         EXPECT_EQ(out.at("candidates"), 19683);
         EXPECT_EQ(out.at("evaluation"), "per-candidate");
         EXPECT_EQ(out.at("iterations"), 1);
-        EXPECT_EQ(out.at("threads"), 1);
+        // All cores by default, as the planner.
+        EXPECT_EQ(out.at("threads"), std::max(1u, std::thread::hardware_concurrency()));
     }
 
     TEST(CliBenchGreedy, BadInputExitsWith2)

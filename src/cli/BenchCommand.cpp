@@ -123,9 +123,11 @@ namespace crplan::cli
             ->check(CLI::IsMember({"fk", "ik", "validity", "greedy-step"}));
         // No ExistingFile check: loadScene names a missing file as bad input (exit 2).
         cmd->add_option("scene", o->scene, "scene file (--kind validity, greedy-step)");
-        cmd->add_option("--threads", o->threads,
-                        "threads sharing one checker (--kind validity), evaluating candidates (greedy-step)")
-            ->check(CLI::Range(1u, 256u));
+        const CLI::Option *threads =
+            cmd->add_option("--threads", o->threads,
+                            "threads sharing one checker (--kind validity; default 1), evaluating candidates "
+                            "(greedy-step; default all cores, as the planner)")
+                ->check(CLI::Range(1u, 256u));
         cmd->add_flag("--fcl", o->fcl, "every obstacle through FCL (--kind validity)");
         cmd->add_option("--neighbourhood", o->greedy.neighbourhood,
                         "full | planar_yz | axis | auto (--kind greedy-step; default auto)");
@@ -142,7 +144,7 @@ namespace crplan::cli
         cmd->add_option("--seed", o->seed, "random seed");
         cmd->add_flag("--json", o->json, "print JSON");
         cmd->callback(
-            [o]
+            [o, threads]
             {
                 const bool needsScene = o->kind == "validity" || o->kind == "greedy-step";
                 if (needsScene == o->scene.empty())
@@ -153,7 +155,7 @@ namespace crplan::cli
                 else if (o->kind == "greedy-step")
                 {
                     o->greedy.scene = o->scene;
-                    o->greedy.threads = o->threads;
+                    o->greedy.threads = threads->count() ? o->threads : 0;
                     result = benchGreedyStep(o->greedy);
                 }
                 else

@@ -104,7 +104,7 @@ namespace crplan::cli
                 {"neighbourhood", toString(lattice.neighbourhood())},
                 {"candidates", lattice.size()},
                 {"evaluation", o.perCandidate ? "per-candidate" : "prefix-tree"},
-                {"threads", o.threads},
+                {"threads", walk.workers},
                 {"iterations", wall.size() - 1},
                 {"stop", toString(walk.stop)},
                 {"clock", "wall (median_ms); CPU of all threads (median_cpu_ms)"},

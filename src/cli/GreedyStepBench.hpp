@@ -11,7 +11,7 @@ namespace crplan::cli
     {
         std::string scene;
         std::string neighbourhood{"auto"}; ///< full | planar_yz | axis | auto (as the planners' parameter)
-        unsigned threads{1};
+        unsigned threads{0}; ///< 0 = hardware concurrency, as the planner
         unsigned iterations{30};  ///< greedy iterations timed (fewer when the walk stops earlier)
         bool perCandidate{false}; ///< the straightforward per-candidate evaluation instead of the prefix tree
     };

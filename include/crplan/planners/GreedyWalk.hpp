@@ -44,6 +44,7 @@ namespace crplan
         std::vector<Candidate> path; ///< every chosen configuration; the start is not included
         GreedyStop stop{GreedyStop::NoMove};
         std::size_t evaluations{0}; ///< candidates evaluated
+        unsigned workers{1};        ///< threads that evaluated the neighbourhoods
     };
 
     /// Walks from `start` (its xyz and shape) until a stop rule of SPEC §6 fires. Each iteration
