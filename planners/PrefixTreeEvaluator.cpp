@@ -31,6 +31,7 @@ namespace crplan
             IkOptions ik;
             std::size_t sections{0}, variants{0};
             bool sectionwise{false};
+            bool heights{false}; ///< whether the obstacle term needs the samples' height sum (OBS2)
             std::size_t minimaCount{0};
             std::vector<Eigen::Vector3d> endpoints; ///< [i·V + d]: section i's end-point at variant d
             std::vector<double> attractive;         ///< [i·V + d]: its term of eq. 49/50
@@ -141,8 +142,9 @@ namespace crplan
                                           samples_.data() + 1);
                 }
                 next.height = parent.height;
-                for (std::size_t j = 1; j < samples_.size(); ++j)
-                    next.height += samples_[j].z();
+                if (in_.heights)
+                    for (std::size_t j = 1; j < samples_.size(); ++j)
+                        next.height += samples_[j].z();
                 next.lastSample = samples_.back();
                 std::copy_n(minima(i), in_.minimaCount, minima(i + 1));
                 next.valid =
@@ -228,9 +230,10 @@ namespace crplan
         TreeInputs treeInputs(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
                               const std::vector<Eigen::Vector3i> &k, const Shape &currentShape)
         {
-            TreeInputs in{
-                field, currentShape, field.ikOptions(), origin.size(), lattice.variantsPerSection(), false, 0, {}, {}};
+            TreeInputs in{field,    currentShape, field.ikOptions(), origin.size(), lattice.variantsPerSection(),
+                          false,    false,        0,                 {},            {}};
             in.sectionwise = field.obstacle().sectionwise(field.sampler().samplesPerSection());
+            in.heights = in.sectionwise && field.obstacle().usesHeights();
             in.minimaCount = in.sectionwise ? field.obstacle().minimaCount() : 0;
             for (std::size_t i = 0, place = 1; i < in.sections; ++i, place *= in.variants)
                 for (std::size_t d = 0; d < in.variants; ++d)

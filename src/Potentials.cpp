@@ -83,6 +83,7 @@ namespace crplan
                 const double u = inverseDistanceSum(minima, minimaCount(), 0.0);
                 return std::isfinite(u) ? u + obs2Term(variant_, heightSum, samples) : u;
             }
+            bool usesHeights() const override { return variant_ == ObstacleVariant::Obs2; }
 
         private:
             const CollisionWorld &world_;
@@ -143,6 +144,7 @@ namespace crplan
                 }
                 return u + obs2Term(variant_, heightSum, samples);
             }
+            bool usesHeights() const override { return variant_ == ObstacleVariant::Obs2; }
 
         private:
             /// SPEC §6: contact when min_j d_j − 1e-6 ≤ cylinder radius + arm radius.
@@ -171,6 +173,11 @@ namespace crplan
     double ObstaclePotential::fromMinima(const double *, double, std::size_t) const
     {
         throw std::logic_error("this obstacle potential has no section-by-section form");
+    }
+
+    bool ObstaclePotential::usesHeights() const
+    {
+        return false;
     }
 
     AttractiveVariant parseAttractiveVariant(const std::string &name)

@@ -73,6 +73,8 @@ namespace crplan
         virtual bool lowerMinima(const Eigen::Vector3d *points, std::size_t count, double radius, double *minima) const;
         /// U_obs from the whole body's minima and the sum of its samples' z (base origin excluded).
         virtual double fromMinima(const double *minima, double heightSum, std::size_t samples) const;
+        /// Whether fromMinima uses the height sum (OBS2); when not, callers may pass anything.
+        virtual bool usesHeights() const;
     };
 
     /// eq. 56/57 with d = clearance of the arm's capsule body: Σ_obstacles 1 / clearance_o;
