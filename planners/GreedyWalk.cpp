@@ -45,10 +45,7 @@ namespace crplan
             // Waking a worker costs some µs: a few hundred candidates at least per worker.
             return unsigned(std::min<std::size_t>(available, std::max<std::size_t>(1, candidates / 256)));
         }
-    } // namespace
 
-    namespace
-    {
         void evaluateEachCandidate(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
                                    const LatticePoint &k, const Shape &currentShape, WorkerTeam &team,
                                    std::vector<Candidate> &out)

@@ -14,9 +14,10 @@ namespace crplan
         /// What the candidates starting with the same sections 1…i share: the state after them.
         struct Prefix
         {
-            Frame ikFrame;   ///< section i+1's base as the IK chain reaches it (SPEC §3)
-            Frame bodyFrame; ///< the same as the body sampler reaches it (SPEC §2)
-            Eigen::Vector3d lastSample{Eigen::Vector3d::Zero()}; ///< where the next section's capsules start
+            Frame ikFrame; ///< section i+1's base as the IK chain reaches it (SPEC §3)
+            /// The last body sample: where the next section's capsules start, and its body's base
+            /// point (the sampler, fed the IK's bends, turns its frame exactly as ikFrame turns).
+            Eigen::Vector3d lastSample{Eigen::Vector3d::Zero()};
             double attractive{0.0};                              ///< partial sum of eq. 49/50
             double limit{0.0};                                   ///< partial sum of eq. 55
             double height{0.0};                                  ///< partial sum of the samples' z (eq. 62)
@@ -33,8 +34,8 @@ namespace crplan
             bool sectionwise{false};
             bool heights{false}; ///< whether the obstacle term needs the samples' height sum (OBS2)
             std::size_t minimaCount{0};
-            std::vector<Eigen::Vector3d> endpoints; ///< [i·V + d]: section i's end-point at variant d
-            std::vector<double> attractive;         ///< [i·V + d]: its term of eq. 49/50
+            std::vector<Eigen::Vector3d> endpoints{}; ///< [i·V + d]: section i's end-point at variant d
+            std::vector<double> attractive{};         ///< [i·V + d]: its term of eq. 49/50
         };
 
         /// Walks subtrees depth first with one buffer per level: nothing is allocated per candidate.
@@ -52,7 +53,7 @@ namespace crplan
                 , bends_(in.sections)
                 , samples_(in.field.sampler().pointsPerSection() + 1)
             {
-                levels_[0].ikFrame = levels_[0].bodyFrame = {robot_.base().rotation(), robot_.base().translation()};
+                levels_[0].ikFrame = {robot_.base().rotation(), robot_.base().translation()};
                 levels_[0].lastSample = robot_.base().translation();
             }
 
@@ -130,17 +131,9 @@ namespace crplan
                 if (!next.valid || !in_.sectionwise)
                     return;
                 // The section's body: its samples, its capsules from the previous section's last sample.
-                const BackboneSampler &sampler = in_.field.sampler();
                 samples_[0] = parent.lastSample;
-                if (i + 1 == in_.sections)
-                    sampler.sampleLastSection(shape_[i], bends_[i], section.dead_length, parent.bodyFrame,
-                                              samples_.data() + 1);
-                else
-                {
-                    next.bodyFrame = parent.bodyFrame;
-                    sampler.sampleSection(shape_[i], bends_[i], section.dead_length, next.bodyFrame,
-                                          samples_.data() + 1);
-                }
+                in_.field.sampler().sampleSectionAt(shape_[i], bends_[i], section.dead_length,
+                                                    {parent.ikFrame.R, parent.lastSample}, samples_.data() + 1);
                 next.height = parent.height;
                 if (in_.heights)
                     for (std::size_t j = 1; j < samples_.size(); ++j)
@@ -230,8 +223,7 @@ namespace crplan
         TreeInputs treeInputs(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
                               const std::vector<Eigen::Vector3i> &k, const Shape &currentShape)
         {
-            TreeInputs in{field,    currentShape, field.ikOptions(), origin.size(), lattice.variantsPerSection(),
-                          false,    false,        0,                 {},            {}};
+            TreeInputs in{field, currentShape, field.ikOptions(), origin.size(), lattice.variantsPerSection()};
             in.sectionwise = field.obstacle().sectionwise(field.sampler().samplesPerSection());
             in.heights = in.sectionwise && field.obstacle().usesHeights();
             in.minimaCount = in.sectionwise ? field.obstacle().minimaCount() : 0;

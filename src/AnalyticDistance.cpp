@@ -29,19 +29,14 @@ namespace crplan
         }
     } // namespace
 
-    double segmentPointDistanceSquared(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p)
+    double segmentPointDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p)
     {
         const Eigen::Vector3d u = b - a;
         const double uu = u.squaredNorm();
         const double along = (p - a).dot(u);
         // The clamped ends need no division (along/uu would clamp to the same 0 or 1).
         const double t = !(uu > 0.0) || along <= 0.0 ? 0.0 : along >= uu ? 1.0 : clamp01(along / uu);
-        return (a + t * u - p).squaredNorm();
-    }
-
-    double segmentPointDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p)
-    {
-        return std::sqrt(segmentPointDistanceSquared(a, b, p));
+        return (a + t * u - p).norm();
     }
 
     double segmentSegmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c,

@@ -39,13 +39,13 @@ namespace crplan
     void BackboneSampler::sampleSection(const SectionShape &shape, const SectionBend &bend, double deadLength,
                                         Frame &frame, Eigen::Vector3d *out) const
     {
-        sampleLastSection(shape, bend, deadLength, frame, out);
+        sampleSectionAt(shape, bend, deadLength, frame, out);
         frame.R = frame.R * sectionRotation(bend);
         frame.p = out[m_ + 1];
     }
 
-    void BackboneSampler::sampleLastSection(const SectionShape &sh, const SectionBend &bend, double deadLength,
-                                            const Frame &frame, Eigen::Vector3d *out) const
+    void BackboneSampler::sampleSectionAt(const SectionShape &sh, const SectionBend &bend, double deadLength,
+                                          const Frame &frame, Eigen::Vector3d *out) const
     {
         // Consecutive arc samples (eq. 33 at t = j/m) are joined by chords of length
         // 2·sin(δ/2)/κ = (s/m)·sinc(δ/2), δ = θ/m, pointing (j − ½)·δ away from the base

@@ -12,10 +12,6 @@ namespace crplan
     /// Distance from segment [a, b] to point p.
     double segmentPointDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p);
 
-    /// The square of segmentPointDistance: a minimum over many segments can be taken squared and
-    /// rooted once, to the same value.
-    double segmentPointDistanceSquared(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p);
-
     /// Squared distance from the origin to the planar segment [(ax, ay), (bx, by)]. Seen along an
     /// infinite line, the line is a point and a segment stays a segment: with both ends in
     /// coordinates across the line, this is the squared segment–line distance. Inline and

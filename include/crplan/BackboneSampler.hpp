@@ -39,9 +39,10 @@ namespace crplan
         /// The same with the shape's bend given (as the IK returns it), saving its trigonometry.
         void sampleSection(const SectionShape &shape, const SectionBend &bend, double deadLength, Frame &frame,
                            Eigen::Vector3d *out) const;
-        /// The same samples without advancing the frame, for a section with none after it.
-        void sampleLastSection(const SectionShape &shape, const SectionBend &bend, double deadLength,
-                               const Frame &frame, Eigen::Vector3d *out) const;
+        /// The same samples from the section's base `frame`, which is left as it is: for callers
+        /// that know the next section's frame otherwise (the IK's), or need none.
+        void sampleSectionAt(const SectionShape &shape, const SectionBend &bend, double deadLength,
+                             const Frame &frame, Eigen::Vector3d *out) const;
 
     private:
         unsigned m_;

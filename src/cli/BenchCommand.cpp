@@ -30,7 +30,7 @@ namespace crplan::cli
             unsigned seed{1};
             bool json{false};
             std::string scene;   ///< validity and greedy-step only
-            unsigned threads{1}; ///< validity and greedy-step only
+            unsigned threads{1}; ///< validity; greedy-step when given (else all cores)
             bool fcl{false};     ///< validity only
             GreedyStepBenchOptions greedy; ///< greedy-step only (scene and threads from above)
         };
