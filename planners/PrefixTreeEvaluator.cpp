@@ -18,6 +18,8 @@ namespace crplan
             /// The last body sample: where the next section's capsules start, and its body's base
             /// point (the sampler, fed the IK's bends, turns its frame exactly as ikFrame turns).
             Eigen::Vector3d lastSample{Eigen::Vector3d::Zero()};
+            SectionShape shape{};                                ///< section i's, from the IK
+            SectionBend bend{};                                  ///< its bend, as the IK gave it
             double attractive{0.0};                              ///< partial sum of eq. 49/50
             double limit{0.0};                                   ///< partial sum of eq. 55
             double height{0.0};                                  ///< partial sum of the samples' z (eq. 62)
@@ -38,7 +40,9 @@ namespace crplan
             std::vector<double> attractive{};         ///< [i·V + d]: its term of eq. 49/50
         };
 
-        /// Walks subtrees depth first with one buffer per level: nothing is allocated per candidate.
+        /// Walks subtrees depth first. Each level holds one section's V variants under the current
+        /// prefix, solved side by side so that their bodies are sampled and measured in vector
+        /// lanes (SampleBatch); nothing is allocated per candidate.
         class TreeWalker
         {
         public:
@@ -46,15 +50,16 @@ namespace crplan
                 : in_(in)
                 , out_(out)
                 , robot_(in.field.robot())
-                , levels_(in.sections + 1)
-                , minima_((in.sections + 1) * in.minimaCount, kInfinity)
+                , levels_(in.sections + 1, std::vector<Prefix>(in.variants))
+                , minima_(in.sections + 1, std::vector<double>(in.variants * in.minimaCount, kInfinity))
                 , digits_(in.sections)
                 , shape_(in.sections)
                 , bends_(in.sections)
-                , samples_(in.field.sampler().pointsPerSection() + 1)
+                , batch_(in.field.sampler().pointsPerSection() + 1)
+                , laneMinima_(SampleBatch::kMaxLanes * in.minimaCount)
             {
-                levels_[0].ikFrame = {robot_.base().rotation(), robot_.base().translation()};
-                levels_[0].lastSample = robot_.base().translation();
+                levels_[0][0].ikFrame = {robot_.base().rotation(), robot_.base().translation()};
+                levels_[0][0].lastSample = robot_.base().translation();
             }
 
             /// How many shares walkShare() takes.
@@ -72,24 +77,20 @@ namespace crplan
                 if (in_.sections == 1)
                 {
                     digits_[0] = share;
-                    extend(0, share);
+                    extendSiblings(0, share, 1);
                     emit(share);
                     return;
                 }
-                if (first_.empty())
-                    solveFirstSections();
+                if (!firstSolved_)
+                    extendSiblings(0, 0, in_.variants);
+                firstSolved_ = true;
                 const std::size_t d = share / kFirstSectionBlocks, block = share % kFirstSectionBlocks;
                 const std::size_t v = in_.variants;
                 for (std::size_t d1 = block * v / kFirstSectionBlocks; d1 < (block + 1) * v / kFirstSectionBlocks; ++d1)
                 {
-                    const FirstSection &f = first_[d1];
-                    levels_[1] = f.prefix;
-                    std::copy(f.minima.begin(), f.minima.end(), minima(1));
-                    shape_[0] = f.shape;
-                    bends_[0] = f.bend;
                     digits_[0] = d1;
                     digits_[1] = d;
-                    extend(1, d);
+                    extendSiblings(1, d, 1);
                     descend(2, d1 + d * in_.variants, in_.variants * in_.variants);
                 }
             }
@@ -102,86 +103,102 @@ namespace crplan
                     emit(index);
                     return;
                 }
+                extendSiblings(i, 0, in_.variants);
                 for (std::size_t d = 0; d < in_.variants; ++d)
                 {
                     digits_[i] = d;
-                    extend(i, d);
                     descend(i + 1, index + d * place, place * in_.variants);
                 }
             }
 
-            double *minima(std::size_t level) { return minima_.data() + level * in_.minimaCount; }
-
-            /// levels_[i + 1] from levels_[i] with section i at variant d, in the order and with the
-            /// operations PotentialField::evaluate uses, so the sums are the same to the bit.
-            void extend(std::size_t i, std::size_t d)
+            /// The prefix of sections 1…i chosen by digits_ (the base for i = 0), and its minima.
+            const Prefix &prefix(std::size_t i) const { return levels_[i][i == 0 ? 0 : digits_[i - 1]]; }
+            const double *prefixMinima(std::size_t i) const
             {
-                const Prefix &parent = levels_[i];
-                Prefix &next = levels_[i + 1];
-                next.attractive = parent.attractive + in_.attractive[i * in_.variants + d];
-                next.valid = parent.valid;
-                if (!next.valid)
-                    return; // the subtree still needs its end-points and attractive terms
-                const SectionParams &section = robot_.section(i);
-                next.valid = solve(i, in_.endpoints[i * in_.variants + d]) == IkFailure::None;
-                if (!next.valid)
-                    return;
-                next.limit = parent.limit + sectionLimitTerm(section, shape_[i], bends_[i], in_.field.settings().k);
-                next.valid = std::isfinite(next.limit);
-                if (!next.valid || !in_.sectionwise)
-                    return;
-                // The section's body: its samples, its capsules from the previous section's last sample.
-                samples_[0] = parent.lastSample;
-                in_.field.sampler().sampleSectionAt(shape_[i], bends_[i], section.dead_length,
-                                                    {parent.ikFrame.R, parent.lastSample}, samples_.data() + 1);
-                next.height = parent.height;
-                if (in_.heights)
-                    for (std::size_t j = 1; j < samples_.size(); ++j)
-                        next.height += samples_[j].z();
-                next.lastSample = samples_.back();
-                std::copy_n(minima(i), in_.minimaCount, minima(i + 1));
-                next.valid =
-                    in_.field.obstacle().lowerMinima(samples_.data(), samples_.size(), section.radius, minima(i + 1));
+                return minima_[i].data() + (i == 0 ? 0 : digits_[i - 1]) * in_.minimaCount;
             }
 
-            /// Section i's IK; the last section's end frame is not needed.
-            IkFailure solve(std::size_t i, const Eigen::Vector3d &endpoint)
+            /// levels_[i + 1][d] for d in [first, first + count) from prefix(i) with section i at
+            /// variant d, in the order and with the operations PotentialField::evaluate uses, so
+            /// the sums are the same to the bit.
+            void extendSiblings(std::size_t i, std::size_t first, std::size_t count)
             {
-                const Frame &base = levels_[i].ikFrame;
+                const Prefix &parent = prefix(i);
+                const SectionParams &section = robot_.section(i);
+                std::size_t lanes = 0;
+                for (std::size_t d = first; d < first + count; ++d)
+                {
+                    Prefix &next = levels_[i + 1][d];
+                    next.attractive = parent.attractive + in_.attractive[i * in_.variants + d];
+                    // An invalid subtree still needs its end-points and attractive terms.
+                    next.valid = parent.valid && solve(i, parent, in_.endpoints[i * in_.variants + d], next);
+                    if (!next.valid)
+                        continue;
+                    next.limit = parent.limit + sectionLimitTerm(section, next.shape, next.bend, in_.field.settings().k);
+                    next.valid = std::isfinite(next.limit);
+                    if (!next.valid || !in_.sectionwise)
+                        continue;
+                    laneVariant_[lanes] = d;
+                    laneShapes_[lanes] = next.shape;
+                    laneBends_[lanes] = next.bend;
+                    if (++lanes == SampleBatch::kMaxLanes)
+                    {
+                        measureLanes(i, lanes);
+                        lanes = 0;
+                    }
+                }
+                measureLanes(i, lanes);
+            }
+
+            /// The bodies of section i in the lanes and their capsules' clearances (eq. 56/57).
+            void measureLanes(std::size_t i, std::size_t lanes)
+            {
+                if (lanes == 0)
+                    return;
+                const Prefix &parent = prefix(i);
+                const SectionParams &section = robot_.section(i);
+                in_.field.sampler().sampleSections(laneShapes_, laneBends_, lanes, section.dead_length,
+                                                   {parent.ikFrame.R, parent.lastSample}, batch_);
+                const std::size_t m = in_.minimaCount;
+                for (std::size_t l = 0; l < lanes; ++l)
+                    std::copy_n(prefixMinima(i), m, laneMinima_.data() + l * m);
+                in_.field.obstacle().lowerMinima(batch_, section.radius, laneMinima_.data(), laneClear_);
+                const std::size_t last = batch_.points() - 1;
+                for (std::size_t l = 0; l < lanes; ++l)
+                {
+                    Prefix &next = levels_[i + 1][laneVariant_[l]];
+                    next.height = parent.height;
+                    if (in_.heights)
+                        for (std::size_t j = 1; j <= last; ++j)
+                            next.height += batch_.z(j)[l];
+                    next.lastSample = batch_.point(last, l);
+                    std::copy_n(laneMinima_.data() + l * m, m, minima_[i + 1].data() + laneVariant_[l] * m);
+                    next.valid = laneClear_[l];
+                }
+            }
+
+            /// Section i's IK from `parent`; the last section's end frame is not needed.
+            bool solve(std::size_t i, const Prefix &parent, const Eigen::Vector3d &endpoint, Prefix &next) const
+            {
+                const Frame &base = parent.ikFrame;
                 const double phi = in_.current[i].phi;
                 if (i + 1 == in_.sections)
-                    return solveSection(base.R.transpose() * (endpoint - base.p), phi, shape_[i], bends_[i], in_.ik);
-                levels_[i + 1].ikFrame = base;
-                return solveChainSection(endpoint, robot_.section(i).dead_length, phi, levels_[i + 1].ikFrame,
-                                         shape_[i], bends_[i], in_.ik);
-            }
-
-            /// The state after section 1 at each of its variants.
-            struct FirstSection
-            {
-                Prefix prefix;
-                std::vector<double> minima;
-                SectionShape shape;
-                SectionBend bend;
-            };
-
-            void solveFirstSections()
-            {
-                for (std::size_t d = 0; d < in_.variants; ++d)
-                {
-                    extend(0, d);
-                    first_.push_back({levels_[1], {minima(1), minima(1) + in_.minimaCount}, shape_[0], bends_[0]});
-                }
+                    return solveSection(base.R.transpose() * (endpoint - base.p), phi, next.shape, next.bend, in_.ik) ==
+                           IkFailure::None;
+                next.ikFrame = base;
+                return solveChainSection(endpoint, robot_.section(i).dead_length, phi, next.ikFrame, next.shape,
+                                         next.bend, in_.ik) == IkFailure::None;
             }
 
             void emit(std::size_t index)
             {
-                const Prefix &leaf = levels_[in_.sections];
+                const std::size_t n = in_.sections;
+                const Prefix &leaf = prefix(n);
                 Candidate &c = out_[index];
-                for (std::size_t i = 0; i < in_.sections; ++i)
+                for (std::size_t i = 0; i < n; ++i)
                 {
                     c.xyz[i] = in_.endpoints[i * in_.variants + digits_[i]];
-                    c.shape[i] = shape_[i];
+                    c.shape[i] = prefix(i + 1).shape;
                 }
                 c.attractive = attractiveFromSum(leaf.attractive, in_.field.settings().attractive);
                 c.limit = c.obstacle = c.total = kInfinity;
@@ -189,10 +206,9 @@ namespace crplan
                 if (!leaf.valid)
                     return;
                 const double obstacle =
-                    in_.sectionwise
-                        ? in_.field.obstacle().fromMinima(minima(in_.sections), leaf.height,
-                                                          in_.sections * in_.field.sampler().pointsPerSection())
-                        : wholeBodyObstacle();
+                    in_.sectionwise ? in_.field.obstacle().fromMinima(prefixMinima(n), leaf.height,
+                                                                      n * in_.field.sampler().pointsPerSection())
+                                    : wholeBodyObstacle();
                 if (!std::isfinite(obstacle))
                     return;
                 c.limit = leaf.limit;
@@ -203,6 +219,11 @@ namespace crplan
             /// For obstacle terms without a section-by-section form.
             double wholeBodyObstacle()
             {
+                for (std::size_t i = 0; i < in_.sections; ++i)
+                {
+                    shape_[i] = prefix(i + 1).shape;
+                    bends_[i] = prefix(i + 1).bend;
+                }
                 in_.field.sampler().sample(robot_, shape_.data(), backbone_, bends_.data());
                 return in_.field.obstacle().evaluate(shape_.data(), backbone_);
             }
@@ -210,14 +231,20 @@ namespace crplan
             const TreeInputs &in_;
             std::vector<Candidate> &out_;
             const Robot &robot_;
-            std::vector<Prefix> levels_;
-            std::vector<double> minima_; ///< per level, minimaCount each
-            std::vector<std::size_t> digits_;
-            Shape shape_;
-            std::vector<SectionBend> bends_; ///< shape_'s, as the IK gave them
-            Points samples_; ///< the previous last sample, then one section's samples
+            std::vector<std::vector<Prefix>> levels_;  ///< [i + 1][d]: section i at variant d ([0][0]: the base)
+            std::vector<std::vector<double>> minima_;  ///< [i][d · minimaCount + o], as levels_
+            std::vector<std::size_t> digits_;          ///< the variant chosen per section
+            bool firstSolved_{false};                  ///< levels_[1] holds all of section 1's variants
+            Shape shape_;                              ///< wholeBodyObstacle's scratch
+            std::vector<SectionBend> bends_;           ///< shape_'s, as the IK gave them
             Backbone backbone_;
-            std::vector<FirstSection> first_;
+            // The lanes being measured: their variants, shapes, bends, minima and contact flags.
+            SampleBatch batch_;
+            std::size_t laneVariant_[SampleBatch::kMaxLanes]{};
+            SectionShape laneShapes_[SampleBatch::kMaxLanes]{};
+            SectionBend laneBends_[SampleBatch::kMaxLanes]{};
+            std::vector<double> laneMinima_;
+            bool laneClear_[SampleBatch::kMaxLanes]{};
         };
 
         TreeInputs treeInputs(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,

@@ -195,11 +195,10 @@ namespace crplan
                            [](const auto &model) { return model->measuresChains(); });
     }
 
-    void CollisionWorld::lowerObstacleClearances(const Eigen::Vector3d *points, std::size_t count, double radius,
-                                                 double *out) const
+    void CollisionWorld::lowerObstacleClearances(const SampleBatch &batch, double radius, double *out) const
     {
         for (const auto &model : impl_->models)
-            model->lowerClearances(points, count, radius, out);
+            model->lowerClearances(batch, radius, out, obstacleCount());
     }
 
     double CollisionWorld::selfClearance(const SectionShape *shape) const

@@ -54,14 +54,17 @@ namespace crplan
             double evaluate(const SectionShape *shape, const Backbone &backbone) const override
             {
                 thread_local std::vector<double> clearances;
+                thread_local SampleBatch section;
                 clearances.assign(world_.obstacleCount(), kInfinity);
                 const Robot &robot = world_.robot();
                 const std::size_t perSection = world_.options().samplesPerSection + 2;
                 if (world_.measuresChains() && backbone.points.size() == 1 + robot.size() * perSection)
                     // The capsules of the given backbone, section by section, as lowerMinima takes them.
                     for (std::size_t i = 0; i < robot.size(); ++i)
-                        world_.lowerObstacleClearances(&backbone.points[i * perSection], perSection + 1,
-                                                       robot.section(i).radius, clearances.data());
+                    {
+                        section.assign(&backbone.points[i * perSection], perSection + 1);
+                        world_.lowerObstacleClearances(section, robot.section(i).radius, clearances.data());
+                    }
                 else
                     world_.obstacleClearances(shape, clearances.data());
                 return fromMinima(clearances.data(), sampleHeightSum(backbone), backbone.points.size() - 1);
@@ -72,11 +75,12 @@ namespace crplan
                 return world_.measuresChains() && world_.options().samplesPerSection == samplesPerSection;
             }
             std::size_t minimaCount() const override { return world_.obstacleCount(); }
-            bool lowerMinima(const Eigen::Vector3d *points, std::size_t count, double radius,
-                             double *minima) const override
+            void lowerMinima(const SampleBatch &batch, double radius, double *minima, bool *clear) const override
             {
-                world_.lowerObstacleClearances(points, count, radius, minima);
-                return std::all_of(minima, minima + minimaCount(), [](double c) { return c > 0.0; });
+                world_.lowerObstacleClearances(batch, radius, minima);
+                const std::size_t count = minimaCount();
+                for (std::size_t l = 0; l < batch.lanes(); ++l)
+                    clear[l] = std::all_of(minima + l * count, minima + (l + 1) * count, [](double c) { return c > 0.0; });
             }
             double fromMinima(const double *minima, double heightSum, std::size_t samples) const override
             {
@@ -115,23 +119,28 @@ namespace crplan
             {
                 thread_local std::vector<double> nearest;
                 nearest.assign(axes_.size(), kInfinity);
-                lowerMinima(backbone.points.data(), backbone.points.size(), 0.0, nearest.data());
+                for (std::size_t a = 0; a < axes_.size(); ++a)
+                    for (std::size_t k = 1; k < backbone.points.size(); ++k)
+                        nearest[a] = std::min(nearest[a], axes_[a].distance(backbone.points[k]));
                 return fromMinima(nearest.data(), sampleHeightSum(backbone), backbone.points.size() - 1);
             }
 
             bool sectionwise(unsigned) const override { return true; }
             std::size_t minimaCount() const override { return axes_.size(); }
-            bool lowerMinima(const Eigen::Vector3d *points, std::size_t count, double, double *nearest) const override
+            void lowerMinima(const SampleBatch &batch, double, double *nearest, bool *clear) const override
             {
-                // Points only (no capsules); points[0] is not a sample of these sections.
-                bool clear = true;
-                for (std::size_t a = 0; a < axes_.size(); ++a)
+                // Points only (no capsules); point 0 is not a sample of these sections.
+                for (std::size_t l = 0; l < batch.lanes(); ++l)
                 {
-                    for (std::size_t k = 1; k < count; ++k)
-                        nearest[a] = std::min(nearest[a], axes_[a].distance(points[k]));
-                    clear = clear && !inContact(a, nearest[a]);
+                    double *lane = nearest + l * axes_.size();
+                    clear[l] = true;
+                    for (std::size_t a = 0; a < axes_.size(); ++a)
+                    {
+                        for (std::size_t k = 1; k < batch.points(); ++k)
+                            lane[a] = std::min(lane[a], axes_[a].distance(batch.point(k, l)));
+                        clear[l] = clear[l] && !inContact(a, lane[a]);
+                    }
                 }
-                return clear;
             }
             double fromMinima(const double *nearest, double heightSum, std::size_t samples) const override
             {
@@ -165,7 +174,7 @@ namespace crplan
         return 0;
     }
 
-    bool ObstaclePotential::lowerMinima(const Eigen::Vector3d *, std::size_t, double, double *) const
+    void ObstaclePotential::lowerMinima(const SampleBatch &, double, double *, bool *) const
     {
         throw std::logic_error("this obstacle potential has no section-by-section form");
     }

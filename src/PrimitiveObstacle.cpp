@@ -80,53 +80,67 @@ namespace crplan
         out[sceneIndex_] = clearance(query, std::numeric_limits<double>::infinity());
     }
 
-    void PrimitiveObstacle::lowerClearances(const Eigen::Vector3d *points, std::size_t count, double radius,
-                                            double *out) const
+    void PrimitiveObstacle::lowerClearances(const SampleBatch &batch, double radius, double *out,
+                                            std::size_t perLane) const
     {
-        double &best = out[sceneIndex_];
+        const std::size_t lanes = batch.lanes();
         if (type_ == Obstacle::Type::Cylinder && infinite_)
         {
+            double squared[SampleBatch::kMaxLanes];
+            chainAxisDistanceSquared(batch, squared);
             // The square root is monotonic: the root of the least square is the least root.
-            best = std::min(best, std::max(0.0, std::sqrt(chainAxisDistanceSquared(points, count)) - radius_ - radius));
+            for (std::size_t l = 0; l < lanes; ++l)
+            {
+                double &best = out[l * perLane + sceneIndex_];
+                best = std::min(best, std::max(0.0, std::sqrt(squared[l]) - radius_ - radius));
+            }
             return;
         }
         const Eigen::Vector3d grow = Eigen::Vector3d::Constant(radius);
-        for (std::size_t k = 0; k + 1 < count && best > 0.0; ++k)
+        for (std::size_t l = 0; l < lanes; ++l)
         {
-            const Eigen::Vector3d &a = points[k], &b = points[k + 1];
-            // As clearance(): the grown capsule's box gap bounds its clearance below (compared
-            // squared: no square root for the capsules it rules out).
-            const Eigen::Vector3d gap =
-                (a.cwiseMin(b) - grow - bounds_.max()).cwiseMax(bounds_.min() - a.cwiseMax(b) - grow);
-            if (gap.cwiseMax(0.0).squaredNorm() < best * best)
-                best = std::min(best, std::max(0.0, distance(a, b) - radius));
+            double &best = out[l * perLane + sceneIndex_];
+            Eigen::Vector3d a = batch.point(0, l);
+            for (std::size_t k = 1; k < batch.points() && best > 0.0; ++k)
+            {
+                const Eigen::Vector3d b = batch.point(k, l);
+                // As clearance(): the grown capsule's box gap bounds its clearance below (compared
+                // squared: no square root for the capsules it rules out).
+                const Eigen::Vector3d gap =
+                    (a.cwiseMin(b) - grow - bounds_.max()).cwiseMax(bounds_.min() - a.cwiseMax(b) - grow);
+                if (gap.cwiseMax(0.0).squaredNorm() < best * best)
+                    best = std::min(best, std::max(0.0, distance(a, b) - radius));
+                a = b;
+            }
         }
     }
 
-    CRPLAN_HOT_LOOP double PrimitiveObstacle::chainAxisDistanceSquared(const Eigen::Vector3d *points,
-                                                                       std::size_t count) const
+    CRPLAN_HOT_LOOP void PrimitiveObstacle::chainAxisDistanceSquared(const SampleBatch &batch, double *squared) const
     {
-        // Each point projected across the axis once, then the segments in blocks of plain arrays,
-        // a loop the compiler vectorises; the minimum is taken after it.
-        constexpr std::size_t block = 32;
-        double x[block], y[block], squared[block];
-        double nearest[4];
-        std::fill_n(nearest, 4, std::numeric_limits<double>::infinity());
-        for (std::size_t first = 0; first + 1 < count; first += block - 1)
+        // Each point projected across the axis once; the loops run over the lanes, which the
+        // compiler vectorises.
+        const std::size_t lanes = batch.lanes();
+        const double ux = across_(0, 0), uy = across_(0, 1), uz = across_(0, 2), u0 = across_(0, 3);
+        const double vx = across_(1, 0), vy = across_(1, 1), vz = across_(1, 2), v0 = across_(1, 3);
+        double u[SampleBatch::kMaxLanes], v[SampleBatch::kMaxLanes];
+        for (std::size_t l = 0; l < lanes; ++l)
         {
-            const std::size_t n = std::min(block, count - first);
-            for (std::size_t k = 0; k < n; ++k)
-            {
-                const Eigen::Vector2d q = across(points[first + k]);
-                x[k] = q.x();
-                y[k] = q.y();
-            }
-            for (std::size_t k = 0; k + 1 < n; ++k)
-                squared[k] = segmentOriginDistanceSquared(x[k], y[k], x[k + 1], y[k + 1]);
-            // Four running minima: independent comparisons instead of one chain of them.
-            for (std::size_t k = 0; k + 1 < n; ++k)
-                nearest[k % 4] = std::min(nearest[k % 4], squared[k]);
+            const double x = batch.x(0)[l], y = batch.y(0)[l], z = batch.z(0)[l];
+            u[l] = ux * x + uy * y + uz * z + u0;
+            v[l] = vx * x + vy * y + vz * z + v0;
+            squared[l] = std::numeric_limits<double>::infinity();
         }
-        return std::min(std::min(nearest[0], nearest[1]), std::min(nearest[2], nearest[3]));
+        for (std::size_t j = 1; j < batch.points(); ++j)
+        {
+            const double *xs = batch.x(j), *ys = batch.y(j), *zs = batch.z(j);
+            for (std::size_t l = 0; l < lanes; ++l)
+            {
+                const double pu = ux * xs[l] + uy * ys[l] + uz * zs[l] + u0;
+                const double pv = vx * xs[l] + vy * ys[l] + vz * zs[l] + v0;
+                squared[l] = std::min(squared[l], segmentOriginDistanceSquared(u[l], v[l], pu, pv));
+                u[l] = pu;
+                v[l] = pv;
+            }
+        }
     }
 } // namespace crplan

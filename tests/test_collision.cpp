@@ -423,9 +423,12 @@ namespace crplan
         const auto sectionBySection = [&](const Backbone &backbone)
         {
             std::vector<double> minima(obstacles.size(), inf);
+            SampleBatch section;
             for (std::size_t i = 0; i < robot.size(); ++i)
-                world.lowerObstacleClearances(&backbone.points[i * perSection], perSection + 1,
-                                              robot.section(i).radius, minima.data());
+            {
+                section.assign(&backbone.points[i * perSection], perSection + 1);
+                world.lowerObstacleClearances(section, robot.section(i).radius, minima.data());
+            }
             return minima;
         };
         ompl::RNG rng(5);

@@ -2,6 +2,7 @@
 // Points along the arm's backbone (SPEC §2 "Sampling the body"): the chain from the base origin
 // through m arc samples per section (t = 1/m … 1) and the dead length's midpoint and end.
 #include "crplan/Kinematics.hpp"
+#include "crplan/SampleBatch.hpp"
 
 #include <vector>
 
@@ -43,6 +44,12 @@ namespace crplan
         /// that know the next section's frame otherwise (the IK's), or need none.
         void sampleSectionAt(const SectionShape &shape, const SectionBend &bend, double deadLength,
                              const Frame &frame, Eigen::Vector3d *out) const;
+        /// sampleSectionAt for `lanes` (at most SampleBatch::kMaxLanes) sections from one base
+        /// `frame`, side by side: lane l is shapes[l] with bends[l]. `out` (of pointsPerSection() + 1
+        /// points) gets frame.p as point 0 and the samples after it; the results are those of
+        /// sampleSectionAt to the bit (which is this with one lane).
+        void sampleSections(const SectionShape *shapes, const SectionBend *bends, std::size_t lanes,
+                            double deadLength, const Frame &frame, SampleBatch &out) const;
 
     private:
         unsigned m_;

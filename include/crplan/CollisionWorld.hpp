@@ -47,13 +47,12 @@ namespace crplan
         /// Whether lowerObstacleClearances() is available (every obstacle has a closed form).
         bool measuresChains() const;
 
-        /// Part of the body at a time: for the capsules of radius `radius` between consecutive
-        /// `points` (count ≥ 2), lowers out[o] (obstacleCount() entries) to obstacle o's clearance
-        /// where that is smaller. Starting from +inf and taking every section's capsules (each from
-        /// the previous section's last backbone point) gives obstacleClearances(). Only where
-        /// measuresChains().
-        void lowerObstacleClearances(const Eigen::Vector3d *points, std::size_t count, double radius,
-                                     double *out) const;
+        /// Part of the body at a time: for each lane l of `batch`, the capsules of radius `radius`
+        /// between its consecutive points; lowers out[l · obstacleCount() + o] to obstacle o's
+        /// clearance where that is smaller. Starting from +inf and taking every section's capsules
+        /// (each from the previous section's last backbone point) gives obstacleClearances(). Only
+        /// where measuresChains().
+        void lowerObstacleClearances(const SampleBatch &batch, double radius, double *out) const;
 
         /// Clearance between the surfaces of non-adjacent sections (+inf with fewer than 3
         /// sections), whatever options().selfCollision says.

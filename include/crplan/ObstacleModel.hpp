@@ -3,6 +3,7 @@
 // answers contact and clearance (SPEC §5) against the body of one configuration.
 #include "crplan/CapsuleChain.hpp"
 #include "crplan/FclBody.hpp"
+#include "crplan/SampleBatch.hpp"
 
 #include <Eigen/Geometry>
 
@@ -59,10 +60,10 @@ namespace crplan
         /// Whether lowerClearances() is available: the body can then be measured a part at a time.
         virtual bool measuresChains() const { return false; }
 
-        /// For the capsules of radius `radius` between consecutive `points` (count ≥ 2), lowers
-        /// out[scene index] of each covered obstacle to its clearance where that is smaller.
-        /// Only where measuresChains().
-        virtual void lowerClearances(const Eigen::Vector3d *, std::size_t, double, double *) const
+        /// For each lane l of `batch`, the capsules of radius `radius` between its consecutive
+        /// points: lowers out[l · perLane + scene index] of each covered obstacle to its clearance
+        /// where that is smaller. Only where measuresChains().
+        virtual void lowerClearances(const SampleBatch &, double, double *, std::size_t) const
         {
             throw std::logic_error("this obstacle model measures whole bodies only");
         }

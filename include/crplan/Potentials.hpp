@@ -67,10 +67,12 @@ namespace crplan
         virtual bool sectionwise(unsigned samplesPerSection) const;
         /// Running minima it keeps (one per obstacle, say).
         virtual std::size_t minimaCount() const;
-        /// Lowers `minima` by one section: `points[0]` is the previous section's last backbone point
-        /// (the base origin for section 1), then this section's `count − 1` samples; `radius` is the
-        /// section's. False on contact: every configuration sharing these sections is in contact.
-        virtual bool lowerMinima(const Eigen::Vector3d *points, std::size_t count, double radius, double *minima) const;
+        /// Lowers the minima by one section, for each lane l of `batch` (sections from one base:
+        /// point 0 is the previous section's last backbone point, the base origin for section 1,
+        /// then the section's samples): lane l's minima are minima[l · minimaCount() …], `radius`
+        /// is the section's. clear[l] is false on contact: every configuration sharing lane l's
+        /// sections is in contact.
+        virtual void lowerMinima(const SampleBatch &batch, double radius, double *minima, bool *clear) const;
         /// U_obs from the whole body's minima and the sum of its samples' z (base origin excluded).
         virtual double fromMinima(const double *minima, double heightSum, std::size_t samples) const;
         /// Whether fromMinima uses the height sum (OBS2); when not, callers may pass anything.

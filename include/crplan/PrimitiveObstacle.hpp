@@ -21,14 +21,13 @@ namespace crplan
         double clearance(BodyQuery &query, double bound) const override;
         void clearances(BodyQuery &query, double *out) const override;
         bool measuresChains() const override { return true; }
-        void lowerClearances(const Eigen::Vector3d *points, std::size_t count, double radius,
-                             double *out) const override;
+        void lowerClearances(const SampleBatch &batch, double radius, double *out, std::size_t perLane) const override;
 
     private:
         /// Coordinates across a cylinder's axis (its frame's x and y): the axis is the origin.
         Eigen::Vector2d across(const Eigen::Vector3d &p) const { return across_ * p.homogeneous(); }
-        /// Least squared distance from an infinite cylinder's axis to the chain points[0…count−1].
-        double chainAxisDistanceSquared(const Eigen::Vector3d *points, std::size_t count) const;
+        /// Least squared distance from an infinite cylinder's axis to each lane's chain of `batch`.
+        void chainAxisDistanceSquared(const SampleBatch &batch, double *squared) const;
 
         Obstacle::Type type_;
         bool infinite_;

@@ -1,0 +1,65 @@
+#pragma once
+// The body samples of up to kMaxLanes sections that start from one base frame (a prefix's
+// siblings in the greedy planner's prefix tree), stored coordinate by coordinate so that loops
+// over the lanes vectorise: each section is one lane.
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <vector>
+
+namespace crplan
+{
+    class SampleBatch
+    {
+    public:
+        /// Enough for a full neighbourhood's 27 variants of one section.
+        static constexpr std::size_t kMaxLanes = 32;
+
+        /// `points` per lane: the shared base point (point 0), then one section's samples.
+        explicit SampleBatch(std::size_t points = 0) { reshape(points); }
+
+        void reshape(std::size_t points)
+        {
+            points_ = points;
+            for (std::vector<double> &c : xyz_)
+                c.resize(points * kMaxLanes);
+        }
+
+        std::size_t points() const { return points_; }
+        std::size_t lanes() const { return lanes_; }
+        /// At most kMaxLanes.
+        void setLanes(std::size_t lanes) { lanes_ = lanes; }
+
+        /// Coordinate r (0 = x, 1 = y, 2 = z) of point j, one per lane.
+        double *coordinate(int r, std::size_t j) { return xyz_[r].data() + j * kMaxLanes; }
+        const double *coordinate(int r, std::size_t j) const { return xyz_[r].data() + j * kMaxLanes; }
+        const double *x(std::size_t j) const { return coordinate(0, j); }
+        const double *y(std::size_t j) const { return coordinate(1, j); }
+        const double *z(std::size_t j) const { return coordinate(2, j); }
+
+        Eigen::Vector3d point(std::size_t j, std::size_t lane) const
+        {
+            return {x(j)[lane], y(j)[lane], z(j)[lane]};
+        }
+        void setPoint(std::size_t j, std::size_t lane, const Eigen::Vector3d &p)
+        {
+            for (int r = 0; r < 3; ++r)
+                coordinate(r, j)[lane] = p[r];
+        }
+
+        /// One lane holding the chain points[0…count−1].
+        void assign(const Eigen::Vector3d *points, std::size_t count)
+        {
+            if (count != points_)
+                reshape(count);
+            lanes_ = 1;
+            for (std::size_t j = 0; j < count; ++j)
+                setPoint(j, 0, points[j]);
+        }
+
+    private:
+        std::size_t points_{0};
+        std::size_t lanes_{0};
+        std::vector<double> xyz_[3]; ///< x, y, z: [j · kMaxLanes + lane]
+    };
+} // namespace crplan
