@@ -2,9 +2,11 @@
 
 #include "crplan/Error.hpp"
 #include "crplan/HotLoop.hpp"
+#include "crplan/Lanes.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace crplan
 {
@@ -47,75 +49,92 @@ namespace crplan
 
     namespace
     {
-        /// Where sampleLanes writes sample j ≥ 1 of lane l: a batch's lanes, or one section's chain.
-        struct BatchOutput
-        {
-            SampleBatch &batch;
-            double &operator()(int r, std::size_t j, std::size_t l) const { return batch.coordinate(r, j)[l]; }
-        };
+        /// Where sampleLanes writes sample j ≥ 1 of its lanes: one section's chain (T = double),
+        /// or four lanes of a batch from `lane` on (T = Lanes4).
         struct ChainOutput
         {
             Eigen::Vector3d *samples;
-            double &operator()(int r, std::size_t j, std::size_t) const { return samples[j - 1][r]; }
+            double load(int r, std::size_t j) const { return samples[j - 1][r]; }
+            void store(int r, std::size_t j, double v) const { samples[j - 1][r] = v; }
+        };
+        struct BatchOutput
+        {
+            SampleBatch &batch;
+            std::size_t lane;
+            Lanes4 load(int r, std::size_t j) const { return loadLanes(batch.coordinate(r, j) + lane); }
+            void store(int r, std::size_t j, const Lanes4 &v) const { storeLanes(batch.coordinate(r, j) + lane, v); }
         };
 
-        /// The samples of `lanes` sections from one base frame; every loop runs over the lanes.
-        template <class Output>
+        template <class T>
+        constexpr unsigned width = sizeof(T) / sizeof(double);
+
+        /// T with every lane f(lane).
+        template <class T, class F>
+        inline T lanesFrom(const F &f)
+        {
+            double v[width<T>];
+            for (unsigned k = 0; k < width<T>; ++k)
+                v[k] = f(k);
+            T out;
+            std::memcpy(&out, v, sizeof out);
+            return out;
+        }
+
+        /// The samples of width<T> sections (shapes[k], bends[k]) from one base frame.
+        template <class T, class Output>
         inline __attribute__((always_inline)) void sampleLanes(unsigned m, const SectionShape *shapes,
-                                                               const SectionBend *bends, std::size_t lanes,
-                                                               double deadLength, const Frame &frame, Output out)
+                                                               const SectionBend *bends, double deadLength,
+                                                               const Frame &frame, const Output &out)
         {
             // Consecutive arc samples (eq. 33 at t = j/m) are joined by chords of length
             // 2·sin(δ/2)/κ = (s/m)·sinc(δ/2), δ = θ/m, pointing (j − ½)·δ away from the base
             // tangent within the bending plane: one sincos of δ/2 and one rotation per step instead
             // of trigonometry per sample, and no division by κ.
-            constexpr std::size_t L = SampleBatch::kMaxLanes;
-            const Eigen::Matrix3d &R = frame.R;
-            // Per lane: the step's rotation, the unit bending direction, the chord towards the bend
-            // and along the base tangent, and the two chains' running angle and point.
-            double cosStep[L], sinStep[L], bend[3][L], toBend[3][L], along[3][L];
-            double c[L], s[L], cMid[L], sMid[L], p[3][L], q[3][L];
-            for (std::size_t l = 0; l < lanes; ++l)
+            double sines[width<T>], cosines[width<T>], chords[width<T>];
+            for (unsigned k = 0; k < width<T>; ++k)
             {
-                const SectionShape &sh = shapes[l];
-                const SectionBend &b = bends[l];
-                const double half = 0.5 * sh.theta() / m;
-                const double sinHalf = std::sin(half), cosHalf = std::cos(half);
-                const double chord = sh.s / m * (std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : sinHalf / half);
-                cosStep[l] = 1.0 - 2.0 * sinHalf * sinHalf;
-                sinStep[l] = 2.0 * sinHalf * cosHalf;
-                for (int r = 0; r < 3; ++r)
-                {
-                    bend[r][l] = b.cosPhi * R(r, 0) + b.sinPhi * R(r, 1);
-                    toBend[r][l] = chord * bend[r][l];
-                    along[r][l] = chord * R(r, 2);
-                    p[r][l] = frame.p[r];
-                    q[r][l] = 0.0;
-                }
-                c[l] = cosHalf;
-                s[l] = sinHalf;
-                // The middle chord is at θ/2 + δ/2 (the bend gives θ/2).
-                cMid[l] = b.cosHalf * cosHalf - b.sinHalf * sinHalf;
-                sMid[l] = b.sinHalf * cosHalf + b.cosHalf * sinHalf;
+                const double half = 0.5 * shapes[k].theta() / m;
+                sines[k] = std::sin(half);
+                cosines[k] = std::cos(half);
+                chords[k] = shapes[k].s / m * (std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : sines[k] / half);
             }
-            const auto step = [&](double(*point)[L], double *cs, double *sn, std::size_t j)
+            const T sinHalf = lanesFrom<T>([&](unsigned k) { return sines[k]; });
+            const T cosHalf = lanesFrom<T>([&](unsigned k) { return cosines[k]; });
+            const T chord = lanesFrom<T>([&](unsigned k) { return chords[k]; });
+            const T cosPhi = lanesFrom<T>([&](unsigned k) { return bends[k].cosPhi; });
+            const T sinPhi = lanesFrom<T>([&](unsigned k) { return bends[k].sinPhi; });
+            const T arcSinHalf = lanesFrom<T>([&](unsigned k) { return bends[k].sinHalf; });
+            const T arcCosHalf = lanesFrom<T>([&](unsigned k) { return bends[k].cosHalf; });
+            const T cosStep = 1.0 - 2.0 * sinHalf * sinHalf, sinStep = 2.0 * sinHalf * cosHalf;
+            const Eigen::Matrix3d &R = frame.R;
+            // The unit bending direction, the chord towards it and along the base tangent.
+            T bend[3], toBend[3], along[3], p[3], q[3];
+            for (int r = 0; r < 3; ++r)
+            {
+                bend[r] = cosPhi * R(r, 0) + sinPhi * R(r, 1);
+                toBend[r] = chord * bend[r];
+                along[r] = chord * R(r, 2);
+                p[r] = lanesFrom<T>([&](unsigned) { return frame.p[r]; });
+                q[r] = T{};
+            }
+            const auto step = [&](T *point, T &cs, T &sn, std::size_t j)
             {
                 for (int r = 0; r < 3; ++r)
-                    for (std::size_t l = 0; l < lanes; ++l)
-                    {
-                        point[r][l] += sn[l] * toBend[r][l] + cs[l] * along[r][l];
-                        out(r, j, l) = point[r][l];
-                    }
-                for (std::size_t l = 0; l < lanes; ++l)
                 {
-                    const double next = cs[l] * cosStep[l] - sn[l] * sinStep[l];
-                    sn[l] = sn[l] * cosStep[l] + cs[l] * sinStep[l];
-                    cs[l] = next;
+                    point[r] += sn * toBend[r] + cs * along[r];
+                    out.store(r, j, point[r]);
                 }
+                const T next = cs * cosStep - sn * sinStep;
+                sn = sn * cosStep + cs * sinStep;
+                cs = next;
             };
-            // For even m two independent chains, from the base and from the middle chord, run side
-            // by side; the second is offset by the middle point after.
+            // For even m two independent chains, from the base and from the middle chord (at
+            // θ/2 + δ/2, the bend giving θ/2), run side by side; the second is offset by the middle
+            // point after.
             const unsigned split = m % 2 == 0 ? m / 2 : m;
+            T c = cosHalf, s = sinHalf;
+            T cMid = arcCosHalf * cosHalf - arcSinHalf * sinHalf;
+            T sMid = arcSinHalf * cosHalf + arcCosHalf * sinHalf;
             for (unsigned j = 0; j < split; ++j)
             {
                 step(p, c, s, j + 1);
@@ -124,36 +143,43 @@ namespace crplan
             }
             for (unsigned j = split; j < m; ++j)
                 for (int r = 0; r < 3; ++r)
-                    for (std::size_t l = 0; l < lanes; ++l)
-                        out(r, j + 1, l) += p[r][l];
+                    out.store(r, j + 1, out.load(r, j + 1) + p[r]);
             // The dead length along the end tangent, cos θ·t + sin θ·b (eq. 37's last column).
+            const T sinTheta = 2.0 * arcSinHalf * arcCosHalf, cosTheta = 1.0 - 2.0 * arcSinHalf * arcSinHalf;
             for (int r = 0; r < 3; ++r)
-                for (std::size_t l = 0; l < lanes; ++l)
-                {
-                    const SectionBend &b = bends[l];
-                    const double sinTheta = 2.0 * b.sinHalf * b.cosHalf, cosTheta = 1.0 - 2.0 * b.sinHalf * b.sinHalf;
-                    const double endTangent = sinTheta * bend[r][l] + cosTheta * R(r, 2);
-                    const double arcEnd = out(r, m, l);
-                    out(r, m + 1, l) = arcEnd + 0.5 * deadLength * endTangent;
-                    out(r, m + 2, l) = arcEnd + deadLength * endTangent;
-                }
+            {
+                const T endTangent = sinTheta * bend[r] + cosTheta * R(r, 2);
+                const T arcEnd = out.load(r, m);
+                out.store(r, m + 1, arcEnd + 0.5 * deadLength * endTangent);
+                out.store(r, m + 2, arcEnd + deadLength * endTangent);
+            }
         }
     } // namespace
 
     void BackboneSampler::sampleSectionAt(const SectionShape &shape, const SectionBend &bend, double deadLength,
                                           const Frame &frame, Eigen::Vector3d *out) const
     {
-        sampleLanes(m_, &shape, &bend, 1, deadLength, frame, ChainOutput{out});
+        sampleLanes<double>(m_, &shape, &bend, deadLength, frame, ChainOutput{out});
     }
 
     CRPLAN_HOT_LOOP void BackboneSampler::sampleSections(const SectionShape *shapes, const SectionBend *bends,
                                                          std::size_t lanes, double deadLength, const Frame &frame,
                                                          SampleBatch &out) const
     {
+        // Whole blocks of four lanes; the lanes past `lanes` repeat the last section.
         out.setLanes(lanes);
+        const std::size_t padded = out.paddedLanes();
+        SectionShape paddedShapes[SampleBatch::kMaxLanes];
+        SectionBend paddedBends[SampleBatch::kMaxLanes];
+        for (std::size_t l = 0; l < padded; ++l)
+        {
+            paddedShapes[l] = shapes[std::min(l, lanes - 1)];
+            paddedBends[l] = bends[std::min(l, lanes - 1)];
+        }
         for (int r = 0; r < 3; ++r)
-            std::fill_n(out.coordinate(r, 0), lanes, frame.p[r]);
-        sampleLanes(m_, shapes, bends, lanes, deadLength, frame, BatchOutput{out});
+            std::fill_n(out.coordinate(r, 0), padded, frame.p[r]);
+        for (std::size_t l = 0; l < padded; l += kLanes4)
+            sampleLanes<Lanes4>(m_, paddedShapes + l, paddedBends + l, deadLength, frame, BatchOutput{out, l});
     }
 
     Backbone BackboneSampler::sample(const Robot &robot, const Shape &shape) const

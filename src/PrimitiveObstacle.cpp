@@ -117,30 +117,29 @@ namespace crplan
 
     CRPLAN_HOT_LOOP void PrimitiveObstacle::chainAxisDistanceSquared(const SampleBatch &batch, double *squared) const
     {
-        // Each point projected across the axis once; the loops run over the lanes, which the
-        // compiler vectorises.
-        const std::size_t lanes = batch.lanes();
+        // Each point projected across the axis once, four lanes at a time.
         const double ux = across_(0, 0), uy = across_(0, 1), uz = across_(0, 2), u0 = across_(0, 3);
         const double vx = across_(1, 0), vy = across_(1, 1), vz = across_(1, 2), v0 = across_(1, 3);
-        double u[SampleBatch::kMaxLanes], v[SampleBatch::kMaxLanes];
-        for (std::size_t l = 0; l < lanes; ++l)
+        const auto project = [&](std::size_t j, std::size_t l, Lanes4 &u, Lanes4 &v)
         {
-            const double x = batch.x(0)[l], y = batch.y(0)[l], z = batch.z(0)[l];
-            u[l] = ux * x + uy * y + uz * z + u0;
-            v[l] = vx * x + vy * y + vz * z + v0;
-            squared[l] = std::numeric_limits<double>::infinity();
-        }
-        for (std::size_t j = 1; j < batch.points(); ++j)
+            const Lanes4 x = loadLanes(batch.x(j) + l), y = loadLanes(batch.y(j) + l), z = loadLanes(batch.z(j) + l);
+            u = ux * x + uy * y + uz * z + u0;
+            v = vx * x + vy * y + vz * z + v0;
+        };
+        for (std::size_t l = 0; l < batch.paddedLanes(); l += kLanes4)
         {
-            const double *xs = batch.x(j), *ys = batch.y(j), *zs = batch.z(j);
-            for (std::size_t l = 0; l < lanes; ++l)
+            Lanes4 u, v;
+            project(0, l, u, v);
+            Lanes4 nearest = Lanes4{} + std::numeric_limits<double>::infinity();
+            for (std::size_t j = 1; j < batch.points(); ++j)
             {
-                const double pu = ux * xs[l] + uy * ys[l] + uz * zs[l] + u0;
-                const double pv = vx * xs[l] + vy * ys[l] + vz * zs[l] + v0;
-                squared[l] = std::min(squared[l], segmentOriginDistanceSquared(u[l], v[l], pu, pv));
-                u[l] = pu;
-                v[l] = pv;
+                Lanes4 pu, pv;
+                project(j, l, pu, pv);
+                nearest = lanesMin(nearest, segmentOriginDistanceSquared(u, v, pu, pv));
+                u = pu;
+                v = pv;
             }
+            storeLanes(squared + l, nearest);
         }
     }
 } // namespace crplan

@@ -3,6 +3,8 @@
 // clearance (SPEC §5: a capsule of radius r around segment [a, b] clears an obstacle by
 // distance(segment, obstacle) − r). Every function returns 0 when the segment touches or enters
 // the solid. Box and cylinder forms take the segment in the solid's own frame.
+#include "crplan/Lanes.hpp"
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -15,15 +17,17 @@ namespace crplan
     /// Squared distance from the origin to the planar segment [(ax, ay), (bx, by)]. Seen along an
     /// infinite line, the line is a point and a segment stays a segment: with both ends in
     /// coordinates across the line, this is the squared segment–line distance. Inline and
-    /// branch-free, so that loops over many segments vectorise.
-    inline double segmentOriginDistanceSquared(double ax, double ay, double bx, double by)
+    /// branch-free, for `double` and for Lanes4.
+    template <class T>
+    inline T segmentOriginDistanceSquared(const T &ax, const T &ay, const T &bx, const T &by)
     {
-        const double ux = bx - ax, uy = by - ay;
-        const double uu = ux * ux + uy * uy;
+        const T ux = bx - ax, uy = by - ay;
+        const T uu = ux * ux + uy * uy;
+        const T zero{}, one = zero + 1.0;
         // t = clamp(−a·u / u·u, 0, 1), the clamp taken before the division (0 for a point segment).
-        const double along = std::min(std::max(-(ax * ux + ay * uy), 0.0), uu);
-        const double t = along / (uu > 0.0 ? uu : 1.0);
-        const double ex = ax + t * ux, ey = ay + t * uy;
+        const T along = lanesMin(lanesMax(T(-(ax * ux + ay * uy)), zero), uu);
+        const T t = along / (uu > zero ? uu : one);
+        const T ex = ax + t * ux, ey = ay + t * uy;
         return ex * ex + ey * ey;
     }
 

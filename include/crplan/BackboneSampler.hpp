@@ -45,9 +45,9 @@ namespace crplan
         void sampleSectionAt(const SectionShape &shape, const SectionBend &bend, double deadLength,
                              const Frame &frame, Eigen::Vector3d *out) const;
         /// sampleSectionAt for `lanes` (at most SampleBatch::kMaxLanes) sections from one base
-        /// `frame`, side by side: lane l is shapes[l] with bends[l]. `out` (of pointsPerSection() + 1
-        /// points) gets frame.p as point 0 and the samples after it; the results are those of
-        /// sampleSectionAt to the bit (which is this with one lane).
+        /// `frame`, side by side: lane l is shapes[l] with bends[l] (lanes ≥ 1). `out` (of
+        /// pointsPerSection() + 1 points) gets frame.p as point 0 and the samples after it; they
+        /// are sampleSectionAt's to the bit (one code, for one lane and for four).
         void sampleSections(const SectionShape *shapes, const SectionBend *bends, std::size_t lanes,
                             double deadLength, const Frame &frame, SampleBatch &out) const;
 

@@ -29,6 +29,9 @@ namespace crplan
         std::size_t lanes() const { return lanes_; }
         /// At most kMaxLanes.
         void setLanes(std::size_t lanes) { lanes_ = lanes; }
+        /// lanes() rounded up to whole blocks of four: the lanes that batch loops fill (those past
+        /// lanes() repeat a real one), so that they run without remainders.
+        std::size_t paddedLanes() const { return (lanes_ + 3) / 4 * 4; }
 
         /// Coordinate r (0 = x, 1 = y, 2 = z) of point j, one per lane.
         double *coordinate(int r, std::size_t j) { return xyz_[r].data() + j * kMaxLanes; }
