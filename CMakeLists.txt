@@ -56,6 +56,14 @@ target_include_directories(crplan PUBLIC
 target_link_libraries(crplan
   PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${OCTOMAP_LIBRARIES} yaml-cpp Threads::Threads
   PRIVATE assimp::assimp PkgConfig::CAIRO)
+# glibc's vector math library (part of libc6-dev on Debian) for the IK's atan2 (VectorMath.hpp).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  find_library(CRPLAN_LIBMVEC mvec)
+endif()
+if(CRPLAN_LIBMVEC)
+  target_link_libraries(crplan PRIVATE mvec)
+  target_compile_definitions(crplan PRIVATE CRPLAN_HAVE_LIBMVEC)
+endif()
 target_compile_definitions(crplan PUBLIC CRPLAN_OMPL_VERSION="${OMPL_VERSION}")
 target_compile_definitions(crplan PRIVATE
   CRPLAN_SOURCE_ENVIRONMENTS="${CMAKE_CURRENT_SOURCE_DIR}/environments"

@@ -123,15 +123,24 @@ namespace crplan
             /// the sums are the same to the bit.
             void extendSiblings(std::size_t i, std::size_t first, std::size_t count)
             {
+                for (std::size_t chunk = first; chunk < first + count; chunk += SampleBatch::kMaxLanes)
+                    extendLanes(i, chunk, std::min(SampleBatch::kMaxLanes, first + count - chunk));
+            }
+
+            /// extendSiblings for at most SampleBatch::kMaxLanes variants.
+            void extendLanes(std::size_t i, std::size_t first, std::size_t count)
+            {
                 const Prefix &parent = prefix(i);
                 const SectionParams &section = robot_.section(i);
+                if (parent.valid)
+                    solveLanes(i, parent, first, count);
                 std::size_t lanes = 0;
                 for (std::size_t d = first; d < first + count; ++d)
                 {
                     Prefix &next = levels_[i + 1][d];
                     next.attractive = parent.attractive + in_.attractive[i * in_.variants + d];
                     // An invalid subtree still needs its end-points and attractive terms.
-                    next.valid = parent.valid && solve(i, parent, in_.endpoints[i * in_.variants + d], next);
+                    next.valid = parent.valid && failures_[d - first] == IkFailure::None;
                     if (!next.valid)
                         continue;
                     next.limit = parent.limit + sectionLimitTerm(section, next.shape, next.bend, in_.field.settings().k);
@@ -141,13 +150,43 @@ namespace crplan
                     laneVariant_[lanes] = d;
                     laneShapes_[lanes] = next.shape;
                     laneBends_[lanes] = next.bend;
-                    if (++lanes == SampleBatch::kMaxLanes)
-                    {
-                        measureLanes(i, lanes);
-                        lanes = 0;
-                    }
+                    ++lanes;
                 }
                 measureLanes(i, lanes);
+            }
+
+            /// Section i's IK from `parent` at variants [first, first + count) into levels_[i + 1]
+            /// and failures_. The last section's are solved side by side (its end frame is not
+            /// needed); the others one by one, each advancing its own frame.
+            void solveLanes(std::size_t i, const Prefix &parent, std::size_t first, std::size_t count)
+            {
+                const double phi = in_.current[i].phi;
+                const Frame &base = parent.ikFrame;
+                Prefix *next = &levels_[i + 1][first];
+                if (i + 1 < in_.sections)
+                {
+                    for (std::size_t k = 0; k < count; ++k)
+                    {
+                        next[k].ikFrame = base;
+                        failures_[k] = solveChainSection(endpoint(i, first + k), robot_.section(i).dead_length, phi,
+                                                         next[k].ikFrame, next[k].shape, next[k].bend, in_.ik);
+                    }
+                    return;
+                }
+                for (std::size_t k = 0; k < count; ++k)
+                    local_[k] = base.R.transpose() * (endpoint(i, first + k) - base.p);
+                solveSections(local_, count, phi, laneShapes_, laneBends_, failures_, in_.ik);
+                for (std::size_t k = 0; k < count; ++k)
+                    if (failures_[k] == IkFailure::None)
+                    {
+                        next[k].shape = laneShapes_[k];
+                        next[k].bend = laneBends_[k];
+                    }
+            }
+
+            const Eigen::Vector3d &endpoint(std::size_t i, std::size_t d) const
+            {
+                return in_.endpoints[i * in_.variants + d];
             }
 
             /// The bodies of section i in the lanes and their capsules' clearances (eq. 56/57).
@@ -177,19 +216,6 @@ namespace crplan
                 }
             }
 
-            /// Section i's IK from `parent`; the last section's end frame is not needed.
-            bool solve(std::size_t i, const Prefix &parent, const Eigen::Vector3d &endpoint, Prefix &next) const
-            {
-                const Frame &base = parent.ikFrame;
-                const double phi = in_.current[i].phi;
-                if (i + 1 == in_.sections)
-                    return solveSection(base.R.transpose() * (endpoint - base.p), phi, next.shape, next.bend, in_.ik) ==
-                           IkFailure::None;
-                next.ikFrame = base;
-                return solveChainSection(endpoint, robot_.section(i).dead_length, phi, next.ikFrame, next.shape,
-                                         next.bend, in_.ik) == IkFailure::None;
-            }
-
             void emit(std::size_t index)
             {
                 const std::size_t n = in_.sections;
@@ -197,7 +223,7 @@ namespace crplan
                 Candidate &c = out_[index];
                 for (std::size_t i = 0; i < n; ++i)
                 {
-                    c.xyz[i] = in_.endpoints[i * in_.variants + digits_[i]];
+                    c.xyz[i] = endpoint(i, digits_[i]);
                     c.shape[i] = prefix(i + 1).shape;
                 }
                 c.attractive = attractiveFromSum(leaf.attractive, in_.field.settings().attractive);
@@ -245,6 +271,8 @@ namespace crplan
             SectionBend laneBends_[SampleBatch::kMaxLanes]{};
             std::vector<double> laneMinima_;
             bool laneClear_[SampleBatch::kMaxLanes]{};
+            Eigen::Vector3d local_[SampleBatch::kMaxLanes];  ///< the last section's end-points in its base frame
+            IkFailure failures_[SampleBatch::kMaxLanes]{};
         };
 
         TreeInputs treeInputs(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,

@@ -1,5 +1,7 @@
 #include "crplan/Kinematics.hpp"
 
+#include "crplan/VectorMath.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -57,43 +59,78 @@ namespace crplan
             return {robot.base().rotation(), robot.base().translation()};
         }
 
-        /// solveSection, also returning the bend of the solution, read off the end-point's
-        /// geometry instead of recomputed from (s, κ, φ): the chord from the base makes half the
-        /// subtended angle with the start tangent, so sin(θ/2) = r/ρ and cos(θ/2) = z/ρ, with
-        /// r = sqrt(x² + y²) and ρ the chord length.
-        IkFailure solveHalfAngle(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, SectionBend &bend,
-                                 const IkOptions &options)
+        /// solveSection for `count` end-points side by side, also returning the bends of the
+        /// solutions, read off the end-points' geometry instead of recomputed from (s, κ, φ): the
+        /// chord from the base makes half the subtended angle with the start tangent, so
+        /// sin(θ/2) = r/ρ and cos(θ/2) = z/ρ, with r = sqrt(x² + y²) and ρ the chord length.
+        /// All the atan2 calls go to the vector ones together, which is where the time went.
+        void solveHalfAngle(const Eigen::Vector3d *local, std::size_t count, double phiIfStraight, SectionShape *out,
+                            SectionBend *bends, IkFailure *failures, const IkOptions &options)
         {
-            const double x = local.x(), y = local.y(), z = local.z();
-            if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-                return IkFailure::NonFinite;
-            const double r2 = x * x + y * y;
-            const double r = std::sqrt(r2);
-            if (r <= options.onAxisTolerance)
+            constexpr std::size_t kChunk = 32;
+            // Per bent end-point k: lane 2k holds (r, z) for θ/2, lane 2k + 1 holds (y, x) for φ.
+            double ys[2 * kChunk], xs[2 * kChunk], angles[2 * kChunk];
+            std::size_t bent[kChunk];
+            for (std::size_t first = 0; first < count; first += kChunk)
             {
-                // Singular cases of SPEC §3: straight section, origin, or behind the base.
-                if (z > options.onAxisTolerance)
+                std::size_t n = 0;
+                for (std::size_t l = first; l < std::min(count, first + kChunk); ++l)
                 {
-                    out = {z, 0.0, phiIfStraight};
-                    bend = {};
-                    return IkFailure::None;
+                    const double x = local[l].x(), y = local[l].y(), z = local[l].z();
+                    failures[l] = IkFailure::None;
+                    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+                        failures[l] = IkFailure::NonFinite;
+                    else if (const double r = std::sqrt(x * x + y * y); r <= options.onAxisTolerance)
+                    {
+                        // Singular cases of SPEC §3: straight section, origin, or behind the base.
+                        if (z > options.onAxisTolerance)
+                        {
+                            out[l] = {z, 0.0, phiIfStraight};
+                            bends[l] = {};
+                        }
+                        else
+                            failures[l] = z < -options.onAxisTolerance ? IkFailure::OnNegativeAxis : IkFailure::AtOrigin;
+                    }
+                    else
+                    {
+                        ys[2 * n] = r;
+                        xs[2 * n] = z;
+                        ys[2 * n + 1] = y;
+                        xs[2 * n + 1] = x;
+                        bent[n++] = l;
+                    }
                 }
-                return z < -options.onAxisTolerance ? IkFailure::OnNegativeAxis : IkFailure::AtOrigin;
+                // Whole blocks of four lanes; a lane's result does not depend on the others.
+                for (std::size_t k = 2 * n; k % 4 != 0; ++k)
+                {
+                    ys[k] = ys[0];
+                    xs[k] = xs[0];
+                }
+                for (std::size_t k = 0; k < 2 * n; k += 4)
+                    atan2x4(ys + k, xs + k, angles + k);
+                for (std::size_t k = 0; k < n; ++k)
+                {
+                    // eq. 38-47. θ = 2·atan2(r, z) equals acos(1 − κr) for z > 0 and 2π − acos(1 − κr)
+                    // for z <= 0 but keeps full precision for small and near-2π angles.
+                    // κ = 2r/ρ² and s = θ/κ, with two divisions instead of six (they are on the
+                    // chain of dependent operations from one section to the next).
+                    const std::size_t l = bent[k];
+                    const double x = local[l].x(), y = local[l].y(), z = local[l].z();
+                    const double r = ys[2 * k], r2 = x * x + y * y;
+                    const double rho2 = r2 + z * z;
+                    const double rho = std::sqrt(rho2);
+                    const double invR = 1.0 / r, invRho = 1.0 / rho;
+                    const double theta = 2.0 * angles[2 * k];
+                    const double s = 0.5 * theta * rho2 * invR;
+                    if (!std::isfinite(s))
+                    {
+                        failures[l] = IkFailure::NonFinite; // ρ² or s overflowed: the point is ~1e154 cm away
+                        continue;
+                    }
+                    out[l] = {s, 2.0 * (r * invRho) * invRho, angles[2 * k + 1]};
+                    bends[l] = {x * invR, y * invR, r * invRho, z * invRho};
+                }
             }
-            // eq. 38-47. θ = 2·atan2(r, z) equals acos(1 − κr) for z > 0 and 2π − acos(1 − κr) for
-            // z <= 0 but keeps full precision for small and near-2π angles.
-            // κ = 2r/ρ² and s = θ/κ, with two divisions instead of six (they are on the chain
-            // of dependent operations from one section to the next).
-            const double rho2 = r2 + z * z;
-            const double rho = std::sqrt(rho2);
-            const double invR = 1.0 / r, invRho = 1.0 / rho;
-            const double theta = 2.0 * std::atan2(r, z);
-            const double s = 0.5 * theta * rho2 * invR;
-            if (!std::isfinite(s))
-                return IkFailure::NonFinite;  // ρ² or s overflowed: the point is ~1e154 cm away
-            out = {s, 2.0 * (r * invRho) * invRho, std::atan2(y, x)};
-            bend = {x * invR, y * invR, r * invRho, z * invRho};
-            return IkFailure::None;
         }
 
         /// The thesis' own solve (SPEC §3 eq. 38-47 in acos form, §6 "IK on-axis test"); the bend
@@ -129,8 +166,9 @@ namespace crplan
         IkFailure solveLocal(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, SectionBend &bend,
                              const IkOptions &options)
         {
-            return options.variant == IkVariant::Thesis ? solveThesis(local, out, bend)
-                                                        : solveHalfAngle(local, phiIfStraight, out, bend, options);
+            IkFailure failure;
+            solveSections(&local, 1, phiIfStraight, &out, &bend, &failure, options);
+            return failure;
         }
     }  // namespace
 
@@ -197,6 +235,15 @@ namespace crplan
                            const IkOptions &options)
     {
         return solveLocal(local, phiIfStraight, out, bend, options);
+    }
+
+    void solveSections(const Eigen::Vector3d *local, std::size_t count, double phiIfStraight, SectionShape *out,
+                       SectionBend *bends, IkFailure *failures, const IkOptions &options)
+    {
+        if (options.variant == IkVariant::HalfAngle)
+            return solveHalfAngle(local, count, phiIfStraight, out, bends, failures, options);
+        for (std::size_t l = 0; l < count; ++l)
+            failures[l] = solveThesis(local[l], out[l], bends[l]);
     }
 
     IkFailure solveChainSection(const Eigen::Vector3d &endpoint, double deadLength, double phiIfStraight, Frame &frame,

@@ -102,6 +102,12 @@ namespace crplan
     /// end-point; a straight section's bend is the identity whatever its φ).
     IkFailure solveSection(const Eigen::Vector3d &local, double phiIfStraight, SectionShape &out, SectionBend &bend,
                            const IkOptions &options = {});
+    /// solveSection with bends for `count` local end-points side by side (a prefix's sibling
+    /// sections): failures[l] is lane l's result, out[l] and bends[l] its solution (untouched on
+    /// failure). The same solutions to the bit as one at a time (which is this with one lane);
+    /// the half-angle variant's atan2 calls then run together in vector lanes (VectorMath.hpp).
+    void solveSections(const Eigen::Vector3d *local, std::size_t count, double phiIfStraight, SectionShape *out,
+                       SectionBend *bends, IkFailure *failures, const IkOptions &options = {});
 
     /// One step of the multi-section IK (SPEC §3): solves the section whose base frame is `frame`
     /// and whose arc ends at the world point `endpoint`, then advances `frame` to the end of its
