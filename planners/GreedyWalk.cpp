@@ -42,8 +42,9 @@ namespace crplan
         unsigned workerCount(unsigned requested, std::size_t candidates)
         {
             const unsigned available = requested ? requested : std::max(1u, std::thread::hardware_concurrency());
-            // Waking a worker costs some µs: a few hundred candidates at least per worker.
-            return unsigned(std::min<std::size_t>(available, std::max<std::size_t>(1, candidates / 256)));
+            // Waking a worker costs 10-30 µs here, the time of a few hundred candidates: a second
+            // worker slowed the planar neighbourhood (729) down, so each takes 2048 at least.
+            return unsigned(std::min<std::size_t>(available, std::max<std::size_t>(1, candidates / 2048)));
         }
 
         void evaluateEachCandidate(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,

@@ -3,6 +3,7 @@
 #include "crplan/Error.hpp"
 #include "crplan/HotLoop.hpp"
 #include "crplan/Lanes.hpp"
+#include "crplan/VectorMath.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -80,31 +81,37 @@ namespace crplan
             return out;
         }
 
-        /// The samples of width<T> sections (shapes[k], bends[k]) from one base frame.
+        /// The samples of width<T> sections from one base frame: lane k is shapes[k] with
+        /// bends[k] for k < `count`; the lanes after repeat the last of them.
         template <class T, class Output>
         inline __attribute__((always_inline)) void sampleLanes(unsigned m, const SectionShape *shapes,
-                                                               const SectionBend *bends, double deadLength,
-                                                               const Frame &frame, const Output &out)
+                                                               const SectionBend *bends, unsigned count,
+                                                               double deadLength, const Frame &frame,
+                                                               const Output &out)
         {
+            const auto lane = [&](unsigned k) { return std::min(k, count - 1); };
             // Consecutive arc samples (eq. 33 at t = j/m) are joined by chords of length
             // 2·sin(δ/2)/κ = (s/m)·sinc(δ/2), δ = θ/m, pointing (j − ½)·δ away from the base
             // tangent within the bending plane: one sincos of δ/2 and one rotation per step instead
             // of trigonometry per sample, and no division by κ.
-            double sines[width<T>], cosines[width<T>], chords[width<T>];
+            // δ/2 per lane, four at a time for the vector sine and cosine (a single section's
+            // repeated in the unused lanes).
+            double halves[4], sines[4], cosines[4], chords[width<T>];
+            for (unsigned k = 0; k < 4; ++k)
+                halves[k] = 0.5 * shapes[lane(k)].theta() / m;
+            sincos4(halves, sines, cosines);
             for (unsigned k = 0; k < width<T>; ++k)
             {
-                const double half = 0.5 * shapes[k].theta() / m;
-                sines[k] = std::sin(half);
-                cosines[k] = std::cos(half);
-                chords[k] = shapes[k].s / m * (std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : sines[k] / half);
+                const double half = halves[k];
+                chords[k] = shapes[lane(k)].s / m * (std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : sines[k] / half);
             }
             const T sinHalf = lanesFrom<T>([&](unsigned k) { return sines[k]; });
             const T cosHalf = lanesFrom<T>([&](unsigned k) { return cosines[k]; });
             const T chord = lanesFrom<T>([&](unsigned k) { return chords[k]; });
-            const T cosPhi = lanesFrom<T>([&](unsigned k) { return bends[k].cosPhi; });
-            const T sinPhi = lanesFrom<T>([&](unsigned k) { return bends[k].sinPhi; });
-            const T arcSinHalf = lanesFrom<T>([&](unsigned k) { return bends[k].sinHalf; });
-            const T arcCosHalf = lanesFrom<T>([&](unsigned k) { return bends[k].cosHalf; });
+            const T cosPhi = lanesFrom<T>([&](unsigned k) { return bends[lane(k)].cosPhi; });
+            const T sinPhi = lanesFrom<T>([&](unsigned k) { return bends[lane(k)].sinPhi; });
+            const T arcSinHalf = lanesFrom<T>([&](unsigned k) { return bends[lane(k)].sinHalf; });
+            const T arcCosHalf = lanesFrom<T>([&](unsigned k) { return bends[lane(k)].cosHalf; });
             const T cosStep = 1.0 - 2.0 * sinHalf * sinHalf, sinStep = 2.0 * sinHalf * cosHalf;
             const Eigen::Matrix3d &R = frame.R;
             // The unit bending direction, the chord towards it and along the base tangent.
@@ -159,7 +166,7 @@ namespace crplan
     void BackboneSampler::sampleSectionAt(const SectionShape &shape, const SectionBend &bend, double deadLength,
                                           const Frame &frame, Eigen::Vector3d *out) const
     {
-        sampleLanes<double>(m_, &shape, &bend, deadLength, frame, ChainOutput{out});
+        sampleLanes<double>(m_, &shape, &bend, 1, deadLength, frame, ChainOutput{out});
     }
 
     CRPLAN_HOT_LOOP void BackboneSampler::sampleSections(const SectionShape *shapes, const SectionBend *bends,
@@ -169,17 +176,11 @@ namespace crplan
         // Whole blocks of four lanes; the lanes past `lanes` repeat the last section.
         out.setLanes(lanes);
         const std::size_t padded = out.paddedLanes();
-        SectionShape paddedShapes[SampleBatch::kMaxLanes];
-        SectionBend paddedBends[SampleBatch::kMaxLanes];
-        for (std::size_t l = 0; l < padded; ++l)
-        {
-            paddedShapes[l] = shapes[std::min(l, lanes - 1)];
-            paddedBends[l] = bends[std::min(l, lanes - 1)];
-        }
         for (int r = 0; r < 3; ++r)
             std::fill_n(out.coordinate(r, 0), padded, frame.p[r]);
         for (std::size_t l = 0; l < padded; l += kLanes4)
-            sampleLanes<Lanes4>(m_, paddedShapes + l, paddedBends + l, deadLength, frame, BatchOutput{out, l});
+            sampleLanes<Lanes4>(m_, shapes + l, bends + l, unsigned(std::min<std::size_t>(kLanes4, lanes - l)), deadLength, frame,
+                                BatchOutput{out, l});
     }
 
     Backbone BackboneSampler::sample(const Robot &robot, const Shape &shape) const

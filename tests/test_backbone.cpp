@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 namespace crplan
 {
     namespace
@@ -110,6 +112,45 @@ namespace crplan
                 EXPECT_LE((sectionRotation(bends[i]) - sectionRotation(solved[i])).norm(), 1e-12);
                 const JonesLimits limits(robot.section(i));
                 EXPECT_EQ(limits.contains(solved[i], bends[i]), limits.contains(solved[i]));
+            }
+        }
+    }
+
+    TEST(BackboneSampler, SectionsSideBySideEqualOneAtATime)
+    {
+        // sampleSections (a prefix's siblings in vector lanes) gives each lane the samples
+        // sampleSectionAt gives that section alone, to the bit, for 1 to 32 lanes.
+        ompl::RNG rng(35);
+        for (const unsigned m : {1u, 5u, 16u})
+        {
+            const BackboneSampler sampler(m);
+            SampleBatch batch(sampler.pointsPerSection() + 1);
+            for (std::size_t lanes = 1; lanes <= SampleBatch::kMaxLanes; ++lanes)
+            {
+                const SectionParams params = test::randomSectionParams(rng);
+                const JonesLimits limits(params);
+                const Eigen::Quaterniond turn = Eigen::Quaterniond::UnitRandom();
+                const Frame base{turn.toRotationMatrix(), Eigen::Vector3d::Random() * 50.0};
+                std::vector<SectionShape> shapes(lanes);
+                std::vector<SectionBend> bends(lanes);
+                for (std::size_t l = 0; l < lanes; ++l)
+                {
+                    shapes[l] = sampleSection(limits, rng, Motion::Spatial);
+                    if (l % 7 == 3)
+                        shapes[l].kappa = 0.0;
+                    bends[l] = sectionBend(shapes[l]);
+                }
+                sampler.sampleSections(shapes.data(), bends.data(), lanes, params.dead_length, base, batch);
+                ASSERT_EQ(batch.lanes(), lanes);
+                Points alone(sampler.pointsPerSection());
+                for (std::size_t l = 0; l < lanes; ++l)
+                {
+                    sampler.sampleSectionAt(shapes[l], bends[l], params.dead_length, base, alone.data());
+                    EXPECT_EQ(batch.point(0, l), base.p);
+                    for (unsigned j = 0; j < sampler.pointsPerSection(); ++j)
+                        ASSERT_EQ(batch.point(j + 1, l), alone[j]) << "m " << m << ", lane " << l << " of " << lanes
+                                                                   << ", sample " << j;
+                }
             }
         }
     }

@@ -407,6 +407,53 @@ namespace crplan
         EXPECT_LT(collisions, count - count / 20);
     }
 
+    TEST(CollisionWorld, LanesOfABatchAreMeasuredAsOneAtATime)
+    {
+        // lowerObstacleClearances over a batch of sibling sections (vector lanes) lowers each
+        // lane's clearances as measuring that lane alone does, to the bit, for every primitive.
+        const std::vector<Obstacle> obstacles = {pipe(), cylinder({30, 20, 60}, {0, 1, 0.3}, 6, 30),
+                                                 box({-35, 10, 70}, {20, 15, 10}, 0.4), sphere({10, 40, 90}, 12),
+                                                 capsule({-20, -40, 40}, {20, -50, 100}, 5)};
+        const CollisionWorld world(sceneWith(obstacles));
+        const Robot robot = octarm();
+        const BackboneSampler sampler(world.options().samplesPerSection);
+        const std::size_t o = obstacles.size();
+        SampleBatch batch(sampler.pointsPerSection() + 1), alone;
+        ompl::RNG rng(6);
+        for (int n = 0; n < 200; ++n)
+        {
+            const std::size_t lanes = std::size_t(rng.uniformInt(1, int(SampleBatch::kMaxLanes)));
+            const std::size_t i = std::size_t(rng.uniformInt(0, int(robot.size()) - 1));
+            const Frame base{Eigen::Quaterniond::UnitRandom().toRotationMatrix(),
+                             Eigen::Vector3d(rng.uniformReal(-40, 40), rng.uniformReal(-40, 40), rng.uniformReal(0, 90))};
+            std::vector<SectionShape> shapes(lanes);
+            std::vector<SectionBend> bends(lanes);
+            for (std::size_t l = 0; l < lanes; ++l)
+            {
+                shapes[l] = sampleSection(JonesLimits(robot.section(i)), rng, Motion::Spatial);
+                bends[l] = sectionBend(shapes[l]);
+            }
+            sampler.sampleSections(shapes.data(), bends.data(), lanes, robot.section(i).dead_length, base, batch);
+            // Each lane starts from its own earlier minima, some already small.
+            std::vector<double> together(lanes * o);
+            for (double &c : together)
+                c = rng.uniform01() < 0.2 ? rng.uniformReal(0, 5) : inf;
+            const std::vector<double> before = together;
+            world.lowerObstacleClearances(batch, robot.section(i).radius, together.data());
+            Points chain(batch.points());
+            for (std::size_t l = 0; l < lanes; ++l)
+            {
+                for (std::size_t j = 0; j < chain.size(); ++j)
+                    chain[j] = batch.point(j, l);
+                alone.assign(chain.data(), chain.size());
+                std::vector<double> one(before.begin() + std::ptrdiff_t(l * o), before.begin() + std::ptrdiff_t((l + 1) * o));
+                world.lowerObstacleClearances(alone, robot.section(i).radius, one.data());
+                for (std::size_t k = 0; k < o; ++k)
+                    ASSERT_EQ(together[l * o + k], one[k]) << "case " << n << ", lane " << l << ", obstacle " << k;
+            }
+        }
+    }
+
     TEST(CollisionWorld, SectionBySectionClearancesEqualTheWholeBodys)
     {
         // lowerObstacleClearances over each section's capsules (as the potentials take them) gives

@@ -420,6 +420,51 @@ namespace crplan
         }
     }
 
+    TEST(InverseKinematics, SideBySideSolvesEqualOneAtATime)
+    {
+        // solveSections (the prefix tree's siblings) gives solveSection's solutions, bends and
+        // failures to the bit, for any number of end-points (past one chunk of 32 too), in both
+        // variants, with singular and non-finite end-points among them.
+        ompl::RNG rng(41);
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const std::vector<Eigen::Vector3d> special = {{0, 0, 5}, {0, 0, 0}, {0, 0, -3}, {nan, 1, 2},
+                                                      {1e-13, 0, 7}, {0, 1e-5, 9}, {3, -4, 0}, {2, 2, -20}};
+        for (const IkVariant variant : {IkVariant::HalfAngle, IkVariant::Thesis})
+        {
+            IkOptions options;
+            options.variant = variant;
+            for (std::size_t count = 1; count <= 70; ++count)
+            {
+                std::vector<Eigen::Vector3d> local(count);
+                for (Eigen::Vector3d &p : local)
+                    p = rng.uniform01() < 0.15 ? special[std::size_t(rng.uniformInt(0, int(special.size()) - 1))]
+                                               : Eigen::Vector3d(rng.uniformReal(-40, 40), rng.uniformReal(-40, 40),
+                                                                 rng.uniformReal(-40, 60));
+                const double phi = rng.uniformReal(-M_PI, M_PI);
+                const SectionShape untouched{-1.0, -1.0, -1.0};
+                std::vector<SectionShape> together(count, untouched);
+                std::vector<SectionBend> togetherBends(count);
+                std::vector<IkFailure> failures(count);
+                solveSections(local.data(), count, phi, together.data(), togetherBends.data(), failures.data(), options);
+                for (std::size_t l = 0; l < count; ++l)
+                {
+                    SectionShape alone = untouched;
+                    SectionBend bend;
+                    ASSERT_EQ(failures[l], solveSection(local[l], phi, alone, bend, options)) << "lane " << l;
+                    EXPECT_EQ(together[l].s, alone.s);
+                    EXPECT_EQ(together[l].kappa, alone.kappa);
+                    EXPECT_EQ(together[l].phi, alone.phi);
+                    if (failures[l] != IkFailure::None)
+                        continue;
+                    EXPECT_EQ(togetherBends[l].cosPhi, bend.cosPhi);
+                    EXPECT_EQ(togetherBends[l].sinPhi, bend.sinPhi);
+                    EXPECT_EQ(togetherBends[l].sinHalf, bend.sinHalf);
+                    EXPECT_EQ(togetherBends[l].cosHalf, bend.cosHalf);
+                }
+            }
+        }
+    }
+
     TEST(InverseKinematics, ThrowingFormNamesTheSection)
     {
         const Robot robot = octArm();
