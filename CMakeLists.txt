@@ -40,6 +40,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -55,7 +56,7 @@ target_include_directories(crplan PUBLIC
   ${OMPL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(crplan
   PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${OCTOMAP_LIBRARIES} yaml-cpp Threads::Threads
-  PRIVATE assimp::assimp PkgConfig::CAIRO)
+  PRIVATE assimp::assimp PkgConfig::CAIRO OpenMP::OpenMP_CXX)
 # glibc's vector math library (part of libc6-dev on Debian) for the IK's atan2 (VectorMath.hpp).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   find_library(CRPLAN_LIBMVEC mvec)

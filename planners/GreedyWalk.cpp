@@ -42,9 +42,8 @@ namespace crplan
         unsigned workerCount(unsigned requested, std::size_t candidates)
         {
             const unsigned available = requested ? requested : std::max(1u, std::thread::hardware_concurrency());
-            // Waking a worker costs 10-30 µs here, the time of a few hundred candidates: a second
-            // worker slowed the planar neighbourhood (729) down, so each takes 2048 at least.
-            return unsigned(std::min<std::size_t>(available, std::max<std::size_t>(1, candidates / 2048)));
+            // Sharing out costs a few µs even with the team awake: a few hundred candidates per worker.
+            return unsigned(std::min<std::size_t>(available, std::max<std::size_t>(1, candidates / 256)));
         }
 
         void evaluateEachCandidate(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,

@@ -1,53 +1,34 @@
 #include "crplan/planners/WorkerTeam.hpp"
 
-#include <boost/asio/post.hpp>
-#include <boost/asio/thread_pool.hpp>
+#include <omp.h>
 
 #include <algorithm>
-#include <future>
-#include <vector>
+#include <exception>
 
 namespace crplan
 {
     WorkerTeam::WorkerTeam(unsigned size)
         : size_(std::max(1u, size))
-        , pool_(size_ > 1 ? std::make_unique<boost::asio::thread_pool>(size_ - 1) : nullptr)
     {
-    }
-
-    WorkerTeam::~WorkerTeam()
-    {
-        if (pool_)
-            pool_->join();
     }
 
     void WorkerTeam::run(const std::function<void(unsigned)> &work)
     {
-        std::vector<std::future<void>> helpers;
-        for (unsigned w = 1; w < size_; ++w)
-        {
-            std::packaged_task<void()> task([&work, w] { work(w); });
-            helpers.push_back(task.get_future());
-            boost::asio::post(*pool_, std::move(task));
-        }
-        // Every helper must finish before `work` goes out of scope, even when this call throws.
+        if (size_ == 1)
+            return work(0);
+        // An OpenMP team: its threads outlive the region and wait for the next one spinning for
+        // a while before they sleep, so a walk's back-to-back neighbourhoods find them awake.
+        // No exception may leave the region: the first is kept and rethrown after it.
         std::exception_ptr failure;
-        try
-        {
-            work(0);
-        }
-        catch (...)
-        {
-            failure = std::current_exception();
-        }
-        for (auto &helper : helpers)
+#pragma omp parallel num_threads(size_)
         {
             try
             {
-                helper.get();
+                work(unsigned(omp_get_thread_num()));
             }
             catch (...)
             {
+#pragma omp critical(crplan_worker_team_failure)
                 if (!failure)
                     failure = std::current_exception();
             }

@@ -31,8 +31,7 @@ namespace crplan
         EXPECT_EQ(out.at("kind"), "greedy-step");
         EXPECT_EQ(out.at("neighbourhood"), "planar_yz");
         EXPECT_EQ(out.at("candidates"), 729);
-        // Two threads asked for, but 729 candidates are too few to share (2048 per worker at least).
-        EXPECT_EQ(out.at("threads"), 1);
+        EXPECT_EQ(out.at("threads"), 2);
         EXPECT_EQ(out.at("evaluation"), "prefix-tree");
         const int iterations = out.at("iterations").get<int>();
         EXPECT_GE(iterations, 1);
@@ -48,8 +47,8 @@ namespace crplan
         EXPECT_EQ(out.at("candidates"), 19683);
         EXPECT_EQ(out.at("evaluation"), "per-candidate");
         EXPECT_EQ(out.at("iterations"), 1);
-        // All cores by default, as the planner, up to one per 2048 candidates.
-        EXPECT_EQ(out.at("threads"), std::min(19683u / 2048, std::max(1u, std::thread::hardware_concurrency())));
+        // All cores by default, as the planner.
+        EXPECT_EQ(out.at("threads"), std::max(1u, std::thread::hardware_concurrency()));
     }
 
     TEST(CliBenchGreedy, BadInputExitsWith2)

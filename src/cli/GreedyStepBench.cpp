@@ -107,7 +107,8 @@ namespace crplan::cli
                 {"threads", walk.workers},
                 {"iterations", wall.size() - 1},
                 {"stop", toString(walk.stop)},
-                {"clock", "wall (median_ms); CPU of all threads (median_cpu_ms)"},
+                {"clock", "wall (median_ms); CPU of all threads (median_cpu_ms; a worker that stays awake "
+                          "between iterations is accounted at the kernel's ticks, so this can undercount)"},
                 {"median_ms", 1e3 * medianInterval(wall)},
                 {"median_cpu_ms", 1e3 * medianInterval(cpu)},
                 {"mean_overlap_with_previous", overlap}};

@@ -1,13 +1,8 @@
 #pragma once
-// Threads kept for a whole greedy walk: every neighbourhood's evaluation is shared out among them
-// without starting threads for it, which costs about as much as evaluating a planar neighbourhood.
+// The threads a greedy walk shares every neighbourhood's evaluation among (an OpenMP team):
+// kept from one neighbourhood to the next, and awake when it comes, since starting or waking
+// threads costs about as much as evaluating a planar neighbourhood.
 #include <functional>
-#include <memory>
-
-namespace boost::asio
-{
-    class thread_pool;
-}
 
 namespace crplan
 {
@@ -16,9 +11,6 @@ namespace crplan
     public:
         /// `size` workers, the calling thread being one of them (at least 1).
         explicit WorkerTeam(unsigned size);
-        ~WorkerTeam();
-        WorkerTeam(const WorkerTeam &) = delete;
-        WorkerTeam &operator=(const WorkerTeam &) = delete;
 
         unsigned size() const { return size_; }
 
@@ -28,6 +20,5 @@ namespace crplan
 
     private:
         unsigned size_;
-        std::unique_ptr<boost::asio::thread_pool> pool_; ///< size − 1 threads; none for one worker
     };
 } // namespace crplan
