@@ -73,8 +73,10 @@ target_compile_options(crplan PRIVATE -Wall -Wextra)
 # Floating-point exceptions are never unmasked here, so comparisons may be evaluated
 # speculatively: GCC then turns the branch-free min/max of the distance loops into vector
 # selects. Results are unchanged (this is not -ffast-math); Clang assumes it by default.
+# -Wno-psabi: GCC notes that 32-byte vectors (Lanes4) pass differently with and without AVX;
+# the functions that take or return them are inline and internal, so no ABI is involved.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(crplan PRIVATE -fno-trapping-math)
+  target_compile_options(crplan PRIVATE -fno-trapping-math -Wno-psabi)
 endif()
 set_target_properties(crplan PROPERTIES EXPORT_NAME crplan)
 

@@ -175,12 +175,12 @@ namespace crplan
                 }
                 for (std::size_t k = 0; k < count; ++k)
                     local_[k] = base.R.transpose() * (endpoint(i, first + k) - base.p);
-                solveSections(local_, count, phi, laneShapes_, laneBends_, failures_, in_.ik);
+                solveSections(local_, count, phi, solvedShapes_, solvedBends_, failures_, in_.ik);
                 for (std::size_t k = 0; k < count; ++k)
                     if (failures_[k] == IkFailure::None)
                     {
-                        next[k].shape = laneShapes_[k];
-                        next[k].bend = laneBends_[k];
+                        next[k].shape = solvedShapes_[k];
+                        next[k].bend = solvedBends_[k];
                     }
             }
 
@@ -271,7 +271,10 @@ namespace crplan
             SectionBend laneBends_[SampleBatch::kMaxLanes]{};
             std::vector<double> laneMinima_;
             bool laneClear_[SampleBatch::kMaxLanes]{};
-            Eigen::Vector3d local_[SampleBatch::kMaxLanes];  ///< the last section's end-points in its base frame
+            // The lanes being solved: the last section's end-points in its base frame, the solutions.
+            Eigen::Vector3d local_[SampleBatch::kMaxLanes];
+            SectionShape solvedShapes_[SampleBatch::kMaxLanes]{};
+            SectionBend solvedBends_[SampleBatch::kMaxLanes]{};
             IkFailure failures_[SampleBatch::kMaxLanes]{};
         };
 

@@ -10,19 +10,12 @@
 // AVX2 may call it: the two versions of each function below, chosen at load time by the CPU
 // (GCC/Clang function multi-versioning). Both take and return memory, which keeps their
 // calling convention the same.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
 extern "C" __m128d _ZGVbN2vv_atan2(__m128d y, __m128d x);
 extern "C" __m256d _ZGVdN4vv_atan2(__m256d y, __m256d x);
 extern "C" __m128d _ZGVbN2v_sin(__m128d x);
 extern "C" __m128d _ZGVbN2v_cos(__m128d x);
 extern "C" __m256d _ZGVdN4v_sin(__m256d x);
 extern "C" __m256d _ZGVdN4v_cos(__m256d x);
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 namespace crplan
 {

@@ -4,7 +4,8 @@
 // IK (SPEC §3), joint limits (eq. 55), body samples (SPEC §2) and the obstacle minima (eq. 56/57)
 // of sections 1…i depend on those sections' end-points only. So 27 + 27² + 27³ section solves
 // replace 3·27³, a prefix that is invalid prunes its subtree, and each candidate only adds its last
-// section. Results equal PotentialField::evaluate on every candidate.
+// section. A prefix's sibling sections are solved, sampled and measured side by side, in vector
+// lanes. Results equal PotentialField::evaluate on every candidate.
 #include "crplan/PotentialField.hpp"
 #include "crplan/planners/WorkerTeam.hpp"
 
