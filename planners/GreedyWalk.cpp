@@ -56,7 +56,8 @@ namespace crplan
             team.run(
                 [&](unsigned w)
                 {
-                    const std::size_t begin = std::min(out.size(), w * chunk), end = std::min(out.size(), begin + chunk);
+                    const std::size_t begin = std::min(out.size(), w * chunk),
+                                      end = std::min(out.size(), begin + chunk);
                     for (std::size_t c = begin; c < end; ++c)
                     {
                         Candidate &cand = out[c];

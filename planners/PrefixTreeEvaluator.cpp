@@ -53,7 +53,6 @@ namespace crplan
                 , levels_(in.sections + 1, std::vector<Prefix>(in.variants))
                 , minima_(in.sections + 1, std::vector<double>(in.variants * in.minimaCount, kInfinity))
                 , digits_(in.sections)
-                , shape_(in.sections)
                 , bends_(in.sections)
                 , batch_(in.field.sampler().pointsPerSection() + 1)
                 , laneMinima_(SampleBatch::kMaxLanes * in.minimaCount)
@@ -143,7 +142,8 @@ namespace crplan
                     next.valid = parent.valid && failures_[d - first] == IkFailure::None;
                     if (!next.valid)
                         continue;
-                    next.limit = parent.limit + sectionLimitTerm(section, next.shape, next.bend, in_.field.settings().k);
+                    next.limit =
+                        parent.limit + sectionLimitTerm(section, next.shape, next.bend, in_.field.settings().k);
                     next.valid = std::isfinite(next.limit);
                     if (!next.valid || !in_.sectionwise)
                         continue;
@@ -234,7 +234,7 @@ namespace crplan
                 const double obstacle =
                     in_.sectionwise ? in_.field.obstacle().fromMinima(prefixMinima(n), leaf.height,
                                                                       n * in_.field.sampler().pointsPerSection())
-                                    : wholeBodyObstacle();
+                                    : wholeBodyObstacle(c.shape);
                 if (!std::isfinite(obstacle))
                     return;
                 c.limit = leaf.limit;
@@ -242,16 +242,13 @@ namespace crplan
                 c.valid = true;
             }
 
-            /// For obstacle terms without a section-by-section form.
-            double wholeBodyObstacle()
+            /// For obstacle terms without a section-by-section form: `shape` is the candidate's.
+            double wholeBodyObstacle(const Shape &shape)
             {
                 for (std::size_t i = 0; i < in_.sections; ++i)
-                {
-                    shape_[i] = prefix(i + 1).shape;
                     bends_[i] = prefix(i + 1).bend;
-                }
-                in_.field.sampler().sample(robot_, shape_.data(), backbone_, bends_.data());
-                return in_.field.obstacle().evaluate(shape_.data(), backbone_);
+                in_.field.sampler().sample(robot_, shape.data(), backbone_, bends_.data());
+                return in_.field.obstacle().evaluate(shape.data(), backbone_);
             }
 
             const TreeInputs &in_;
@@ -261,8 +258,7 @@ namespace crplan
             std::vector<std::vector<double>> minima_;  ///< [i][d · minimaCount + o], as levels_
             std::vector<std::size_t> digits_;          ///< the variant chosen per section
             bool firstSolved_{false};                  ///< levels_[1] holds all of section 1's variants
-            Shape shape_;                              ///< wholeBodyObstacle's scratch
-            std::vector<SectionBend> bends_;           ///< shape_'s, as the IK gave them
+            std::vector<SectionBend> bends_;           ///< wholeBodyObstacle's: the sections' bends
             Backbone backbone_;
             // The lanes being measured: their variants, shapes, bends, minima and contact flags.
             SampleBatch batch_;

@@ -179,8 +179,8 @@ namespace crplan
         for (int r = 0; r < 3; ++r)
             std::fill_n(out.coordinate(r, 0), padded, frame.p[r]);
         for (std::size_t l = 0; l < padded; l += kLanes4)
-            sampleLanes<Lanes4>(m_, shapes + l, bends + l, unsigned(std::min<std::size_t>(kLanes4, lanes - l)), deadLength, frame,
-                                BatchOutput{out, l});
+            sampleLanes<Lanes4>(m_, shapes + l, bends + l, unsigned(std::min<std::size_t>(kLanes4, lanes - l)),
+                                deadLength, frame, BatchOutput{out, l});
     }
 
     Backbone BackboneSampler::sample(const Robot &robot, const Shape &shape) const

@@ -89,7 +89,8 @@ namespace crplan
                             bends[l] = {};
                         }
                         else
-                            failures[l] = z < -options.onAxisTolerance ? IkFailure::OnNegativeAxis : IkFailure::AtOrigin;
+                            failures[l] =
+                                z < -options.onAxisTolerance ? IkFailure::OnNegativeAxis : IkFailure::AtOrigin;
                     }
                     else
                     {

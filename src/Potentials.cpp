@@ -80,7 +80,8 @@ namespace crplan
                 world_.lowerObstacleClearances(batch, radius, minima);
                 const std::size_t count = minimaCount();
                 for (std::size_t l = 0; l < batch.lanes(); ++l)
-                    clear[l] = std::all_of(minima + l * count, minima + (l + 1) * count, [](double c) { return c > 0.0; });
+                    clear[l] =
+                        std::all_of(minima + l * count, minima + (l + 1) * count, [](double c) { return c > 0.0; });
             }
             double fromMinima(const double *minima, double heightSum, std::size_t samples) const override
             {

@@ -38,8 +38,10 @@ namespace crplan
         case Obstacle::Type::Cylinder:
             if (infinite_)
             {
-                const Eigen::Vector2d p = across(a), q = across(b);
-                return std::max(0.0, std::sqrt(segmentOriginDistanceSquared(p.x(), p.y(), q.x(), q.y())) - radius_);
+                double pu, pv, qu, qv;
+                across(a.x(), a.y(), a.z(), pu, pv);
+                across(b.x(), b.y(), b.z(), qu, qv);
+                return std::max(0.0, std::sqrt(segmentOriginDistanceSquared(pu, pv, qu, qv)) - radius_);
             }
             return segmentCylinderDistance(toLocal_ * a, toLocal_ * b, radius_, halfLength_);
         case Obstacle::Type::Box:
@@ -118,14 +120,8 @@ namespace crplan
     CRPLAN_HOT_LOOP void PrimitiveObstacle::chainAxisDistanceSquared(const SampleBatch &batch, double *squared) const
     {
         // Each point projected across the axis once, four lanes at a time.
-        const double ux = across_(0, 0), uy = across_(0, 1), uz = across_(0, 2), u0 = across_(0, 3);
-        const double vx = across_(1, 0), vy = across_(1, 1), vz = across_(1, 2), v0 = across_(1, 3);
         const auto project = [&](std::size_t j, std::size_t l, Lanes4 &u, Lanes4 &v)
-        {
-            const Lanes4 x = loadLanes(batch.x(j) + l), y = loadLanes(batch.y(j) + l), z = loadLanes(batch.z(j) + l);
-            u = ux * x + uy * y + uz * z + u0;
-            v = vx * x + vy * y + vz * z + v0;
-        };
+        { across(loadLanes(batch.x(j) + l), loadLanes(batch.y(j) + l), loadLanes(batch.z(j) + l), u, v); };
         for (std::size_t l = 0; l < batch.paddedLanes(); l += kLanes4)
         {
             Lanes4 u, v;

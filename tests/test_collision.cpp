@@ -424,8 +424,9 @@ namespace crplan
         {
             const std::size_t lanes = std::size_t(rng.uniformInt(1, int(SampleBatch::kMaxLanes)));
             const std::size_t i = std::size_t(rng.uniformInt(0, int(robot.size()) - 1));
-            const Frame base{Eigen::Quaterniond::UnitRandom().toRotationMatrix(),
-                             Eigen::Vector3d(rng.uniformReal(-40, 40), rng.uniformReal(-40, 40), rng.uniformReal(0, 90))};
+            const Frame base{
+                Eigen::Quaterniond::UnitRandom().toRotationMatrix(),
+                Eigen::Vector3d(rng.uniformReal(-40, 40), rng.uniformReal(-40, 40), rng.uniformReal(0, 90))};
             std::vector<SectionShape> shapes(lanes);
             std::vector<SectionBend> bends(lanes);
             for (std::size_t l = 0; l < lanes; ++l)
@@ -446,7 +447,8 @@ namespace crplan
                 for (std::size_t j = 0; j < chain.size(); ++j)
                     chain[j] = batch.point(j, l);
                 alone.assign(chain.data(), chain.size());
-                std::vector<double> one(before.begin() + std::ptrdiff_t(l * o), before.begin() + std::ptrdiff_t((l + 1) * o));
+                std::vector<double> one(before.begin() + std::ptrdiff_t(l * o),
+                                        before.begin() + std::ptrdiff_t((l + 1) * o));
                 world.lowerObstacleClearances(alone, robot.section(i).radius, one.data());
                 for (std::size_t k = 0; k < o; ++k)
                     ASSERT_EQ(together[l * o + k], one[k]) << "case " << n << ", lane " << l << ", obstacle " << k;

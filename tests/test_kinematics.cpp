@@ -445,7 +445,8 @@ namespace crplan
                 std::vector<SectionShape> together(count, untouched);
                 std::vector<SectionBend> togetherBends(count);
                 std::vector<IkFailure> failures(count);
-                solveSections(local.data(), count, phi, together.data(), togetherBends.data(), failures.data(), options);
+                solveSections(local.data(), count, phi, together.data(), togetherBends.data(), failures.data(),
+                              options);
                 for (std::size_t l = 0; l < count; ++l)
                 {
                     SectionShape alone = untouched;

@@ -24,8 +24,14 @@ namespace crplan
         void lowerClearances(const SampleBatch &batch, double radius, double *out, std::size_t perLane) const override;
 
     private:
-        /// Coordinates across a cylinder's axis (its frame's x and y): the axis is the origin.
-        Eigen::Vector2d across(const Eigen::Vector3d &p) const { return across_ * p.homogeneous(); }
+        /// Coordinates (u, v) across a cylinder's axis (its frame's x and y: the axis is the
+        /// origin) of the point (x, y, z), for `double` and for Lanes4.
+        template <class T>
+        void across(const T &x, const T &y, const T &z, T &u, T &v) const
+        {
+            u = across_(0, 0) * x + across_(0, 1) * y + across_(0, 2) * z + across_(0, 3);
+            v = across_(1, 0) * x + across_(1, 1) * y + across_(1, 2) * z + across_(1, 3);
+        }
         /// Least squared distance from an infinite cylinder's axis to each lane's chain of `batch`.
         void chainAxisDistanceSquared(const SampleBatch &batch, double *squared) const;
 
