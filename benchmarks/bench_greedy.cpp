@@ -1,9 +1,9 @@
-// One greedy potential-planner iteration (SPEC §6: evaluate and score every lattice candidate,
+// One greedy potential-planner iteration (docs/planners.md: evaluate and score every lattice candidate,
 // choose) on the thesis pipe scene, over the first iterations of the walk from its start toward
 // its waypoint: spatial (19,683 candidates) and planar (729), the prefix-tree evaluation and the
 // straightforward per-candidate one, 1 and 2 threads. Targets: ≤ 2 ms spatial, ≤ 0.1 ms planar.
-#include "crplan/Paths.hpp"
-#include "crplan/SceneLoader.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 #include "crplan/planners/GreedyWalk.hpp"
 #include "crplan/planners/PotentialPlannerSettings.hpp"
 

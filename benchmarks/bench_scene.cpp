@@ -1,10 +1,10 @@
 // Cost of reading the bundled scenes and of the exact geometry behind `crplan voxelize` and the
 // by-construction scene checks.
-#include "crplan/BodyClearance.hpp"
-#include "crplan/PointObstacleDistance.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/SceneLoader.hpp"
-#include "crplan/Voxelizer.hpp"
+#include "crplan/collision/BodyClearance.hpp"
+#include "crplan/collision/PointObstacleDistance.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
+#include "crplan/collision/Voxelizer.hpp"
 
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>

@@ -1,9 +1,9 @@
-// Per-call cost of the two state spaces' hot operations on the thesis robot (OctArm VI, SPEC §1):
+// Per-call cost of the two state spaces' hot operations on the thesis robot (OctArm VI, docs/kinematics.md §1):
 // what planners pay per nearest-neighbour distance, per interpolated motion-check point and per sample.
-#include "crplan/EndpointStateSpace.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
-#include "crplan/ShapeStateSpace.hpp"
+#include "crplan/base/EndpointStateSpace.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
+#include "crplan/base/ShapeStateSpace.hpp"
 
 #include <benchmark/benchmark.h>
 #include <ompl/base/ScopedState.h>

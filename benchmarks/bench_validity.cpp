@@ -1,11 +1,11 @@
-// Validity checks per second through the OMPL checker (Jones limits, SPEC §4, plus the body's
-// collision, SPEC §2/§5) on random limit-valid states of OctArm VI, and the clearance query:
-// in the thesis pipe scene (SPEC §7) and in the building map geb079 placed as the bundled
+// Validity checks per second through the OMPL checker (Jones limits, docs/jones-limits.md, plus the body's
+// collision, docs/kinematics.md §3, docs/potentials.md §4) on random limit-valid states of OctArm VI, and the clearance query:
+// in the thesis pipe scene (docs/experiment.md) and in the building map geb079 placed as the bundled
 // octarm6_geb079 scene places it (base in a corridor before a doorway). Both the analytic path
 // (the default) and FCL for everything.
-#include "crplan/ArmValidityChecker.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
+#include "crplan/base/ArmValidityChecker.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
 
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>

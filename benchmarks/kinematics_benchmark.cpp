@@ -1,9 +1,9 @@
-// Forward and inverse kinematics (SPEC §2-3) per call and per section, for the OctArm VI's
+// Forward and inverse kinematics (docs/kinematics.md §2-5) per call and per section, for the OctArm VI's
 // sections repeated to 1, 3 and 6. Targets: FK <= 100 ns/section, IK <= 150 ns/section.
-#include "crplan/Kinematics.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
-#include "crplan/ShapeSampling.hpp"
+#include "crplan/core/Kinematics.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
+#include "crplan/base/ShapeSampling.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-# The thesis' pipe scene (SPEC §7) with every registered planner: the potential planners and OMPL's.
+# The thesis' pipe scene (docs/experiment.md) with every registered planner: the potential planners and OMPL's.
 # Expected wall time: at most 280 s ≈ 5 min (planners × runs × time_limit; the
 # non-optimising planners usually stop well before their limit). Run with
 #   crplan benchmark benchmarks/ompl_pipe_all.yaml --out out/bench [--shard K/N]

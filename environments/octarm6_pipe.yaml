@@ -1,4 +1,4 @@
-# The thesis experiment (SPEC §7): OctArm VI reaching past a 6-inch PVC pipe that lies across its
+# The thesis experiment (docs/experiment.md): OctArm VI reaching past a 6-inch PVC pipe that lies across its
 # free path to the goal. The pipe runs along x through (0, -30, 80), radius 8.5 cm, without end.
 # The waypoint guides the tip between the pipe and the base. Units: cm.
 robot: robots/octarm6.yaml

@@ -1,4 +1,4 @@
-# The thesis experiment (SPEC §7) with the pipe given as an occupancy map instead of a cylinder.
+# The thesis experiment (docs/experiment.md) with the pipe given as an occupancy map instead of a cylinder.
 # maps/octarm6_pipe.bt was made from octarm6_pipe.yaml by
 #   crplan voxelize environments/octarm6_pipe.yaml --resolution 0.5 -o environments/maps/octarm6_pipe.bt
 # 0.5 cm voxels, in cm (so scale 1), occupied iff the voxel centre is within half a voxel diagonal of

@@ -1,4 +1,4 @@
-# The thesis experiment (SPEC §7) in its planar form: as octarm6_pipe.yaml, every section bending
+# The thesis experiment (docs/experiment.md) in its planar form: as octarm6_pipe.yaml, every section bending
 # in the base YZ plane only (the pipe lies along x, so the problem is planar). Units: cm.
 robot: robots/octarm6.yaml
 motion: planar_yz

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: installs dependencies, builds, and plans the bundled default scene (the thesis'
-# OctArm VI and pipe, SPEC §7) with the greedy potential-field planner and with RRTConnect.
+# OctArm VI and pipe, docs/experiment.md) with the greedy potential-field planner and with RRTConnect.
 # Paths, summaries and pictures go to out/; the pictures are also copied to docs/ (shown in the README).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -11,7 +11,7 @@ scene="$root/environments/octarm6_pipe.yaml"
 out="$root/out"
 mkdir -p "$out"
 
-echo "== OctArm VI start configuration (SPEC §7): kinematics, Jones limits, clearance in the pipe scene"
+echo "== OctArm VI start configuration (docs/experiment.md): kinematics, Jones limits, clearance in the pipe scene"
 "$crplan" check "$scene" --xyz "0 0 30; 0 0 66; 0 0 107"
 echo
 for planner in greedy_potential RRTConnect; do

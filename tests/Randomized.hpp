@@ -1,8 +1,8 @@
 #pragma once
 // Support for randomized tests: trial counts (scaled down under the sanitizers, where everything
 // runs ~10x slower) and random robots.
-#include "crplan/JonesLimits.hpp"
-#include "crplan/Robot.hpp"
+#include "crplan/core/JonesLimits.hpp"
+#include "crplan/core/Robot.hpp"
 
 #include <ompl/util/RandomNumbers.h>
 
@@ -26,11 +26,11 @@ namespace crplan::test
     inline SectionParams randomSectionParams(ompl::RNG &rng)
     {
         SectionParams p;
-        p.l_min = rng.uniformReal(5.0, 60.0);
-        p.l_max = p.l_min * rng.uniformReal(1.05, 2.0);
+        p.lMin = rng.uniformReal(5.0, 60.0);
+        p.lMax = p.lMin * rng.uniformReal(1.05, 2.0);
         const double thetaCap = rng.uniformReal(0.3, 5.5);
-        p.d = 2.0 * p.l_max * (p.l_max - p.l_min) / ((2.0 * p.l_min + p.l_max) * thetaCap);
-        p.dead_length = rng.uniform01() < 0.2 ? 0.0 : rng.uniformReal(0.5, 10.0);
+        p.d = 2.0 * p.lMax * (p.lMax - p.lMin) / ((2.0 * p.lMin + p.lMax) * thetaCap);
+        p.deadLength = rng.uniform01() < 0.2 ? 0.0 : rng.uniformReal(0.5, 10.0);
         p.radius = rng.uniformReal(0.5, 5.0);
         return p;
     }

@@ -2,8 +2,8 @@
 // Helpers for tests of scene inputs: STL writers, a cube mesh, checks of InputError messages.
 #include "Randomized.hpp"
 
-#include "crplan/Error.hpp"
-#include "crplan/Scene.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/scene/Scene.hpp"
 
 #include <gtest/gtest.h>
 

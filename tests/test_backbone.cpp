@@ -1,12 +1,13 @@
-// Points along the arm's backbone (SPEC §2 "Sampling the body"): counts, ownership, and agreement
+// Points along the arm's backbone (docs/kinematics.md §2-3 "Sampling the body"): counts, ownership, and agreement
 // with forward kinematics and the section frames.
 #include "Randomized.hpp"
 
-#include "crplan/BackboneSampler.hpp"
-#include "crplan/JonesLimits.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
-#include "crplan/ShapeSampling.hpp"
+#include "crplan/core/BackboneSampler.hpp"
+#include "crplan/core/detail/SampleBatch.hpp"
+#include "crplan/core/JonesLimits.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
+#include "crplan/base/ShapeSampling.hpp"
 
 #include <gtest/gtest.h>
 
@@ -68,7 +69,7 @@ namespace crplan
             EXPECT_EQ(b.points[0], robot.base().translation());
             for (std::size_t i = 0; i < robot.size(); ++i)
             {
-                const double dead = robot.section(i).dead_length;
+                const double dead = robot.section(i).deadLength;
                 EXPECT_LE((b.points[pointIndex(sampler, i, m)] - fk[i]).norm(), 1e-12);
                 EXPECT_LE((b.points[pointIndex(sampler, i, m + 2)] - frames[i].deadEnd.p).norm(), 1e-12);
                 if (i + 1 < robot.size())
@@ -135,17 +136,17 @@ namespace crplan
                 std::vector<SectionBend> bends(lanes);
                 for (std::size_t l = 0; l < lanes; ++l)
                 {
-                    shapes[l] = sampleSection(limits, rng, Motion::Spatial);
+                    shapes[l] = sampleSection(limits, rng, MotionMode::Spatial);
                     if (l % 7 == 3)
                         shapes[l].kappa = 0.0;
                     bends[l] = sectionBend(shapes[l]);
                 }
-                sampler.sampleSections(shapes.data(), bends.data(), lanes, params.dead_length, base, batch);
+                sampler.sampleSections(shapes.data(), bends.data(), lanes, params.deadLength, base, batch);
                 ASSERT_EQ(batch.lanes(), lanes);
                 Points alone(sampler.pointsPerSection());
                 for (std::size_t l = 0; l < lanes; ++l)
                 {
-                    sampler.sampleSectionAt(shapes[l], bends[l], params.dead_length, base, alone.data());
+                    sampler.sampleSectionAt(shapes[l], bends[l], params.deadLength, base, alone.data());
                     EXPECT_EQ(batch.point(0, l), base.p);
                     for (unsigned j = 0; j < sampler.pointsPerSection(); ++j)
                         ASSERT_EQ(batch.point(j + 1, l), alone[j]) << "m " << m << ", lane " << l << " of " << lanes
@@ -157,7 +158,7 @@ namespace crplan
 
     TEST(BackboneSampler, StraightOctArmLiesOnTheZAxis)
     {
-        // Start configuration of SPEC §7: sections 30, 30, 35 with dead lengths 6, 6, 4.
+        // Start configuration of docs/experiment.md: sections 30, 30, 35 with dead lengths 6, 6, 4.
         const Robot robot = octArm();
         const BackboneSampler sampler(4);
         const Backbone b = sampler.sample(robot, {{30, 0, 0}, {30, 0, 0}, {35, 0, 0}});

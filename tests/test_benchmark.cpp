@@ -4,9 +4,10 @@
 #include "SceneFiles.hpp"
 #include "TempDir.hpp"
 
-#include "crplan/BenchmarkRun.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/PlannerRegistry.hpp"
+#include "PlannerOutcomes.hpp"
+#include "crplan/experiment/BenchmarkRun.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/planners/PlannerRegistry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -312,7 +313,7 @@ TEST(BenchmarkConfig, BundledConfigsLoadAndThePipeOneHasEveryPlanner)
 
 TEST_F(BenchmarkLog, OutcomesCountTheSolvedRunsAndTheirMeasures)
 {
-    const auto outcomes = plannerOutcomes(result_->experiment);
+    const auto outcomes = cli::plannerOutcomes(result_->experiment);
     ASSERT_EQ(outcomes.size(), 2u);
     EXPECT_EQ(outcomes[0].planner, "RRTConnect");
     EXPECT_EQ(outcomes[1].planner, "greedy");

@@ -1,5 +1,5 @@
-// The bending-vector chart (κ cos φ, κ sin φ) of SPEC §8 and the φ convention around it.
-#include "crplan/BendingVector.hpp"
+// The bending-vector chart (κ cos φ, κ sin φ) of docs/path-measures.md and the φ convention around it.
+#include "crplan/core/BendingVector.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,10 +22,10 @@ namespace crplan
         TEST(BendingVector, KnownValuesAndRoundTrip)
         {
             const SectionShape shape{30.0, 0.05, 2.0};
-            const Eigen::Vector2d b = bendingVector(shape, Motion::Spatial);
+            const Eigen::Vector2d b = bendingVector(shape, MotionMode::Spatial);
             EXPECT_NEAR(b.x(), 0.05 * std::cos(2.0), 1e-17);
             EXPECT_NEAR(b.y(), 0.05 * std::sin(2.0), 1e-17);
-            const SectionShape back = fromBendingVector(shape.s, b, Motion::Spatial, 0.0);
+            const SectionShape back = fromBendingVector(shape.s, b, MotionMode::Spatial, 0.0);
             EXPECT_EQ(back.s, shape.s);
             EXPECT_NEAR(back.kappa, shape.kappa, 1e-17);
             EXPECT_NEAR(back.phi, shape.phi, 1e-15);
@@ -34,31 +34,31 @@ namespace crplan
         TEST(BendingVector, NegativeXAxisGivesMinusPi)
         {
             // atan2 returns +π here; the canonical range is [−π, π).
-            EXPECT_EQ(fromBendingVector(1.0, {-0.1, 0.0}, Motion::Spatial, 0.0).phi, -M_PI);
+            EXPECT_EQ(fromBendingVector(1.0, {-0.1, 0.0}, MotionMode::Spatial, 0.0).phi, -M_PI);
         }
 
         TEST(BendingVector, StraightKeepsTheGivenAngle)
         {
-            const SectionShape straight = fromBendingVector(40.0, Eigen::Vector2d::Zero(), Motion::Spatial, 1.25);
+            const SectionShape straight = fromBendingVector(40.0, Eigen::Vector2d::Zero(), MotionMode::Spatial, 1.25);
             EXPECT_EQ(straight.kappa, 0.0);
             EXPECT_EQ(straight.phi, 1.25);
-            EXPECT_EQ(fromBendingVector(40.0, Eigen::Vector2d::Zero(), Motion::Spatial, 4.0).phi, wrapAngle(4.0));
+            EXPECT_EQ(fromBendingVector(40.0, Eigen::Vector2d::Zero(), MotionMode::Spatial, 4.0).phi, wrapAngle(4.0));
         }
 
         TEST(BendingVector, PlanarIsTheSignedCurvature)
         {
-            EXPECT_EQ(bendingVector({30.0, 0.07, M_PI / 2.0}, Motion::PlanarYZ), Eigen::Vector2d(0.0, 0.07));
-            EXPECT_EQ(bendingVector({30.0, 0.07, -M_PI / 2.0}, Motion::PlanarYZ), Eigen::Vector2d(0.0, -0.07));
+            EXPECT_EQ(bendingVector({30.0, 0.07, M_PI / 2.0}, MotionMode::PlanarYZ), Eigen::Vector2d(0.0, 0.07));
+            EXPECT_EQ(bendingVector({30.0, 0.07, -M_PI / 2.0}, MotionMode::PlanarYZ), Eigen::Vector2d(0.0, -0.07));
             // Off-plane shapes project orthogonally onto the plane.
-            EXPECT_NEAR(bendingVector({30.0, 0.07, M_PI / 6.0}, Motion::PlanarYZ).y(), 0.035, 1e-17);
+            EXPECT_NEAR(bendingVector({30.0, 0.07, M_PI / 6.0}, MotionMode::PlanarYZ).y(), 0.035, 1e-17);
 
-            const SectionShape down = fromBendingVector(30.0, {0.0, -0.02}, Motion::PlanarYZ, M_PI / 2.0);
+            const SectionShape down = fromBendingVector(30.0, {0.0, -0.02}, MotionMode::PlanarYZ, M_PI / 2.0);
             EXPECT_EQ(down.kappa, 0.02);
             EXPECT_EQ(down.phi, -M_PI / 2.0);
-            EXPECT_EQ(fromBendingVector(30.0, {0.0, 0.02}, Motion::PlanarYZ, -M_PI / 2.0).phi, M_PI / 2.0);
+            EXPECT_EQ(fromBendingVector(30.0, {0.0, 0.02}, MotionMode::PlanarYZ, -M_PI / 2.0).phi, M_PI / 2.0);
             // Straight: keeps the side of the given angle.
-            EXPECT_EQ(fromBendingVector(30.0, {0.0, 0.0}, Motion::PlanarYZ, -M_PI / 2.0).phi, -M_PI / 2.0);
-            EXPECT_EQ(fromBendingVector(30.0, {0.0, 0.0}, Motion::PlanarYZ, 0.0).phi, M_PI / 2.0);
+            EXPECT_EQ(fromBendingVector(30.0, {0.0, 0.0}, MotionMode::PlanarYZ, -M_PI / 2.0).phi, -M_PI / 2.0);
+            EXPECT_EQ(fromBendingVector(30.0, {0.0, 0.0}, MotionMode::PlanarYZ, 0.0).phi, M_PI / 2.0);
         }
     } // namespace
 } // namespace crplan

@@ -1,12 +1,13 @@
-// The best-first potential planner (SPEC §6 "next step"): it leaves the greedy walk's local minimum
-// on the pipe scenes without the waypoint (SPEC §7), reports exactly what it reached, honours its
+// The best-first potential planner (docs/planners.md "next step"): it leaves the greedy walk's local minimum
+// on the pipe scenes without the waypoint (docs/experiment.md), reports exactly what it reached, honours its
 // termination condition and expansion cap, and is deterministic. Also the LatticeKey it uses.
-#include "crplan/LatticeKey.hpp"
-#include "crplan/PlanRunner.hpp"
-#include "crplan/PlannerRegistry.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/SceneLoader.hpp"
-#include "crplan/Potentials.hpp"
+#include "crplan/potential/detail/LatticeKey.hpp"
+#include "crplan/core/ConfigurationDistances.hpp"
+#include "crplan/experiment/PlanRunner.hpp"
+#include "crplan/planners/PlannerRegistry.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
+#include "crplan/potential/Potentials.hpp"
 #include "crplan/planners/BestFirstPotential.hpp"
 
 #include "SceneFiles.hpp"

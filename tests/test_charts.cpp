@@ -3,9 +3,9 @@
 #include "PngImage.hpp"
 #include "TempDir.hpp"
 
-#include "crplan/Charts.hpp"
-#include "crplan/Error.hpp"
-#include "crplan/WeightOctantLayout.hpp"
+#include "crplan/render/Charts.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/render/detail/WeightOctantLayout.hpp"
 
 #include <gtest/gtest.h>
 

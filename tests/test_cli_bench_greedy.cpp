@@ -1,7 +1,7 @@
 // `crplan bench --kind greedy-step`, run as a subprocess: its JSON and its clean failures.
 #include "CliRunner.hpp"
 
-#include "crplan/Paths.hpp"
+#include "crplan/scene/DataDirectories.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

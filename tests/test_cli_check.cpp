@@ -1,10 +1,10 @@
 // `crplan check` and `crplan bench --kind validity`, run as a subprocess on the bundled scenes:
-// the thesis' known clearance (SPEC §7), limit and collision verdicts, and clean failures.
+// the thesis' known clearance (docs/experiment.md), limit and collision verdicts, and clean failures.
 #include "CliRunner.hpp"
 
-#include "crplan/JonesLimits.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
+#include "crplan/core/JonesLimits.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -30,7 +30,7 @@ namespace crplan
 
     TEST(CliCheck, ThesisStartClearsThePipeBy17)
     {
-        // Straight start, pipe axis 30 from the backbone in YZ: 30 − 8.5 − 4.5 (SPEC §7).
+        // Straight start, pipe axis 30 from the backbone in YZ: 30 − 8.5 − 4.5 (docs/experiment.md).
         for (const std::vector<std::string> &configuration :
              {std::vector<std::string>{"--xyz", "0 0 30; 0 0 66; 0 0 107"}, {"--skp", "30 0 0; 30 0 0; 35 0 0"}})
         {

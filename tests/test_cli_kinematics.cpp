@@ -2,9 +2,9 @@
 // values, and on bad input a non-zero exit, a message on stderr and nothing on stdout.
 #include "CliRunner.hpp"
 
-#include "crplan/JonesLimits.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
+#include "crplan/core/JonesLimits.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -18,7 +18,7 @@ namespace crplan
         using nlohmann::json;
 
         const std::string robotFile = bundledFile("robots/octarm6.yaml");
-        const std::string startSkp = "30 0 0; 30 0 0; 35 0 0"; // SPEC §7 start configuration
+        const std::string startSkp = "30 0 0; 30 0 0; 35 0 0"; // docs/experiment.md start configuration
         const std::string startXyz = "0 0 30; 0 0 66; 0 0 107";
 
         /// Runs a subcommand that must succeed with --json, and parses its output.

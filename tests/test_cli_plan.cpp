@@ -3,7 +3,7 @@
 #include "CliRunner.hpp"
 #include "TempDir.hpp"
 
-#include "crplan/Paths.hpp"
+#include "crplan/scene/DataDirectories.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -62,7 +62,7 @@ TEST(CliPlan, SameSeedSamePath)
 
 TEST(CliPlan, ApproximateResultsExitThreeAndSaySo)
 {
-    // Greedy without the waypoint stops outside the pipe (SPEC §7).
+    // Greedy without the waypoint stops outside the pipe (docs/experiment.md).
     const auto r = runCrplan({"plan", crplan::bundledFile("octarm6_pipe_planar.yaml"), "--planner", "greedy_potential",
                               "--no-waypoints", "--json"});
     EXPECT_EQ(r.exitCode, 3) << r.describe();

@@ -1,16 +1,17 @@
 // CollisionWorld: known clearances for every obstacle type, the analytic path against FCL and
 // against distances computed independently here, voxelised primitives, threads, odd inputs.
-#include "crplan/CollisionWorld.hpp"
+#include "crplan/collision/CollisionWorld.hpp"
+#include "crplan/core/detail/SampleBatch.hpp"
 
-#include "crplan/AnalyticDistance.hpp"
-#include "crplan/CapsuleChain.hpp"
-#include "crplan/Error.hpp"
-#include "crplan/FclGeometry.hpp"
-#include "crplan/ObstacleGeometry.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/PrimitiveObstacle.hpp"
-#include "crplan/RobotLoader.hpp"
-#include "crplan/ShapeSampling.hpp"
+#include "crplan/collision/detail/AnalyticDistance.hpp"
+#include "crplan/collision/detail/CapsuleChain.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/collision/detail/FclGeometry.hpp"
+#include "crplan/scene/ObstacleGeometry.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/collision/detail/PrimitiveObstacle.hpp"
+#include "crplan/scene/RobotLoader.hpp"
+#include "crplan/base/ShapeSampling.hpp"
 
 #include "Randomized.hpp"
 
@@ -45,7 +46,7 @@ namespace crplan
             return scene;
         }
 
-        /// The thesis start (SPEC §7): straight, tip dead-length end at z = 111.
+        /// The thesis start (docs/experiment.md): straight, tip dead-length end at z = 111.
         const Shape straight{{30, 0, 0}, {30, 0, 0}, {35, 0, 0}};
 
         Obstacle cylinder(Eigen::Vector3d center, Eigen::Vector3d axis, double radius, double length = inf)
@@ -60,7 +61,7 @@ namespace crplan
             return o;
         }
 
-        /// The thesis pipe (SPEC §7): along x through (0, −30, 80), radius 8.5.
+        /// The thesis pipe (docs/experiment.md): along x through (0, −30, 80), radius 8.5.
         Obstacle pipe()
         {
             return cylinder({0, -30, 80}, Eigen::Vector3d::UnitX(), 8.5);
@@ -248,7 +249,7 @@ namespace crplan
                     worst = std::max(
                         worst, (chain.end(first + j - 1) - frames[i].base.apply(sectionPoint(shape[i], double(j) / m)))
                                    .norm());
-                const double dead = robot.section(i).dead_length;
+                const double dead = robot.section(i).deadLength;
                 const Eigen::Vector3d tangent = frames[i].arcEnd.R.col(2);
                 worst = std::max(worst, (chain.end(first + m) - (frames[i].arcEnd.p + 0.5 * dead * tangent)).norm());
                 worst = std::max(worst, (chain.end(first + m + 1) - frames[i].deadEnd.p).norm());
@@ -261,7 +262,7 @@ namespace crplan
 
     TEST(CollisionWorld, ThesisStartClearsThePipeBy17)
     {
-        // SPEC §7: the straight backbone passes z = 80 at y = 0, 30 from the axis; 30 − 8.5 − 4.5.
+        // docs/experiment.md: the straight backbone passes z = 80 at y = 0, 30 from the axis; 30 − 8.5 − 4.5.
         for (const BodyOptions &options : {BodyOptions{}, viaFcl})
         {
             const CollisionWorld world(sceneWith({pipe()}), options);
@@ -296,7 +297,7 @@ namespace crplan
 
     TEST(CollisionWorld, ClearanceMatchesIndependentDistancesOnRandomShapes)
     {
-        // Pipe along x (SPEC §7): in the YZ plane the axis is the point (−30, 80). Sphere: 3D point.
+        // Pipe along x (docs/experiment.md): in the YZ plane the axis is the point (−30, 80). Sphere: 3D point.
         const Obstacle ball = sphere({25, 10, 60}, 7);
         const Robot robot = octarm();
         const CollisionWorld world(sceneWith({pipe(), ball}));
@@ -431,10 +432,10 @@ namespace crplan
             std::vector<SectionBend> bends(lanes);
             for (std::size_t l = 0; l < lanes; ++l)
             {
-                shapes[l] = sampleSection(JonesLimits(robot.section(i)), rng, Motion::Spatial);
+                shapes[l] = sampleSection(JonesLimits(robot.section(i)), rng, MotionMode::Spatial);
                 bends[l] = sectionBend(shapes[l]);
             }
-            sampler.sampleSections(shapes.data(), bends.data(), lanes, robot.section(i).dead_length, base, batch);
+            sampler.sampleSections(shapes.data(), bends.data(), lanes, robot.section(i).deadLength, base, batch);
             // Each lane starts from its own earlier minima, some already small.
             std::vector<double> together(lanes * o);
             for (double &c : together)

@@ -1,6 +1,6 @@
-// The greedy potential-field walk (SPEC §6) against hand computations and the thesis' reference run.
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
+// The greedy potential-field walk (docs/planners.md) against hand computations and the thesis' reference run.
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
 #include "crplan/planners/GreedyWalk.hpp"
 
 #include <gtest/gtest.h>
@@ -147,13 +147,13 @@ TEST(GreedyWalk, LaterCandidateWinsTies)
 
 TEST(GreedyWalk, ThesisReferenceRunPlanarReachesTheGoalExactly)
 {
-    // SPEC §6 "Reference outcome": planar, δ = 1, OBS1, eq. 49, weights (cos π/16, 0, sin π/16),
+    // docs/planners.md "Reference outcome": planar, δ = 1, OBS1, eq. 49, weights (cos π/16, 0, sin π/16),
     // thesis-compatible obstacle term; both legs end by "no move" and the path reaches the goal.
     const Robot robot = loadRobot(bundledFile("robots/octarm6.yaml"));
     const Points start{{0, 0, 30}, {0, 0, 66}, {0, 0, 107}};
     const Points waypoint{{0, 12, 30}, {0, 15, 65}, {0, -25, 65}};
     const Points goal{{0, -3, 35}, {0, -29, 58}, {0, -65, 81}};
-    Scene scene{"thesis", robot, Motion::PlanarYZ, {thesisPipe()}, {}, {}, {}, 15.0};
+    Scene scene{"thesis", robot, MotionMode::PlanarYZ, {thesisPipe()}, {}, {}, {}, 15.0};
     const auto obstacle = makeThesisPotential(scene, ObstacleVariant::Obs1);
     PotentialSettings settings;
     settings.weights = {std::cos(M_PI / 16), 0.0, std::sin(M_PI / 16)};

@@ -1,11 +1,11 @@
-// Actuator lengths and the Jones actuator-length limits (SPEC §4, eq. 51-53, 55), and the shape
+// Actuator lengths and the Jones actuator-length limits (docs/jones-limits.md, eq. 51-53, 55), and the shape
 // sampler that draws within them.
 #include "Randomized.hpp"
 
-#include "crplan/JonesLimits.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
-#include "crplan/ShapeSampling.hpp"
+#include "crplan/core/JonesLimits.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
+#include "crplan/base/ShapeSampling.hpp"
 
 #include <gtest/gtest.h>
 
@@ -34,7 +34,7 @@ namespace crplan
             return q.s * (1.0 - q.kappa * d * std::cos(actuatorAngle - q.phi));
         }
 
-        /// SPEC §4's piecewise κ_max, from the actuator geometry above.
+        /// docs/jones-limits.md's piecewise κ_max, from the actuator geometry above.
         double specKappaMax(const SectionParams &p, double s, double phi)
         {
             double fMax = -2.0, fMin = 2.0;
@@ -44,8 +44,8 @@ namespace crplan
                 fMax = std::max(fMax, f);
                 fMin = std::min(fMin, f);
             }
-            const double switchLength = (fMax * p.l_min - fMin * p.l_max) / (fMax - fMin);
-            return s >= switchLength ? (p.l_max - s) / (s * p.d * fMax) : (p.l_min - s) / (s * p.d * fMin);
+            const double switchLength = (fMax * p.lMin - fMin * p.lMax) / (fMax - fMin);
+            return s >= switchLength ? (p.lMax - s) / (s * p.d * fMax) : (p.lMin - s) / (s * p.d * fMin);
         }
 
         /// The OctArm VI sections and as many random ones.
@@ -106,7 +106,7 @@ namespace crplan
             const JonesLimits limits(p);
             for (int n = 0; n < 1000; ++n)
             {
-                const SectionShape q{rng.uniformReal(p.l_min, p.l_max), rng.uniformReal(0, 0.3),
+                const SectionShape q{rng.uniformReal(p.lMin, p.lMax), rng.uniformReal(0, 0.3),
                                      rng.uniformReal(-M_PI, M_PI)};
                 const auto l = limits.actuatorLengths(q);
                 for (int j = 0; j < 3; ++j)
@@ -125,19 +125,19 @@ namespace crplan
             const JonesLimits limits(p);
             for (int n = 0; n < 10000; ++n)
             {
-                const double s = rng.uniformReal(p.l_min, p.l_max), phi = rng.uniformReal(-4.0, 4.0);
+                const double s = rng.uniformReal(p.lMin, p.lMax), phi = rng.uniformReal(-4.0, 4.0);
                 const double expected = specKappaMax(p, s, phi);
                 EXPECT_NEAR(limits.kappaMax(s, phi), expected, 1e-12 * std::max(expected, 1e-3)) << s << " " << phi;
             }
-            EXPECT_EQ(limits.kappaMax(p.l_min, 0.3), 0.0);
-            EXPECT_EQ(limits.kappaMax(p.l_min * 0.99, 0.3), 0.0);
-            EXPECT_EQ(limits.kappaMax(p.l_max * 1.01, 0.3), 0.0);
+            EXPECT_EQ(limits.kappaMax(p.lMin, 0.3), 0.0);
+            EXPECT_EQ(limits.kappaMax(p.lMin * 0.99, 0.3), 0.0);
+            EXPECT_EQ(limits.kappaMax(p.lMax * 1.01, 0.3), 0.0);
         }
     }
 
     TEST(JonesLimits, KappaMaxBoundIffActuatorsWithinTheirRange)
     {
-        // κ <= κ_max(s, φ) ⟺ all three actuator lengths in [l_min, l_max] (SPEC §4), and
+        // κ <= κ_max(s, φ) ⟺ all three actuator lengths in [l_min, l_max] (docs/jones-limits.md), and
         // kappaBound() bounds κ_max everywhere.
         const std::vector<SectionParams> sections = sectionsUnderTest();
         ompl::RNG rng(24);
@@ -147,12 +147,12 @@ namespace crplan
         {
             const SectionParams &p = sections[n % sections.size()];
             const JonesLimits limits(p);
-            const SectionShape q{rng.uniformReal(p.l_min, p.l_max), rng.uniformReal(0.0, 1.5 * limits.kappaBound()),
+            const SectionShape q{rng.uniformReal(p.lMin, p.lMax), rng.uniformReal(0.0, 1.5 * limits.kappaBound()),
                                  rng.uniformReal(-M_PI, M_PI)};
             const double kappaMax = limits.kappaMax(q.s, q.phi);
             const auto l = limits.actuatorLengths(q);
             const bool actuatorsInRange =
-                std::all_of(l.begin(), l.end(), [&](double x) { return x >= p.l_min && x <= p.l_max; });
+                std::all_of(l.begin(), l.end(), [&](double x) { return x >= p.lMin && x <= p.lMax; });
             const bool belowKappaMax = q.kappa <= kappaMax;
             ASSERT_EQ(belowKappaMax, actuatorsInRange) << q.s << " " << q.kappa << " " << q.phi;
             EXPECT_EQ(limits.contains(q), belowKappaMax);
@@ -170,10 +170,10 @@ namespace crplan
         for (const SectionParams &p : sectionsUnderTest())
         {
             const JonesLimits limits(p);
-            // For each φ, κ_max(·, φ) rises then falls in s (the two branches of SPEC §4), so
+            // For each φ, κ_max(·, φ) rises then falls in s (the two branches of docs/jones-limits.md), so
             // both searches below are over unimodal functions; φ has period 2π/3.
             const auto bestOverS = [&](double phi)
-            { return maximize([&](double s) { return limits.kappaMax(s, phi); }, p.l_min, p.l_max); };
+            { return maximize([&](double s) { return limits.kappaMax(s, phi); }, p.lMin, p.lMax); };
             const int steps = 1000;
             const double step = (2 * M_PI / 3) / steps;
             double bestPhi = 0.0, best = 0.0;
@@ -191,12 +191,12 @@ namespace crplan
             EXPECT_LE(best, limits.kappaBound() * (1 + 1e-12));
 
             // Where it is attained one actuator is at l_max and the other two at l_min.
-            const double s = (2 * p.l_min + p.l_max) / 3;
+            const double s = (2 * p.lMin + p.lMax) / 3;
             auto l = limits.actuatorLengths({s, limits.kappaBound(), -M_PI / 2});
             std::sort(l.begin(), l.end());
-            EXPECT_NEAR(l[0], p.l_min, 1e-9);
-            EXPECT_NEAR(l[1], p.l_min, 1e-9);
-            EXPECT_NEAR(l[2], p.l_max, 1e-9);
+            EXPECT_NEAR(l[0], p.lMin, 1e-9);
+            EXPECT_NEAR(l[1], p.lMin, 1e-9);
+            EXPECT_NEAR(l[2], p.lMax, 1e-9);
         }
     }
 
@@ -234,7 +234,7 @@ namespace crplan
         // The report carries the numbers behind its verdict.
         const SectionLimitReport bent = limits.report({35.0, 0.09, 0.3});
         EXPECT_DOUBLE_EQ(bent.kappa_max, limits.kappaMax(35.0, 0.3));
-        EXPECT_GT(*std::max_element(bent.actuator_lengths.begin(), bent.actuator_lengths.end()), p.l_max);
+        EXPECT_GT(*std::max_element(bent.actuator_lengths.begin(), bent.actuator_lengths.end()), p.lMax);
     }
 
     TEST(JonesLimits, RobotReportsEverySection)
@@ -255,7 +255,7 @@ namespace crplan
     TEST(ShapeSampling, EveryDrawIsWithinLimits)
     {
         const Robot robot = octArm();
-        for (const Motion motion : {Motion::Spatial, Motion::PlanarYZ})
+        for (const MotionMode motion : {MotionMode::Spatial, MotionMode::PlanarYZ})
         {
             ompl::RNG rng(25);
             std::size_t valid = 0;
@@ -272,7 +272,7 @@ namespace crplan
                     highestS[i] = std::max(highestS[i], shape[i].s);
                     if (kappaMax > 0)
                         highestKappaFraction[i] = std::max(highestKappaFraction[i], shape[i].kappa / kappaMax);
-                    if (motion == Motion::PlanarYZ)
+                    if (motion == MotionMode::PlanarYZ)
                         EXPECT_EQ(std::abs(shape[i].phi), M_PI / 2);
                 }
             }
@@ -281,8 +281,8 @@ namespace crplan
             for (std::size_t i = 0; i < 3; ++i)
             {
                 const SectionParams &p = robot.section(i);
-                EXPECT_LT(lowestS[i], p.l_min + 0.01 * (p.l_max - p.l_min));
-                EXPECT_GT(highestS[i], p.l_max - 0.01 * (p.l_max - p.l_min));
+                EXPECT_LT(lowestS[i], p.lMin + 0.01 * (p.lMax - p.lMin));
+                EXPECT_GT(highestS[i], p.lMax - 0.01 * (p.lMax - p.lMin));
                 EXPECT_GT(highestKappaFraction[i], 0.99);
             }
         }

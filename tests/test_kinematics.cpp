@@ -1,12 +1,12 @@
-// Forward and inverse kinematics (SPEC §2-3, eq. 33-47): known values, round trips, singular cases
+// Forward and inverse kinematics (docs/kinematics.md §2-5, eq. 33-47): known values, round trips, singular cases
 // and agreement with an independent chain of eq. 37 transforms.
 #include "Randomized.hpp"
 
-#include "crplan/JonesLimits.hpp"
-#include "crplan/Kinematics.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
-#include "crplan/ShapeSampling.hpp"
+#include "crplan/core/JonesLimits.hpp"
+#include "crplan/core/Kinematics.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
+#include "crplan/base/ShapeSampling.hpp"
 
 #include <gtest/gtest.h>
 
@@ -64,7 +64,7 @@ namespace crplan
                 const Eigen::Vector3d local = textbookEndpoint(shape[i]);
                 out.push_back(T * local);
                 T = T * Eigen::Translation3d(local) * bendingRotation(shape[i]) *
-                    Eigen::Translation3d(0.0, 0.0, robot.section(i).dead_length);
+                    Eigen::Translation3d(0.0, 0.0, robot.section(i).deadLength);
             }
             return out;
         }
@@ -152,7 +152,7 @@ namespace crplan
 
     TEST(Kinematics, StartConfigurationOfSpec7)
     {
-        // SPEC §7: straight sections of 30, 30, 35 cm with 6, 6, 4 cm dead lengths.
+        // docs/experiment.md: straight sections of 30, 30, 35 cm with 6, 6, 4 cm dead lengths.
         const Robot robot = octArm();
         const Points start{{0, 0, 30}, {0, 0, 66}, {0, 0, 107}};
         const Points fk = forwardKinematics(robot, {{30, 0, 0}, {30, 0, 0}, {35, 0, 0}});
@@ -254,7 +254,7 @@ namespace crplan
                 EXPECT_LE((frames[i].arcEnd.p - fk[i]).norm(), 1e-12);
                 // The dead length is straight along the end tangent: same orientation at its end.
                 EXPECT_TRUE(frames[i].deadEnd.R == frames[i].arcEnd.R);
-                const Eigen::Vector3d dead = robot.section(i).dead_length * frames[i].arcEnd.R.col(2);
+                const Eigen::Vector3d dead = robot.section(i).deadLength * frames[i].arcEnd.R.col(2);
                 EXPECT_LE((frames[i].deadEnd.p - frames[i].arcEnd.p - dead).norm(), 1e-12);
                 EXPECT_LE((frames[i].arcEnd.R.transpose() * frames[i].arcEnd.R - Eigen::Matrix3d::Identity()).norm(),
                           1e-13);
@@ -268,7 +268,7 @@ namespace crplan
         ompl::RNG rng(1);
         RoundTripErrors errors;
         for (std::size_t n = 0; n < test::trials(100000); ++n)
-            errors.add(robot, sampleShape(robot, rng, n % 4 == 0 ? Motion::PlanarYZ : Motion::Spatial));
+            errors.add(robot, sampleShape(robot, rng, n % 4 == 0 ? MotionMode::PlanarYZ : MotionMode::Spatial));
         expectAccurate(errors);
     }
 

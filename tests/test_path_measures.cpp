@@ -1,5 +1,6 @@
-// Path measures η1…η6 (SPEC §8, eq. 63-68) on hand-made paths whose values are worked out by hand.
-#include "crplan/PathMeasures.hpp"
+// Path measures η1…η6 (docs/path-measures.md, eq. 63-68) on hand-made paths whose values are worked out by hand.
+#include "crplan/experiment/PathMeasures.hpp"
+#include "crplan/core/ConfigurationDistances.hpp"
 
 #include "SceneFiles.hpp"
 
@@ -11,7 +12,7 @@ using namespace crplan;
 
 namespace
 {
-    /// OctArm VI (SPEC §1).
+    /// OctArm VI (docs/kinematics.md §1).
     Robot octArm()
     {
         return Robot("OctArm VI", {{28.0, 42.0, 3.0, 6.0, 4.5}, {26.5, 44.0, 3.0, 6.0, 4.5}, {32.5, 53.5, 1.7321, 4.0, 4.5}});
@@ -38,7 +39,7 @@ namespace
         }
     };
 
-    /// κ_max of the base section at s = 35, φ = 0, by hand (SPEC §4): f = (0, √3/2, −√3/2), the
+    /// κ_max of the base section at s = 35, φ = 0, by hand (docs/jones-limits.md): f = (0, √3/2, −√3/2), the
     /// switch length (f_max·l_min − f_min·l_max)/(f_max − f_min) = 35, so κ_max = (l_max − s)/(s·d·f_max).
     const double baseKappaMaxAt35 = (42.0 - 35.0) / (35.0 * 3.0 * std::sqrt(3.0) / 2.0);
 } // namespace
@@ -104,7 +105,7 @@ TEST(PathMeasures, BendingToHalfTheLimitCurvature)
 
 TEST(PathMeasures, SectionsAtALengthLimitAddNoCurvatureRatio)
 {
-    // s = l_max: κ_max = 0, the ratio is undefined and left out (SPEC §8 "where κ_max > 0").
+    // s = l_max: κ_max = 0, the ratio is undefined and left out (docs/path-measures.md "where κ_max > 0").
     const Robot robot = baseSectionOnly();
     class Zero final : public ObstaclePotential
     {

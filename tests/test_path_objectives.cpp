@@ -3,13 +3,13 @@
 #include "CliRunner.hpp"
 #include "SceneFiles.hpp"
 
-#include "crplan/JonesLimits.hpp"
-#include "crplan/PathMeasures.hpp"
-#include "crplan/PathObjectives.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/PlannerRegistry.hpp"
-#include "crplan/PlanningContext.hpp"
-#include "crplan/SceneLoader.hpp"
+#include "crplan/core/JonesLimits.hpp"
+#include "crplan/experiment/PathMeasures.hpp"
+#include "crplan/base/PathObjectives.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/planners/PlannerRegistry.hpp"
+#include "crplan/base/PlanningContext.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>

@@ -1,9 +1,9 @@
 // Planners on scenes: potential planners' documented behaviour, OMPL planners' success rate,
 // re-validation of every reported path, determinism.
-#include "crplan/PlanRunner.hpp"
-#include "crplan/PlannerRegistry.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/SceneLoader.hpp"
+#include "crplan/experiment/PlanRunner.hpp"
+#include "crplan/planners/PlannerRegistry.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,7 +73,7 @@ TEST(Planning, GreedyWithWaypointReachesTheGoalPlanar)
 
 TEST(Planning, GreedyWithoutWaypointIsStuckOutsideThePipe)
 {
-    // The thesis (SPEC §7): without the waypoint the greedy walk goes round the outside of the
+    // The thesis (docs/experiment.md): without the waypoint the greedy walk goes round the outside of the
     // pipe and stops in a local minimum; it must say so (approximate), never claim success.
     const auto context = contextFor("octarm6_pipe_planar.yaml");
     const PlanResult r = planScene(context, greedyRequest(false));

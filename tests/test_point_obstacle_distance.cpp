@@ -1,5 +1,5 @@
 // Point–obstacle signed distances (ObstacleGeometry) against closed forms and brute force.
-#include "crplan/PointObstacleDistance.hpp"
+#include "crplan/collision/PointObstacleDistance.hpp"
 
 #include "SceneFiles.hpp"
 

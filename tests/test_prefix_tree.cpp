@@ -1,10 +1,10 @@
 // The prefix-tree neighbourhood evaluation against the straightforward per-candidate one: same
 // candidates, validity, raw terms and choice, and the same greedy walks to the bit.
-#include "crplan/CollisionWorld.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/SceneLoader.hpp"
+#include "crplan/collision/CollisionWorld.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 #include "crplan/planners/GreedyWalk.hpp"
-#include "crplan/planners/PrefixTreeEvaluator.hpp"
+#include "crplan/planners/detail/PrefixTreeEvaluator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -177,7 +177,7 @@ TEST(PrefixTree, GreedyWalksAreIdenticalToTheBit)
         {
             const Scene scene = loadScene(bundledFile(file));
             const FieldSetup s(file, v, scene.waypoints.front().xyz);
-            const bool planar = scene.motion == Motion::PlanarYZ;
+            const bool planar = scene.motionMode == MotionMode::PlanarYZ;
             const EndpointLattice lattice(3, 1.0, planar ? Neighbourhood::PlanarYZ : Neighbourhood::Full);
             Candidate start{scene.start.xyz, scene.start.shape, true};
             GreedyOptions options;

@@ -5,10 +5,10 @@
 #include "PngImage.hpp"
 #include "TempDir.hpp"
 
-#include "crplan/Error.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/SceneLoader.hpp"
-#include "crplan/SceneRenderer.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
+#include "crplan/render/SceneRenderer.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

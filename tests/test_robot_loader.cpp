@@ -1,10 +1,10 @@
-// Reading robots from YAML (SPEC §1): the bundled OctArm VI, and an InputError naming the file
+// Reading robots from YAML (docs/kinematics.md §1): the bundled OctArm VI, and an InputError naming the file
 // and the field for every kind of bad input.
 #include "TempDir.hpp"
 
-#include "crplan/Error.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -116,15 +116,15 @@ namespace crplan
         const Robot robot = loadRobot(bundledFile("robots/octarm6.yaml"));
         EXPECT_EQ(robot.name(), "OctArm VI");
         ASSERT_EQ(robot.size(), 3u);
-        // SPEC §1 table: l_min, l_max, d, dead_length; the thesis' 4.5 cm body radius.
+        // docs/kinematics.md §1 table: l_min, l_max, d, dead_length; the thesis' 4.5 cm body radius.
         const double expected[3][4] = {{28.0, 42.0, 3.0, 6.0}, {26.5, 44.0, 3.0, 6.0}, {32.5, 53.5, 1.7321, 4.0}};
         for (std::size_t i = 0; i < 3; ++i)
         {
             const SectionParams &p = robot.section(i);
-            EXPECT_EQ(p.l_min, expected[i][0]) << "section " << i;
-            EXPECT_EQ(p.l_max, expected[i][1]) << "section " << i;
+            EXPECT_EQ(p.lMin, expected[i][0]) << "section " << i;
+            EXPECT_EQ(p.lMax, expected[i][1]) << "section " << i;
             EXPECT_EQ(p.d, expected[i][2]) << "section " << i;
-            EXPECT_EQ(p.dead_length, expected[i][3]) << "section " << i;
+            EXPECT_EQ(p.deadLength, expected[i][3]) << "section " << i;
             EXPECT_EQ(p.radius, 4.5) << "section " << i;
         }
         EXPECT_TRUE(robot.basePose().isIdentity());
@@ -139,7 +139,7 @@ namespace crplan
         const Robot robot = loadRobot(path);
         EXPECT_EQ(robot.name(), "robot");
         EXPECT_EQ(robot.size(), 1u);
-        EXPECT_EQ(robot.section(0).dead_length, 0.0);
+        EXPECT_EQ(robot.section(0).deadLength, 0.0);
     }
 
     TEST(RobotLoader, MissingFileNamesTheFile)

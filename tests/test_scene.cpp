@@ -1,7 +1,7 @@
 // Obstacle and scene bounding boxes (Scene.hpp) against the obstacles' own geometry.
-#include "crplan/PointObstacleDistance.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/SceneLoader.hpp"
+#include "crplan/collision/PointObstacleDistance.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 
 #include <gtest/gtest.h>
 

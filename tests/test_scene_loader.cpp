@@ -1,11 +1,11 @@
-// Scene files: the bundled scenes against SPEC §7 and by construction, every class of bad input,
+// Scene files: the bundled scenes against docs/experiment.md and by construction, every class of bad input,
 // path resolution, inline robots, base poses, mesh and map formats, the collision hook.
-#include "crplan/BendingVector.hpp"
-#include "crplan/BodyClearance.hpp"
-#include "crplan/JonesLimits.hpp"
-#include "crplan/OctomapLoader.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/SceneLoader.hpp"
+#include "crplan/core/BendingVector.hpp"
+#include "crplan/collision/BodyClearance.hpp"
+#include "crplan/core/JonesLimits.hpp"
+#include "crplan/scene/detail/OctomapLoader.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 
 #include "SceneFiles.hpp"
 #include "TempDir.hpp"
@@ -24,9 +24,9 @@ namespace crplan
         using test::expectInputError;
         using test::TempDir;
 
-        const double kReachOctArm6 = 42.0 + 6.0 + 44.0 + 6.0 + 53.5 + 4.0; // SPEC §1: Σ l_max + dead_length
+        const double kReachOctArm6 = 42.0 + 6.0 + 44.0 + 6.0 + 53.5 + 4.0; // docs/kinematics.md §1: Σ l_max + dead_length
 
-        const Points kStart{{0, 0, 30}, {0, 0, 66}, {0, 0, 107}}; // SPEC §7
+        const Points kStart{{0, 0, 30}, {0, 0, 66}, {0, 0, 107}}; // docs/experiment.md
         const Points kWaypoint{{0, 12, 30}, {0, 15, 65}, {0, -25, 65}};
         const Points kGoal{{0, -3, 35}, {0, -29, 58}, {0, -65, 81}};
 
@@ -45,15 +45,15 @@ namespace crplan
             EXPECT_TRUE(withinLimits(robot, c.shape.data()));
         }
 
-        /// SPEC §8's interpolation: s and the bending vector (κ cos φ, κ sin φ) linear.
+        /// docs/path-measures.md's interpolation: s and the bending vector (κ cos φ, κ sin φ) linear.
         Shape interpolate(const Shape &from, const Shape &to, double t)
         {
             Shape out(from.size());
             for (std::size_t i = 0; i < from.size(); ++i)
             {
                 const Eigen::Vector2d bending =
-                    (1.0 - t) * bendingVector(from[i], Motion::Spatial) + t * bendingVector(to[i], Motion::Spatial);
-                out[i] = fromBendingVector((1.0 - t) * from[i].s + t * to[i].s, bending, Motion::Spatial, 0.0);
+                    (1.0 - t) * bendingVector(from[i], MotionMode::Spatial) + t * bendingVector(to[i], MotionMode::Spatial);
+                out[i] = fromBendingVector((1.0 - t) * from[i].s + t * to[i].s, bending, MotionMode::Spatial, 0.0);
             }
             return out;
         }
@@ -94,7 +94,7 @@ namespace crplan
         const Scene scene = loadScene(bundledFile("octarm6_pipe.yaml"));
         EXPECT_EQ(scene.robot.name(), "OctArm VI");
         ASSERT_EQ(scene.robot.size(), 3u);
-        EXPECT_EQ(scene.motion, Motion::Spatial);
+        EXPECT_EQ(scene.motionMode, MotionMode::Spatial);
         ASSERT_EQ(scene.obstacles.size(), 1u);
         const Obstacle &pipe = scene.obstacles[0];
         EXPECT_EQ(pipe.type, Obstacle::Type::Cylinder);
@@ -104,7 +104,7 @@ namespace crplan
         EXPECT_EQ(pipe.radius, 8.5);
         EXPECT_TRUE(pipe.isInfinite());
 
-        const double s[] = {30, 30, 35}; // SPEC §7: the straight start
+        const double s[] = {30, 30, 35}; // docs/experiment.md: the straight start
         for (int i = 0; i < 3; ++i)
         {
             EXPECT_NEAR(scene.start.shape[i].s, s[i], 1e-12);
@@ -133,7 +133,7 @@ namespace crplan
     {
         const Scene planar = loadScene(bundledFile("octarm6_pipe_planar.yaml"));
         const Scene spatial = loadScene(bundledFile("octarm6_pipe.yaml"));
-        EXPECT_EQ(planar.motion, Motion::PlanarYZ);
+        EXPECT_EQ(planar.motionMode, MotionMode::PlanarYZ);
         const SceneConfiguration *configurations[] = {&planar.start, &planar.waypoints[0], &planar.goal};
         const SceneConfiguration *references[] = {&spatial.start, &spatial.waypoints[0], &spatial.goal};
         for (int c = 0; c < 3; ++c)
@@ -356,7 +356,7 @@ namespace crplan
         const Scene scene = loadScene(path);
         EXPECT_EQ(scene.robot.name(), "tiny");
         ASSERT_EQ(scene.robot.size(), 1u);
-        EXPECT_EQ(scene.robot.section(0).l_max, 20.0);
+        EXPECT_EQ(scene.robot.section(0).lMax, 20.0);
         expectPointsNear(scene.start.xyz, {{0, 0, 15}}, 1e-12);
         EXPECT_NEAR(scene.goal.shape[0].s, 18.0, 1e-12);
         EXPECT_EQ(scene.goal.shape[0].kappa, 0.0);

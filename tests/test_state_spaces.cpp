@@ -1,11 +1,11 @@
-// The two OMPL state spaces (SPEC §1-4, §8): OMPL's own sanity checks, the interpolation of SPEC §8,
+// The two OMPL state spaces (docs/kinematics.md, docs/jones-limits.md and docs/path-measures.md): OMPL's own sanity checks, the interpolation of docs/path-measures.md,
 // the metric, serialization, the conversions between shapes, end-points and the two spaces' states,
 // and the samplers' Jones-limit validity.
-#include "crplan/BendingVector.hpp"
-#include "crplan/EndpointStateSpace.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
-#include "crplan/ShapeStateSpace.hpp"
+#include "crplan/core/BendingVector.hpp"
+#include "crplan/base/EndpointStateSpace.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
+#include "crplan/base/ShapeStateSpace.hpp"
 
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/ScopedState.h>
@@ -37,10 +37,10 @@ namespace crplan
         SectionParams randomSection(ompl::RNG &rng)
         {
             SectionParams p;
-            p.l_min = rng.uniformReal(10.0, 40.0);
-            p.l_max = p.l_min + rng.uniformReal(2.0, 25.0);
+            p.lMin = rng.uniformReal(10.0, 40.0);
+            p.lMax = p.lMin + rng.uniformReal(2.0, 25.0);
             p.d = rng.uniformReal(1.0, 5.0);
-            p.dead_length = rng.uniformReal(0.0, 8.0);
+            p.deadLength = rng.uniformReal(0.0, 8.0);
             p.radius = rng.uniformReal(1.0, 5.0);
             return p;
         }
@@ -64,13 +64,13 @@ namespace crplan
             return loadRobot(bundledFile("robots/octarm6.yaml"));
         }
 
-        /// Actuator lengths within [l_min, l_max] up to `slack` (cm): the Jones limits (SPEC §4) as
+        /// Actuator lengths within [l_min, l_max] up to `slack` (cm): the Jones limits (docs/jones-limits.md) as
         /// the actuators see them, independent of JonesLimits::contains.
         bool actuatorsWithin(const Robot &robot, const Shape &shape, double slack)
         {
             for (std::size_t i = 0; i < robot.size(); ++i)
                 for (const double l : JonesLimits(robot.section(i)).actuatorLengths(shape[i]))
-                    if (!(l >= robot.section(i).l_min - slack && l <= robot.section(i).l_max + slack))
+                    if (!(l >= robot.section(i).lMin - slack && l <= robot.section(i).lMax + slack))
                         return false;
             return true;
         }
@@ -90,9 +90,9 @@ namespace crplan
             for (std::size_t i = 0; i < shape.size(); ++i)
             {
                 const SectionParams &p = space.robot().section(i);
-                shape[i].s = rng.uniformReal(p.l_min, p.l_max);
+                shape[i].s = rng.uniformReal(p.lMin, p.lMax);
                 shape[i].kappa = rng.uniformReal(0.0, space.limits(i).kappaBound());
-                shape[i].phi = space.motion() == Motion::PlanarYZ ? (rng.uniformBool() ? M_PI / 2.0 : -M_PI / 2.0)
+                shape[i].phi = space.motionMode() == MotionMode::PlanarYZ ? (rng.uniformBool() ? M_PI / 2.0 : -M_PI / 2.0)
                                                                   : rng.uniformReal(-M_PI, M_PI);
             }
             return shape;
@@ -112,12 +112,12 @@ namespace crplan
         }
 
         /// Random robots with 1-6 sections, spatial and planar, each with its two spaces.
-        class StateSpaces : public ::testing::TestWithParam<std::tuple<int, Motion>>
+        class StateSpaces : public ::testing::TestWithParam<std::tuple<int, MotionMode>>
         {
         protected:
             std::size_t sections() const { return static_cast<std::size_t>(std::get<0>(GetParam())); }
-            Motion motion() const { return std::get<1>(GetParam()); }
-            bool planar() const { return motion() == Motion::PlanarYZ; }
+            MotionMode motionMode() const { return std::get<1>(GetParam()); }
+            bool planar() const { return motionMode() == MotionMode::PlanarYZ; }
 
             void SetUp() override
             {
@@ -125,7 +125,7 @@ namespace crplan
                 endpoints_->setup();
             }
 
-            Shape validShape() { return sampleShape(robot_, rng_, motion()); }
+            Shape validShape() { return sampleShape(robot_, rng_, motionMode()); }
 
             /// Within the limits and given back by IK, with a margin from the θ = 2π singularity.
             Shape recoverableShape()
@@ -140,8 +140,8 @@ namespace crplan
             ompl::RNG rng_{static_cast<std::uint_fast32_t>(100 * std::get<0>(GetParam()) +
                                                            static_cast<int>(std::get<1>(GetParam())))};
             Robot robot_{randomRobot(rng_, sections())};
-            std::shared_ptr<ShapeStateSpace> shapes_{std::make_shared<ShapeStateSpace>(robot_, motion())};
-            std::shared_ptr<EndpointStateSpace> endpoints_{std::make_shared<EndpointStateSpace>(robot_, motion())};
+            std::shared_ptr<ShapeStateSpace> shapes_{std::make_shared<ShapeStateSpace>(robot_, motionMode())};
+            std::shared_ptr<EndpointStateSpace> endpoints_{std::make_shared<EndpointStateSpace>(robot_, motionMode())};
         };
 
         TEST_P(StateSpaces, PassOmplSanityChecks)
@@ -188,8 +188,8 @@ namespace crplan
                         const SectionShape a = from->section(i), b = to->section(i), m = between->section(i);
                         EXPECT_NEAR(m.s, (1.0 - t) * a.s + t * b.s, 1e-12);
                         const Eigen::Vector2d expected =
-                            (1.0 - t) * bendingVector(a, motion()) + t * bendingVector(b, motion());
-                        EXPECT_LT((bendingVector(m, motion()) - expected).norm(), 1e-14);
+                            (1.0 - t) * bendingVector(a, motionMode()) + t * bendingVector(b, motionMode());
+                        EXPECT_LT((bendingVector(m, motionMode()) - expected).norm(), 1e-14);
                     }
                     // The interpolant is the metric's geodesic.
                     EXPECT_NEAR(shapes_->distance(from.get(), between.get()), t * total, 1e-9);
@@ -201,7 +201,7 @@ namespace crplan
         TEST_P(StateSpaces, InterpolatedActuatorLengthsFollowTheProductRule)
         {
             // l_j = s·g_j with g_j = 1 + d·κ·f_j(φ) linear in the bending vector (eq. 51-53), so along
-            // SPEC §8's interpolation l_j(t) = lerp(l_j) − t(1−t)·Δs·Δg_j: within the limits whenever
+            // docs/path-measures.md's interpolation l_j(t) = lerp(l_j) − t(1−t)·Δs·Δg_j: within the limits whenever
             // Δs = 0, off by at most |Δs·Δg_j|/4 otherwise.
             ScopedState<ShapeStateSpace> from(shapes_), to(shapes_), between(shapes_);
             for (int k = 0; k < scaled(200); ++k)
@@ -278,8 +278,8 @@ namespace crplan
             {
                 const SectionParams &p = robot_.section(i);
                 const double kappa = shapes_->limits(i).kappaBound();
-                shortest->setSection(i, {p.l_min, kappa, planar() ? M_PI / 2.0 : 0.0});
-                longest->setSection(i, {p.l_max, kappa, planar() ? -M_PI / 2.0 : -M_PI});
+                shortest->setSection(i, {p.lMin, kappa, planar() ? M_PI / 2.0 : 0.0});
+                longest->setSection(i, {p.lMax, kappa, planar() ? -M_PI / 2.0 : -M_PI});
             }
             EXPECT_TRUE(shapes_->satisfiesBounds(shortest.get()));
             EXPECT_TRUE(shapes_->satisfiesBounds(longest.get()));
@@ -337,7 +337,7 @@ namespace crplan
                 shapes_->fromShape(original, shape.get());
                 endpoints_->fromShapeState(shape.get(), endpoint.get());
 
-                // The stored end-points are the world FK end-points (SPEC §2), base pose included.
+                // The stored end-points are the world FK end-points (docs/kinematics.md §2-3), base pose included.
                 const Points fk = forwardKinematics(robot_, original);
                 const Points stored = endpoints_->toEndpoints(endpoint.get());
                 for (std::size_t i = 0; i < sections(); ++i)
@@ -365,7 +365,7 @@ namespace crplan
             // none, at the section's origin): never a silent shape.
             std::size_t failed = 0;
             const IkFailure failure = endpoints_->toShapeState(endpoint.get(), shape.get(), &failed);
-            const bool noDeadLength = sections() == 1 || robot_.section(sections() - 2).dead_length == 0.0;
+            const bool noDeadLength = sections() == 1 || robot_.section(sections() - 2).deadLength == 0.0;
             EXPECT_EQ(failure, noDeadLength ? IkFailure::AtOrigin : IkFailure::OnNegativeAxis);
             EXPECT_EQ(failed, sections() - 1);
             EXPECT_THROW(endpoints_->toShape(endpoint.get()), IkError);
@@ -432,7 +432,7 @@ namespace crplan
                 {
                     const SectionShape c = centre->section(i), s = sample->section(i);
                     EXPECT_LE(std::abs(s.s - c.s), spread + 1e-9);
-                    const Eigen::Vector2d db = bendingVector(s, motion()) - bendingVector(c, motion());
+                    const Eigen::Vector2d db = bendingVector(s, motionMode()) - bendingVector(c, motionMode());
                     EXPECT_LE(shapes_->bendingWeight(i) * db.lpNorm<Eigen::Infinity>(), spread + 1e-9);
                 }
             }
@@ -538,20 +538,20 @@ namespace crplan
         std::string caseName(const ::testing::TestParamInfo<StateSpaces::ParamType> &info)
         {
             return std::to_string(std::get<0>(info.param)) + "Sections" +
-                   (std::get<1>(info.param) == Motion::PlanarYZ ? "Planar" : "Spatial");
+                   (std::get<1>(info.param) == MotionMode::PlanarYZ ? "Planar" : "Spatial");
         }
 
         INSTANTIATE_TEST_SUITE_P(RandomRobots, StateSpaces,
                                  ::testing::Combine(::testing::Range(1, 7),
-                                                    ::testing::Values(Motion::Spatial, Motion::PlanarYZ)),
+                                                    ::testing::Values(MotionMode::Spatial, MotionMode::PlanarYZ)),
                                  caseName);
         INSTANTIATE_TEST_SUITE_P(RandomRobots, PlanarStateSpaces,
-                                 ::testing::Combine(::testing::Range(1, 7), ::testing::Values(Motion::PlanarYZ)),
+                                 ::testing::Combine(::testing::Range(1, 7), ::testing::Values(MotionMode::PlanarYZ)),
                                  caseName);
 
         TEST(ShapeStateSpace, SpecInterpolationCanLeaveTheLimitsWhenLengthChanges)
         {
-            // SPEC §8 says (κ cos φ, κ sin φ)-with-s-linear interpolation keeps the actuators within
+            // docs/path-measures.md says (κ cos φ, κ sin φ)-with-s-linear interpolation keeps the actuators within
             // limits; the product rule above says otherwise once s changes. OctArm's base section
             // (l_min 28, l_max 42, d 3): A straight at s = 42 (all actuators 42); B at s = 36, φ = −π/2
             // with actuators (41.8, 33.1, 33.1), i.e. g_1 = 41.8/36. Both are valid; halfway s = 39 and
@@ -613,7 +613,7 @@ namespace crplan
 
         TEST(ShapeStateSpace, InterpolationThroughStraightKeepsAConvention)
         {
-            const ShapeStateSpace spatial(octarm()), planar(octarm(), Motion::PlanarYZ);
+            const ShapeStateSpace spatial(octarm()), planar(octarm(), MotionMode::PlanarYZ);
             ompl::base::State *a = spatial.allocState(), *b = spatial.allocState(), *m = spatial.allocState();
             // Both straight: the bending vector stays exactly 0 and φ comes from `from`.
             spatial.fromShape({{30.0, 0.0, 1.0}, {30.0, 0.0, 1.0}, {40.0, 0.0, 1.0}}, a);
@@ -639,7 +639,7 @@ namespace crplan
         TEST(ShapeStateSpace, EnforceBoundsKnownValues)
         {
             const Robot robot = octarm();
-            const ShapeStateSpace spatial(robot), planar(robot, Motion::PlanarYZ);
+            const ShapeStateSpace spatial(robot), planar(robot, MotionMode::PlanarYZ);
             ompl::base::State *state = spatial.allocState();
 
             spatial.fromShape({{50.0, -0.01, 0.5}, {20.0, 1.0, 7.0}, {40.0, 0.0, M_PI}}, state);

@@ -1,10 +1,10 @@
-// The thesis' IK variant (SPEC §3 acos form, §6 on-axis test) against the default half-angle IK.
+// The thesis' IK variant (docs/kinematics.md §4 acos form, §6 on-axis test) against the default half-angle IK.
 #include "Randomized.hpp"
 
-#include "crplan/Kinematics.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
-#include "crplan/ShapeSampling.hpp"
+#include "crplan/core/Kinematics.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
+#include "crplan/base/ShapeSampling.hpp"
 
 #include <gtest/gtest.h>
 
@@ -54,7 +54,7 @@ TEST(ThesisIk, AgreesWithTheHalfAngleFormAwayFromTheAxis)
 
 TEST(ThesisIk, ChainAgreesOnTheOctArm)
 {
-    // Section by section in the frame left by the previous section (SPEC §3), both variants.
+    // Section by section in the frame left by the previous section (docs/kinematics.md §4), both variants.
     const Robot robot = loadRobot(bundledFile("robots/octarm6.yaml"));
     ompl::RNG rng(3);
     for (std::size_t trial = 0; trial < test::trials(2000); ++trial)

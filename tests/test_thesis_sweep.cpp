@@ -1,11 +1,11 @@
-// The thesis experiment (SPEC §7): its 64 weight vectors, the sweep runner and `crplan thesis-sweep`.
+// The thesis experiment (docs/experiment.md): its 64 weight vectors, the sweep runner and `crplan thesis-sweep`.
 #include "CliRunner.hpp"
 #include "PngImage.hpp"
 #include "SceneFiles.hpp"
 #include "TempDir.hpp"
 
-#include "crplan/Charts.hpp"
-#include "crplan/ThesisExperiment.hpp"
+#include "crplan/render/Charts.hpp"
+#include "crplan/experiment/ThesisExperiment.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -94,7 +94,7 @@ TEST(ThesisWeights, FollowTheSevenByNineGrid)
 
 TEST(ThesisSweep, ReferenceWeightReachesTheGoalExactlyInThesisMode)
 {
-    // SPEC §6 reference outcome: planar, δ = 1, OBS1, eq. 49, (cos π/16, 0, sin π/16).
+    // docs/planners.md reference outcome: planar, δ = 1, OBS1, eq. 49, (cos π/16, 0, sin π/16).
     SweepSettings settings;
     settings.thesisCompat = true;
     settings.weights = {0};

@@ -1,11 +1,11 @@
 // ArmValidityChecker and ArmMotionValidator on the real ShapeStateSpace: Jones limits and
-// collisions in the thesis pipe scene (SPEC §7), clearance, motion resolution, threads.
-#include "crplan/ArmMotionValidator.hpp"
-#include "crplan/ArmValidityChecker.hpp"
+// collisions in the thesis pipe scene (docs/experiment.md), clearance, motion resolution, threads.
+#include "crplan/base/ArmMotionValidator.hpp"
+#include "crplan/base/ArmValidityChecker.hpp"
 
-#include "crplan/Error.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
 
 #include "Randomized.hpp"
 
@@ -34,7 +34,7 @@ namespace crplan
             return loadRobot(bundledFile("robots/octarm6.yaml"));
         }
 
-        /// The thesis pipe (SPEC §7) plus a small ball just above the straight arm's tip (z = 111).
+        /// The thesis pipe (docs/experiment.md) plus a small ball just above the straight arm's tip (z = 111).
         Scene pipeScene(bool withBall = false)
         {
             Scene scene{"pipe", octarm()};
@@ -84,7 +84,7 @@ namespace crplan
             return inverseKinematics(octarm(), endpoints);
         }
 
-        const Shape start{{30, 0, 0}, {30, 0, 0}, {35, 0, 0}}; // SPEC §7, straight
+        const Shape start{{30, 0, 0}, {30, 0, 0}, {35, 0, 0}}; // docs/experiment.md, straight
         const Points goal{{0, -3, 35}, {0, -29, 58}, {0, -65, 81}};
         /// The tip's end-point 6.3 from the pipe's axis: inside the pipe itself.
         const Points intoThePipe{{0, -3, 35}, {0, -30, 60}, {0, -36, 82}};
@@ -109,7 +109,7 @@ namespace crplan
             ompl::base::StateValidityCheckerPtr inner_;
         };
 
-        /// Both sections bent by κ in the plane φ: from φ = 0 to φ = π the SPEC §8 interpolation
+        /// Both sections bent by κ in the plane φ: from φ = 0 to φ = π the docs/path-measures.md interpolation
         /// passes through the straight arm half-way.
         Shape bentAll(double phi)
         {
@@ -125,7 +125,7 @@ namespace crplan
 
         double dist = -1.0;
         EXPECT_TRUE(checker.isValid(problem.state(start).get(), dist));
-        EXPECT_NEAR(dist, 17.0, 1e-12); // 30 − 8.5 − 4.5 (SPEC §7)
+        EXPECT_NEAR(dist, 17.0, 1e-12); // 30 − 8.5 − 4.5 (docs/experiment.md)
         EXPECT_NEAR(checker.clearance(problem.state(start).get()), 17.0, 1e-12);
 
         const Shape goalShape = fromEndpoints(goal);

@@ -1,7 +1,7 @@
 // The vector elementary functions (VectorMath.hpp) against the scalar ones: close to them, and
 // each lane's result independent of what the other lanes hold (the prefix tree and the
 // per-candidate evaluation rely on it to agree to the bit).
-#include "crplan/VectorMath.hpp"
+#include "crplan/core/detail/VectorMath.hpp"
 
 #include <ompl/util/RandomNumbers.h>
 

@@ -1,9 +1,9 @@
 // Voxelising obstacles into octrees, in-process and through `crplan voxelize`.
-#include "crplan/PointObstacleDistance.hpp"
-#include "crplan/OctomapLoader.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/SceneLoader.hpp"
-#include "crplan/Voxelizer.hpp"
+#include "crplan/collision/PointObstacleDistance.hpp"
+#include "crplan/scene/detail/OctomapLoader.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
+#include "crplan/collision/Voxelizer.hpp"
 
 #include "CliRunner.hpp"
 #include "SceneFiles.hpp"

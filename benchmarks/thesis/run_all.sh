@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The thesis experiment (SPEC §7) with `crplan thesis-sweep`: the eight experiments
+# The thesis experiment (docs/experiment.md) with `crplan thesis-sweep`: the eight experiments
 # {planar, spatial} × {eq49, eq50} × {obs1, obs2} at δ = 1, and a δ-sensitivity sweep, each into
 # RESULTS_DIR/<name>/ (runs.csv, summary.json) with its progress log in RESULTS_DIR/<name>.log.
 # Finished experiments (summary.json present) are skipped, so the script can be resumed.

@@ -4,7 +4,7 @@
     benchmarks/thesis/tables.py RESULTS_DIR [--eta EXPERIMENT …]
 
 Prints: valid counts per experiment (with the split by α > λ and by β, the thesis' qualitative
-findings of SPEC §7, and for thesis-compatible sweeps how many valid paths also pass the capsule
+findings of docs/experiment.md, and for thesis-compatible sweeps how many valid paths also pass the capsule
 body and motion check), the octant of valid weights as a 7 × 9 grid per experiment, and for each
 experiment named with --eta (e.g. thesis-compat/planar-eq49-obs1; default: every δ = 1 planar
 experiment) the η1…η6 of its valid paths, raw and normalised to [0, 1] across those paths

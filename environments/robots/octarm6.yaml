@@ -1,4 +1,4 @@
-# OctArm VI "Master" (SPEC §1, the thesis' reference robot). Units: cm.
+# OctArm VI "Master" (docs/kinematics.md §1, the thesis' reference robot). Units: cm.
 # radius: the thesis used 4.5 cm for the whole arm's collision body.
 name: OctArm VI
 sections:

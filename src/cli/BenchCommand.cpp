@@ -4,10 +4,10 @@
 #include "GreedyStepBench.hpp"
 #include "ValidityBench.hpp"
 
-#include "crplan/Error.hpp"
-#include "crplan/Paths.hpp"
-#include "crplan/RobotLoader.hpp"
-#include "crplan/ShapeSampling.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/RobotLoader.hpp"
+#include "crplan/base/ShapeSampling.hpp"
 
 #include <time.h>
 

@@ -2,10 +2,11 @@
 // written as OMPL's log, and (with ompl_benchmark_statistics installed) a Planner Arena database.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
+#include "PlannerOutcomes.hpp"
 #include "Subprocess.hpp"
 
-#include "crplan/BenchmarkRun.hpp"
-#include "crplan/Error.hpp"
+#include "crplan/experiment/BenchmarkRun.hpp"
+#include "crplan/core/Error.hpp"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,11 +1,11 @@
 // `crplan check SCENE (--xyz | --skp)`: is one configuration valid in a scene — within the Jones
-// limits (SPEC §4) and clear of the obstacles (SPEC §2, §5) — and by how much.
+// limits (docs/jones-limits.md) and clear of the obstacles (docs/kinematics.md §3, docs/potentials.md §4) — and by how much.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 
-#include "crplan/CollisionWorld.hpp"
-#include "crplan/Error.hpp"
-#include "crplan/SceneLoader.hpp"
+#include "crplan/collision/CollisionWorld.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 
 #include <algorithm>
 #include <cmath>

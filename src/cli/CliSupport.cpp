@@ -1,6 +1,6 @@
 #include "CliSupport.hpp"
 
-#include "crplan/Error.hpp"
+#include "crplan/core/Error.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,6 +1,6 @@
 #pragma once
 // Helpers shared by the CLI's subcommands: parsing row lists, section reports, output.
-#include "crplan/JonesLimits.hpp"
+#include "crplan/core/JonesLimits.hpp"
 
 #include <nlohmann/json.hpp>
 

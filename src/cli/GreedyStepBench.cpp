@@ -1,6 +1,6 @@
 #include "GreedyStepBench.hpp"
 
-#include "crplan/SceneLoader.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 #include "crplan/planners/GreedyWalk.hpp"
 #include "crplan/planners/PotentialPlannerSettings.hpp"
 

@@ -2,8 +2,8 @@
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 
-#include "crplan/Error.hpp"
-#include "crplan/RobotLoader.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/scene/RobotLoader.hpp"
 
 #include <memory>
 

@@ -1,6 +1,6 @@
 #include "PathFile.hpp"
 
-#include "crplan/Error.hpp"
+#include "crplan/core/Error.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Reading the path files `crplan plan --out` writes: {"states": [{"skp": [[s, kappa, phi], …],
 // "xyz": [[x, y, z], …]}, …]}.
-#include "crplan/Kinematics.hpp"
+#include "crplan/core/Kinematics.hpp"
 
 #include <string>
 #include <vector>

@@ -2,12 +2,12 @@
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 
-#include "crplan/Error.hpp"
-#include "crplan/PlanRunner.hpp"
-#include "crplan/PlannerRegistry.hpp"
-#include "crplan/SceneLoader.hpp"
-#include "crplan/SceneRenderer.hpp"
-#include "crplan/ImageCanvas.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/experiment/PlanRunner.hpp"
+#include "crplan/planners/PlannerRegistry.hpp"
+#include "crplan/scene/SceneLoader.hpp"
+#include "crplan/render/SceneRenderer.hpp"
+#include "crplan/render/ImageCanvas.hpp"
 
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -152,7 +152,7 @@ namespace crplan::cli
             SceneConfiguration straight;
             straight.shape = {{35.0, 0.0, 0.0}};
             straight.xyz = forwardKinematics(robot, straight.shape);
-            const Scene probe{"probe", robot, Motion::Spatial, {}, straight, {}, straight, 15.0};
+            const Scene probe{"probe", robot, MotionMode::Spatial, {}, straight, {}, straight, 15.0};
             const auto context = std::make_shared<const PlanningContext>(probe);
             for (const auto &entry : plannerCatalogue())
             {

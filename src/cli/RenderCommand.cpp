@@ -3,10 +3,10 @@
 #include "Commands.hpp"
 #include "PathFile.hpp"
 
-#include "crplan/Error.hpp"
-#include "crplan/ImageCanvas.hpp"
-#include "crplan/SceneLoader.hpp"
-#include "crplan/SceneRenderer.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/render/ImageCanvas.hpp"
+#include "crplan/scene/SceneLoader.hpp"
+#include "crplan/render/SceneRenderer.hpp"
 
 #include <memory>
 #include <regex>

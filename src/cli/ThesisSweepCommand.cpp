@@ -1,11 +1,11 @@
-// `crplan thesis-sweep`: the thesis experiment (SPEC §7) over its 64 weight vectors, written as
+// `crplan thesis-sweep`: the thesis experiment (docs/experiment.md) over its 64 weight vectors, written as
 // DIR/runs.csv, DIR/summary.json and DIR/weights.png.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 
-#include "crplan/Charts.hpp"
-#include "crplan/Error.hpp"
-#include "crplan/ThesisExperiment.hpp"
+#include "crplan/render/Charts.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/experiment/ThesisExperiment.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -66,7 +66,7 @@ namespace crplan::cli
 
         std::string validDefinition(bool thesisCompat)
         {
-            return std::string("goal distance sum <= 15 (the scene's tolerance, SPEC §6) and the path re-validates: ") +
+            return std::string("goal distance sum <= 15 (the scene's tolerance, docs/planners.md) and the path re-validates: ") +
                    (thesisCompat ? "every configuration within the Jones limits and clear of the pipe by the thesis' "
                                    "point-sample body (capsule_check: the capsule body and motions)"
                                  : "every state and motion against the capsule body");

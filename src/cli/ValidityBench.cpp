@@ -1,7 +1,7 @@
 #include "ValidityBench.hpp"
 
-#include "crplan/ArmValidityChecker.hpp"
-#include "crplan/SceneLoader.hpp"
+#include "crplan/base/ArmValidityChecker.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 
 #include <ompl/base/ScopedState.h>
 
@@ -57,7 +57,7 @@ namespace crplan::cli
     nlohmann::ordered_json benchValidity(const ValidityBenchOptions &o)
     {
         const Scene scene = loadScene(o.scene);
-        const auto space = std::make_shared<ShapeStateSpace>(scene.robot, scene.motion);
+        const auto space = std::make_shared<ShapeStateSpace>(scene.robot, scene.motionMode);
         const auto si = std::make_shared<ompl::base::SpaceInformation>(space);
         const ArmValidityChecker checker(si, std::make_shared<CollisionWorld>(scene, BodyOptions{16, false, !o.fcl}));
 
@@ -67,7 +67,7 @@ namespace crplan::cli
             for (unsigned i = 0; i < o.batch; ++i)
             {
                 mine.emplace_back(space);
-                space->fromShape(sampleShape(scene.robot, rng, scene.motion), mine.back().get());
+                space->fromShape(sampleShape(scene.robot, rng, scene.motionMode), mine.back().get());
             }
 
         std::vector<double> wall, cpu(o.threads, 0.0);

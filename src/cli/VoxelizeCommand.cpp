@@ -3,10 +3,10 @@
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 
-#include "crplan/Error.hpp"
-#include "crplan/OctomapLoader.hpp"
-#include "crplan/SceneLoader.hpp"
-#include "crplan/Voxelizer.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/scene/detail/OctomapLoader.hpp"
+#include "crplan/scene/SceneLoader.hpp"
+#include "crplan/collision/Voxelizer.hpp"
 
 #include <octomap/OcTree.h>
 

@@ -1,7 +1,7 @@
 // crplan: motion planning for multi-section continuum manipulators.
 #include "Commands.hpp"
 
-#include "crplan/Error.hpp"
+#include "crplan/core/Error.hpp"
 
 #include <ompl/util/Console.h>
 

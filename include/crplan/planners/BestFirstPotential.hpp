@@ -1,6 +1,6 @@
 #pragma once
 // Best-first search over the potential planners' end-point lattice: the non-greedy variant the
-// thesis names as the next step (SPEC §6) — a priority queue on potential and a visited set, so a
+// thesis names as the next step (docs/planners.md) — a priority queue on potential and a visited set, so a
 // local minimum is left by backing up to the next-best open configuration.
 #include "crplan/planners/PotentialPlanner.hpp"
 
@@ -13,7 +13,7 @@ namespace crplan
     /// Equal priorities go to the lower potential, then to the configuration found first. Motions
     /// are checked lazily, when a configuration is expanded (or accepted as the goal).
     ///
-    /// Why not U alone (SPEC §7 pipe without waypoint): the way under the pipe first raises U above
+    /// Why not U alone (docs/experiment.md pipe without waypoint): the way under the pipe first raises U above
     /// its start value (the middle end-point has to swing to +y), so a U-ordered search must flood
     /// every configuration below that saddle — nearly all of the 6-D/9-D reachable lattice — before
     /// it backs out; at δ = 1 that is far beyond 200,000 expansions. What makes it affordable: a

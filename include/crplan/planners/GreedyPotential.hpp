@@ -1,12 +1,12 @@
 #pragma once
-// The thesis' greedy potential-field planner (SPEC §5-6) as an OMPL planner.
+// The thesis' greedy potential-field planner (docs/potentials.md, docs/planners.md) as an OMPL planner.
 #include "crplan/planners/GreedyWalk.hpp"
 #include "crplan/planners/PotentialPlanner.hpp"
 
 namespace crplan
 {
     /// One leg: from the problem's start towards its EndpointGoal, walking the lattice greedily
-    /// until a stop rule of SPEC §6 fires. Exact when the last configuration is within the goal
+    /// until a stop rule of docs/planners.md fires. Exact when the last configuration is within the goal
     /// tolerance, approximate (with its goal distance) otherwise.
     class GreedyPotential : public PotentialPlanner
     {

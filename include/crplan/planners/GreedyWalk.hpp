@@ -1,7 +1,7 @@
 #pragma once
-// The thesis' greedy potential-field walk on the end-point lattice (SPEC §6), independent of OMPL
+// The thesis' greedy potential-field walk on the end-point lattice (docs/planners.md), independent of OMPL
 // so it can be tested against hand computations; the GreedyPotential planner wraps it.
-#include "crplan/PotentialField.hpp"
+#include "crplan/potential/PotentialField.hpp"
 #include "crplan/planners/WorkerTeam.hpp"
 
 #include <functional>
@@ -47,13 +47,13 @@ namespace crplan
         unsigned workers{1};        ///< threads that evaluated the neighbourhoods
     };
 
-    /// Walks from `start` (its xyz and shape) until a stop rule of SPEC §6 fires. Each iteration
+    /// Walks from `start` (its xyz and shape) until a stop rule of docs/planners.md fires. Each iteration
     /// evaluates every lattice candidate, scores them (eq. 58-60, 48) and takes the least total,
     /// the current configuration being the initial best and a later candidate winning ties.
     GreedyResult greedyWalk(const PotentialField &field, const EndpointLattice &lattice, const Candidate &start,
                             const GreedyOptions &options, const std::function<bool()> &terminate = {});
 
-    /// The thesis' choice rule (SPEC §6): the candidate `current` is the initial best; scanning in
+    /// The thesis' choice rule (docs/planners.md): the candidate `current` is the initial best; scanning in
     /// order, a valid candidate whose total is smaller or equal replaces it.
     std::size_t chooseCandidate(const std::vector<Candidate> &candidates, std::size_t current);
 

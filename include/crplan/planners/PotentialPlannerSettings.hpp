@@ -1,8 +1,8 @@
 #pragma once
 // Parameters shared by the potential-field planners, declared on OMPL's ParamSet so they can be
 // set by name (`--set alpha=0.9`) and recorded by benchmarks.
-#include "crplan/PlanningContext.hpp"
-#include "crplan/PotentialField.hpp"
+#include "crplan/base/PlanningContext.hpp"
+#include "crplan/potential/PotentialField.hpp"
 
 #include <ompl/base/Planner.h>
 
@@ -13,12 +13,12 @@ namespace crplan
 {
     struct PotentialPlannerSettings
     {
-        /// alpha, beta, lambda (default the thesis' reference vector (cos π/16, 0, sin π/16) of SPEC §6),
+        /// alpha, beta, lambda (default the thesis' reference vector (cos π/16, 0, sin π/16) of docs/planners.md),
         /// attractive, obstacle, k
         PotentialSettings potential{thesisReferenceWeights()};
         double step{1.0};                  ///< lattice δ (cm); the thesis does not state it
         std::string neighbourhood{"auto"}; ///< full | planar_yz | axis | auto
-        bool thesisCompat{false};          ///< reproduce the thesis' own code (SPEC §6)
+        bool thesisCompat{false};          ///< reproduce the thesis' own code (docs/planners.md)
         std::size_t maxIterations{1000};   ///< greedy: recorded configurations; best-first: expansions
         unsigned threads{0};               ///< candidate evaluation threads (0 = all cores)
     };

@@ -1,0 +1,38 @@
+#pragma once
+// OMPL state validity for the arm: a ShapeStateSpace state is valid when every section is within
+// its Jones limits (docs/jones-limits.md) and the body is clear of the scene (docs/kinematics.md §3, docs/potentials.md §4).
+#include "crplan/collision/CollisionWorld.hpp"
+#include "crplan/base/ShapeStateSpace.hpp"
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+
+#include <memory>
+
+namespace crplan
+{
+    /// Thread-safe (every method is const and keeps no per-call state in the object).
+    class ArmValidityChecker : public ompl::base::StateValidityChecker
+    {
+    public:
+        /// `si` must be over a ShapeStateSpace whose robot has the world's sections (same
+        /// parameters; the base pose is the world's); throws InputError otherwise.
+        ArmValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const CollisionWorld> world);
+
+        bool isValid(const ompl::base::State *state) const override;
+        /// `dist` = clearance(state).
+        bool isValid(const ompl::base::State *state, double &dist) const override;
+        /// The body's clearance (CollisionWorld::clearance: exact, +inf with nothing to meet); 0 for
+        /// a state outside the Jones limits.
+        double clearance(const ompl::base::State *state) const override;
+
+        const CollisionWorld &world() const { return *world_; }
+
+    private:
+        /// The state's shape when it is within the limits, else empty.
+        Shape limitValidShape(const ompl::base::State *state) const;
+
+        const ShapeStateSpace &space_;
+        std::shared_ptr<const CollisionWorld> world_;
+    };
+} // namespace crplan

@@ -1,0 +1,67 @@
+#pragma once
+// Collision and clearance of the arm's body against a scene's obstacles (docs/kinematics.md §2-3 body sampling,
+// §5 clearance). The body is a chain of capsules between consecutive backbone samples.
+#include "crplan/core/BackboneSampler.hpp"
+#include "crplan/scene/Scene.hpp"
+
+#include <memory>
+
+namespace crplan
+{
+    class SampleBatch; ///< core/detail: a batch of sibling sections' samples, lane by lane
+
+    struct BodyOptions
+    {
+        unsigned samplesPerSection{16};  ///< m of docs/kinematics.md §2-3 (the thesis' 16)
+        /// Non-adjacent sections against each other: sections i and j with |i − j| ≥ 2 (adjacent
+        /// sections share a joint and touch by construction; the segment joining a section to the
+        /// previous one's dead-length end belongs to the later section).
+        bool selfCollision{false};
+        /// Closed-form segment distances for primitives and octomap voxels (exact, fast); false
+        /// sends every obstacle through FCL. Meshes always go through FCL.
+        bool analyticDistances{true};
+    };
+
+    /// All const queries are thread-safe (planners and benchmarks call them concurrently).
+    /// Meshes are surfaces (FCL's BVH semantics): a body wholly inside a closed mesh does not touch
+    /// it. Contact is distance ≤ radius, so inCollision() ⇔ clearance() == 0.
+    class CollisionWorld
+    {
+    public:
+        /// Copies what it needs from `scene`; throws InputError naming a malformed obstacle.
+        CollisionWorld(const Scene &scene, BodyOptions options = {});
+        ~CollisionWorld();
+
+        const Robot &robot() const;
+        const BodyOptions &options() const;
+        std::size_t obstacleCount() const;
+
+        /// The body touches an obstacle (or itself, when enabled).
+        bool inCollision(const SectionShape *shape) const;
+
+        /// Minimum distance from the body's surface to any obstacle (or, when enabled, between
+        /// non-adjacent sections' surfaces); 0 on contact; +inf when there is nothing to meet.
+        double clearance(const SectionShape *shape) const;
+
+        /// Per-obstacle clearance (`out` has obstacleCount() entries), for eq. 56's per-obstacle terms.
+        void obstacleClearances(const SectionShape *shape, double *out) const;
+
+        /// Whether lowerObstacleClearances() is available (every obstacle has a closed form).
+        bool measuresChains() const;
+
+        /// Part of the body at a time: for each lane l of `batch`, the capsules of radius `radius`
+        /// between its consecutive points; lowers out[l · obstacleCount() + o] to obstacle o's
+        /// clearance where that is smaller. Starting from +inf and taking every section's capsules
+        /// (each from the previous section's last backbone point) gives obstacleClearances(). Only
+        /// where measuresChains().
+        void lowerObstacleClearances(const SampleBatch &batch, double radius, double *out) const;
+
+        /// Clearance between the surfaces of non-adjacent sections (+inf with fewer than 3
+        /// sections), whatever options().selfCollision says.
+        double selfClearance(const SectionShape *shape) const;
+
+    private:
+        struct Impl;
+        std::unique_ptr<Impl> impl_;
+    };
+}  // namespace crplan

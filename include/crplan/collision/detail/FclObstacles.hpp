@@ -1,0 +1,30 @@
+#pragma once
+// Obstacles queried through FCL: a DynamicAABBTree broad phase over their objects, libccd GJK
+// between each body capsule and the candidates it returns.
+#include "crplan/collision/detail/ObstacleModel.hpp"
+#include "crplan/scene/Scene.hpp"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+
+#include <memory>
+#include <vector>
+
+namespace crplan
+{
+    class FclObstacles : public ObstacleModel
+    {
+    public:
+        /// Builds every listed scene obstacle (validated) with fclObject(obstacle, clip).
+        FclObstacles(const Scene &scene, const std::vector<std::size_t> &sceneIndices, const Eigen::AlignedBox3d &clip);
+
+        bool touches(BodyQuery &query) const override;
+        double clearance(BodyQuery &query, double bound) const override;
+        void clearances(BodyQuery &query, double *out) const override;
+
+    private:
+        std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
+        std::vector<std::size_t> sceneIndex_; ///< of objects_[i]; obstacles without geometry get +inf
+        std::vector<std::size_t> absent_;     ///< scene indices of octomaps with nothing occupied
+        fcl::DynamicAABBTreeCollisionManagerd manager_;
+    };
+} // namespace crplan

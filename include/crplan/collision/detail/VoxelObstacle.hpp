@@ -1,0 +1,57 @@
+#pragma once
+// An octomap obstacle queried in closed form: its occupied leaves are boxes in the map's frame,
+// reached by descending the octree with the capsules' bounds (an inner node's occupancy is the
+// maximum of its children's, so a node that is not occupied has no occupied leaf below it).
+#include "crplan/collision/detail/ObstacleModel.hpp"
+#include "crplan/scene/Scene.hpp"
+
+#include <memory>
+
+namespace octomap
+{
+    class OcTree;
+    class OcTreeNode;
+} // namespace octomap
+
+namespace crplan
+{
+    class VoxelObstacle : public ObstacleModel
+    {
+    public:
+        /// `obstacle` must be a validated octomap obstacle.
+        VoxelObstacle(const Obstacle &obstacle, std::size_t sceneIndex);
+
+        /// No occupied voxel: touches nothing, clearance +inf.
+        bool empty() const { return bounds_.isEmpty(); }
+
+        bool touches(BodyQuery &query) const override;
+        double clearance(BodyQuery &query, double bound) const override;
+        void clearances(BodyQuery &query, double *out) const override;
+
+    private:
+        struct Node
+        {
+            const octomap::OcTreeNode *node;
+            Eigen::Vector3d center;
+            double half;
+        };
+
+        Node root() const;
+        Node child(const Node &parent, unsigned i) const;
+        bool isLeaf(const Node &n) const;
+        bool occupied(const Node &n) const;
+
+        /// Expresses the body in the map's frame and units, sizes the index scratch.
+        void toLocal(BodyQuery &query) const;
+        bool touchesBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
+                          std::uint32_t *active, std::size_t count, std::size_t stride) const;
+        void nearestBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
+                          std::uint32_t *active, std::size_t count, std::size_t stride, double &best) const;
+
+        std::shared_ptr<const octomap::OcTree> tree_;
+        Eigen::Isometry3d toMap_; ///< world → map frame (before dividing by the scale)
+        double scale_;
+        Eigen::AlignedBox3d bounds_; ///< world box around the occupied voxels
+        std::size_t sceneIndex_;
+    };
+} // namespace crplan

@@ -1,0 +1,61 @@
+#pragma once
+// Planning a scene leg by leg (start → each waypoint → goal) with any registered planner, then
+// re-validating the whole path state by state and motion by motion.
+#include "crplan/base/PlanningContext.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace crplan
+{
+    enum class PlanStatus
+    {
+        Exact,       ///< the last configuration is within the goal tolerance and the path re-validates
+        Approximate, ///< a valid path that ends outside the goal tolerance
+        Failed       ///< no path, or a path that does not re-validate
+    };
+
+    const char *toString(PlanStatus status);
+
+    struct PlanRequest
+    {
+        std::string planner;
+        std::map<std::string, std::string> parameters;
+        double timePerLeg{5.0}; ///< seconds
+        bool waypoints{true};   ///< plan through the scene's waypoints
+        bool simplify{true};    ///< shortcut sampling planners' paths (deterministic: simplifyMax)
+        PathObjective objective{PathObjective::PathLength}; ///< what optimising planners minimise
+    };
+
+    struct LegResult
+    {
+        std::string target; ///< "waypoints[0]", "goal"
+        PlanStatus status{PlanStatus::Failed};
+        std::size_t states{0};
+        double time{0.0};
+        double goalDistance{0.0}; ///< to this leg's target
+        std::size_t iterations{0};
+    };
+
+    struct PlanResult
+    {
+        std::string planner;
+        PlanStatus status{PlanStatus::Failed};
+        std::vector<Shape> path; ///< every configuration, start first
+        std::vector<LegResult> legs;
+        double time{0.0};
+        double goalDistance{0.0}; ///< last configuration to the scene's goal
+        std::size_t iterations{0};
+        bool valid{false}; ///< every state and motion of `path` re-validated
+        std::string invalidReason;
+    };
+
+    /// Plans `context`'s scene. Legs: greedy-style planners start each leg wherever the previous one
+    /// stopped; a leg without any path ends the plan (status Failed).
+    PlanResult planScene(const PlanningContextPtr &context, const PlanRequest &request);
+
+    /// Re-validates a path: every state valid, every consecutive motion valid. Returns an empty
+    /// string when valid, else what failed.
+    std::string revalidate(const PlanningContext &context, const std::vector<Shape> &path);
+} // namespace crplan

@@ -1,0 +1,33 @@
+#pragma once
+// Every planner crplan offers, by name, behind OMPL's Planner interface: the potential planners
+// and OMPL 1.5.2's geometric sampling planners.
+#include "crplan/base/PlanningContext.hpp"
+
+#include <ompl/base/Planner.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace crplan
+{
+    struct PlannerEntry
+    {
+        std::string name;
+        std::string description;
+    };
+
+    /// All planner names with a one-line description, potential planners first.
+    const std::vector<PlannerEntry> &plannerCatalogue();
+
+    /// A new planner on the context's space information; throws InputError for an unknown name
+    /// (listing the known ones).
+    ompl::base::PlannerPtr makePlanner(const std::string &name, const PlanningContextPtr &context);
+
+    /// Sets parameters by name; throws InputError naming an unknown parameter (with the planner's
+    /// known ones) or a value the parameter rejects.
+    void setPlannerParameters(ompl::base::Planner &planner, const std::map<std::string, std::string> &values);
+
+    /// Parameter name → current value (the defaults on a fresh planner).
+    std::map<std::string, std::string> plannerParameters(const ompl::base::Planner &planner);
+} // namespace crplan

@@ -1,0 +1,20 @@
+# The modules, each depending only on what it uses (docs/architecture.md).
+include(CrplanModule)
+
+add_subdirectory(core)
+add_subdirectory(scene)
+add_subdirectory(collision)
+add_subdirectory(base)
+add_subdirectory(potential)
+add_subdirectory(planners)
+add_subdirectory(experiment)
+add_subdirectory(render)
+
+# The umbrella target: every module.
+add_library(crplan INTERFACE)
+add_library(crplan::crplan ALIAS crplan)
+target_link_libraries(crplan INTERFACE crplan_core crplan_scene crplan_collision crplan_base crplan_potential
+  crplan_planners crplan_experiment crplan_render)
+install(TARGETS crplan EXPORT crplanTargets)
+
+add_subdirectory(cli)

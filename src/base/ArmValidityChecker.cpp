@@ -1,0 +1,64 @@
+#include "crplan/base/ArmValidityChecker.hpp"
+
+#include "crplan/core/Error.hpp"
+#include "crplan/core/JonesLimits.hpp"
+
+namespace crplan
+{
+    namespace
+    {
+        bool sameSections(const Robot &a, const Robot &b)
+        {
+            if (a.size() != b.size())
+                return false;
+            for (std::size_t i = 0; i < a.size(); ++i)
+            {
+                const SectionParams &p = a.section(i), &q = b.section(i);
+                if (p.lMin != q.lMin || p.lMax != q.lMax || p.d != q.d || p.deadLength != q.deadLength ||
+                    p.radius != q.radius)
+                    return false;
+            }
+            return true;
+        }
+    } // namespace
+
+    ArmValidityChecker::ArmValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                                           std::shared_ptr<const CollisionWorld> world)
+        : ompl::base::StateValidityChecker(si)
+        , space_(requireShapeStateSpace(*si->getStateSpace(), "arm validity checker"))
+        , world_(std::move(world))
+    {
+        if (!world_)
+            throw InputError("arm validity checker: no collision world given");
+        if (!sameSections(world_->robot(), space_.robot()))
+            throw InputError("arm validity checker: the collision world's robot '" + world_->robot().name() +
+                             "' and the state space's '" + space_.robot().name() + "' have different sections");
+        specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
+    }
+
+    Shape ArmValidityChecker::limitValidShape(const ompl::base::State *state) const
+    {
+        Shape shape = space_.toShape(state);
+        if (!withinLimits(space_.robot(), shape.data()))
+            shape.clear();
+        return shape;
+    }
+
+    bool ArmValidityChecker::isValid(const ompl::base::State *state) const
+    {
+        const Shape shape = limitValidShape(state);
+        return !shape.empty() && !world_->inCollision(shape.data());
+    }
+
+    bool ArmValidityChecker::isValid(const ompl::base::State *state, double &dist) const
+    {
+        dist = clearance(state);
+        return dist > 0.0;
+    }
+
+    double ArmValidityChecker::clearance(const ompl::base::State *state) const
+    {
+        const Shape shape = limitValidShape(state);
+        return shape.empty() ? 0.0 : world_->clearance(shape.data());
+    }
+} // namespace crplan

@@ -1,0 +1,14 @@
+#pragma once
+// A benchmark's recorded runs as the planner comparison chart and the stdout summary take them.
+#include "crplan/render/Charts.hpp"
+
+#include <ompl/tools/benchmark/Benchmark.h>
+
+#include <vector>
+
+namespace crplan::cli
+{
+    /// Per planner (named without OMPL's "geometric_" prefix): runs, solved runs, the solved runs'
+    /// times and their finite η1…η6, for drawPlannerComparison.
+    std::vector<PlannerOutcome> plannerOutcomes(const ompl::tools::Benchmark::CompleteExperiment &experiment);
+} // namespace crplan::cli

@@ -1,0 +1,210 @@
+#include "crplan/collision/CollisionWorld.hpp"
+#include "crplan/core/detail/SampleBatch.hpp"
+
+#include "crplan/collision/detail/AnalyticDistance.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/collision/detail/FclObstacles.hpp"
+#include "crplan/scene/ObstacleGeometry.hpp"
+#include "crplan/collision/detail/PrimitiveObstacle.hpp"
+#include "crplan/collision/detail/VoxelObstacle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <mutex>
+
+namespace crplan
+{
+    namespace
+    {
+        constexpr double infinity = std::numeric_limits<double>::infinity();
+
+        /// Calls visit(k, l) for every pair of capsules of sections at least two apart, until it
+        /// returns true.
+        template <typename Visit> bool forNonAdjacentPairs(const CapsuleChain &body, unsigned perSection, Visit visit)
+        {
+            for (std::size_t k = 0; k < body.size(); ++k)
+                for (std::size_t l = (body.section(k) + 2) * std::size_t(perSection); l < body.size(); ++l)
+                    if (visit(k, l))
+                        return true;
+            return false;
+        }
+
+        double pairClearance(const CapsuleChain &body, std::size_t k, std::size_t l)
+        {
+            const double d = segmentSegmentDistance(body.start(k), body.end(k), body.start(l), body.end(l));
+            return std::max(0.0, d - body.radius(k) - body.radius(l));
+        }
+    } // namespace
+
+    struct CollisionWorld::Impl
+    {
+        Impl(const Scene &scene, BodyOptions opts)
+            : robot(scene.robot)
+            , options(opts)
+        {
+            // The first working state, built now so that a bad option is reported here.
+            pool.push_back(std::make_unique<BodyQuery>(robot, options.samplesPerSection));
+            std::vector<std::unique_ptr<ObstacleModel>> voxels;
+            std::vector<std::size_t> viaFcl;
+            for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+            {
+                const Obstacle &o = scene.obstacles[i];
+                validateObstacle(o);
+                if (options.analyticDistances && PrimitiveObstacle::handles(o.type))
+                    models.push_back(std::make_unique<PrimitiveObstacle>(o, i));
+                else if (options.analyticDistances && o.type == Obstacle::Type::Octomap)
+                    voxels.push_back(std::make_unique<VoxelObstacle>(o, i));
+                else
+                    viaFcl.push_back(i);
+            }
+            // Cheapest first, so that inCollision() stops early.
+            std::move(voxels.begin(), voxels.end(), std::back_inserter(models));
+            if (!viaFcl.empty())
+            {
+                const Eigen::AlignedBox3d bounds = scene.bounds();
+                const Eigen::Vector3d margin = Eigen::Vector3d::Constant(robot.reach());
+                models.push_back(std::make_unique<FclObstacles>(
+                    scene, viaFcl, Eigen::AlignedBox3d(bounds.min() - margin, bounds.max() + margin)));
+            }
+            obstacleCount = scene.obstacles.size();
+        }
+
+        /// A BodyQuery borrowed from the pool for one call, holding the body of `shape`.
+        class Lease
+        {
+        public:
+            Lease(const Impl &impl, const SectionShape *shape)
+                : impl_(impl)
+            {
+                for (std::size_t i = 0; i < impl.robot.size(); ++i)
+                    if (!std::isfinite(shape[i].s) || !std::isfinite(shape[i].kappa) || !std::isfinite(shape[i].phi))
+                        throw InputError("collision query: section " + std::to_string(i + 1) +
+                                         " has a non-finite shape value");
+                {
+                    const std::lock_guard<std::mutex> lock(impl.poolMutex);
+                    if (!impl.pool.empty())
+                    {
+                        query_ = std::move(impl.pool.back());
+                        impl.pool.pop_back();
+                    }
+                }
+                if (!query_)
+                    query_ = std::make_unique<BodyQuery>(impl.robot, impl.options.samplesPerSection);
+                query_->update(impl.robot, shape);
+            }
+            Lease(const Lease &) = delete;
+            Lease &operator=(const Lease &) = delete;
+            ~Lease()
+            {
+                const std::lock_guard<std::mutex> lock(impl_.poolMutex);
+                impl_.pool.push_back(std::move(query_));
+            }
+            BodyQuery &operator*() const { return *query_; }
+
+        private:
+            const Impl &impl_;
+            std::unique_ptr<BodyQuery> query_;
+        };
+
+        unsigned perSection() const { return options.samplesPerSection + 2; }
+
+        bool selfTouches(const CapsuleChain &body) const
+        {
+            return forNonAdjacentPairs(body, perSection(),
+                                       [&](std::size_t k, std::size_t l) {
+                                           return body.box(k).intersects(body.box(l)) &&
+                                                  pairClearance(body, k, l) <= 0.0;
+                                       });
+        }
+
+        double selfClearance(const CapsuleChain &body, double bound) const
+        {
+            double best = bound;
+            forNonAdjacentPairs(body, perSection(),
+                                [&](std::size_t k, std::size_t l)
+                                {
+                                    // Grown boxes: their gap bounds the surfaces' distance below.
+                                    if (boxGap(body.box(k), body.box(l)) < best)
+                                        best = std::min(best, pairClearance(body, k, l));
+                                    return best <= 0.0;
+                                });
+            return best;
+        }
+
+        Robot robot;
+        BodyOptions options;
+        std::size_t obstacleCount{0};
+        std::vector<std::unique_ptr<ObstacleModel>> models;
+        mutable std::mutex poolMutex;
+        mutable std::vector<std::unique_ptr<BodyQuery>> pool; ///< one per thread that ever queried
+    };
+
+    CollisionWorld::CollisionWorld(const Scene &scene, BodyOptions options)
+        : impl_(std::make_unique<Impl>(scene, options))
+    {
+    }
+
+    CollisionWorld::~CollisionWorld() = default;
+
+    const Robot &CollisionWorld::robot() const
+    {
+        return impl_->robot;
+    }
+    const BodyOptions &CollisionWorld::options() const
+    {
+        return impl_->options;
+    }
+    std::size_t CollisionWorld::obstacleCount() const
+    {
+        return impl_->obstacleCount;
+    }
+
+    bool CollisionWorld::inCollision(const SectionShape *shape) const
+    {
+        const Impl::Lease lease(*impl_, shape);
+        BodyQuery &query = *lease;
+        for (const auto &model : impl_->models)
+            if (model->touches(query))
+                return true;
+        return impl_->options.selfCollision && impl_->selfTouches(query.body);
+    }
+
+    double CollisionWorld::clearance(const SectionShape *shape) const
+    {
+        const Impl::Lease lease(*impl_, shape);
+        BodyQuery &query = *lease;
+        double best = infinity;
+        for (const auto &model : impl_->models)
+            best = std::min(best, model->clearance(query, best));
+        if (impl_->options.selfCollision)
+            best = impl_->selfClearance(query.body, best);
+        return best;
+    }
+
+    void CollisionWorld::obstacleClearances(const SectionShape *shape, double *out) const
+    {
+        const Impl::Lease lease(*impl_, shape);
+        for (const auto &model : impl_->models)
+            model->clearances(*lease, out);
+    }
+
+    bool CollisionWorld::measuresChains() const
+    {
+        return std::all_of(impl_->models.begin(), impl_->models.end(),
+                           [](const auto &model) { return model->measuresChains(); });
+    }
+
+    void CollisionWorld::lowerObstacleClearances(const SampleBatch &batch, double radius, double *out) const
+    {
+        for (const auto &model : impl_->models)
+            model->lowerClearances(batch, radius, out, obstacleCount());
+    }
+
+    double CollisionWorld::selfClearance(const SectionShape *shape) const
+    {
+        const Impl::Lease lease(*impl_, shape);
+        return impl_->selfClearance((*lease).body, infinity);
+    }
+} // namespace crplan

@@ -1,0 +1,88 @@
+#include "crplan/collision/detail/FclObstacles.hpp"
+
+#include "crplan/collision/detail/FclGeometry.hpp"
+#include "crplan/scene/ObstacleGeometry.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace crplan
+{
+    namespace
+    {
+        Eigen::AlignedBox3d box(const fcl::CollisionObjectd &o)
+        {
+            return {o.getAABB().min_, o.getAABB().max_};
+        }
+
+        bool collideCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *data)
+        {
+            bool &hit = *static_cast<bool *>(data);
+            hit = hit || fclCollide(*a, *b);
+            return hit;
+        }
+
+        /// `data` carries the running minimum over all capsules; handing it back as `dist` lets
+        /// the broad phase prune candidates farther than what was already found.
+        bool distanceCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *data, double &dist)
+        {
+            double &best = *static_cast<double *>(data);
+            if (boxGap(box(*a), box(*b)) < best)
+                best = std::min(best, fclDistance(*a, *b));
+            dist = best;
+            return best <= 0.0;
+        }
+    } // namespace
+
+    FclObstacles::FclObstacles(const Scene &scene, const std::vector<std::size_t> &sceneIndices,
+                               const Eigen::AlignedBox3d &clip)
+    {
+        for (const std::size_t i : sceneIndices)
+        {
+            auto object = fclObject(scene.obstacles[i], clip);
+            if (!object)
+            {
+                absent_.push_back(i);
+                continue;
+            }
+            manager_.registerObject(object.get());
+            objects_.push_back(std::move(object));
+            sceneIndex_.push_back(i);
+        }
+        manager_.setup();
+    }
+
+    bool FclObstacles::touches(BodyQuery &query) const
+    {
+        query.fcl.sync(query.body);
+        bool hit = false;
+        for (std::size_t k = 0; k < query.fcl.size() && !hit; ++k)
+            manager_.collide(&query.fcl.capsule(k), &hit, collideCallback);
+        return hit;
+    }
+
+    double FclObstacles::clearance(BodyQuery &query, double bound) const
+    {
+        query.fcl.sync(query.body);
+        double best = bound;
+        for (std::size_t k = 0; k < query.fcl.size() && best > 0.0; ++k)
+            manager_.distance(&query.fcl.capsule(k), &best, distanceCallback);
+        return best;
+    }
+
+    void FclObstacles::clearances(BodyQuery &query, double *out) const
+    {
+        query.fcl.sync(query.body);
+        for (std::size_t i = 0; i < objects_.size(); ++i)
+        {
+            const Eigen::AlignedBox3d obstacle = box(*objects_[i]);
+            double best = std::numeric_limits<double>::infinity();
+            for (std::size_t k = 0; k < query.fcl.size() && best > 0.0; ++k)
+                if (boxGap(box(query.fcl.capsule(k)), obstacle) < best)
+                    best = std::min(best, fclDistance(query.fcl.capsule(k), *objects_[i]));
+            out[sceneIndex_[i]] = best;
+        }
+        for (const std::size_t i : absent_)
+            out[i] = std::numeric_limits<double>::infinity();
+    }
+} // namespace crplan

@@ -1,0 +1,223 @@
+#include "crplan/collision/detail/VoxelObstacle.hpp"
+
+#include "crplan/collision/detail/AnalyticDistance.hpp"
+#include "crplan/scene/ObstacleGeometry.hpp"
+#include "crplan/collision/detail/OctreeGeometry.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+namespace crplan
+{
+    namespace
+    {
+        /// Per-axis distance from capsule k's segment box to a cube (negative where they overlap).
+        Eigen::Vector3d axisGaps(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
+        {
+            const Eigen::Vector3d &a = local.points[k], &b = local.points[k + 1];
+            return (0.5 * (a + b) - center).cwiseAbs() - 0.5 * (b - a).cwiseAbs() - Eigen::Vector3d::Constant(half);
+        }
+
+        Eigen::AlignedBox3d cube(const Eigen::Vector3d &center, double half)
+        {
+            const Eigen::Vector3d h = Eigen::Vector3d::Constant(half);
+            return {center - h, center + h};
+        }
+
+        /// Lower bound on capsule k's clearance from anything inside the cube.
+        double clearanceBound(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
+        {
+            return axisGaps(local, k, center, half).cwiseMax(0.0).norm() - local.radius[k];
+        }
+
+        double capsuleCubeClearance(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center,
+                                    double half)
+        {
+            const double d = segmentBoxDistance(local.points[k] - center, local.points[k + 1] - center,
+                                                Eigen::Vector3d::Constant(half));
+            return std::max(0.0, d - local.radius[k]);
+        }
+    } // namespace
+
+    VoxelObstacle::VoxelObstacle(const Obstacle &obstacle, std::size_t sceneIndex)
+        : tree_(obstacle.octree)
+        , toMap_(obstacle.pose.inverse())
+        , scale_(obstacle.scale)
+        , bounds_(obstacle.octree->getRoot() ? occupiedBounds(*obstacle.octree) : Eigen::AlignedBox3d())
+        , sceneIndex_(sceneIndex)
+    {
+        if (!bounds_.isEmpty())
+            bounds_ = transformedBox({scale_ * bounds_.min(), scale_ * bounds_.max()}, obstacle.pose);
+    }
+
+    VoxelObstacle::Node VoxelObstacle::root() const
+    {
+        // The root cube spans keys [0, 2^depth): centred on the origin.
+        const double half = 0.5 * tree_->getResolution() * double(1u << tree_->getTreeDepth());
+        return {tree_->getRoot(), Eigen::Vector3d::Zero(), half};
+    }
+
+    VoxelObstacle::Node VoxelObstacle::child(const Node &parent, unsigned i) const
+    {
+        // octomap's child index: bit 0 → +x, bit 1 → +y, bit 2 → +z.
+        const double half = 0.5 * parent.half;
+        const Eigen::Vector3d offset((i & 1) ? half : -half, (i & 2) ? half : -half, (i & 4) ? half : -half);
+        return {tree_->getNodeChild(parent.node, i), parent.center + offset, half};
+    }
+
+    bool VoxelObstacle::isLeaf(const Node &n) const
+    {
+        return !tree_->nodeHasChildren(n.node);
+    }
+
+    bool VoxelObstacle::occupied(const Node &n) const
+    {
+        return tree_->isNodeOccupied(n.node);
+    }
+
+    void VoxelObstacle::toLocal(BodyQuery &query) const
+    {
+        const CapsuleChain &body = query.body;
+        LocalCapsules &local = query.local;
+        local.points.resize(body.size() + 1);
+        local.radius.resize(body.size());
+        local.boxes.resize(body.size());
+        for (std::size_t k = 0; k <= body.size(); ++k)
+            local.points[k] = toMap_ * body.backbone().points[k] / scale_;
+        for (std::size_t k = 0; k < body.size(); ++k)
+        {
+            local.radius[k] = body.radius(k) / scale_;
+            const Eigen::Vector3d r = Eigen::Vector3d::Constant(local.radius[k]);
+            const Eigen::Vector3d &a = local.points[k], &b = local.points[k + 1];
+            local.boxes[k] = Eigen::AlignedBox3d(a.cwiseMin(b) - r, a.cwiseMax(b) + r);
+        }
+        query.indices.resize((tree_->getTreeDepth() + 1) * body.size());
+    }
+
+    bool VoxelObstacle::touchesBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
+                                     std::uint32_t *active, std::size_t count, std::size_t stride) const
+    {
+        // `around` bounds the active capsules: it settles most children with one test.
+        if (!occupied(n))
+            return false;
+        if (isLeaf(n))
+        {
+            for (std::size_t j = 0; j < count; ++j)
+                if (capsuleCubeClearance(local, active[j], n.center, n.half) <= 0.0)
+                    return true;
+            return false;
+        }
+        std::uint32_t *next = active + stride; // the next level's slice of the scratch
+        for (unsigned i = 0; i < 8; ++i)
+        {
+            if (!tree_->nodeChildExists(n.node, i))
+                continue;
+            const Node c = child(n, i);
+            const Eigen::AlignedBox3d box = cube(c.center, c.half);
+            if (!box.intersects(around))
+                continue;
+            if (box.contains(around))
+            {
+                if (touchesBelow(c, local, around, active, count, stride))
+                    return true;
+                continue;
+            }
+            std::size_t kept = 0;
+            Eigen::AlignedBox3d keptBox;
+            for (std::size_t j = 0; j < count; ++j)
+                if (local.boxes[active[j]].intersects(box))
+                {
+                    keptBox.extend(local.boxes[active[j]]);
+                    next[kept++] = active[j];
+                }
+            if (kept > 0 && touchesBelow(c, local, keptBox, next, kept, stride))
+                return true;
+        }
+        return false;
+    }
+
+    bool VoxelObstacle::touches(BodyQuery &query) const
+    {
+        if (empty() || !query.body.bounds().intersects(bounds_))
+            return false;
+        toLocal(query);
+        std::size_t count = 0;
+        Eigen::AlignedBox3d around;
+        for (std::size_t k = 0; k < query.body.size(); ++k)
+            if (query.body.box(k).intersects(bounds_))
+            {
+                query.indices[count++] = std::uint32_t(k);
+                around.extend(query.local.boxes[k]);
+            }
+        return count > 0 && touchesBelow(root(), query.local, around, query.indices.data(), count, query.body.size());
+    }
+
+    void VoxelObstacle::nearestBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
+                                     std::uint32_t *active, std::size_t count, std::size_t stride, double &best) const
+    {
+        if (isLeaf(n))
+        {
+            for (std::size_t j = 0; j < count; ++j)
+                best = std::min(best, capsuleCubeClearance(local, active[j], n.center, n.half));
+            return;
+        }
+        // Branch and bound. The active capsules lie in `around`, so its gap to a child bounds
+        // their clearance from it below; nearer children first, so that `best` shrinks early.
+        std::array<std::pair<double, Node>, 8> children;
+        std::size_t m = 0;
+        for (unsigned i = 0; i < 8; ++i)
+            if (tree_->nodeChildExists(n.node, i))
+            {
+                const Node c = child(n, i);
+                const double gap = boxGap(cube(c.center, c.half), around);
+                if (gap >= best || !occupied(c))
+                    continue;
+                std::size_t j = m++; // insertion keeps them ordered by gap
+                for (; j > 0 && children[j - 1].first > gap; --j)
+                    children[j] = children[j - 1];
+                children[j] = {gap, c};
+            }
+        std::uint32_t *next = active + stride; // the next level's slice of the scratch
+        for (std::size_t j = 0; j < m && children[j].first < best; ++j)
+        {
+            const Node &c = children[j].second;
+            std::size_t kept = 0;
+            Eigen::AlignedBox3d keptBox;
+            for (std::size_t q = 0; q < count; ++q)
+                if (clearanceBound(local, active[q], c.center, c.half) < best)
+                {
+                    keptBox.extend(local.boxes[active[q]]);
+                    next[kept++] = active[q];
+                }
+            if (kept > 0)
+                nearestBelow(c, local, keptBox, next, kept, stride, best);
+        }
+    }
+
+    double VoxelObstacle::clearance(BodyQuery &query, double bound) const
+    {
+        if (empty())
+            return bound;
+        toLocal(query);
+        const Node top = root();
+        if (!occupied(top))
+            return bound;
+        Eigen::AlignedBox3d around;
+        for (std::size_t k = 0; k < query.body.size(); ++k)
+        {
+            query.indices[k] = std::uint32_t(k);
+            around.extend(query.local.boxes[k]);
+        }
+        double best = bound / scale_;
+        nearestBelow(top, query.local, around, query.indices.data(), query.body.size(), query.body.size(), best);
+        return best * scale_;
+    }
+
+    void VoxelObstacle::clearances(BodyQuery &query, double *out) const
+    {
+        out[sceneIndex_] = clearance(query, std::numeric_limits<double>::infinity());
+    }
+} // namespace crplan

@@ -1,0 +1,127 @@
+#include "crplan/experiment/BenchmarkConfig.hpp"
+
+#include "crplan/core/Error.hpp"
+#include "crplan/scene/detail/YamlFields.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <regex>
+
+namespace crplan
+{
+    namespace
+    {
+        namespace fs = std::filesystem;
+
+        /// Experiment names become file names: keep them to one plain path component.
+        std::string readName(const yaml::Field &field)
+        {
+            const std::string name = field.toString();
+            if (!std::regex_match(name, std::regex("[A-Za-z0-9_.-]+")) || name == "." || name == "..")
+                field.fail("expected a name of letters, digits, '_', '-' and '.'");
+            return name;
+        }
+
+        std::string readLeg(const yaml::Field &field)
+        {
+            const std::string leg = field.toString();
+            if (leg != "goal" && !std::regex_match(leg, std::regex(R"(waypoints\[[0-9]+\])")))
+                field.fail("expected 'goal' or 'waypoints[i]'");
+            return leg;
+        }
+
+        /// OMPL parameters are set from text; scalars pass through, NaN is refused here.
+        std::string readParameterValue(const yaml::Field &field)
+        {
+            const std::string text = field.toString();
+            double number = 0.0;
+            if (YAML::convert<double>::decode(field.node, number) && std::isnan(number))
+                field.fail("expected a value, not NaN");
+            return text;
+        }
+
+        BenchmarkPlanner readPlanner(const yaml::Field &field)
+        {
+            field.expectKeys({"planner", "label", "parameters"});
+            BenchmarkPlanner p;
+            p.planner = field.child("planner").toString();
+            p.label = field.has("label") ? readName(field.child("label")) : p.planner;
+            if (field.has("parameters"))
+            {
+                const yaml::Field parameters = field.child("parameters");
+                parameters.expectMap();
+                for (const auto &entry : parameters.node)
+                {
+                    const std::string key = entry.first.as<std::string>();
+                    p.parameters[key] = readParameterValue(parameters.child(key));
+                }
+            }
+            p.where = field.path();
+            return p;
+        }
+
+        std::vector<BenchmarkPlanner> readPlanners(const yaml::Field &field)
+        {
+            if (field.size() == 0)
+                field.fail("expected at least one planner");
+            std::vector<BenchmarkPlanner> planners;
+            for (std::size_t i = 0; i < field.size(); ++i)
+            {
+                planners.push_back(readPlanner(field.item(i)));
+                for (std::size_t j = 0; j < i; ++j)
+                    if (planners[j].label == planners[i].label)
+                        throw InputError(planners[i].where + ": label '" + planners[i].label + "' repeats " +
+                                         planners[j].where + "'s (give each entry its own `label`)");
+            }
+            return planners;
+        }
+
+        template <typename Integer> Integer readAtLeastOne(const yaml::Field &field)
+        {
+            long long value = 0;
+            if (!field.node.IsScalar() || !YAML::convert<long long>::decode(field.node, value))
+                field.fail("expected an integer");
+            if (value < 1 || static_cast<unsigned long long>(value) > std::numeric_limits<Integer>::max())
+                field.fail("must be an integer from 1 to " + std::to_string(std::numeric_limits<Integer>::max()));
+            return static_cast<Integer>(value);
+        }
+    } // namespace
+
+    BenchmarkConfig loadBenchmarkConfig(const std::string &path)
+    {
+        const yaml::Field root = yaml::loadFile(path);
+        root.expectKeys({"name", "scene", "leg", "planners", "runs", "time_limit", "memory_limit", "seed",
+                         "objective", "simplify"});
+        BenchmarkConfig config;
+        config.file = path;
+        config.name = readName(root.child("name"));
+        config.scene = root.child("scene").toExistingFile(fs::path(path).parent_path());
+        if (root.has("leg"))
+            config.leg = readLeg(root.child("leg"));
+        config.planners = readPlanners(root.child("planners"));
+        if (root.has("runs"))
+            config.runs = readAtLeastOne<unsigned>(root.child("runs"));
+        if (root.has("time_limit"))
+            config.timeLimit = root.child("time_limit").toPositive();
+        if (root.has("memory_limit"))
+            config.memoryLimit = root.child("memory_limit").toPositive();
+        if (root.has("seed"))
+            config.seed = readAtLeastOne<std::uint32_t>(root.child("seed"));
+        if (root.has("objective"))
+        {
+            const yaml::Field objective = root.child("objective");
+            try
+            {
+                config.objective = parsePathObjective(objective.toString());
+            }
+            catch (const InputError &e)
+            {
+                throw InputError(objective.path() + ": " + e.what());
+            }
+        }
+        if (root.has("simplify"))
+            config.simplify = root.child("simplify").toBool();
+        return config;
+    }
+} // namespace crplan

@@ -1,0 +1,2 @@
+# Planning runs, path measures, OMPL benchmarks and the thesis sweep.
+crplan_module(experiment PUBLIC crplan_planners PRIVATE yaml-cpp Boost::headers Threads::Threads)

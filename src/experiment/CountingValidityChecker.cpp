@@ -1,0 +1,69 @@
+#include "crplan/experiment/detail/CountingValidityChecker.hpp"
+
+namespace crplan
+{
+    CountingValidityChecker::CountingValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                                                     ompl::base::StateValidityCheckerPtr inner)
+        : ompl::base::StateValidityChecker(si)
+        , inner_(std::move(inner))
+    {
+        specs_ = inner_->getSpecs();
+    }
+
+    bool CountingValidityChecker::isValid(const ompl::base::State *state) const
+    {
+        count_.fetch_add(1, std::memory_order_relaxed);
+        return inner_->isValid(state);
+    }
+
+    bool CountingValidityChecker::isValid(const ompl::base::State *state, double &dist) const
+    {
+        count_.fetch_add(1, std::memory_order_relaxed);
+        return inner_->isValid(state, dist);
+    }
+
+    double CountingValidityChecker::clearance(const ompl::base::State *state) const { return inner_->clearance(state); }
+
+    CheckCountingPlanner::CheckCountingPlanner(ompl::base::PlannerPtr inner,
+                                               std::shared_ptr<CountingValidityChecker> counter,
+                                               const std::string &name)
+        : ompl::base::Planner(inner->getSpaceInformation(), name)
+        , inner_(std::move(inner))
+        , counter_(std::move(counter))
+    {
+        specs_ = inner_->getSpecs();
+        params_ = inner_->params(); // the parameters stay bound to the inner planner
+        plannerProgressProperties_ = inner_->getPlannerProgressProperties();
+    }
+
+    ompl::base::PlannerStatus CheckCountingPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        counter_->reset();
+        const ompl::base::PlannerStatus status = inner_->solve(ptc);
+        checks_ = counter_->count();
+        return status;
+    }
+
+    void CheckCountingPlanner::setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef)
+    {
+        ompl::base::Planner::setProblemDefinition(pdef);
+        inner_->setProblemDefinition(pdef);
+    }
+
+    void CheckCountingPlanner::setup()
+    {
+        ompl::base::Planner::setup();
+        inner_->setup();
+    }
+
+    void CheckCountingPlanner::clear()
+    {
+        ompl::base::Planner::clear();
+        inner_->clear();
+        checks_ = 0;
+    }
+
+    void CheckCountingPlanner::checkValidity() { inner_->checkValidity(); }
+
+    void CheckCountingPlanner::getPlannerData(ompl::base::PlannerData &data) const { inner_->getPlannerData(data); }
+} // namespace crplan

@@ -1,0 +1,236 @@
+#include "crplan/experiment/ThesisExperiment.hpp"
+
+#include "crplan/core/BackboneSampler.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/core/JonesLimits.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/experiment/PlanRunner.hpp"
+#include "crplan/planners/PlannerRegistry.hpp"
+#include "crplan/scene/SceneLoader.hpp"
+#include "crplan/planners/PotentialPlannerSettings.hpp"
+
+#include <boost/asio/post.hpp>
+#include <boost/asio/thread_pool.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace crplan
+{
+    namespace
+    {
+        using Clock = std::chrono::steady_clock;
+
+        double secondsSince(Clock::time_point start)
+        {
+            return std::chrono::duration<double>(Clock::now() - start).count();
+        }
+
+        std::string exact(double value)
+        {
+            std::ostringstream out;
+            out.precision(17);
+            out << value;
+            return out.str();
+        }
+
+        /// The planner settings of one run, as `crplan plan --set` would give them.
+        PlanRequest requestFor(const SweepSettings &s, const PotentialWeights &w)
+        {
+            PlanRequest request;
+            request.planner = "greedy_potential";
+            request.waypoints = s.waypoint;
+            request.timePerLeg = 1e9; // the iteration cap ends a leg, as in the thesis
+            request.parameters = {
+                {"alpha", exact(w.alpha)},
+                {"beta", exact(w.beta)},
+                {"lambda", exact(w.lambda)},
+                {"step", exact(s.step)},
+                {"neighbourhood", s.experiment == ThesisExperiment::Planar ? "planar_yz" : "full"},
+                {"attractive", s.attractive},
+                {"obstacle", s.obstacle},
+                {"thesis_compat", s.thesisCompat ? "1" : "0"},
+                {"threads", "1"},
+                {"max_iterations", std::to_string(s.maxIterations)},
+            };
+            return request;
+        }
+
+        /// U_obs per configuration for η2/η3: the OBS1 term of the body model the run used.
+        std::unique_ptr<ObstaclePotential> measuringTerm(const PlanningContext &context, bool thesisCompat)
+        {
+            PotentialPlannerSettings settings;
+            settings.thesisCompat = thesisCompat;
+            settings.potential.obstacle = ObstacleVariant::Obs1;
+            return obstacleTermFor(context, settings);
+        }
+
+        /// A leg's path holds its start and then every configuration it recorded.
+        std::size_t recordedStates(const std::vector<LegResult> &legs, std::size_t leg)
+        {
+            return leg < legs.size() && legs[leg].states > 0 ? legs[leg].states - 1 : 0;
+        }
+
+        /// Re-validation under the thesis' own body model (docs/planners.md "thesis compatibility"): every
+        /// configuration within the Jones limits and clear of contact by the thesis' obstacle term
+        /// (it checked configurations only, not the motions between them). Empty when valid.
+        std::string revalidateAsThesis(const Robot &robot, const std::vector<Shape> &path,
+                                       const ObstaclePotential &thesisTerm)
+        {
+            const BackboneSampler sampler;
+            for (std::size_t k = 0; k < path.size(); ++k)
+            {
+                if (!withinLimits(robot, path[k].data()))
+                    return "state " + std::to_string(k) + " is outside the Jones limits";
+                if (!std::isfinite(thesisTerm.evaluate(path[k].data(), sampler.sample(robot, path[k]))))
+                    return "state " + std::to_string(k) + " touches an obstacle (thesis point-sample body)";
+            }
+            return {};
+        }
+
+        SweepRun runOne(const Scene &scene, const SweepSettings &settings, std::size_t index,
+                        const PotentialWeights &weights)
+        {
+            const Clock::time_point started = Clock::now();
+            // Each run has its own context: nothing is shared between concurrent runs.
+            const auto context = std::make_shared<const PlanningContext>(scene);
+            const PlanResult plan = planScene(context, requestFor(settings, weights));
+            SweepRun run;
+            run.index = index;
+            run.weights = weights;
+            run.statesLeg1 = recordedStates(plan.legs, 0);
+            run.statesLeg2 = recordedStates(plan.legs, 1);
+            run.goalDistance = plan.goalDistance;
+            run.reachedGoal = plan.goalDistance <= scene.goalTolerance;
+            const auto obstacleTerm = measuringTerm(*context, settings.thesisCompat);
+            run.capsuleInvalidReason = plan.invalidReason;
+            run.invalidReason = settings.thesisCompat ? revalidateAsThesis(scene.robot, plan.path, *obstacleTerm)
+                                                      : plan.invalidReason;
+            run.revalidated = run.invalidReason.empty();
+            run.measures = measurePath(scene.robot, plan.path, *obstacleTerm);
+            run.time = secondsSince(started);
+            return run;
+        }
+
+        std::vector<std::size_t> chosenIndices(const SweepSettings &settings, std::size_t available)
+        {
+            if (settings.weights.empty())
+            {
+                std::vector<std::size_t> all(available);
+                for (std::size_t i = 0; i < available; ++i)
+                    all[i] = i;
+                return all;
+            }
+            std::set<std::size_t> seen;
+            for (std::size_t i : settings.weights)
+            {
+                if (i >= available)
+                    throw InputError("weight index " + std::to_string(i) + " is out of range: there are " +
+                                     std::to_string(available) + " weight vectors (0 … " +
+                                     std::to_string(available - 1) + ")");
+                if (!seen.insert(i).second)
+                    throw InputError("weight index " + std::to_string(i) + " is given twice");
+            }
+            return {seen.begin(), seen.end()}; // weight order, however they were given
+        }
+
+        std::string sceneFileOf(ThesisExperiment experiment)
+        {
+            return bundledFile(experiment == ThesisExperiment::Planar ? "octarm6_pipe_planar.yaml"
+                                                                      : "octarm6_pipe.yaml");
+        }
+    } // namespace
+
+    std::vector<PotentialWeights> thesisWeights()
+    {
+        std::vector<PotentialWeights> weights;
+        for (int i = 1; i <= 7; ++i)
+            for (int j = 0; j <= 8; ++j)
+            {
+                const double a = i * M_PI / 16.0, b = j * M_PI / 16.0;
+                weights.push_back({std::cos(a) * std::cos(b), std::cos(a) * std::sin(b), std::sin(a)});
+            }
+        weights.push_back({0.0, 0.0, 1.0});
+        return weights;
+    }
+
+    ThesisExperiment parseThesisExperiment(const std::string &name)
+    {
+        if (name == "planar")
+            return ThesisExperiment::Planar;
+        if (name == "spatial")
+            return ThesisExperiment::Spatial;
+        throw InputError("experiment '" + name + "': expected planar or spatial");
+    }
+
+    const char *toString(ThesisExperiment experiment)
+    {
+        return experiment == ThesisExperiment::Planar ? "planar" : "spatial";
+    }
+
+    std::size_t SweepResult::validCount() const
+    {
+        std::size_t count = 0;
+        for (const SweepRun &run : runs)
+            count += run.valid();
+        return count;
+    }
+
+    void checkSweepSettings(const SweepSettings &settings)
+    {
+        if (!(settings.step > 0.0) || !std::isfinite(settings.step))
+            throw InputError("step " + exact(settings.step) + " must be a finite number > 0");
+        chosenIndices(settings, thesisWeights().size());
+        // The planner's own parameter setters check the rest (potential variants).
+        const auto context = std::make_shared<const PlanningContext>(loadScene(sceneFileOf(settings.experiment)));
+        setPlannerParameters(*makePlanner("greedy_potential", context),
+                             requestFor(settings, thesisWeights().front()).parameters);
+    }
+
+    SweepResult runThesisSweep(const SweepSettings &settings, const SweepProgress &progress)
+    {
+        checkSweepSettings(settings);
+        const std::vector<PotentialWeights> weights = thesisWeights();
+        const std::vector<std::size_t> indices = chosenIndices(settings, weights.size());
+        const Scene scene = loadScene(sceneFileOf(settings.experiment));
+
+        const Clock::time_point started = Clock::now();
+        SweepResult result;
+        result.runs.resize(indices.size());
+        std::vector<std::exception_ptr> failures(indices.size());
+        std::mutex reporting;
+        std::size_t done = 0;
+        {
+            const unsigned threads = settings.threads > 0 ? settings.threads
+                                                          : std::max(1u, std::thread::hardware_concurrency());
+            boost::asio::thread_pool pool(threads);
+            for (std::size_t k = 0; k < indices.size(); ++k)
+                boost::asio::post(pool,
+                                  [&, k]
+                                  {
+                                      try
+                                      {
+                                          result.runs[k] = runOne(scene, settings, indices[k], weights[indices[k]]);
+                                      }
+                                      catch (...)
+                                      {
+                                          failures[k] = std::current_exception();
+                                          return;
+                                      }
+                                      const std::lock_guard<std::mutex> lock(reporting);
+                                      if (progress)
+                                          progress(result.runs[k], ++done, indices.size());
+                                  });
+            pool.join();
+        }
+        for (const std::exception_ptr &failure : failures)
+            if (failure)
+                std::rethrow_exception(failure);
+        result.time = secondsSince(started);
+        return result;
+    }
+} // namespace crplan

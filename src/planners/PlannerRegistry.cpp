@@ -1,0 +1,165 @@
+#include "crplan/planners/PlannerRegistry.hpp"
+
+#include "crplan/core/Error.hpp"
+#include "crplan/planners/BestFirstPotential.hpp"
+#include "crplan/planners/GreedyPotential.hpp"
+
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/sst/SST.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+
+#include <functional>
+#include <sstream>
+
+namespace crplan
+{
+    namespace
+    {
+        using Factory = std::function<ompl::base::PlannerPtr(const PlanningContextPtr &)>;
+
+        struct Registered
+        {
+            PlannerEntry entry;
+            Factory make;
+        };
+
+        template <typename P> Registered sampling(const char *name, const char *description)
+        {
+            return {{name, description},
+                    [](const PlanningContextPtr &c) { return std::make_shared<P>(c->spaceInformation()); }};
+        }
+
+        template <typename P> Registered potential(const char *name, const char *description)
+        {
+            return {{name, description},
+                    [](const PlanningContextPtr &c) { return std::make_shared<P>(c->spaceInformation(), c); }};
+        }
+
+        const std::vector<Registered> &registry()
+        {
+            namespace og = ompl::geometric;
+            static const std::vector<Registered> planners = {
+                potential<GreedyPotential>("greedy_potential", "the thesis' greedy potential-field walk (docs/planners.md)"),
+                potential<BestFirstPotential>("best_first_potential", "best-first search over the same lattice"),
+                sampling<og::RRT>("RRT", "rapidly-exploring random tree"),
+                sampling<og::RRTConnect>("RRTConnect", "bidirectional RRT"),
+                sampling<og::RRTstar>("RRTstar", "asymptotically optimal RRT"),
+                sampling<og::InformedRRTstar>("InformedRRTstar", "RRT* with informed sampling"),
+                sampling<og::RRTXstatic>("RRTXstatic", "RRTX for static environments"),
+                sampling<og::LazyRRT>("LazyRRT", "RRT with lazy collision checking"),
+                sampling<og::BiTRRT>("BiTRRT", "bidirectional transition-based RRT"),
+                sampling<og::TRRT>("TRRT", "transition-based RRT"),
+                sampling<og::PRM>("PRM", "probabilistic roadmap"),
+                sampling<og::PRMstar>("PRMstar", "asymptotically optimal PRM"),
+                sampling<og::LazyPRM>("LazyPRM", "PRM with lazy collision checking"),
+                sampling<og::LazyPRMstar>("LazyPRMstar", "asymptotically optimal lazy PRM"),
+                sampling<og::KPIECE1>("KPIECE1", "interior/exterior cell exploration (uses the projection)"),
+                sampling<og::BKPIECE1>("BKPIECE1", "bidirectional KPIECE"),
+                sampling<og::LBKPIECE1>("LBKPIECE1", "lazy bidirectional KPIECE"),
+                sampling<og::EST>("EST", "expansive space trees"),
+                sampling<og::BiEST>("BiEST", "bidirectional EST"),
+                sampling<og::ProjEST>("ProjEST", "projection-based EST"),
+                sampling<og::SBL>("SBL", "single-query bidirectional lazy planner (uses the projection)"),
+                sampling<og::STRIDE>("STRIDE", "EST guided by a geometric near-neighbour tree"),
+                sampling<og::PDST>("PDST", "path-directed subdivision trees"),
+                sampling<og::FMT>("FMT", "fast marching tree"),
+                sampling<og::BFMT>("BFMT", "bidirectional fast marching tree"),
+                sampling<og::SST>("SST", "stable sparse RRT"),
+                sampling<og::BITstar>("BITstar", "batch informed trees"),
+                sampling<og::ABITstar>("ABITstar", "advanced BIT*"),
+            };
+            return planners;
+        }
+
+        std::string knownNames()
+        {
+            std::ostringstream out;
+            for (const auto &r : registry())
+                out << (out.tellp() > 0 ? ", " : "") << r.entry.name;
+            return out.str();
+        }
+    } // namespace
+
+    const std::vector<PlannerEntry> &plannerCatalogue()
+    {
+        static const std::vector<PlannerEntry> catalogue = []
+        {
+            std::vector<PlannerEntry> out;
+            for (const auto &r : registry())
+                out.push_back(r.entry);
+            return out;
+        }();
+        return catalogue;
+    }
+
+    ompl::base::PlannerPtr makePlanner(const std::string &name, const PlanningContextPtr &context)
+    {
+        for (const auto &r : registry())
+            if (r.entry.name == name)
+                return r.make(context);
+        throw InputError("unknown planner '" + name + "' (known: " + knownNames() + ")");
+    }
+
+    void setPlannerParameters(ompl::base::Planner &planner, const std::map<std::string, std::string> &values)
+    {
+        auto &params = planner.params();
+        for (const auto &[key, value] : values)
+        {
+            if (!params.hasParam(key))
+            {
+                std::vector<std::string> names;
+                params.getParamNames(names);
+                std::ostringstream known;
+                for (const auto &n : names)
+                    known << (known.tellp() > 0 ? ", " : "") << n;
+                throw InputError("planner " + planner.getName() + " has no parameter '" + key +
+                                 "' (known: " + known.str() + ")");
+            }
+            bool accepted = false;
+            std::string why;
+            // OMPL's boolean parameters read 0/1; accept the YAML/CLI spellings too.
+            const std::string text = value == "true" ? "1" : value == "false" ? "0" : value;
+            try
+            {
+                accepted = params.setParam(key, text);
+            }
+            catch (const std::exception &e)
+            {
+                why = std::string(": ") + e.what();
+            }
+            if (!accepted)
+                throw InputError("planner " + planner.getName() + ": parameter " + key + " = '" + value + "' rejected" +
+                                 why);
+        }
+    }
+
+    std::map<std::string, std::string> plannerParameters(const ompl::base::Planner &planner)
+    {
+        std::map<std::string, std::string> out;
+        planner.params().getParams(out);
+        return out;
+    }
+} // namespace crplan

@@ -1,0 +1,114 @@
+#include "crplan/planners/PotentialPlannerSettings.hpp"
+
+#include "crplan/base/EndpointGoal.hpp"
+#include "crplan/core/Error.hpp"
+
+namespace crplan
+{
+    namespace
+    {
+        const char *name(AttractiveVariant v)
+        {
+            return v == AttractiveVariant::Eq49 ? "eq49" : "eq50";
+        }
+
+        const char *name(ObstacleVariant v)
+        {
+            return v == ObstacleVariant::Obs1 ? "obs1" : "obs2";
+        }
+    } // namespace
+
+    void declarePotentialParams(ompl::base::Planner &planner, PotentialPlannerSettings &s)
+    {
+        auto &params = planner.params();
+        auto &w = s.potential.weights;
+        params.declareParam<double>(
+            "alpha", [&w](double v) { w.alpha = v; }, [&w] { return w.alpha; });
+        params.declareParam<double>(
+            "beta", [&w](double v) { w.beta = v; }, [&w] { return w.beta; });
+        params.declareParam<double>(
+            "lambda", [&w](double v) { w.lambda = v; }, [&w] { return w.lambda; });
+        params.declareParam<double>(
+            "step",
+            [&s](double v)
+            {
+                if (!(v > 0.0) || !std::isfinite(v))
+                    throw InputError("step must be a finite number > 0");
+                s.step = v;
+            },
+            [&s] { return s.step; });
+        params.declareParam<std::string>(
+            "neighbourhood",
+            [&s](const std::string &v)
+            {
+                if (v != "auto")
+                    parseNeighbourhood(v); // validates
+                s.neighbourhood = v;
+            },
+            [&s] { return s.neighbourhood; });
+        params.declareParam<std::string>(
+            "attractive", [&s](const std::string &v) { s.potential.attractive = parseAttractiveVariant(v); },
+            [&s] { return std::string(name(s.potential.attractive)); });
+        params.declareParam<std::string>(
+            "obstacle", [&s](const std::string &v) { s.potential.obstacle = parseObstacleVariant(v); },
+            [&s] { return std::string(name(s.potential.obstacle)); });
+        params.declareParam<int>(
+            "k",
+            [&s](int v)
+            {
+                if (v <= 0 || v % 2 != 0)
+                    throw InputError("k must be a positive even integer (eq. 55)");
+                s.potential.k = v;
+            },
+            [&s] { return s.potential.k; });
+        params.declareParam<unsigned>(
+            "max_iterations", [&s](unsigned v) { s.maxIterations = v; }, [&s] { return unsigned(s.maxIterations); });
+        params.declareParam<bool>(
+            "thesis_compat",
+            [&s](bool v)
+            {
+                s.thesisCompat = v;
+                s.potential.ik = v ? IkVariant::Thesis : IkVariant::HalfAngle; // the thesis' own IK (docs/planners.md)
+            },
+            [&s] { return s.thesisCompat; });
+        params.declareParam<unsigned>(
+            "threads", [&s](unsigned v) { s.threads = v; }, [&s] { return s.threads; });
+    }
+
+    EndpointLattice latticeFor(const PlanningContext &context, const PotentialPlannerSettings &settings,
+                               Neighbourhood automatic)
+    {
+        const Scene &scene = context.scene();
+        Neighbourhood chosen = automatic;
+        if (settings.neighbourhood != "auto")
+            chosen = parseNeighbourhood(settings.neighbourhood);
+        else if (scene.motionMode == MotionMode::PlanarYZ && automatic == Neighbourhood::Full)
+            chosen = Neighbourhood::PlanarYZ;
+        if (scene.motionMode == MotionMode::PlanarYZ && chosen == Neighbourhood::Full)
+            throw InputError("neighbourhood 'full' moves out of the plane of a planar_yz scene");
+        return EndpointLattice(scene.robot.size(), settings.step, chosen, scene.robot.base().rotation());
+    }
+
+    std::unique_ptr<ObstaclePotential> obstacleTermFor(const PlanningContext &context,
+                                                       const PotentialPlannerSettings &settings)
+    {
+        return settings.thesisCompat ? makeThesisPotential(context.scene(), settings.potential.obstacle)
+                                     : makeClearancePotential(context.world(), settings.potential.obstacle);
+    }
+
+    PotentialProblem potentialProblem(const PlanningContext &context, const ompl::base::ProblemDefinition &pdef)
+    {
+        const auto *goal = dynamic_cast<const EndpointGoal *>(pdef.getGoal().get());
+        if (!goal)
+            throw InputError("potential planners need an end-point goal (crplan::EndpointGoal)");
+        if (pdef.getStartStateCount() != 1)
+            throw InputError("potential planners need exactly one start state");
+        PotentialProblem problem;
+        problem.start.shape = context.space()->toShape(pdef.getStartState(0));
+        problem.start.xyz = forwardKinematics(context.scene().robot, problem.start.shape);
+        problem.start.valid = true;
+        problem.goal = goal->endpoints();
+        problem.tolerance = goal->getThreshold();
+        return problem;
+    }
+} // namespace crplan

@@ -1,0 +1,299 @@
+#include "crplan/potential/Potentials.hpp"
+#include "crplan/core/detail/SampleBatch.hpp"
+
+#include "crplan/core/Error.hpp"
+#include "crplan/core/JonesLimits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace crplan
+{
+    namespace
+    {
+        constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+        /// Sum of the body samples' z, base origin excluded (for eq. 62's mean).
+        double sampleHeightSum(const Backbone &backbone)
+        {
+            double sum = 0.0;
+            for (std::size_t k = 1; k < backbone.points.size(); ++k)
+                sum += backbone.points[k].z();
+            return sum;
+        }
+
+        /// eq. 62's addition to OBS1: the mean z of the body samples.
+        double obs2Term(ObstacleVariant variant, double heightSum, std::size_t samples)
+        {
+            return variant == ObstacleVariant::Obs2 ? heightSum / double(samples) : 0.0;
+        }
+
+        /// eq. 56/57 over per-obstacle distances: Σ 1/d, +inf once one is within `contact`.
+        double inverseDistanceSum(const double *distances, std::size_t count, double contact)
+        {
+            double u = 0.0;
+            for (std::size_t o = 0; o < count; ++o)
+            {
+                if (distances[o] <= contact)
+                    return kInfinity;
+                u += 1.0 / distances[o];
+            }
+            return u;
+        }
+
+        class ClearancePotential final : public ObstaclePotential
+        {
+        public:
+            ClearancePotential(const CollisionWorld &world, ObstacleVariant variant)
+                : world_(world)
+                , variant_(variant)
+            {
+            }
+
+            double evaluate(const SectionShape *shape, const Backbone &backbone) const override
+            {
+                thread_local std::vector<double> clearances;
+                thread_local SampleBatch section;
+                clearances.assign(world_.obstacleCount(), kInfinity);
+                const Robot &robot = world_.robot();
+                const std::size_t perSection = world_.options().samplesPerSection + 2;
+                if (world_.measuresChains() && backbone.points.size() == 1 + robot.size() * perSection)
+                    // The capsules of the given backbone, section by section, as lowerMinima takes them.
+                    for (std::size_t i = 0; i < robot.size(); ++i)
+                    {
+                        section.assign(&backbone.points[i * perSection], perSection + 1);
+                        world_.lowerObstacleClearances(section, robot.section(i).radius, clearances.data());
+                    }
+                else
+                    world_.obstacleClearances(shape, clearances.data());
+                return fromMinima(clearances.data(), sampleHeightSum(backbone), backbone.points.size() - 1);
+            }
+
+            bool sectionwise(unsigned samplesPerSection) const override
+            {
+                return world_.measuresChains() && world_.options().samplesPerSection == samplesPerSection;
+            }
+            std::size_t minimaCount() const override { return world_.obstacleCount(); }
+            void lowerMinima(const SampleBatch &batch, double radius, double *minima, bool *clear) const override
+            {
+                world_.lowerObstacleClearances(batch, radius, minima);
+                const std::size_t count = minimaCount();
+                for (std::size_t l = 0; l < batch.lanes(); ++l)
+                    clear[l] =
+                        std::all_of(minima + l * count, minima + (l + 1) * count, [](double c) { return c > 0.0; });
+            }
+            double fromMinima(const double *minima, double heightSum, std::size_t samples) const override
+            {
+                const double u = inverseDistanceSum(minima, minimaCount(), 0.0);
+                return std::isfinite(u) ? u + obs2Term(variant_, heightSum, samples) : u;
+            }
+            bool usesHeights() const override { return variant_ == ObstacleVariant::Obs2; }
+
+        private:
+            const CollisionWorld &world_;
+            ObstacleVariant variant_;
+        };
+
+        struct Axis
+        {
+            Eigen::Vector3d point, direction;
+            double contactDistance;
+
+            double distance(const Eigen::Vector3d &p) const
+            {
+                const Eigen::Vector3d v = p - point;
+                return (v - v.dot(direction) * direction).norm();
+            }
+        };
+
+        class ThesisPotential final : public ObstaclePotential
+        {
+        public:
+            ThesisPotential(std::vector<Axis> axes, ObstacleVariant variant)
+                : axes_(std::move(axes))
+                , variant_(variant)
+            {
+            }
+
+            double evaluate(const SectionShape *, const Backbone &backbone) const override
+            {
+                thread_local std::vector<double> nearest;
+                nearest.assign(axes_.size(), kInfinity);
+                for (std::size_t a = 0; a < axes_.size(); ++a)
+                    for (std::size_t k = 1; k < backbone.points.size(); ++k)
+                        nearest[a] = std::min(nearest[a], axes_[a].distance(backbone.points[k]));
+                return fromMinima(nearest.data(), sampleHeightSum(backbone), backbone.points.size() - 1);
+            }
+
+            bool sectionwise(unsigned) const override { return true; }
+            std::size_t minimaCount() const override { return axes_.size(); }
+            void lowerMinima(const SampleBatch &batch, double, double *nearest, bool *clear) const override
+            {
+                // Points only (no capsules); point 0 is not a sample of these sections.
+                for (std::size_t l = 0; l < batch.lanes(); ++l)
+                {
+                    double *lane = nearest + l * axes_.size();
+                    clear[l] = true;
+                    for (std::size_t a = 0; a < axes_.size(); ++a)
+                    {
+                        for (std::size_t k = 1; k < batch.points(); ++k)
+                            lane[a] = std::min(lane[a], axes_[a].distance(batch.point(k, l)));
+                        clear[l] = clear[l] && !inContact(a, lane[a]);
+                    }
+                }
+            }
+            double fromMinima(const double *nearest, double heightSum, std::size_t samples) const override
+            {
+                double u = 0.0;
+                for (std::size_t a = 0; a < axes_.size(); ++a)
+                {
+                    if (inContact(a, nearest[a]))
+                        return kInfinity;
+                    u += 1.0 / nearest[a];
+                }
+                return u + obs2Term(variant_, heightSum, samples);
+            }
+            bool usesHeights() const override { return variant_ == ObstacleVariant::Obs2; }
+
+        private:
+            /// docs/planners.md: contact when min_j d_j − 1e-6 ≤ cylinder radius + arm radius.
+            bool inContact(std::size_t a, double nearest) const { return nearest - 1e-6 <= axes_[a].contactDistance; }
+
+            std::vector<Axis> axes_;
+            ObstacleVariant variant_;
+        };
+    } // namespace
+
+    bool ObstaclePotential::sectionwise(unsigned) const
+    {
+        return false;
+    }
+
+    std::size_t ObstaclePotential::minimaCount() const
+    {
+        return 0;
+    }
+
+    void ObstaclePotential::lowerMinima(const SampleBatch &, double, double *, bool *) const
+    {
+        throw std::logic_error("this obstacle potential has no section-by-section form");
+    }
+
+    double ObstaclePotential::fromMinima(const double *, double, std::size_t) const
+    {
+        throw std::logic_error("this obstacle potential has no section-by-section form");
+    }
+
+    bool ObstaclePotential::usesHeights() const
+    {
+        return false;
+    }
+
+    AttractiveVariant parseAttractiveVariant(const std::string &name)
+    {
+        if (name == "eq49")
+            return AttractiveVariant::Eq49;
+        if (name == "eq50")
+            return AttractiveVariant::Eq50;
+        throw InputError("attractive potential '" + name + "': expected eq49 or eq50");
+    }
+
+    ObstacleVariant parseObstacleVariant(const std::string &name)
+    {
+        if (name == "obs1")
+            return ObstacleVariant::Obs1;
+        if (name == "obs2")
+            return ObstacleVariant::Obs2;
+        throw InputError("obstacle potential '" + name + "': expected obs1 or obs2");
+    }
+
+    double attractiveTerm(const Eigen::Vector3d &point, const Eigen::Vector3d &goal, AttractiveVariant variant)
+    {
+        return variant == AttractiveVariant::Eq50 ? (point - goal).norm() : (point - goal).squaredNorm();
+    }
+
+    double attractiveFromSum(double sum, AttractiveVariant variant)
+    {
+        return variant == AttractiveVariant::Eq50 ? sum : std::sqrt(sum);
+    }
+
+    double attractivePotential(const Eigen::Vector3d *points, const Eigen::Vector3d *goal, std::size_t n,
+                               AttractiveVariant variant)
+    {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+            sum += attractiveTerm(points[i], goal[i], variant);
+        return attractiveFromSum(sum, variant);
+    }
+
+    namespace
+    {
+        /// x^k, k > 0, by repeated squaring: for k = 2 exactly x·x, with no library call.
+        double integerPower(double x, int k)
+        {
+            double result = 1.0;
+            for (; k > 0; k >>= 1, x *= x)
+                if (k & 1)
+                    result *= x;
+            return result;
+        }
+
+        /// eq. 55's term of a section within its limits.
+        double limitTermWithin(const SectionParams &params, const SectionShape &shape, int k)
+        {
+            return integerPower(2.0 * (shape.s - params.midLength()) / (params.lMax - params.lMin), k);
+        }
+    } // namespace
+
+    double sectionLimitTerm(const SectionParams &params, const SectionShape &shape, int k)
+    {
+        return JonesLimits(params).contains(shape) ? limitTermWithin(params, shape, k) : kInfinity;
+    }
+
+    double sectionLimitTerm(const SectionParams &params, const SectionShape &shape, const SectionBend &bend, int k)
+    {
+        return JonesLimits(params).contains(shape, bend) ? limitTermWithin(params, shape, k) : kInfinity;
+    }
+
+    double limitPotential(const Robot &robot, const SectionShape *shape, int k, const SectionBend *bends)
+    {
+        double u = 0.0;
+        for (std::size_t i = 0; i < robot.size() && std::isfinite(u); ++i)
+            u += bends ? sectionLimitTerm(robot.section(i), shape[i], bends[i], k)
+                       : sectionLimitTerm(robot.section(i), shape[i], k);
+        return u;
+    }
+
+    std::unique_ptr<ObstaclePotential> makeClearancePotential(const CollisionWorld &world, ObstacleVariant variant)
+    {
+        return std::make_unique<ClearancePotential>(world, variant);
+    }
+
+    std::unique_ptr<ObstaclePotential> makeThesisPotential(const Scene &scene, ObstacleVariant variant)
+    {
+        double armRadius = 0.0;
+        for (const auto &s : scene.robot.sections())
+            armRadius = std::max(armRadius, s.radius);
+        std::vector<Axis> axes;
+        for (const Obstacle &o : scene.obstacles)
+        {
+            if (o.type != Obstacle::Type::Cylinder)
+                throw InputError(scene.path + ": thesis_compat supports cylinder obstacles only ('" + o.name +
+                                 "' is not one)");
+            axes.push_back({o.center, o.axis.normalized(), o.radius + armRadius});
+        }
+        return std::make_unique<ThesisPotential>(std::move(axes), variant);
+    }
+
+    void normalisePotentials(std::vector<double> &values)
+    {
+        PotentialRange range;
+        for (const double v : values)
+            range.include(v);
+        for (double &v : values)
+            if (std::isfinite(v))
+                v = range.normalised(v);
+    }
+} // namespace crplan

@@ -1,0 +1,2 @@
+# Pictures of scenes, paths and results with cairo.
+crplan_module(render PUBLIC crplan_scene PkgConfig::CAIRO PRIVATE Boost::headers)

@@ -1,0 +1,213 @@
+#include "crplan/scene/detail/YamlFields.hpp"
+
+#include "crplan/core/Error.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace crplan::yaml
+{
+    namespace
+    {
+        /// Flow-style text of a collection as the user wrote it, cut short.
+        std::string flow(const YAML::Node &node)
+        {
+            YAML::Emitter out;
+            out.SetSeqFormat(YAML::Flow);
+            out.SetMapFormat(YAML::Flow);
+            out << node;
+            const std::string text = out.c_str();
+            constexpr std::size_t longest = 80;
+            return text.size() <= longest ? text : text.substr(0, longest - 3) + "...";
+        }
+
+        std::string describe(const YAML::Node &node)
+        {
+            if (!node.IsDefined())
+                return "nothing: the key is missing";
+            if (node.IsNull())
+                return "nothing";
+            if (node.IsScalar())
+                return "'" + node.Scalar() + "'";
+            return (node.IsSequence() ? "a sequence " : "a mapping ") + flow(node);
+        }
+
+        /// yaml-cpp answers a missing key with an invalid node that throws YAML::InvalidNode on
+        /// any type query; a valid Undefined node instead lets the typed accessors report it.
+        YAML::Node presentOrUndefined(const YAML::Node &node)
+        {
+            return node.IsDefined() ? node : YAML::Node(YAML::NodeType::Undefined);
+        }
+    }  // namespace
+
+    std::string Field::path() const
+    {
+        return key.empty() ? file : file + ": " + key;
+    }
+
+    void Field::fail(const std::string &what) const
+    {
+        throw InputError(path() + ": " + what + " (got " + describe(node) + ")");
+    }
+
+    Field Field::child(const std::string &k) const
+    {
+        expectMap();
+        return {presentOrUndefined(node[k]), file, key.empty() ? k : key + "." + k};
+    }
+
+    Field Field::item(std::size_t index) const
+    {
+        expectSequence();
+        return {presentOrUndefined(node[index]), file, key + "[" + std::to_string(index) + "]"};
+    }
+
+    bool Field::has(const std::string &k) const
+    {
+        return node.IsMap() && node[k].IsDefined() && !node[k].IsNull();
+    }
+
+    void Field::expectMap() const
+    {
+        if (!node.IsMap())
+            fail("expected a mapping");
+    }
+
+    void Field::expectSequence() const
+    {
+        if (!node.IsSequence())
+            fail("expected a sequence");
+    }
+
+    std::size_t Field::size() const
+    {
+        expectSequence();
+        return node.size();
+    }
+
+    void Field::expectKeys(std::initializer_list<const char *> allowed) const
+    {
+        expectMap();
+        for (const auto &entry : node)
+        {
+            if (!entry.first.IsScalar())
+                fail("keys must be plain names");
+            const std::string name = entry.first.Scalar();
+            bool known = false;
+            for (const char *a : allowed)
+                known = known || name == a;
+            if (!known)
+            {
+                std::ostringstream list;
+                for (const char *a : allowed)
+                    list << (list.tellp() > 0 ? ", " : "") << a;
+                throw InputError(path() + ": unknown key '" + name + "' (allowed: " + list.str() + ")");
+            }
+        }
+    }
+
+    double Field::toDoubleOrInf() const
+    {
+        if (!node.IsScalar())
+            fail("expected a number");
+        double value = 0.0;
+        if (!YAML::convert<double>::decode(node, value))
+            fail("expected a number");
+        if (std::isnan(value))
+            fail("expected a number, not NaN");
+        return value;
+    }
+
+    double Field::toDouble() const
+    {
+        const double value = toDoubleOrInf();
+        if (!std::isfinite(value))
+            fail("expected a finite number");
+        return value;
+    }
+
+    double Field::toPositive() const
+    {
+        const double value = toDouble();
+        if (value <= 0.0)
+            fail("must be > 0");
+        return value;
+    }
+
+    double Field::toNonNegative() const
+    {
+        const double value = toDouble();
+        if (value < 0.0)
+            fail("must be >= 0");
+        return value;
+    }
+
+    int Field::toInt() const
+    {
+        int value = 0;
+        if (!node.IsScalar() || !YAML::convert<int>::decode(node, value))
+            fail("expected an integer");
+        return value;
+    }
+
+    bool Field::toBool() const
+    {
+        bool value = false;
+        if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
+            fail("expected true or false");
+        return value;
+    }
+
+    std::string Field::toString() const
+    {
+        if (!node.IsScalar())
+            fail("expected a string");
+        return node.Scalar();
+    }
+
+    Eigen::Vector3d Field::toVector3() const
+    {
+        if (!node.IsSequence() || node.size() != 3)
+            fail("expected a sequence of 3 numbers");
+        return {item(0).toDouble(), item(1).toDouble(), item(2).toDouble()};
+    }
+
+    std::vector<Eigen::Vector3d> Field::toVector3List() const
+    {
+        const std::size_t n = size();
+        if (n == 0)
+            fail("expected a non-empty sequence of [x, y, z] rows");
+        std::vector<Eigen::Vector3d> out;
+        out.reserve(n);
+        for (std::size_t i = 0; i < n; ++i)
+            out.push_back(item(i).toVector3());
+        return out;
+    }
+
+    std::string Field::toExistingFile(const std::string &directory) const
+    {
+        const std::filesystem::path given = toString();
+        const std::filesystem::path path = given.is_absolute() ? given : std::filesystem::path(directory) / given;
+        if (!std::filesystem::is_regular_file(path))
+            fail("no such file '" + path.string() + "'");
+        return std::filesystem::absolute(path).lexically_normal().string();
+    }
+
+    Field loadFile(const std::string &path)
+    {
+        try
+        {
+            return {YAML::LoadFile(path), path, ""};
+        }
+        catch (const YAML::BadFile &)
+        {
+            throw InputError(path + ": cannot read file");
+        }
+        catch (const YAML::Exception &e)
+        {
+            throw InputError(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
+                             std::to_string(e.mark.column + 1) + ": " + e.msg);
+        }
+    }
+}  // namespace crplan::yaml
