@@ -116,7 +116,7 @@ namespace
     }
 } // namespace
 
-// CPU time per call on one thread (benchmarks/README.md); `crplan bench --kind validity
+// CPU time per call on one thread (benchmarks/README.md); `crplan perf --kind validity
 // --threads N` measures several threads sharing one checker.
 BENCHMARK_CAPTURE(Validity, pipe_analytic, Place::Pipe, true);
 BENCHMARK_CAPTURE(Validity, pipe_fcl, Place::Pipe, false);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs dependencies, builds, and plans the bundled default scene (the thesis'
 # OctArm VI and pipe, docs/experiment.md) with the greedy potential-field planner and with RRTConnect.
-# Paths, summaries and pictures go to out/; the pictures are also copied to docs/ (shown in the README).
+# Paths, summaries and pictures go to out/ only (scripts/update-docs.sh refreshes the README's
+# pictures in docs/ from them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
@@ -22,6 +23,5 @@ for planner in greedy_potential RRTConnect; do
   # 0: goal reached; 3: a valid path that stops short of the goal; anything else is an error.
   [ "$status" -eq 0 ] || [ "$status" -eq 3 ] || exit "$status"
   echo "   path: $out/pipe_$planner.json, picture: $out/pipe_$planner.png"
-  cp "$out/pipe_$planner.png" "$root/docs/pipe_$planner.png"
   echo
 done

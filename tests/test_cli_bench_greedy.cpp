@@ -1,4 +1,4 @@
-// `crplan bench --kind greedy-step`, run as a subprocess: its JSON and its clean failures.
+// `crplan perf --kind greedy-step`, run as a subprocess: its JSON and its clean failures.
 #include "CliRunner.hpp"
 
 #include "crplan/scene/DataDirectories.hpp"
@@ -17,7 +17,7 @@ namespace crplan
 
         json benchJson(std::vector<std::string> arguments)
         {
-            arguments.insert(arguments.begin(), {"bench", "--kind", "greedy-step", "--json"});
+            arguments.insert(arguments.begin(), {"perf", "--kind", "greedy-step", "--json"});
             const test::CliResult r = test::runCrplan(arguments);
             EXPECT_EQ(r.exitCode, 0) << r.describe();
             return json::parse(r.out);
@@ -55,10 +55,10 @@ namespace crplan
     {
         const std::string pipe = bundledFile("octarm6_pipe.yaml");
         const std::vector<std::vector<std::string>> bad = {
-            {"bench", "--kind", "greedy-step", pipe + ".missing"},
-            {"bench", "--kind", "greedy-step", pipe, "--neighbourhood", "diagonal"},
-            {"bench", "--kind", "greedy-step", bundledFile("octarm6_pipe_planar.yaml"), "--neighbourhood", "full"},
-            {"bench", "--kind", "greedy-step"},
+            {"perf", "--kind", "greedy-step", pipe + ".missing"},
+            {"perf", "--kind", "greedy-step", pipe, "--neighbourhood", "diagonal"},
+            {"perf", "--kind", "greedy-step", bundledFile("octarm6_pipe_planar.yaml"), "--neighbourhood", "full"},
+            {"perf", "--kind", "greedy-step"},
         };
         for (const auto &arguments : bad)
         {

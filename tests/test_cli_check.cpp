@@ -1,4 +1,4 @@
-// `crplan check` and `crplan bench --kind validity`, run as a subprocess on the bundled scenes:
+// `crplan check` and `crplan perf --kind validity`, run as a subprocess on the bundled scenes:
 // the thesis' known clearance (docs/experiment.md), limit and collision verdicts, and clean failures.
 #include "CliRunner.hpp"
 
@@ -78,8 +78,8 @@ namespace crplan
             {"check", pipeScene, "--skp", "30 -0.1 0; 30 0 0; 35 0 0"}, // negative kappa
             {"check", pipeScene, "--xyz", "0 0 0; 0 0 66; 0 0 107"},    // IK: at the base
             {"check", pipeScene + ".missing", "--skp", "30 0 0; 30 0 0; 35 0 0"},
-            {"bench", "--kind", "validity"},      // no scene
-            {"bench", "--kind", "fk", pipeScene}, // scene where none is used
+            {"perf", "--kind", "validity"},      // no scene
+            {"perf", "--kind", "fk", pipeScene}, // scene where none is used
         };
         for (const auto &arguments : bad)
         {
@@ -93,7 +93,7 @@ namespace crplan
     TEST(CliBench, ValidityReportsARateAndTheValidFraction)
     {
         const test::CliResult r = test::runCrplan(
-            {"bench", "--kind", "validity", pipeScene, "--batch", "200", "--repeats", "3", "--threads", "2", "--json"});
+            {"perf", "--kind", "validity", pipeScene, "--batch", "200", "--repeats", "3", "--threads", "2", "--json"});
         ASSERT_EQ(r.exitCode, 0) << r.describe();
         const json out = json::parse(r.out);
         EXPECT_EQ(out.at("kind"), "validity");

@@ -193,12 +193,12 @@ namespace crplan
     TEST(CliBench, ReportsPerSectionTimes)
     {
         const json out =
-            runJson({"bench", "--kind", "ik", "--sections", "6", "--batch", "200", "--repeats", "3", "--seed", "4"});
+            runJson({"perf", "--kind", "ik", "--sections", "6", "--batch", "200", "--repeats", "3", "--seed", "4"});
         EXPECT_EQ(out.at("kind"), "ik");
         EXPECT_EQ(out.at("sections"), 6);
         const double perCall = out.at("median_ns_per_call").get<double>();
         EXPECT_GT(perCall, 0.0);
         EXPECT_DOUBLE_EQ(out.at("median_ns_per_section").get<double>(), perCall / 6);
-        expectCleanFailure({"bench", "--kind", "warp"}, {"--kind"});
+        expectCleanFailure({"perf", "--kind", "warp"}, {"--kind"});
     }
 } // namespace crplan

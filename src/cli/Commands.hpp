@@ -6,7 +6,7 @@
 namespace crplan::cli
 {
     void addKinematicsCommands(CLI::App &app);  // fk, ik
-    void addBenchCommand(CLI::App &app);        // bench
+    void addPerfCommand(CLI::App &app);         // perf
     void addVoxelizeCommand(CLI::App &app);     // voxelize
     void addPlanCommands(CLI::App &app);        // plan, planners
     void addCheckCommand(CLI::App &app);        // check

@@ -1,5 +1,5 @@
 #pragma once
-// `crplan bench --kind greedy-step SCENE`: the time of one greedy potential-planner iteration
+// `crplan perf --kind greedy-step SCENE`: the time of one greedy potential-planner iteration
 // (evaluate and score every lattice candidate, choose), over real iterations of the walk.
 #include <nlohmann/json.hpp>
 

@@ -1,5 +1,5 @@
 #pragma once
-// `crplan bench --kind validity SCENE`: validity checks (Jones limits + collision, through the
+// `crplan perf --kind validity SCENE`: validity checks (Jones limits + collision, through the
 // OMPL checker) per second on random limit-valid states of the scene's robot.
 #include <nlohmann/json.hpp>
 

@@ -12,7 +12,7 @@ int main(int argc, char **argv)
     CLI::App app{"crplan: motion planning for multi-section constant-curvature continuum manipulators"};
     app.require_subcommand(1);
     crplan::cli::addKinematicsCommands(app);
-    crplan::cli::addBenchCommand(app);
+    crplan::cli::addPerfCommand(app);
     crplan::cli::addVoxelizeCommand(app);
     crplan::cli::addPlanCommands(app);
     crplan::cli::addCheckCommand(app);

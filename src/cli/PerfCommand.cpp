@@ -1,4 +1,4 @@
-// `crplan bench --kind K`: median cost of the library's hot operations, measured in-process.
+// `crplan perf --kind K`: median cost of the library's hot operations, measured in-process.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 #include "GreedyStepBench.hpp"
@@ -114,10 +114,10 @@ namespace crplan::cli
         }
     }  // namespace
 
-    void addBenchCommand(CLI::App &app)
+    void addPerfCommand(CLI::App &app)
     {
         auto o = std::make_shared<BenchOptions>();
-        CLI::App *cmd = app.add_subcommand("bench", "measure median cost of kinematics and validity checks");
+        CLI::App *cmd = app.add_subcommand("perf", "measure the median cost of kinematics, validity checks and greedy iterations (benchmark runs OMPL benchmarks)");
         cmd->add_option("--kind", o->kind, "what to measure")
             ->required()
             ->check(CLI::IsMember({"fk", "ik", "validity", "greedy-step"}));
@@ -148,7 +148,7 @@ namespace crplan::cli
             {
                 const bool needsScene = o->kind == "validity" || o->kind == "greedy-step";
                 if (needsScene == o->scene.empty())
-                    throw InputError("bench: a SCENE file is needed by, and only by, --kind validity and greedy-step");
+                    throw InputError("perf: a SCENE file is needed by, and only by, --kind validity and greedy-step");
                 nlohmann::ordered_json result;
                 if (o->kind == "validity")
                     result = benchValidity({o->scene, o->batch, o->repeats, o->seed, o->threads, o->fcl});
