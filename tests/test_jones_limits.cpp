@@ -233,8 +233,8 @@ namespace crplan
         }
         // The report carries the numbers behind its verdict.
         const SectionLimitReport bent = limits.report({35.0, 0.09, 0.3});
-        EXPECT_DOUBLE_EQ(bent.kappa_max, limits.kappaMax(35.0, 0.3));
-        EXPECT_GT(*std::max_element(bent.actuator_lengths.begin(), bent.actuator_lengths.end()), p.lMax);
+        EXPECT_DOUBLE_EQ(bent.kappaMax, limits.kappaMax(35.0, 0.3));
+        EXPECT_GT(*std::max_element(bent.actuatorLengths.begin(), bent.actuatorLengths.end()), p.lMax);
     }
 
     TEST(JonesLimits, RobotReportsEverySection)

@@ -60,8 +60,8 @@ namespace crplan::cli
                  << "\nclearance: " << clearance << "\n";
             for (std::size_t i = 0; i < limits.size(); ++i)
             {
-                sections.push_back({{"within_limits", limits[i].within}, {"kappa_max", limits[i].kappa_max}});
-                text << "section " << i + 1 << ": kappa_max " << limits[i].kappa_max << ", " << limits[i].describe()
+                sections.push_back({{"within_limits", limits[i].within}, {"kappa_max", limits[i].kappaMax}});
+                text << "section " << i + 1 << ": kappa_max " << limits[i].kappaMax << ", " << limits[i].describe()
                      << "\n";
             }
             // JSON has no infinity: a scene without reachable obstacles reports clearance null.

@@ -70,8 +70,8 @@ namespace crplan::cli
                                 {"kappa", shape[i].kappa},
                                 {"phi", shape[i].phi},
                                 {"endpoint", {endpoints[i].x(), endpoints[i].y(), endpoints[i].z()}},
-                                {"actuator_lengths", r.actuator_lengths},
-                                {"kappa_max", r.kappa_max},
+                                {"actuator_lengths", r.actuatorLengths},
+                                {"kappa_max", r.kappaMax},
                                 {"within_limits", r.within},
                                 {"limits", r.describe()}});
         }
@@ -91,9 +91,9 @@ namespace crplan::cli
             out << std::setw(3) << i + 1 << std::setw(9) << shape[i].s << std::setw(11) << shape[i].kappa
                 << std::setw(11) << shape[i].phi << "   (" << std::setw(8) << endpoints[i].x() << ", "
                 << std::setw(8) << endpoints[i].y() << ", " << std::setw(8) << endpoints[i].z() << ")  ";
-            for (double l : r.actuator_lengths)
+            for (double l : r.actuatorLengths)
                 out << std::setw(8) << l << " ";
-            out << std::setw(10) << r.kappa_max << "  " << r.describe() << "\n";
+            out << std::setw(10) << r.kappaMax << "  " << r.describe() << "\n";
         }
         return out.str();
     }

@@ -31,8 +31,8 @@ namespace crplan
         if (within)
             return toString(violation);
         std::ostringstream out;
-        out << toString(violation) << " (kappa_max = " << kappa_max << ", actuator lengths " << actuator_lengths[0]
-            << ", " << actuator_lengths[1] << ", " << actuator_lengths[2] << ")";
+        out << toString(violation) << " (kappa_max = " << kappaMax << ", actuator lengths " << actuatorLengths[0]
+            << ", " << actuatorLengths[1] << ", " << actuatorLengths[2] << ")";
         return out.str();
     }
 
@@ -85,15 +85,15 @@ namespace crplan
         SectionLimitReport r;
         if (!std::isfinite(shape.s) || !std::isfinite(shape.kappa) || !std::isfinite(shape.phi))
             return r;
-        r.kappa_max = kappaMax(shape.s, shape.phi);
-        r.actuator_lengths = actuatorLengths(shape);
+        r.kappaMax = kappaMax(shape.s, shape.phi);
+        r.actuatorLengths = actuatorLengths(shape);
         if (shape.kappa < 0.0)
             r.violation = LimitViolation::NegativeCurvature;
         else if (shape.s < p_.lMin)
             r.violation = LimitViolation::LengthBelowMin;
         else if (shape.s > p_.lMax)
             r.violation = LimitViolation::LengthAboveMax;
-        else if (shape.kappa > r.kappa_max)
+        else if (shape.kappa > r.kappaMax)
             r.violation = LimitViolation::CurvatureAboveMax;
         else
             r.violation = LimitViolation::None;

@@ -26,8 +26,8 @@ namespace crplan
     {
         bool within{false};
         LimitViolation violation{LimitViolation::NonFinite};
-        double kappa_max{0.0};
-        std::array<double, 3> actuator_lengths{};
+        double kappaMax{0.0};
+        std::array<double, 3> actuatorLengths{};
         std::string describe() const;  ///< "within limits" or the reason with its numbers
     };
 
