@@ -154,7 +154,7 @@ TEST(GreedyWalk, ThesisReferenceRunPlanarReachesTheGoalExactly)
     const Points waypoint{{0, 12, 30}, {0, 15, 65}, {0, -25, 65}};
     const Points goal{{0, -3, 35}, {0, -29, 58}, {0, -65, 81}};
     Scene scene{"thesis", robot, MotionMode::PlanarYZ, {thesisPipe()}, {}, {}, {}, 15.0};
-    const auto obstacle = makeThesisPotential(scene, ObstacleVariant::Obs1);
+    const auto obstacle = makeThesisPotential(CollisionWorld(scene), ObstacleVariant::Obs1);
     PotentialSettings settings;
     settings.weights = {std::cos(M_PI / 16), 0.0, std::sin(M_PI / 16)};
     const EndpointLattice lattice(3, 1.0, Neighbourhood::PlanarYZ);

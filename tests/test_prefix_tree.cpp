@@ -30,7 +30,7 @@ namespace
         FieldSetup(const std::string &sceneFile, const Variant &v, const Points &goal)
             : scene(loadScene(bundledFile(sceneFile)))
             , world(scene)
-            , obstacle(v.thesis ? makeThesisPotential(scene, v.obstacle) : makeClearancePotential(world, v.obstacle))
+            , obstacle(v.thesis ? makeThesisPotential(world, v.obstacle) : makeClearancePotential(world, v.obstacle))
             , field(scene.robot, goal, *obstacle, settings(v))
         {
         }

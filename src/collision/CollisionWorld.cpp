@@ -43,6 +43,7 @@ namespace crplan
         Impl(const Scene &scene, BodyOptions opts)
             : robot(scene.robot)
             , options(opts)
+            , obstacles(scene.obstacles)
         {
             // The first working state, built now so that a bad option is reported here.
             pool.push_back(std::make_unique<BodyQuery>(robot, options.samplesPerSection));
@@ -68,7 +69,6 @@ namespace crplan
                 models.push_back(std::make_unique<FclObstacles>(
                     scene, viaFcl, Eigen::AlignedBox3d(bounds.min() - margin, bounds.max() + margin)));
             }
-            obstacleCount = scene.obstacles.size();
         }
 
         /// A BodyQuery borrowed from the pool for one call, holding the body of `shape`.
@@ -135,7 +135,7 @@ namespace crplan
 
         Robot robot;
         BodyOptions options;
-        std::size_t obstacleCount{0};
+        std::vector<Obstacle> obstacles;
         std::vector<std::unique_ptr<ObstacleModel>> models;
         mutable std::mutex poolMutex;
         mutable std::vector<std::unique_ptr<BodyQuery>> pool; ///< one per thread that ever queried
@@ -156,9 +156,13 @@ namespace crplan
     {
         return impl_->options;
     }
+    const std::vector<Obstacle> &CollisionWorld::obstacles() const
+    {
+        return impl_->obstacles;
+    }
     std::size_t CollisionWorld::obstacleCount() const
     {
-        return impl_->obstacleCount;
+        return impl_->obstacles.size();
     }
 
     bool CollisionWorld::inCollision(const SectionShape *shape) const

@@ -92,7 +92,7 @@ namespace crplan
     std::unique_ptr<ObstaclePotential> obstacleTermFor(const PlanningContext &context,
                                                        const PotentialPlannerSettings &settings)
     {
-        return settings.thesisCompat ? makeThesisPotential(context.scene(), settings.potential.obstacle)
+        return settings.thesisCompat ? makeThesisPotential(context.world(), settings.potential.obstacle)
                                      : makeClearancePotential(context.world(), settings.potential.obstacle);
     }
 

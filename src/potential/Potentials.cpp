@@ -271,17 +271,16 @@ namespace crplan
         return std::make_unique<ClearancePotential>(world, variant);
     }
 
-    std::unique_ptr<ObstaclePotential> makeThesisPotential(const Scene &scene, ObstacleVariant variant)
+    std::unique_ptr<ObstaclePotential> makeThesisPotential(const CollisionWorld &world, ObstacleVariant variant)
     {
         double armRadius = 0.0;
-        for (const auto &s : scene.robot.sections())
+        for (const auto &s : world.robot().sections())
             armRadius = std::max(armRadius, s.radius);
         std::vector<Axis> axes;
-        for (const Obstacle &o : scene.obstacles)
+        for (const Obstacle &o : world.obstacles())
         {
             if (o.type != Obstacle::Type::Cylinder)
-                throw InputError(scene.path + ": thesis_compat supports cylinder obstacles only ('" + o.name +
-                                 "' is not one)");
+                throw InputError("thesis_compat supports cylinder obstacles only ('" + o.name + "' is not one)");
             axes.push_back({o.center, o.axis.normalized(), o.radius + armRadius});
         }
         return std::make_unique<ThesisPotential>(std::move(axes), variant);

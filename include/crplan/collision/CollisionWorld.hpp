@@ -34,6 +34,10 @@ namespace crplan
 
         const Robot &robot() const;
         const BodyOptions &options() const;
+        /// The scene's obstacles it was built from, in the scene's order (world coordinates), so that
+        /// obstacle terms that need their descriptions (the thesis' axis distance, docs/potentials.md
+        /// §4.2) can be had from the world alone (docs/planners.md §5).
+        const std::vector<Obstacle> &obstacles() const;
         std::size_t obstacleCount() const;
 
         /// The body touches an obstacle (or itself, when enabled).

@@ -3,7 +3,6 @@
 // OBS2 eq. 62) and the per-neighbourhood normalisation (eq. 58-60).
 #include "crplan/core/BackboneSampler.hpp"
 #include "crplan/collision/CollisionWorld.hpp"
-#include "crplan/scene/Scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -82,11 +81,12 @@ namespace crplan
     /// with OBS2 the mean z of the body samples (base origin excluded) is added.
     std::unique_ptr<ObstaclePotential> makeClearancePotential(const CollisionWorld &world, ObstacleVariant variant);
 
-    /// The thesis' own code (docs/planners.md "thesis compatibility"): body = the sample points only,
+    /// The thesis' own code (docs/planners.md §3 "thesis compatibility"): body = the sample points only,
     /// d_j = distance from sample j to each cylinder's axis, contact when min_j d_j − 1e-6 ≤
     /// cylinder radius + arm radius, U_obs = Σ_cylinders 1 / min_j d_j (+ mean z for OBS2).
-    /// Throws InputError when the scene has obstacles other than cylinders.
-    std::unique_ptr<ObstaclePotential> makeThesisPotential(const Scene &scene, ObstacleVariant variant);
+    /// The cylinders and the arm radius are the world's obstacles() and robot(); the world's body
+    /// options play no part. Throws InputError when the world has obstacles other than cylinders.
+    std::unique_ptr<ObstaclePotential> makeThesisPotential(const CollisionWorld &world, ObstacleVariant variant);
 
     /// eq. 58-60's range of one potential over a neighbourhood: the least and greatest finite value.
     struct PotentialRange
