@@ -3,6 +3,10 @@
 #include "crplan/core/Error.hpp"
 #include "crplan/core/JonesLimits.hpp"
 
+#include <boost/core/demangle.hpp>
+
+#include <typeinfo>
+
 namespace crplan
 {
     namespace
@@ -60,5 +64,18 @@ namespace crplan
     {
         const Shape shape = limitValidShape(state);
         return shape.empty() ? 0.0 : world_->clearance(shape.data());
+    }
+
+    const ArmValidityChecker &requireArmValidityChecker(const ompl::base::SpaceInformation &si,
+                                                        const std::string &user)
+    {
+        const ompl::base::StateValidityChecker *checker = si.getStateValidityChecker().get();
+        if (checker == nullptr)
+            throw InputError(user + ": no state validity checker is set; a crplan::ArmValidityChecker is needed");
+        const auto *arm = dynamic_cast<const ArmValidityChecker *>(checker);
+        if (arm == nullptr)
+            throw InputError(user + ": the state validity checker (" + boost::core::demangle(typeid(*checker).name()) +
+                             ") is not a crplan::ArmValidityChecker");
+        return *arm;
     }
 } // namespace crplan

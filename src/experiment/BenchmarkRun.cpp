@@ -145,7 +145,7 @@ namespace crplan
         const SceneConfiguration &target = targetOf(config, context->scene());
 
         const ompl::base::SpaceInformationPtr &si = context->spaceInformation();
-        const auto counter = std::make_shared<CountingValidityChecker>(si, si->getStateValidityChecker());
+        const auto counter = std::make_shared<CountingValidityChecker>(requireArmValidityChecker(*si, "benchmark"));
         si->setStateValidityChecker(counter);
         si->setup();
 

@@ -2,27 +2,22 @@
 
 namespace crplan
 {
-    CountingValidityChecker::CountingValidityChecker(const ompl::base::SpaceInformationPtr &si,
-                                                     ompl::base::StateValidityCheckerPtr inner)
-        : ompl::base::StateValidityChecker(si)
-        , inner_(std::move(inner))
+    CountingValidityChecker::CountingValidityChecker(const ArmValidityChecker &counted)
+        : ArmValidityChecker(counted)
     {
-        specs_ = inner_->getSpecs();
     }
 
     bool CountingValidityChecker::isValid(const ompl::base::State *state) const
     {
         count_.fetch_add(1, std::memory_order_relaxed);
-        return inner_->isValid(state);
+        return ArmValidityChecker::isValid(state);
     }
 
     bool CountingValidityChecker::isValid(const ompl::base::State *state, double &dist) const
     {
         count_.fetch_add(1, std::memory_order_relaxed);
-        return inner_->isValid(state, dist);
+        return ArmValidityChecker::isValid(state, dist);
     }
-
-    double CountingValidityChecker::clearance(const ompl::base::State *state) const { return inner_->clearance(state); }
 
     CheckCountingPlanner::CheckCountingPlanner(ompl::base::PlannerPtr inner,
                                                std::shared_ptr<CountingValidityChecker> counter,

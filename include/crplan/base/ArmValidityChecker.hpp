@@ -8,6 +8,7 @@
 #include <ompl/base/StateValidityChecker.h>
 
 #include <memory>
+#include <string>
 
 namespace crplan
 {
@@ -35,4 +36,9 @@ namespace crplan
         const ShapeStateSpace &space_;
         std::shared_ptr<const CollisionWorld> world_;
     };
+
+    /// `si`'s state validity checker as an ArmValidityChecker; throws InputError naming `user` when
+    /// none is set or it is another checker (as the potential planners need, docs/planners.md §5).
+    const ArmValidityChecker &requireArmValidityChecker(const ompl::base::SpaceInformation &si,
+                                                        const std::string &user);
 } // namespace crplan

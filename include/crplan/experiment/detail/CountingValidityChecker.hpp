@@ -1,31 +1,34 @@
 #pragma once
-// Counting the state validity checks a planner makes while it solves: a checker that forwards to
-// another and counts, and a planner that forwards to another and keeps the count of its last
+// Counting the state validity checks a planner makes while it solves: an arm validity checker
+// that counts, and a planner that forwards to another and keeps the count of its last
 // solve(). ompl::tools::Benchmark checks each solution itself after solve(), on the same thread,
 // so the count has to be taken at the end of solve() to exclude those checks.
+#include "crplan/base/ArmValidityChecker.hpp"
+
 #include <ompl/base/Planner.h>
-#include <ompl/base/StateValidityChecker.h>
 
 #include <atomic>
 #include <memory>
 
 namespace crplan
 {
-    class CountingValidityChecker : public ompl::base::StateValidityChecker
+    /// An ArmValidityChecker itself, not a wrapper around one: the potential planners take their
+    /// obstacles from the SpaceInformation's ArmValidityChecker (docs/planners.md §5), so the
+    /// counting one must still be one.
+    class CountingValidityChecker : public ArmValidityChecker
     {
     public:
-        CountingValidityChecker(const ompl::base::SpaceInformationPtr &si, ompl::base::StateValidityCheckerPtr inner);
+        /// Checks as `counted` does (same space information and collision world).
+        explicit CountingValidityChecker(const ArmValidityChecker &counted);
 
         bool isValid(const ompl::base::State *state) const override;
         bool isValid(const ompl::base::State *state, double &dist) const override;
-        double clearance(const ompl::base::State *state) const override;
 
         /// The validity checks since the last reset (clearance queries are not counted).
         std::size_t count() const { return count_.load(std::memory_order_relaxed); }
         void reset() { count_.store(0, std::memory_order_relaxed); }
 
     private:
-        ompl::base::StateValidityCheckerPtr inner_;
         mutable std::atomic<std::size_t> count_{0};
     };
 
