@@ -3,6 +3,7 @@
 // its waypoint: spatial (19,683 candidates) and planar (729), the prefix-tree evaluation and the
 // straightforward per-candidate one, 1 and 2 threads. Targets: ≤ 2 ms spatial, ≤ 0.1 ms planar.
 #include "crplan/scene/DataDirectories.hpp"
+#include "crplan/base/PlanningContext.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/planners/GreedyWalk.hpp"
 #include "crplan/planners/PotentialPlannerSettings.hpp"
@@ -22,8 +23,8 @@ namespace
         const Scene &scene = context->scene();
         PotentialPlannerSettings settings; // the planner's defaults
         settings.neighbourhood = state.range(0) == 0 ? "full" : "planar_yz";
-        const EndpointLattice lattice = latticeFor(*context, settings, Neighbourhood::Full);
-        const auto obstacle = obstacleTermFor(*context, settings);
+        const EndpointLattice lattice = latticeFor(*context->space(), settings, Neighbourhood::Full);
+        const auto obstacle = obstacleTermFor(context->world(), settings);
         const PotentialField field(scene.robot, scene.waypoints.front().xyz, *obstacle, settings.potential);
         const Candidate start{scene.start.xyz, scene.start.shape, true};
         GreedyOptions options;

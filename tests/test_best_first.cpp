@@ -51,7 +51,8 @@ namespace
     std::shared_ptr<BestFirstPotential> bestFirstOn(const PlanningContextPtr &context,
                                                     const std::map<std::string, std::string> &parameters = {})
     {
-        auto planner = std::dynamic_pointer_cast<BestFirstPotential>(makePlanner("best_first_potential", context));
+        auto planner = std::dynamic_pointer_cast<BestFirstPotential>(
+            makePlanner("best_first_potential", context->spaceInformation()));
         setPlannerParameters(*planner, thesisWeights());
         setPlannerParameters(*planner, parameters);
         planner->setProblemDefinition(context->problem(context->scene().start.shape, context->scene().goal.xyz));
@@ -199,7 +200,7 @@ TEST(BestFirst, ReachesTheWaypointLegExactly)
 TEST(BestFirst, RejectsABadHeuristicWeight)
 {
     const auto context = pipeContext("octarm6_pipe_planar.yaml");
-    const auto planner = makePlanner("best_first_potential", context);
+    const auto planner = makePlanner("best_first_potential", context->spaceInformation());
     EXPECT_EQ(std::stod(plannerParameters(*planner).at("heuristic_weight")), 16.0);
     for (const char *bad : {"0", "-1", "nan", "inf"})
         EXPECT_THROW(setPlannerParameters(*planner, {{"heuristic_weight", bad}}), InputError) << bad;

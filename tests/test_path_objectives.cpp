@@ -155,7 +155,7 @@ TEST(PathObjectives, RrtStarImprovesWorkspaceLength)
     std::vector<double> reported;
     pdef->setIntermediateSolutionCallback([&](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &,
                                               const ompl::base::Cost cost) { reported.push_back(cost.value()); });
-    const auto planner = makePlanner("RRTstar", context);
+    const auto planner = makePlanner("RRTstar", context->spaceInformation());
     planner->setProblemDefinition(pdef);
     planner->setup();
     ASSERT_TRUE(planner->solve(0.5));

@@ -49,9 +49,9 @@ TEST(Planning, EveryRegisteredPlannerCanBeMadeAndKnowsItsName)
 {
     const auto context = contextFor("octarm6_pipe.yaml");
     for (const auto &entry : plannerCatalogue())
-        EXPECT_EQ(makePlanner(entry.name, context)->getName().empty(), false) << entry.name;
-    EXPECT_THROW(makePlanner("NoSuchPlanner", context), InputError);
-    const auto greedy = makePlanner("greedy_potential", context);
+        EXPECT_EQ(makePlanner(entry.name, context->spaceInformation())->getName().empty(), false) << entry.name;
+    EXPECT_THROW(makePlanner("NoSuchPlanner", context->spaceInformation()), InputError);
+    const auto greedy = makePlanner("greedy_potential", context->spaceInformation());
     EXPECT_THROW(setPlannerParameters(*greedy, {{"no_such_param", "1"}}), InputError);
     EXPECT_THROW(setPlannerParameters(*greedy, {{"k", "3"}}), InputError);
     EXPECT_THROW(setPlannerParameters(*greedy, {{"neighbourhood", "diagonal"}}), InputError);

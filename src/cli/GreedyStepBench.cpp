@@ -1,5 +1,6 @@
 #include "GreedyStepBench.hpp"
 
+#include "crplan/base/PlanningContext.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/planners/GreedyWalk.hpp"
 #include "crplan/planners/PotentialPlannerSettings.hpp"
@@ -66,8 +67,8 @@ namespace crplan::cli
         // The greedy planner's defaults, walking the scene's first leg.
         PotentialPlannerSettings settings;
         settings.neighbourhood = o.neighbourhood;
-        const EndpointLattice lattice = latticeFor(*context, settings, Neighbourhood::Full);
-        const auto obstacle = obstacleTermFor(*context, settings);
+        const EndpointLattice lattice = latticeFor(*context->space(), settings, Neighbourhood::Full);
+        const auto obstacle = obstacleTermFor(context->world(), settings);
         const Points &target = scene.waypoints.empty() ? scene.goal.xyz : scene.waypoints.front().xyz;
         const PotentialField field(scene.robot, target, *obstacle, settings.potential,
                                    context->options().body.samplesPerSection);

@@ -156,7 +156,7 @@ namespace crplan::cli
             const auto context = std::make_shared<const PlanningContext>(probe);
             for (const auto &entry : plannerCatalogue())
             {
-                const auto params = plannerParameters(*makePlanner(entry.name, context));
+                const auto params = plannerParameters(*makePlanner(entry.name, context->spaceInformation()));
                 list.push_back({{"name", entry.name}, {"description", entry.description}, {"parameters", params}});
                 text << entry.name << " — " << entry.description << "\n";
                 for (const auto &[key, value] : params)

@@ -45,12 +45,12 @@ namespace crplan
         }
 
         std::shared_ptr<CheckCountingPlanner> makeConfiguredPlanner(const BenchmarkPlanner &spec,
-                                                                    const PlanningContextPtr &context,
+                                                                    const ompl::base::SpaceInformationPtr &si,
                                                                     const std::shared_ptr<CountingValidityChecker> &counter)
         {
             try
             {
-                ompl::base::PlannerPtr planner = makePlanner(spec.planner, context);
+                ompl::base::PlannerPtr planner = makePlanner(spec.planner, si);
                 setPlannerParameters(*planner, spec.parameters);
                 return std::make_shared<CheckCountingPlanner>(planner, counter, spec.label);
             }
@@ -153,7 +153,7 @@ namespace crplan
         setup.getProblemDefinition() = context->problem(context->scene().start.shape, target.xyz, config.objective);
         ompl::tools::Benchmark benchmark(setup, config.name);
         for (const BenchmarkPlanner &spec : config.planners)
-            benchmark.addPlanner(makeConfiguredPlanner(spec, context, counter));
+            benchmark.addPlanner(makeConfiguredPlanner(spec, si, counter));
         describeExperiment(benchmark, config, shard, range);
 
         const auto obstacle = makeClearancePotential(context->world(), ObstacleVariant::Obs1);

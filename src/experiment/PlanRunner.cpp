@@ -89,7 +89,7 @@ namespace crplan
     {
         const Scene &scene = context->scene();
         const auto &si = context->spaceInformation();
-        const ompl::base::PlannerPtr planner = makePlanner(request.planner, context);
+        const ompl::base::PlannerPtr planner = makePlanner(request.planner, si);
         setPlannerParameters(*planner, request.parameters);
 
         PlanResult result;

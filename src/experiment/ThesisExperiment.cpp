@@ -66,7 +66,7 @@ namespace crplan
             PotentialPlannerSettings settings;
             settings.thesisCompat = thesisCompat;
             settings.potential.obstacle = ObstacleVariant::Obs1;
-            return obstacleTermFor(context, settings);
+            return obstacleTermFor(context.world(), settings);
         }
 
         /// A leg's path holds its start and then every configuration it recorded.
@@ -187,7 +187,7 @@ namespace crplan
         chosenIndices(settings, thesisWeights().size());
         // The planner's own parameter setters check the rest (potential variants).
         const auto context = std::make_shared<const PlanningContext>(loadScene(sceneFileOf(settings.experiment)));
-        setPlannerParameters(*makePlanner("greedy_potential", context),
+        setPlannerParameters(*makePlanner("greedy_potential", context->spaceInformation()),
                              requestFor(settings, thesisWeights().front()).parameters);
     }
 

@@ -202,8 +202,8 @@ namespace crplan
         };
     } // namespace
 
-    BestFirstPotential::BestFirstPotential(const ompl::base::SpaceInformationPtr &si, PlanningContextPtr context)
-        : PotentialPlanner(si, "best_first_potential", std::move(context),
+    BestFirstPotential::BestFirstPotential(const ompl::base::SpaceInformationPtr &si)
+        : PotentialPlanner(si, "best_first_potential",
                            []
                            {
                                PotentialPlannerSettings defaults;
@@ -236,15 +236,16 @@ namespace crplan
     {
         checkValidity();
         expansions_ = evaluations_ = 0;
-        const PotentialProblem problem = potentialProblem(*context_, *pdef_);
-        const auto obstacle = obstacleTermFor(*context_, settings_);
-        const PotentialField field(context_->scene().robot, problem.goal, *obstacle, settings_.potential,
-                                   context_->options().body.samplesPerSection);
-        const bool planar = context_->scene().motionMode == MotionMode::PlanarYZ;
+        const PotentialProblem problem = potentialProblem(space_, *pdef_, getName());
+        const CollisionWorld &obstacles = world();
+        const auto obstacle = obstacleTermFor(obstacles, settings_);
+        const PotentialField field(space_.robot(), problem.goal, *obstacle, settings_.potential,
+                                   obstacles.options().samplesPerSection);
+        const bool planar = space_.motionMode() == MotionMode::PlanarYZ;
         // auto: 9^n in-plane moves for planar scenes, 6n axis moves for spatial ones (27^n would
         // cost ~60 ms per expansion).
         const EndpointLattice lattice =
-            latticeFor(*context_, settings_, planar ? Neighbourhood::PlanarYZ : Neighbourhood::Axis);
+            latticeFor(space_, settings_, planar ? Neighbourhood::PlanarYZ : Neighbourhood::Axis);
         LatticeSearch search(field, lattice, problem,
                              {settings_.potential.weights, heuristicWeight_, settings_.maxIterations, motionCheck(),
                               planar});

@@ -2,8 +2,8 @@
 
 namespace crplan
 {
-    GreedyPotential::GreedyPotential(const ompl::base::SpaceInformationPtr &si, PlanningContextPtr context)
-        : PotentialPlanner(si, "greedy_potential", std::move(context), {})
+    GreedyPotential::GreedyPotential(const ompl::base::SpaceInformationPtr &si)
+        : PotentialPlanner(si, "greedy_potential", {})
     {
         addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
         addPlannerProgressProperty("evaluations INTEGER", [this] { return std::to_string(evaluations_); });
@@ -18,11 +18,12 @@ namespace crplan
     ompl::base::PlannerStatus GreedyPotential::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
         checkValidity();
-        const PotentialProblem problem = potentialProblem(*context_, *pdef_);
-        const auto obstacle = obstacleTermFor(*context_, settings_);
-        const PotentialField field(context_->scene().robot, problem.goal, *obstacle, settings_.potential,
-                                   context_->options().body.samplesPerSection);
-        const EndpointLattice lattice = latticeFor(*context_, settings_, Neighbourhood::Full);
+        const PotentialProblem problem = potentialProblem(space_, *pdef_, getName());
+        const CollisionWorld &obstacles = world();
+        const auto obstacle = obstacleTermFor(obstacles, settings_);
+        const PotentialField field(space_.robot(), problem.goal, *obstacle, settings_.potential,
+                                   obstacles.options().samplesPerSection);
+        const EndpointLattice lattice = latticeFor(space_, settings_, Neighbourhood::Full);
         GreedyOptions options;
         options.maxIterations = settings_.maxIterations;
         options.threads = settings_.threads;

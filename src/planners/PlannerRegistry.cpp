@@ -38,58 +38,52 @@ namespace crplan
 {
     namespace
     {
-        using Factory = std::function<ompl::base::PlannerPtr(const PlanningContextPtr &)>;
-
         struct Registered
         {
             PlannerEntry entry;
-            Factory make;
+            ompl::base::PlannerAllocator make;
         };
 
-        template <typename P> Registered sampling(const char *name, const char *description)
+        /// Every planner here, crplan's potential planners as OMPL's own, is made from the space
+        /// information alone (docs/planners.md §5).
+        template <typename P> Registered planner(const char *name, const char *description)
         {
             return {{name, description},
-                    [](const PlanningContextPtr &c) { return std::make_shared<P>(c->spaceInformation()); }};
-        }
-
-        template <typename P> Registered potential(const char *name, const char *description)
-        {
-            return {{name, description},
-                    [](const PlanningContextPtr &c) { return std::make_shared<P>(c->spaceInformation(), c); }};
+                    [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<P>(si); }};
         }
 
         const std::vector<Registered> &registry()
         {
             namespace og = ompl::geometric;
             static const std::vector<Registered> planners = {
-                potential<GreedyPotential>("greedy_potential", "the thesis' greedy potential-field walk (docs/planners.md)"),
-                potential<BestFirstPotential>("best_first_potential", "best-first search over the same lattice"),
-                sampling<og::RRT>("RRT", "rapidly-exploring random tree"),
-                sampling<og::RRTConnect>("RRTConnect", "bidirectional RRT"),
-                sampling<og::RRTstar>("RRTstar", "asymptotically optimal RRT"),
-                sampling<og::InformedRRTstar>("InformedRRTstar", "RRT* with informed sampling"),
-                sampling<og::RRTXstatic>("RRTXstatic", "RRTX for static environments"),
-                sampling<og::LazyRRT>("LazyRRT", "RRT with lazy collision checking"),
-                sampling<og::BiTRRT>("BiTRRT", "bidirectional transition-based RRT"),
-                sampling<og::TRRT>("TRRT", "transition-based RRT"),
-                sampling<og::PRM>("PRM", "probabilistic roadmap"),
-                sampling<og::PRMstar>("PRMstar", "asymptotically optimal PRM"),
-                sampling<og::LazyPRM>("LazyPRM", "PRM with lazy collision checking"),
-                sampling<og::LazyPRMstar>("LazyPRMstar", "asymptotically optimal lazy PRM"),
-                sampling<og::KPIECE1>("KPIECE1", "interior/exterior cell exploration (uses the projection)"),
-                sampling<og::BKPIECE1>("BKPIECE1", "bidirectional KPIECE"),
-                sampling<og::LBKPIECE1>("LBKPIECE1", "lazy bidirectional KPIECE"),
-                sampling<og::EST>("EST", "expansive space trees"),
-                sampling<og::BiEST>("BiEST", "bidirectional EST"),
-                sampling<og::ProjEST>("ProjEST", "projection-based EST"),
-                sampling<og::SBL>("SBL", "single-query bidirectional lazy planner (uses the projection)"),
-                sampling<og::STRIDE>("STRIDE", "EST guided by a geometric near-neighbour tree"),
-                sampling<og::PDST>("PDST", "path-directed subdivision trees"),
-                sampling<og::FMT>("FMT", "fast marching tree"),
-                sampling<og::BFMT>("BFMT", "bidirectional fast marching tree"),
-                sampling<og::SST>("SST", "stable sparse RRT"),
-                sampling<og::BITstar>("BITstar", "batch informed trees"),
-                sampling<og::ABITstar>("ABITstar", "advanced BIT*"),
+                planner<GreedyPotential>("greedy_potential", "the thesis' greedy potential-field walk (docs/planners.md)"),
+                planner<BestFirstPotential>("best_first_potential", "best-first search over the same lattice"),
+                planner<og::RRT>("RRT", "rapidly-exploring random tree"),
+                planner<og::RRTConnect>("RRTConnect", "bidirectional RRT"),
+                planner<og::RRTstar>("RRTstar", "asymptotically optimal RRT"),
+                planner<og::InformedRRTstar>("InformedRRTstar", "RRT* with informed sampling"),
+                planner<og::RRTXstatic>("RRTXstatic", "RRTX for static environments"),
+                planner<og::LazyRRT>("LazyRRT", "RRT with lazy collision checking"),
+                planner<og::BiTRRT>("BiTRRT", "bidirectional transition-based RRT"),
+                planner<og::TRRT>("TRRT", "transition-based RRT"),
+                planner<og::PRM>("PRM", "probabilistic roadmap"),
+                planner<og::PRMstar>("PRMstar", "asymptotically optimal PRM"),
+                planner<og::LazyPRM>("LazyPRM", "PRM with lazy collision checking"),
+                planner<og::LazyPRMstar>("LazyPRMstar", "asymptotically optimal lazy PRM"),
+                planner<og::KPIECE1>("KPIECE1", "interior/exterior cell exploration (uses the projection)"),
+                planner<og::BKPIECE1>("BKPIECE1", "bidirectional KPIECE"),
+                planner<og::LBKPIECE1>("LBKPIECE1", "lazy bidirectional KPIECE"),
+                planner<og::EST>("EST", "expansive space trees"),
+                planner<og::BiEST>("BiEST", "bidirectional EST"),
+                planner<og::ProjEST>("ProjEST", "projection-based EST"),
+                planner<og::SBL>("SBL", "single-query bidirectional lazy planner (uses the projection)"),
+                planner<og::STRIDE>("STRIDE", "EST guided by a geometric near-neighbour tree"),
+                planner<og::PDST>("PDST", "path-directed subdivision trees"),
+                planner<og::FMT>("FMT", "fast marching tree"),
+                planner<og::BFMT>("BFMT", "bidirectional fast marching tree"),
+                planner<og::SST>("SST", "stable sparse RRT"),
+                planner<og::BITstar>("BITstar", "batch informed trees"),
+                planner<og::ABITstar>("ABITstar", "advanced BIT*"),
             };
             return planners;
         }
@@ -115,11 +109,11 @@ namespace crplan
         return catalogue;
     }
 
-    ompl::base::PlannerPtr makePlanner(const std::string &name, const PlanningContextPtr &context)
+    ompl::base::PlannerPtr makePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si)
     {
         for (const auto &r : registry())
             if (r.entry.name == name)
-                return r.make(context);
+                return r.make(si);
         throw InputError("unknown planner '" + name + "' (known: " + knownNames() + ")");
     }
 

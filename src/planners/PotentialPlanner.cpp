@@ -1,5 +1,7 @@
 #include "crplan/planners/PotentialPlanner.hpp"
 
+#include "crplan/base/ArmValidityChecker.hpp"
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -7,9 +9,9 @@
 namespace crplan
 {
     PotentialPlanner::PotentialPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name,
-                                       PlanningContextPtr context, PotentialPlannerSettings defaults)
+                                       PotentialPlannerSettings defaults)
         : ompl::base::Planner(si, name)
-        , context_(std::move(context))
+        , space_(requireShapeStateSpace(*si->getStateSpace(), name))
         , settings_(std::move(defaults))
     {
         specs_.approximateSolutions = true;
@@ -34,6 +36,19 @@ namespace crplan
         freePath();
     }
 
+    void PotentialPlanner::setup()
+    {
+        Planner::setup();
+        // The validity checker may be set after construction but must be there by now, so that a
+        // missing one is reported before the first solve() (which takes the checker in force then).
+        requireArmValidityChecker(*si_, getName());
+    }
+
+    const CollisionWorld &PotentialPlanner::world() const
+    {
+        return requireArmValidityChecker(*si_, getName()).world();
+    }
+
     ompl::base::PlannerStatus PotentialPlanner::report(const std::vector<const Candidate *> &configurations,
                                                        const PotentialField &field, const PotentialProblem &problem)
     {
@@ -43,7 +58,7 @@ namespace crplan
         for (const Candidate *c : configurations)
         {
             ompl::base::State *s = si_->allocState();
-            context_->space()->fromShape(c->shape, s);
+            space_.fromShape(c->shape, s);
             path_.push_back(s);
             path->append(s);
         }
@@ -61,8 +76,8 @@ namespace crplan
         return [this](const Candidate &from, const Candidate &to)
         {
             ompl::base::ScopedState<> a(si_), b(si_);
-            context_->space()->fromShape(from.shape, a.get());
-            context_->space()->fromShape(to.shape, b.get());
+            space_.fromShape(from.shape, a.get());
+            space_.fromShape(to.shape, b.get());
             return si_->checkMotion(a.get(), b.get());
         };
     }

@@ -3,6 +3,11 @@
 #include "crplan/base/EndpointGoal.hpp"
 #include "crplan/core/Error.hpp"
 
+#include <boost/core/demangle.hpp>
+
+#include <cmath>
+#include <typeinfo>
+
 namespace crplan
 {
     namespace
@@ -75,37 +80,43 @@ namespace crplan
             "threads", [&s](unsigned v) { s.threads = v; }, [&s] { return s.threads; });
     }
 
-    EndpointLattice latticeFor(const PlanningContext &context, const PotentialPlannerSettings &settings,
+    EndpointLattice latticeFor(const ShapeStateSpace &space, const PotentialPlannerSettings &settings,
                                Neighbourhood automatic)
     {
-        const Scene &scene = context.scene();
+        const bool planar = space.motionMode() == MotionMode::PlanarYZ;
         Neighbourhood chosen = automatic;
         if (settings.neighbourhood != "auto")
             chosen = parseNeighbourhood(settings.neighbourhood);
-        else if (scene.motionMode == MotionMode::PlanarYZ && automatic == Neighbourhood::Full)
+        else if (planar && automatic == Neighbourhood::Full)
             chosen = Neighbourhood::PlanarYZ;
-        if (scene.motionMode == MotionMode::PlanarYZ && chosen == Neighbourhood::Full)
+        if (planar && chosen == Neighbourhood::Full)
             throw InputError("neighbourhood 'full' moves out of the plane of a planar_yz scene");
-        return EndpointLattice(scene.robot.size(), settings.step, chosen, scene.robot.base().rotation());
+        return EndpointLattice(space.robot().size(), settings.step, chosen, space.robot().base().rotation());
     }
 
-    std::unique_ptr<ObstaclePotential> obstacleTermFor(const PlanningContext &context,
+    std::unique_ptr<ObstaclePotential> obstacleTermFor(const CollisionWorld &world,
                                                        const PotentialPlannerSettings &settings)
     {
-        return settings.thesisCompat ? makeThesisPotential(context.world(), settings.potential.obstacle)
-                                     : makeClearancePotential(context.world(), settings.potential.obstacle);
+        return settings.thesisCompat ? makeThesisPotential(world, settings.potential.obstacle)
+                                     : makeClearancePotential(world, settings.potential.obstacle);
     }
 
-    PotentialProblem potentialProblem(const PlanningContext &context, const ompl::base::ProblemDefinition &pdef)
+    PotentialProblem potentialProblem(const ShapeStateSpace &space, const ompl::base::ProblemDefinition &pdef,
+                                      const std::string &user)
     {
-        const auto *goal = dynamic_cast<const EndpointGoal *>(pdef.getGoal().get());
-        if (!goal)
-            throw InputError("potential planners need an end-point goal (crplan::EndpointGoal)");
+        const ompl::base::Goal *given = pdef.getGoal().get();
+        if (given == nullptr)
+            throw InputError(user + ": no goal is set; a crplan::EndpointGoal is needed");
+        const auto *goal = dynamic_cast<const EndpointGoal *>(given);
+        if (goal == nullptr)
+            throw InputError(user + ": the goal (" + boost::core::demangle(typeid(*given).name()) +
+                             ") is not a crplan::EndpointGoal (target end-points and tolerance)");
         if (pdef.getStartStateCount() != 1)
-            throw InputError("potential planners need exactly one start state");
+            throw InputError(user + ": exactly one start state is needed (the problem has " +
+                             std::to_string(pdef.getStartStateCount()) + ")");
         PotentialProblem problem;
-        problem.start.shape = context.space()->toShape(pdef.getStartState(0));
-        problem.start.xyz = forwardKinematics(context.scene().robot, problem.start.shape);
+        problem.start.shape = space.toShape(pdef.getStartState(0));
+        problem.start.xyz = forwardKinematics(space.robot(), problem.start.shape);
         problem.start.valid = true;
         problem.goal = goal->endpoints();
         problem.tolerance = goal->getThreshold();

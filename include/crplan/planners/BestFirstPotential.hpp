@@ -24,7 +24,10 @@ namespace crplan
     class BestFirstPotential : public PotentialPlanner
     {
     public:
-        BestFirstPotential(const ompl::base::SpaceInformationPtr &si, PlanningContextPtr context);
+        /// `si` must be over a ShapeStateSpace (else InputError). The rest is found through `si`
+        /// and the problem definition at setup() and solve() (PotentialPlanner, docs/planners.md
+        /// §5), so this is all an ompl::base::PlannerAllocator has to call.
+        explicit BestFirstPotential(const ompl::base::SpaceInformationPtr &si);
 
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;

@@ -11,7 +11,10 @@ namespace crplan
     class GreedyPotential : public PotentialPlanner
     {
     public:
-        GreedyPotential(const ompl::base::SpaceInformationPtr &si, PlanningContextPtr context);
+        /// `si` must be over a ShapeStateSpace (else InputError). The rest is found through `si`
+        /// and the problem definition at setup() and solve() (PotentialPlanner, docs/planners.md
+        /// §5), so this is all an ompl::base::PlannerAllocator has to call.
+        explicit GreedyPotential(const ompl::base::SpaceInformationPtr &si);
 
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;

@@ -1,8 +1,6 @@
 #pragma once
 // Every planner crplan offers, by name, behind OMPL's Planner interface: the potential planners
 // and OMPL 1.5.2's geometric sampling planners.
-#include "crplan/base/PlanningContext.hpp"
-
 #include <ompl/base/Planner.h>
 
 #include <map>
@@ -20,9 +18,9 @@ namespace crplan
     /// All planner names with a one-line description, potential planners first.
     const std::vector<PlannerEntry> &plannerCatalogue();
 
-    /// A new planner on the context's space information; throws InputError for an unknown name
-    /// (listing the known ones).
-    ompl::base::PlannerPtr makePlanner(const std::string &name, const PlanningContextPtr &context);
+    /// A new planner on `si` (its ompl::base::PlannerAllocator called); throws InputError for an
+    /// unknown name (listing the known ones).
+    ompl::base::PlannerPtr makePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si);
 
     /// Sets parameters by name; throws InputError naming an unknown parameter (with the planner's
     /// known ones) or a value the parameter rejects.

@@ -1,6 +1,6 @@
 #pragma once
-// What the lattice potential planners share: their context and settings, the path they found,
-// and how it is reported to OMPL (exact or approximate, truthfully).
+// What the lattice potential planners share: their settings, where they find their problem, the
+// path they found, and how it is reported to OMPL (exact or approximate, truthfully).
 #include "crplan/planners/GreedyWalk.hpp"
 #include "crplan/planners/PotentialPlannerSettings.hpp"
 
@@ -8,11 +8,17 @@
 
 namespace crplan
 {
+    /// A plain OMPL planner (docs/planners.md §5): it needs nothing but the SpaceInformation and
+    /// the problem definition. The robot and motion mode are the ShapeStateSpace's, the obstacles
+    /// the CollisionWorld of the SpaceInformation's ArmValidityChecker, the start the problem's one
+    /// start state and the target its EndpointGoal (end-points and tolerance).
     class PotentialPlanner : public ompl::base::Planner
     {
     public:
         ~PotentialPlanner() override;
 
+        /// Throws InputError when the SpaceInformation has no ArmValidityChecker.
+        void setup() override;
         void clear() override;
         /// The start and the found configurations as a chain.
         void getPlannerData(ompl::base::PlannerData &data) const override;
@@ -21,8 +27,13 @@ namespace crplan
         const PotentialPlannerSettings &settings() const { return settings_; }
 
     protected:
-        PotentialPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name, PlanningContextPtr context,
+        /// Throws InputError when `si` is not over a ShapeStateSpace.
+        PotentialPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name,
                          PotentialPlannerSettings defaults);
+
+        /// The obstacles: the collision world of the ArmValidityChecker set on the SpaceInformation
+        /// now (it may be replaced between solves); throws InputError when there is none.
+        const CollisionWorld &world() const;
 
         /// Stores `configurations` (after the start) as the path, adds it to the problem as exact
         /// when its last configuration is within the goal tolerance, else approximate with that
@@ -34,7 +45,7 @@ namespace crplan
         /// thesis_compat mode, which, like the thesis, checks configurations only.
         MotionCheck motionCheck() const;
 
-        PlanningContextPtr context_;
+        const ShapeStateSpace &space_;
         PotentialPlannerSettings settings_;
 
     private:

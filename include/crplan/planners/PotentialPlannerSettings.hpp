@@ -1,10 +1,12 @@
 #pragma once
 // Parameters shared by the potential-field planners, declared on OMPL's ParamSet so they can be
 // set by name (`--set alpha=0.9`) and recorded by benchmarks.
-#include "crplan/base/PlanningContext.hpp"
+#include "crplan/base/ShapeStateSpace.hpp"
+#include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/potential/PotentialField.hpp"
 
 #include <ompl/base/Planner.h>
+#include <ompl/base/ProblemDefinition.h>
 
 #include <memory>
 #include <string>
@@ -26,22 +28,25 @@ namespace crplan
     /// Declares every field of `settings` on `planner`'s ParamSet.
     void declarePotentialParams(ompl::base::Planner &planner, PotentialPlannerSettings &settings);
 
-    /// The lattice for the context's robot: "auto" picks `automatic`, except planar_yz for planar
-    /// scenes.
-    EndpointLattice latticeFor(const PlanningContext &context, const PotentialPlannerSettings &settings,
+    /// The lattice for the space's robot: "auto" picks `automatic`, except planar_yz for planar
+    /// spaces.
+    EndpointLattice latticeFor(const ShapeStateSpace &space, const PotentialPlannerSettings &settings,
                                Neighbourhood automatic);
 
-    /// The obstacle term: capsule clearance (eq. 56/57), or the thesis' axis distance.
-    std::unique_ptr<ObstaclePotential> obstacleTermFor(const PlanningContext &context,
+    /// The obstacle term over the world's obstacles: capsule clearance (eq. 56/57), or the thesis'
+    /// axis distance.
+    std::unique_ptr<ObstaclePotential> obstacleTermFor(const CollisionWorld &world,
                                                        const PotentialPlannerSettings &settings);
 
-    /// The problem's start as a lattice candidate, and its goal as end-points and tolerance;
-    /// throws InputError when the problem is not an EndpointGoal problem with one start state.
+    /// The problem's start as a lattice candidate (a state of `space`), and its goal as end-points
+    /// and tolerance; throws InputError naming `user` when the problem is not an EndpointGoal problem
+    /// with one start state.
     struct PotentialProblem
     {
         Candidate start;
         Points goal;
         double tolerance{0.0};
     };
-    PotentialProblem potentialProblem(const PlanningContext &context, const ompl::base::ProblemDefinition &pdef);
+    PotentialProblem potentialProblem(const ShapeStateSpace &space, const ompl::base::ProblemDefinition &pdef,
+                                      const std::string &user);
 } // namespace crplan
