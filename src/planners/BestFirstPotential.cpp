@@ -222,6 +222,7 @@ namespace crplan
                 heuristicWeight_ = w;
             },
             [this] { return heuristicWeight_; });
+        params()["heuristic_weight"].setRangeSuggestion("1.:1.:64."); // w of docs/planners.md §4
         addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_); });
         addPlannerProgressProperty("evaluations INTEGER", [this] { return std::to_string(evaluations_); });
     }

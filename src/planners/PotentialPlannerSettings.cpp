@@ -21,20 +21,33 @@ namespace crplan
         {
             return v == ObstacleVariant::Obs1 ? "obs1" : "obs2";
         }
+
+        /// ParamSet::declareParam takes no range suggestion in OMPL 1.5.2 (only the protected
+        /// Planner::declareParam does, for member-function setters), so it is set on the declared
+        /// parameter as Planner::declareParam does. `range` follows OMPL's convention
+        /// (GenericParam::rangeSuggestion_): "0,1" for bool, "a,b,c" for a choice, "first:step:last".
+        template <typename T, typename Setter, typename Getter>
+        void declare(ompl::base::ParamSet &params, const std::string &key, const std::string &range, Setter setter,
+                     Getter getter)
+        {
+            params.declareParam<T>(key, std::move(setter), std::move(getter));
+            params[key].setRangeSuggestion(range);
+        }
     } // namespace
 
     void declarePotentialParams(ompl::base::Planner &planner, PotentialPlannerSettings &s)
     {
         auto &params = planner.params();
         auto &w = s.potential.weights;
-        params.declareParam<double>(
-            "alpha", [&w](double v) { w.alpha = v; }, [&w] { return w.alpha; });
-        params.declareParam<double>(
-            "beta", [&w](double v) { w.beta = v; }, [&w] { return w.beta; });
-        params.declareParam<double>(
-            "lambda", [&w](double v) { w.lambda = v; }, [&w] { return w.lambda; });
-        params.declareParam<double>(
-            "step",
+        // The eq. 48 weights are ≥ 0; the thesis' sweep keeps (α, β, λ) a unit vector (docs/potentials.md §6).
+        declare<double>(
+            params, "alpha", "0.:0.01:1.", [&w](double v) { w.alpha = v; }, [&w] { return w.alpha; });
+        declare<double>(
+            params, "beta", "0.:0.01:1.", [&w](double v) { w.beta = v; }, [&w] { return w.beta; });
+        declare<double>(
+            params, "lambda", "0.:0.01:1.", [&w](double v) { w.lambda = v; }, [&w] { return w.lambda; });
+        declare<double>(
+            params, "step", "0.5:0.5:20.",
             [&s](double v)
             {
                 if (!(v > 0.0) || !std::isfinite(v))
@@ -42,8 +55,8 @@ namespace crplan
                 s.step = v;
             },
             [&s] { return s.step; });
-        params.declareParam<std::string>(
-            "neighbourhood",
+        declare<std::string>(
+            params, "neighbourhood", "auto,full,planar_yz,axis",
             [&s](const std::string &v)
             {
                 if (v != "auto")
@@ -51,14 +64,16 @@ namespace crplan
                 s.neighbourhood = v;
             },
             [&s] { return s.neighbourhood; });
-        params.declareParam<std::string>(
-            "attractive", [&s](const std::string &v) { s.potential.attractive = parseAttractiveVariant(v); },
+        declare<std::string>(
+            params, "attractive", "eq49,eq50",
+            [&s](const std::string &v) { s.potential.attractive = parseAttractiveVariant(v); },
             [&s] { return std::string(name(s.potential.attractive)); });
-        params.declareParam<std::string>(
-            "obstacle", [&s](const std::string &v) { s.potential.obstacle = parseObstacleVariant(v); },
+        declare<std::string>(
+            params, "obstacle", "obs1,obs2",
+            [&s](const std::string &v) { s.potential.obstacle = parseObstacleVariant(v); },
             [&s] { return std::string(name(s.potential.obstacle)); });
-        params.declareParam<int>(
-            "k",
+        declare<int>(
+            params, "k", "2:2:10",
             [&s](int v)
             {
                 if (v <= 0 || v % 2 != 0)
@@ -66,18 +81,19 @@ namespace crplan
                 s.potential.k = v;
             },
             [&s] { return s.potential.k; });
-        params.declareParam<unsigned>(
-            "max_iterations", [&s](unsigned v) { s.maxIterations = v; }, [&s] { return unsigned(s.maxIterations); });
-        params.declareParam<bool>(
-            "thesis_compat",
+        declare<unsigned>(
+            params, "max_iterations", "1:1000000", [&s](unsigned v) { s.maxIterations = v; },
+            [&s] { return unsigned(s.maxIterations); });
+        declare<bool>(
+            params, "thesis_compat", "0,1",
             [&s](bool v)
             {
                 s.thesisCompat = v;
-                s.potential.ik = v ? IkVariant::Thesis : IkVariant::HalfAngle; // the thesis' own IK (docs/planners.md)
+                s.potential.ik = v ? IkVariant::Thesis : IkVariant::HalfAngle; // the thesis' own IK (docs/planners.md §3)
             },
             [&s] { return s.thesisCompat; });
-        params.declareParam<unsigned>(
-            "threads", [&s](unsigned v) { s.threads = v; }, [&s] { return s.threads; });
+        declare<unsigned>(
+            params, "threads", "0:64", [&s](unsigned v) { s.threads = v; }, [&s] { return s.threads; });
     }
 
     EndpointLattice latticeFor(const ShapeStateSpace &space, const PotentialPlannerSettings &settings,

@@ -25,7 +25,7 @@ namespace crplan
         unsigned threads{0};               ///< candidate evaluation threads (0 = all cores)
     };
 
-    /// Declares every field of `settings` on `planner`'s ParamSet.
+    /// Declares every field of `settings` on `planner`'s ParamSet, with OMPL's range suggestions.
     void declarePotentialParams(ompl::base::Planner &planner, PotentialPlannerSettings &settings);
 
     /// The lattice for the space's robot: "auto" picks `automatic`, except planar_yz for planar
