@@ -11,7 +11,7 @@ namespace crplan
 {
     EndpointGoal::EndpointGoal(const ompl::base::SpaceInformationPtr &si, Points endpoints, double tolerance)
         : ompl::base::GoalSampleableRegion(si)
-        , space_(*si->getStateSpace()->as<ShapeStateSpace>())
+        , space_(requireShapeStateSpace(*si->getStateSpace(), "end-point goal"))
         , endpoints_(std::move(endpoints))
         , exact_(inverseKinematics(space_.robot(), endpoints_))
     {

@@ -11,7 +11,7 @@ namespace crplan
     class EndpointGoal : public ompl::base::GoalSampleableRegion
     {
     public:
-        /// The space information's state space must be a ShapeStateSpace.
+        /// The space information's state space must be a ShapeStateSpace (else InputError).
         EndpointGoal(const ompl::base::SpaceInformationPtr &si, Points endpoints, double tolerance);
 
         const Points &endpoints() const { return endpoints_; }
