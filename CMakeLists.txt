@@ -69,6 +69,9 @@ if(CRPLAN_BUILD_TESTS)
   gtest_discover_tests(crplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 
+# After enable_testing(), so that the examples' tests are registered.
+add_subdirectory(examples)
+
 if(CRPLAN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB CRPLAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/*.cpp)
