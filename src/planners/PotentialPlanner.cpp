@@ -38,10 +38,11 @@ namespace crplan
 
     void PotentialPlanner::setup()
     {
-        Planner::setup();
-        // The validity checker may be set after construction but must be there by now, so that a
-        // missing one is reported before the first solve() (which takes the checker in force then).
+        // The validity checker may be set after construction but must be there by now: a missing one
+        // is reported before the first solve() (which takes the checker in force then), and before
+        // SpaceInformation::setup() would put an all-valid one in its place.
         requireArmValidityChecker(*si_, getName());
+        Planner::setup();
     }
 
     const CollisionWorld &PotentialPlanner::world() const
