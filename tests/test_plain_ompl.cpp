@@ -67,7 +67,8 @@ namespace
         void setArmChecks()
         {
             const ob::SpaceInformationPtr &si = ss.getSpaceInformation();
-            si->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si, std::make_shared<CollisionWorld>(scene)));
+            const auto world = std::make_shared<const CollisionWorld>(scene);
+            si->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si, world));
             si->setMotionValidator(std::make_shared<ArmMotionValidator>(si));
         }
 

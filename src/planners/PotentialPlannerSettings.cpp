@@ -89,7 +89,8 @@ namespace crplan
             [&s](bool v)
             {
                 s.thesisCompat = v;
-                s.potential.ik = v ? IkVariant::Thesis : IkVariant::HalfAngle; // the thesis' own IK (docs/planners.md §3)
+                // The thesis' own IK (docs/planners.md §3).
+                s.potential.ik = v ? IkVariant::Thesis : IkVariant::HalfAngle;
             },
             [&s] { return s.thesisCompat; });
         declare<unsigned>(
