@@ -45,12 +45,12 @@ namespace crplan
         }
 
         std::shared_ptr<CheckCountingPlanner> makeConfiguredPlanner(const BenchmarkPlanner &spec,
-                                                                    const PlanningContextPtr &context,
+                                                                    const ompl::base::SpaceInformationPtr &si,
                                                                     const std::shared_ptr<CountingValidityChecker> &counter)
         {
             try
             {
-                ompl::base::PlannerPtr planner = makePlanner(spec.planner, context);
+                ompl::base::PlannerPtr planner = makePlanner(spec.planner, si);
                 setPlannerParameters(*planner, spec.parameters);
                 return std::make_shared<CheckCountingPlanner>(planner, counter, spec.label);
             }
@@ -145,7 +145,7 @@ namespace crplan
         const SceneConfiguration &target = targetOf(config, context->scene());
 
         const ompl::base::SpaceInformationPtr &si = context->spaceInformation();
-        const auto counter = std::make_shared<CountingValidityChecker>(si, si->getStateValidityChecker());
+        const auto counter = std::make_shared<CountingValidityChecker>(requireArmValidityChecker(*si, "benchmark"));
         si->setStateValidityChecker(counter);
         si->setup();
 
@@ -153,7 +153,7 @@ namespace crplan
         setup.getProblemDefinition() = context->problem(context->scene().start.shape, target.xyz, config.objective);
         ompl::tools::Benchmark benchmark(setup, config.name);
         for (const BenchmarkPlanner &spec : config.planners)
-            benchmark.addPlanner(makeConfiguredPlanner(spec, context, counter));
+            benchmark.addPlanner(makeConfiguredPlanner(spec, si, counter));
         describeExperiment(benchmark, config, shard, range);
 
         const auto obstacle = makeClearancePotential(context->world(), ObstacleVariant::Obs1);
