@@ -2,6 +2,7 @@
 // re-validation of every reported path, determinism.
 #include "crplan/experiment/PlanRunner.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
+#include "crplan/planners/PotentialPlanner.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 
@@ -59,6 +60,23 @@ TEST(Planning, EveryRegisteredPlannerCanBeMadeAndKnowsItsName)
     const auto params = plannerParameters(*greedy);
     EXPECT_EQ(std::stod(params.at("step")), 2.5);
     EXPECT_EQ(params.at("thesis_compat"), "1");
+}
+
+TEST(Planning, RegistryKindsFollowThePlannerClass)
+{
+    const auto context = contextFor("octarm6_pipe.yaml");
+    std::size_t potential = 0;
+    for (const auto &entry : plannerCatalogue())
+    {
+        const bool isPotential =
+            dynamic_cast<PotentialPlanner *>(makePlanner(entry.name, context->spaceInformation()).get()) != nullptr;
+        EXPECT_EQ(entry.kind == PlannerKind::Potential, isPotential) << entry.name;
+        EXPECT_EQ(plannerEntry(entry.name).kind, entry.kind) << entry.name;
+        potential += isPotential;
+    }
+    EXPECT_EQ(potential, 2u);
+    EXPECT_EQ(plannerEntry("RRTConnect").kind, PlannerKind::Sampling);
+    EXPECT_THROW(plannerEntry("NoSuchPlanner"), InputError);
 }
 
 TEST(Planning, GreedyWithWaypointReachesTheGoalPlanar)

@@ -157,7 +157,10 @@ namespace crplan::cli
             for (const auto &entry : plannerCatalogue())
             {
                 const auto params = plannerParameters(*makePlanner(entry.name, context->spaceInformation()));
-                list.push_back({{"name", entry.name}, {"description", entry.description}, {"parameters", params}});
+                list.push_back({{"name", entry.name},
+                                {"kind", toString(entry.kind)},
+                                {"description", entry.description},
+                                {"parameters", params}});
                 text << entry.name << " — " << entry.description << "\n";
                 for (const auto &[key, value] : params)
                     text << "    " << key << " = " << value << "\n";

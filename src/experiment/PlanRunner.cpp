@@ -45,11 +45,6 @@ namespace crplan
             return targets;
         }
 
-        bool isPotentialPlanner(const std::string &name)
-        {
-            return name == "greedy_potential" || name == "best_first_potential";
-        }
-
         /// The planner's own iteration count when it reports one, else the size of its graph.
         std::size_t iterationsOf(const ompl::base::Planner &planner)
         {
@@ -121,7 +116,7 @@ namespace crplan
                 result.status = PlanStatus::Failed;
                 break;
             }
-            if (request.simplify && !isPotentialPlanner(request.planner))
+            if (request.simplify && plannerEntry(request.planner).kind == PlannerKind::Sampling)
                 ompl::geometric::PathSimplifier(si, pdef->getGoal()).simplifyMax(*path);
             leg.states = path->getStateCount();
             for (std::size_t i = 1; i < path->getStateCount(); ++i)

@@ -32,6 +32,7 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
 #include <functional>
+#include <type_traits>
 #include <sstream>
 
 namespace crplan
@@ -48,7 +49,9 @@ namespace crplan
         /// information alone (docs/planners.md §5).
         template <typename P> Registered planner(const char *name, const char *description)
         {
-            return {{name, description},
+            constexpr PlannerKind kind =
+                std::is_base_of_v<PotentialPlanner, P> ? PlannerKind::Potential : PlannerKind::Sampling;
+            return {{name, description, kind},
                     [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<P>(si); }};
         }
 
@@ -109,12 +112,30 @@ namespace crplan
         return catalogue;
     }
 
+    const char *toString(PlannerKind kind)
+    {
+        return kind == PlannerKind::Potential ? "potential" : "sampling";
+    }
+
+    namespace
+    {
+        const Registered &registered(const std::string &name)
+        {
+            for (const auto &r : registry())
+                if (r.entry.name == name)
+                    return r;
+            throw InputError("unknown planner '" + name + "' (known: " + knownNames() + ")");
+        }
+    } // namespace
+
+    const PlannerEntry &plannerEntry(const std::string &name)
+    {
+        return registered(name).entry;
+    }
+
     ompl::base::PlannerPtr makePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si)
     {
-        for (const auto &r : registry())
-            if (r.entry.name == name)
-                return r.make(si);
-        throw InputError("unknown planner '" + name + "' (known: " + knownNames() + ")");
+        return registered(name).make(si);
     }
 
     void setPlannerParameters(ompl::base::Planner &planner, const std::map<std::string, std::string> &values)

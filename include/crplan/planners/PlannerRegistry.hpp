@@ -9,14 +9,29 @@
 
 namespace crplan
 {
+    /// Potential: crplan's lattice planners (PotentialPlanner), whose paths are lattice walks and
+    /// are not shortcut. Sampling: OMPL's geometric sampling planners.
+    enum class PlannerKind
+    {
+        Potential,
+        Sampling
+    };
+
+    /// "potential" or "sampling".
+    const char *toString(PlannerKind kind);
+
     struct PlannerEntry
     {
         std::string name;
         std::string description;
+        PlannerKind kind{PlannerKind::Sampling};
     };
 
     /// All planner names with a one-line description, potential planners first.
     const std::vector<PlannerEntry> &plannerCatalogue();
+
+    /// The catalogue entry of `name`; throws InputError for an unknown name (listing the known ones).
+    const PlannerEntry &plannerEntry(const std::string &name);
 
     /// A new planner on `si` (its ompl::base::PlannerAllocator called); throws InputError for an
     /// unknown name (listing the known ones).
