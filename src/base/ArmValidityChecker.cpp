@@ -37,6 +37,10 @@ namespace crplan
         if (!sameSections(world_->robot(), space_.robot()))
             throw InputError("arm validity checker: the collision world's robot '" + world_->robot().name() +
                              "' and the state space's '" + space_.robot().name() + "' have different sections");
+        // The planners take forward kinematics from the space and clearances from the world: one base.
+        if (world_->robot().base().matrix() != space_.robot().base().matrix())
+            throw InputError("arm validity checker: the collision world's robot '" + world_->robot().name() +
+                             "' and the state space's '" + space_.robot().name() + "' stand on different base poses");
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
     }
 

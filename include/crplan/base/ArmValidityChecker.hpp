@@ -17,7 +17,7 @@ namespace crplan
     {
     public:
         /// `si` must be over a ShapeStateSpace whose robot has the world's sections (same
-        /// parameters; the base pose is the world's); throws InputError otherwise.
+        /// parameters and base pose); throws InputError otherwise.
         ArmValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const CollisionWorld> world);
 
         bool isValid(const ompl::base::State *state) const override;
