@@ -57,16 +57,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/crplanConfig.cmake ${CMAKE_CURRENT_BIN
 
 if(CRPLAN_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
-  file(GLOB CRPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
-  add_executable(crplan_tests ${CRPLAN_TEST_SOURCES})
-  target_link_libraries(crplan_tests PRIVATE crplan_cli_commands GTest::gtest GTest::gtest_main)
-  target_compile_definitions(crplan_tests PRIVATE
-    CRPLAN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    CRPLAN_CLI="$<TARGET_FILE:crplan_cli>")
-  add_dependencies(crplan_tests crplan_cli)
-  include(GoogleTest)
-  gtest_discover_tests(crplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  add_subdirectory(tests)
 endif()
 
 if(CRPLAN_BUILD_BENCHMARKS)

@@ -1,0 +1,41 @@
+# The tests: one GoogleTest binary per folder, unit/<module>/ for each module of docs/architecture.md
+# and cli/ for the tests that run the `crplan` executable; helpers they share are in support/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Every test source lives in one of the folders below: a stray one would silently not be built.
+file(GLOB CRPLAN_STRAY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(CRPLAN_STRAY_TESTS)
+  message(FATAL_ERROR "Test sources directly in tests/ (move them to tests/unit/<module>/ or tests/cli/): "
+                      "${CRPLAN_STRAY_TESTS}")
+endif()
+
+# crplan_test(<name> <folder> LINK <targets>… [CLI])
+# crplan_test_<name> from every <folder>/test_*.cpp, linked with <targets> and GTest. CLI: the tests
+# run the `crplan` executable (CRPLAN_CLI names it, and it is built first).
+function(crplan_test name folder)
+  cmake_parse_arguments(ARG "CLI" "" "LINK" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+  if(NOT sources)
+    message(FATAL_ERROR "crplan_test(${name}): no test_*.cpp in tests/${folder}")
+  endif()
+  set(target crplan_test_${name})
+  add_executable(${target} ${sources})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${target} PRIVATE ${ARG_LINK} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE CRPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(ARG_CLI)
+    target_compile_definitions(${target} PRIVATE CRPLAN_CLI="$<TARGET_FILE:crplan_cli>")
+    add_dependencies(${target} crplan_cli)
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+crplan_test(core unit/core LINK crplan_cli_commands CLI)
+crplan_test(scene unit/scene LINK crplan_cli_commands CLI)
+crplan_test(collision unit/collision LINK crplan_cli_commands CLI)
+crplan_test(base unit/base LINK crplan_cli_commands CLI)
+crplan_test(planners unit/planners LINK crplan_cli_commands CLI)
+crplan_test(experiment unit/experiment LINK crplan_cli_commands CLI)
+crplan_test(render unit/render LINK crplan_cli_commands CLI)
+crplan_test(cli cli LINK crplan_cli_commands CLI)
