@@ -42,24 +42,36 @@ namespace crplan::cli
         return {};
     }
 
-    int runProgram(const std::vector<std::string> &argv, const std::string &outputPath)
+    ProgramExit runProgram(const std::vector<std::string> &argv, const ProgramFiles &files)
     {
+        if (argv.empty())
+            return {EINVAL};
         FileActions actions;
-        posix_spawn_file_actions_addopen(actions.get(), STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-        posix_spawn_file_actions_addopen(actions.get(), STDOUT_FILENO, outputPath.c_str(),
-                                         O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        posix_spawn_file_actions_adddup2(actions.get(), STDOUT_FILENO, STDERR_FILENO);
+        const int created = O_WRONLY | O_CREAT | O_TRUNC;
+        posix_spawn_file_actions_addopen(actions.get(), STDIN_FILENO, files.input.c_str(), O_RDONLY, 0);
+        posix_spawn_file_actions_addopen(actions.get(), STDOUT_FILENO, files.output.c_str(), created, 0644);
+        if (files.error.empty())
+            posix_spawn_file_actions_adddup2(actions.get(), STDOUT_FILENO, STDERR_FILENO);
+        else
+            posix_spawn_file_actions_addopen(actions.get(), STDERR_FILENO, files.error.c_str(), created, 0644);
         std::vector<char *> args;
         for (const std::string &a : argv)
             args.push_back(const_cast<char *>(a.c_str()));
         args.push_back(nullptr);
         pid_t pid = 0;
-        if (posix_spawn(&pid, args[0], actions.get(), nullptr, args.data(), environ) != 0)
-            return 127;
+        if (const int failed = posix_spawn(&pid, args[0], actions.get(), nullptr, args.data(), environ))
+            return {failed};
         int status = 0;
         while (waitpid(pid, &status, 0) < 0)
             if (errno != EINTR)
-                return 127;
-        return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
+                return {errno};
+        if (WIFSIGNALED(status))
+            return {0, true, WTERMSIG(status)};
+        return {0, false, WEXITSTATUS(status)};
+    }
+
+    int runProgram(const std::vector<std::string> &argv, const std::string &outputPath)
+    {
+        return runProgram(argv, ProgramFiles{"/dev/null", outputPath, ""}).shellStatus();
     }
 } // namespace crplan::cli
