@@ -1,7 +1,7 @@
 // `crplan plan` and `crplan planners` as a user runs them: summary JSON, path file, exit codes,
 // determinism for a fixed seed, bad input.
 #include "CliRunner.hpp"
-#include "TempDir.hpp"
+#include "Files.hpp"
 
 #include "crplan/scene/DataDirectories.hpp"
 
@@ -10,20 +10,12 @@
 
 #include <fstream>
 #include <set>
-#include <sstream>
 
+using crplan::test::readFile;
 using crplan::test::runCrplan;
 
 namespace
 {
-    std::string slurp(const std::string &path)
-    {
-        std::ifstream in(path);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    }
-
     const std::string pipeScene = crplan::bundledFile("octarm6_pipe.yaml");
 } // namespace
 
@@ -39,7 +31,7 @@ TEST(CliPlan, SummaryAndPathFileHaveTheDocumentedShape)
     EXPECT_EQ(summary["status"], "exact");
     EXPECT_EQ(summary["valid"], true);
     EXPECT_LE(summary["goal_distance"].get<double>(), 15.0);
-    const auto path = nlohmann::json::parse(slurp(out));
+    const auto path = nlohmann::json::parse(readFile(out));
     ASSERT_EQ(path["states"].size(), summary["states"].get<std::size_t>());
     for (const auto &state : path["states"])
     {
@@ -56,8 +48,8 @@ TEST(CliPlan, SameSeedSamePath)
     const std::string a = dir.file("a.json"), b = dir.file("b.json");
     for (const auto &out : {a, b})
         ASSERT_EQ(runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "11", "--out", out}).exitCode, 0);
-    EXPECT_EQ(slurp(a), slurp(b));
-    EXPECT_FALSE(slurp(a).empty());
+    EXPECT_EQ(readFile(a), readFile(b));
+    EXPECT_FALSE(readFile(a).empty());
 }
 
 TEST(CliPlan, ApproximateResultsExitThreeAndSaySo)

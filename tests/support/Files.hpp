@@ -1,8 +1,10 @@
 #pragma once
-// A scratch directory for one test, removed with everything in it when the object goes away.
+// Files of a test: a scratch directory, removed with everything in it when the object goes away;
+// reading a file back; checking that a failed output left nothing behind.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -45,4 +47,19 @@ namespace crplan::test
     private:
         std::filesystem::path path_;
     };
+
+    /// Every byte of the file at `path` (empty if it cannot be read).
+    inline std::string readFile(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+
+    /// True when neither `path` nor the `path.partial` that crplan writes before renaming it exists.
+    inline bool nothingAt(const std::string &path)
+    {
+        return !std::filesystem::exists(path) && !std::filesystem::exists(path + ".partial");
+    }
 } // namespace crplan::test

@@ -1,25 +1,13 @@
 #pragma once
-// Helpers for tests of scene inputs: STL writers, a cube mesh, checks of InputError messages.
-#include "Randomized.hpp"
-
-#include "crplan/core/Error.hpp"
+// Triangle meshes for tests: a unit cube, and the text of ASCII and binary STL files of a mesh.
 #include "crplan/scene/Scene.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cstdint>
-#include <functional>
 #include <sstream>
 #include <string>
 
 namespace crplan::test
 {
-    /// CI's sanitizer run, where trials() scales work down: big maps are checked in part there.
-    inline bool sanitized()
-    {
-        return trials(10) < 10;
-    }
-
     inline std::string asciiStl(const TriangleMesh &mesh)
     {
         std::ostringstream out;
@@ -68,21 +56,5 @@ namespace crplan::test
         mesh.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                           {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
         return mesh;
-    }
-
-    /// Runs `load` and expects an InputError whose message contains every one of `parts`.
-    inline void expectInputError(const std::function<void()> &load, std::initializer_list<std::string> parts)
-    {
-        try
-        {
-            load();
-            ADD_FAILURE() << "no InputError thrown";
-        }
-        catch (const InputError &e)
-        {
-            const std::string message = e.what();
-            for (const std::string &part : parts)
-                EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' missing in: " << message;
-        }
     }
 } // namespace crplan::test

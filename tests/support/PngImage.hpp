@@ -1,12 +1,12 @@
 #pragma once
 // Reads pictures back for tests: PNG pixels and sizes (through cairo), the bytes of SVG/PDF files.
+#include "Files.hpp"
+
 #include <cairo.h>
 
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -65,9 +65,6 @@ namespace crplan::test
     /// The first `bytes` bytes of a file (fewer if it is shorter); every byte when bytes = npos.
     inline std::string fileStart(const std::string &path, std::size_t bytes = std::string::npos)
     {
-        std::ifstream in(path, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str().substr(0, bytes);
+        return readFile(path).substr(0, bytes);
     }
 } // namespace crplan::test

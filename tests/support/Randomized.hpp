@@ -1,6 +1,6 @@
 #pragma once
 // Support for randomized tests: trial counts (scaled down under the sanitizers, where everything
-// runs ~10x slower) and random robots.
+// runs ~10x slower) and random robots, sections and base poses.
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/core/Robot.hpp"
 
@@ -13,11 +13,18 @@
 
 namespace crplan::test
 {
-    /// `release` trials normally, a tenth of them when CRPLAN_SANITIZED is set (CI's ASan+UBSan run).
+    /// CI's sanitizer run (CRPLAN_SANITIZED=1, ASan+UBSan), where everything is slower: trials()
+    /// scales work down, and big maps and long searches are checked in part or skipped.
+    inline bool sanitized()
+    {
+        const char *flag = std::getenv("CRPLAN_SANITIZED");
+        return flag && std::string(flag) == "1";
+    }
+
+    /// `release` trials normally, a tenth of them under the sanitizers.
     inline std::size_t trials(std::size_t release)
     {
-        const char *sanitized = std::getenv("CRPLAN_SANITIZED");
-        return sanitized && std::string(sanitized) == "1" ? release / 10 : release;
+        return sanitized() ? release / 10 : release;
     }
 
     /// Valid section parameters over a wide range. d is chosen from a random cap θ_cap < 2π on

@@ -1,7 +1,8 @@
 // OMPL objectives for the path measures: motion costs against hand computations, path costs
 // against measurePath, names, and RRT* actually optimising the workspace path length.
 #include "CliRunner.hpp"
-#include "SceneFiles.hpp"
+#include "InputErrors.hpp"
+#include "Planning.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/experiment/PathMeasures.hpp"
@@ -23,8 +24,7 @@ namespace
 {
     PlanningContextPtr pipeContext()
     {
-        static const PlanningContextPtr context =
-            std::make_shared<const PlanningContext>(loadScene(bundledFile("octarm6_pipe.yaml")));
+        static const PlanningContextPtr context = test::contextFor("octarm6_pipe.yaml");
         return context;
     }
 

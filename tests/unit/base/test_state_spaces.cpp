@@ -3,9 +3,10 @@
 // and the samplers' Jones-limit validity.
 #include "crplan/core/BendingVector.hpp"
 #include "crplan/base/EndpointStateSpace.hpp"
-#include "crplan/scene/DataDirectories.hpp"
-#include "crplan/scene/RobotLoader.hpp"
 #include "crplan/base/ShapeStateSpace.hpp"
+
+#include "Randomized.hpp"
+#include "Robots.hpp"
 
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/ScopedState.h>
@@ -27,13 +28,16 @@ namespace crplan
         using ompl::base::ScopedState;
         using ompl::base::State;
 
-        /// Loop counts: the Release figure, a tenth of it under the sanitizers (CRPLAN_SANITIZED=1).
+        using test::octArm;
+
+        /// Loop counts: test::trials(), at least one.
         int scaled(int releaseCount)
         {
-            const char *sanitized = std::getenv("CRPLAN_SANITIZED");
-            return sanitized && std::string(sanitized) == "1" ? std::max(1, releaseCount / 10) : releaseCount;
+            return std::max(1, int(test::trials(std::size_t(releaseCount))));
         }
 
+        /// Sections of any proportions: unlike test::randomSectionParams(), their limit-valid shapes
+        /// may curl past a whole turn (see recoverableShape()).
         SectionParams randomSection(ompl::RNG &rng)
         {
             SectionParams p;
@@ -50,18 +54,7 @@ namespace crplan
             std::vector<SectionParams> params;
             for (std::size_t i = 0; i < sections; ++i)
                 params.push_back(randomSection(rng));
-            BasePose base;
-            for (int k = 0; k < 3; ++k)
-            {
-                base.position[k] = rng.uniformReal(-100.0, 100.0);
-                base.rpy[k] = rng.uniformReal(-M_PI, M_PI);
-            }
-            return Robot("random", params, base);
-        }
-
-        Robot octarm()
-        {
-            return loadRobot(bundledFile("robots/octarm6.yaml"));
+            return Robot("random", params, test::randomBasePose(rng));
         }
 
         /// Actuator lengths within [l_min, l_max] up to `slack` (cm): the Jones limits (docs/jones-limits.md) as
@@ -556,7 +549,7 @@ namespace crplan
             // (l_min 28, l_max 42, d 3): A straight at s = 42 (all actuators 42); B at s = 36, φ = −π/2
             // with actuators (41.8, 33.1, 33.1), i.e. g_1 = 41.8/36. Both are valid; halfway s = 39 and
             // g_1 = (1 + 41.8/36)/2, so the first actuator is 39·77.8/72 ≈ 42.142 > l_max.
-            const Robot robot("base", {octarm().section(0)});
+            const Robot robot("base", {octArm().section(0)});
             const ShapeStateSpace space(robot);
             const JonesLimits &limits = space.limits(0);
             const SectionShape straight{42.0, 0.0, 0.0}, bent{36.0, (41.8 / 36.0 - 1.0) / 3.0, -M_PI / 2.0};
@@ -580,7 +573,7 @@ namespace crplan
         {
             // OctArm's tip may curl past θ = 2π within its limits; its end-point is then that of the
             // arc with one full circle (2π/κ of length) removed, which is all IK can return.
-            const Robot robot("tip", {octarm().section(2)});
+            const Robot robot("tip", {octArm().section(2)});
             const EndpointStateSpace space(robot);
             const SectionShape curled{39.5, 7.0 / 39.5, -M_PI / 2.0};
             ASSERT_TRUE(space.shapeSpace().limits(0).contains(curled));
@@ -596,7 +589,7 @@ namespace crplan
 
         TEST(ShapeStateSpace, StraightStatesDifferingOnlyInPhiAreEqual)
         {
-            const ShapeStateSpace space(octarm());
+            const ShapeStateSpace space(octArm());
             ompl::base::State *a = space.allocState(), *b = space.allocState();
             space.fromShape({{30.0, 0.0, 0.3}, {30.0, 0.02, 1.0}, {40.0, 0.0, -2.0}}, a);
             space.fromShape({{30.0, 0.0, -1.7}, {30.0, 0.02, 1.0}, {40.0, 0.0, 3.0}}, b);
@@ -613,7 +606,7 @@ namespace crplan
 
         TEST(ShapeStateSpace, InterpolationThroughStraightKeepsAConvention)
         {
-            const ShapeStateSpace spatial(octarm()), planar(octarm(), MotionMode::PlanarYZ);
+            const ShapeStateSpace spatial(octArm()), planar(octArm(), MotionMode::PlanarYZ);
             ompl::base::State *a = spatial.allocState(), *b = spatial.allocState(), *m = spatial.allocState();
             // Both straight: the bending vector stays exactly 0 and φ comes from `from`.
             spatial.fromShape({{30.0, 0.0, 1.0}, {30.0, 0.0, 1.0}, {40.0, 0.0, 1.0}}, a);
@@ -638,7 +631,7 @@ namespace crplan
 
         TEST(ShapeStateSpace, EnforceBoundsKnownValues)
         {
-            const Robot robot = octarm();
+            const Robot robot = octArm();
             const ShapeStateSpace spatial(robot), planar(robot, MotionMode::PlanarYZ);
             ompl::base::State *state = spatial.allocState();
 
@@ -671,7 +664,7 @@ namespace crplan
         TEST(ShapeStateSpace, MetricScaleMatchesTheTipsSidewaysMotion)
         {
             // w = s_mid²/2: at s = s_mid a small κ moves the end-point sideways by about w·κ.
-            const Robot robot("one", {octarm().section(2)});
+            const Robot robot("one", {octArm().section(2)});
             const ShapeStateSpace space(robot);
             const double s = robot.section(0).midLength(), kappa = 1e-4;
             EXPECT_EQ(space.bendingWeight(0), 0.5 * s * s);

@@ -4,10 +4,11 @@
 #include "crplan/base/ArmValidityChecker.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/scene/DataDirectories.hpp"
-#include "crplan/scene/RobotLoader.hpp"
 
+#include "Obstacles.hpp"
 #include "Randomized.hpp"
+#include "Robots.hpp"
+#include "Scenes.hpp"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -29,30 +30,15 @@ namespace crplan
 
         const double pi = std::acos(-1.0);
 
-        Robot octarm()
-        {
-            return loadRobot(bundledFile("robots/octarm6.yaml"));
-        }
+        using test::octArm;
 
         /// The thesis pipe (docs/experiment.md) plus a small ball just above the straight arm's tip (z = 111).
         Scene pipeScene(bool withBall = false)
         {
-            Scene scene{"pipe", octarm()};
-            Obstacle pipe;
-            pipe.type = Obstacle::Type::Cylinder;
-            pipe.center = {0, -30, 80};
-            pipe.axis = Eigen::Vector3d::UnitX();
-            pipe.radius = 8.5;
-            scene.obstacles.push_back(pipe);
+            std::vector<Obstacle> obstacles{test::pipe()};
             if (withBall)
-            {
-                Obstacle ball;
-                ball.type = Obstacle::Type::Sphere;
-                ball.center = {0, 0, 118};
-                ball.radius = 4;
-                scene.obstacles.push_back(ball);
-            }
-            return scene;
+                obstacles.push_back(test::sphere({0, 0, 118}, 4));
+            return test::sceneWith(obstacles);
         }
 
         struct PipeProblem
@@ -81,7 +67,7 @@ namespace crplan
 
         Shape fromEndpoints(const Points &endpoints)
         {
-            return inverseKinematics(octarm(), endpoints);
+            return inverseKinematics(octArm(), endpoints);
         }
 
         const Shape start{{30, 0, 0}, {30, 0, 0}, {35, 0, 0}}; // docs/experiment.md, straight
@@ -129,12 +115,12 @@ namespace crplan
         EXPECT_NEAR(checker.clearance(problem.state(start).get()), 17.0, 1e-12);
 
         const Shape goalShape = fromEndpoints(goal);
-        ASSERT_TRUE(withinLimits(octarm(), goalShape.data()));
+        ASSERT_TRUE(withinLimits(octArm(), goalShape.data()));
         EXPECT_TRUE(checker.isValid(problem.state(goalShape).get()));
         EXPECT_GT(checker.clearance(problem.state(goalShape).get()), 0.0);
 
         const Shape collides = fromEndpoints(intoThePipe);
-        ASSERT_TRUE(withinLimits(octarm(), collides.data())); // invalid by collision alone
+        ASSERT_TRUE(withinLimits(octArm(), collides.data())); // invalid by collision alone
         EXPECT_FALSE(checker.isValid(problem.state(collides).get()));
         EXPECT_FALSE(checker.isValid(problem.state(collides).get(), dist));
         EXPECT_EQ(dist, 0.0);
@@ -146,7 +132,7 @@ namespace crplan
         EXPECT_FALSE(checker.isValid(problem.state(shortBase).get()));
         EXPECT_EQ(checker.clearance(problem.state(shortBase).get()), 0.0);
         Shape overBent = start;
-        overBent[2].kappa = 1.01 * JonesLimits(octarm().section(2)).kappaMax(35, 0.3);
+        overBent[2].kappa = 1.01 * JonesLimits(octArm().section(2)).kappaMax(35, 0.3);
         overBent[2].phi = 0.3;
         EXPECT_FALSE(problem.world->inCollision(overBent.data()));
         EXPECT_FALSE(checker.isValid(problem.state(overBent).get()));
@@ -160,7 +146,7 @@ namespace crplan
         // (often beyond the limits): violations, collisions and free states all occur.
         const PipeProblem problem(pipeScene());
         const auto &checker = *problem.si->getStateValidityChecker();
-        const Robot robot = octarm();
+        const Robot robot = octArm();
         ScopedState<> state(problem.space);
         ompl::RNG rng(21);
         unsigned outside = 0, colliding = 0, valid = 0;
@@ -193,7 +179,7 @@ namespace crplan
         vectors->setBounds(0, 1);
         const auto world = std::make_shared<CollisionWorld>(pipeScene());
         EXPECT_THROW(ArmValidityChecker(std::make_shared<SpaceInformation>(vectors), world), InputError);
-        std::vector<SectionParams> sections = octarm().sections();
+        std::vector<SectionParams> sections = octArm().sections();
         sections[1].radius = 3.0;
         const auto other = std::make_shared<SpaceInformation>(std::make_shared<ShapeStateSpace>(Robot("x", sections)));
         EXPECT_THROW(ArmValidityChecker(other, world), InputError);

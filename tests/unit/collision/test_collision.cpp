@@ -8,12 +8,12 @@
 #include "crplan/core/Error.hpp"
 #include "crplan/collision/detail/FclGeometry.hpp"
 #include "crplan/scene/ObstacleGeometry.hpp"
-#include "crplan/scene/DataDirectories.hpp"
 #include "crplan/collision/detail/PrimitiveObstacle.hpp"
-#include "crplan/scene/RobotLoader.hpp"
 #include "crplan/base/ShapeSampling.hpp"
 
+#include "Obstacles.hpp"
 #include "Randomized.hpp"
+#include "Scenes.hpp"
 
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -34,136 +34,20 @@ namespace crplan
         constexpr double inf = std::numeric_limits<double>::infinity();
         const double pi = std::acos(-1.0);
 
-        Robot octarm()
-        {
-            return loadRobot(bundledFile("robots/octarm6.yaml"));
-        }
-
-        Scene sceneWith(std::vector<Obstacle> obstacles, Robot robot = octarm())
-        {
-            Scene scene{"test", std::move(robot)};
-            scene.obstacles = std::move(obstacles);
-            return scene;
-        }
+        using test::box;
+        using test::capsule;
+        using test::cubeMesh;
+        using test::cylinder;
+        using test::octArm;
+        using test::octomapObstacle;
+        using test::pipe;
+        using test::sceneWith;
+        using test::sphere;
+        using test::voxelCube;
+        using test::voxelise;
 
         /// The thesis start (docs/experiment.md): straight, tip dead-length end at z = 111.
         const Shape straight{{30, 0, 0}, {30, 0, 0}, {35, 0, 0}};
-
-        Obstacle cylinder(Eigen::Vector3d center, Eigen::Vector3d axis, double radius, double length = inf)
-        {
-            Obstacle o;
-            o.type = Obstacle::Type::Cylinder;
-            o.name = "cylinder";
-            o.center = center;
-            o.axis = axis.normalized();
-            o.radius = radius;
-            o.length = length;
-            return o;
-        }
-
-        /// The thesis pipe (docs/experiment.md): along x through (0, −30, 80), radius 8.5.
-        Obstacle pipe()
-        {
-            return cylinder({0, -30, 80}, Eigen::Vector3d::UnitX(), 8.5);
-        }
-
-        Obstacle sphere(Eigen::Vector3d center, double radius)
-        {
-            Obstacle o;
-            o.type = Obstacle::Type::Sphere;
-            o.name = "sphere";
-            o.center = center;
-            o.radius = radius;
-            return o;
-        }
-
-        Obstacle box(Eigen::Vector3d center, Eigen::Vector3d size, double yaw)
-        {
-            Obstacle o;
-            o.type = Obstacle::Type::Box;
-            o.name = "box";
-            o.center = center;
-            o.size = size;
-            o.pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-            return o;
-        }
-
-        Obstacle capsule(Eigen::Vector3d a, Eigen::Vector3d b, double radius)
-        {
-            Obstacle o;
-            o.type = Obstacle::Type::Capsule;
-            o.name = "capsule";
-            o.a = a;
-            o.b = b;
-            o.radius = radius;
-            return o;
-        }
-
-        /// Unit cube [0, 1]³ as 12 triangles, scaled by `edge` and moved so that its centre is at `center`.
-        Obstacle cubeMesh(Eigen::Vector3d center, double edge)
-        {
-            auto mesh = std::make_shared<TriangleMesh>();
-            for (int i = 0; i < 8; ++i)
-                mesh->vertices.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-            // Two triangles per face; faces by the fixed coordinate.
-            const int faces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
-                                     {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
-            for (const auto &f : faces)
-            {
-                mesh->triangles.emplace_back(f[0], f[1], f[2]);
-                mesh->triangles.emplace_back(f[0], f[2], f[3]);
-            }
-            Obstacle o;
-            o.type = Obstacle::Type::Mesh;
-            o.name = "cube mesh";
-            o.mesh = mesh;
-            o.scale = edge;
-            o.pose.translation() = center - Eigen::Vector3d::Constant(0.5 * edge);
-            return o;
-        }
-
-        /// Marks occupied every voxel of `tree` whose centre (map coordinates) is inside `solid`,
-        /// over the map box [lo, hi].
-        void voxelise(octomap::OcTree &tree, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi,
-                      const std::function<bool(const Eigen::Vector3d &)> &inside)
-        {
-            const octomap::OcTreeKey a = tree.coordToKey(lo.x(), lo.y(), lo.z());
-            const octomap::OcTreeKey b = tree.coordToKey(hi.x(), hi.y(), hi.z());
-            for (unsigned x = a[0]; x <= b[0]; ++x)
-                for (unsigned y = a[1]; y <= b[1]; ++y)
-                    for (unsigned z = a[2]; z <= b[2]; ++z)
-                    {
-                        const octomap::OcTreeKey key(x, y, z);
-                        const Eigen::Vector3d c(tree.keyToCoord(key[0]), tree.keyToCoord(key[1]),
-                                                tree.keyToCoord(key[2]));
-                        if (inside(c))
-                            tree.updateNode(key, true);
-                    }
-        }
-
-        Obstacle octomapObstacle(std::shared_ptr<const octomap::OcTree> tree, double scale = 1.0,
-                                 Eigen::Isometry3d pose = Eigen::Isometry3d::Identity())
-        {
-            Obstacle o;
-            o.type = Obstacle::Type::Octomap;
-            o.name = "octomap";
-            o.octree = std::move(tree);
-            o.scale = scale;
-            o.pose = pose;
-            return o;
-        }
-
-        /// A solid box of voxels: map coordinates (metres, 5 cm voxels) [0.15, 0.25] × [−0.05, 0.05] ×
-        /// [0.45, 0.55], i.e. at scale 100 the 10 cm cube centred at (20, 0, 50) cm.
-        std::shared_ptr<octomap::OcTree> voxelCube()
-        {
-            auto tree = std::make_shared<octomap::OcTree>(0.05);
-            voxelise(*tree, {0.15, -0.05, 0.45}, {0.25, 0.05, 0.55},
-                     [](const Eigen::Vector3d &c) {
-                         return std::abs(c.x() - 0.2) < 0.05 && std::abs(c.y()) < 0.05 && std::abs(c.z() - 0.5) < 0.05;
-                     });
-            return tree;
-        }
 
         const BodyOptions viaFcl{16, false, false};
 
@@ -230,7 +114,7 @@ namespace crplan
     {
         // The chain's points are eq. 33 at t = j/m in each section's frame (from the frames of the
         // forward kinematics), then the dead length's midpoint and end; radii per owning section.
-        const Robot robot = octarm();
+        const Robot robot = octArm();
         const unsigned m = 16;
         CapsuleChain chain(robot, m);
         ompl::RNG rng(17);
@@ -299,7 +183,7 @@ namespace crplan
     {
         // Pipe along x (docs/experiment.md): in the YZ plane the axis is the point (−30, 80). Sphere: 3D point.
         const Obstacle ball = sphere({25, 10, 60}, 7);
-        const Robot robot = octarm();
+        const Robot robot = octArm();
         const CollisionWorld world(sceneWith({pipe(), ball}));
         const BackboneSampler sampler(16);
         ompl::RNG rng(7);
@@ -385,7 +269,7 @@ namespace crplan
             octomapObstacle(voxelCube(), 100, Eigen::Isometry3d(Eigen::Translation3d(10, 20, 10)))};
         const Scene scene = sceneWith(obstacles);
         const CollisionWorld analytic(scene), reference(scene, viaFcl);
-        const Robot robot = octarm();
+        const Robot robot = octArm();
         ompl::RNG rng(3);
         unsigned collisions = 0;
         const std::size_t count = test::trials(1000);
@@ -416,7 +300,7 @@ namespace crplan
                                                  box({-35, 10, 70}, {20, 15, 10}, 0.4), sphere({10, 40, 90}, 12),
                                                  capsule({-20, -40, 40}, {20, -50, 100}, 5)};
         const CollisionWorld world(sceneWith(obstacles));
-        const Robot robot = octarm();
+        const Robot robot = octArm();
         const BackboneSampler sampler(world.options().samplesPerSection);
         const std::size_t o = obstacles.size();
         SampleBatch batch(sampler.pointsPerSection() + 1), alone;
@@ -467,7 +351,7 @@ namespace crplan
                                                  capsule({-20, -40, 40}, {20, -50, 100}, 5)};
         const CollisionWorld world(sceneWith(obstacles));
         ASSERT_TRUE(world.measuresChains());
-        const Robot robot = octarm();
+        const Robot robot = octArm();
         const BackboneSampler sampler(world.options().samplesPerSection);
         const std::size_t perSection = sampler.pointsPerSection();
         const auto sectionBySection = [&](const Backbone &backbone)
@@ -526,7 +410,7 @@ namespace crplan
         auto tree = std::make_shared<octomap::OcTree>(res);
         voxelise(*tree, centerMap.array() - radiusMap, centerMap.array() + radiusMap,
                  [&](const Eigen::Vector3d &c) { return (c - centerMap).norm() < radiusMap; });
-        const Robot robot = octarm();
+        const Robot robot = octArm();
         const CollisionWorld voxels(sceneWith({octomapObstacle(tree, scale, pose)}));
         const CollisionWorld grown(sceneWith({sphere(center, radius + delta)}));
         const CollisionWorld shrunk(sceneWith({sphere(center, radius - delta)}));
@@ -552,7 +436,7 @@ namespace crplan
     {
         const Scene scene = sceneWith({pipe(), box({-35, 10, 70}, {20, 15, 10}, 0.4), cubeMesh({20, 30, 60}, 15),
                                        octomapObstacle(voxelCube(), 100)});
-        const Robot robot = octarm();
+        const Robot robot = octArm();
         ompl::RNG rng(9);
         std::vector<Shape> shapes;
         for (std::size_t i = 0; i < test::trials(500); ++i)
@@ -715,7 +599,7 @@ namespace crplan
 
     TEST(SceneBounds, HoldsReachAndFiniteObstaclesButNotInfiniteOnes)
     {
-        const Robot robot = octarm();
+        const Robot robot = octArm();
         const double reach = robot.reach();
         const Scene reachOnly = sceneWith({pipe()});
         EXPECT_TRUE(reachOnly.bounds().isApprox(
@@ -738,7 +622,7 @@ namespace crplan
             GTEST_SKIP() << "geb079.bt not available";
         auto tree = std::make_shared<octomap::OcTree>(path);
         ASSERT_GT(tree->size(), 0u);
-        Robot robot = octarm();
+        Robot robot = octArm();
         robot.setBasePose({{2460, -36, 10}, {0, 0, 0}});
         const Scene scene = sceneWith({octomapObstacle(tree, 100)}, robot);
         const CollisionWorld analytic(scene), reference(scene, viaFcl);

@@ -1,7 +1,7 @@
 // Point–obstacle signed distances (ObstacleGeometry) against closed forms and brute force.
 #include "crplan/collision/PointObstacleDistance.hpp"
 
-#include "SceneFiles.hpp"
+#include "Obstacles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,49 +14,10 @@ namespace crplan
 {
     namespace
     {
-        Obstacle sphere(const Eigen::Vector3d &center, double radius)
-        {
-            Obstacle o;
-            o.type = Obstacle::Type::Sphere;
-            o.center = center;
-            o.radius = radius;
-            return o;
-        }
-
-        Obstacle box(const Eigen::Vector3d &center, const Eigen::Vector3d &size, const Eigen::Vector3d &rpy)
-        {
-            Obstacle o;
-            o.type = Obstacle::Type::Box;
-            o.center = center;
-            o.size = size;
-            o.pose = BasePose{center, rpy}.transform();
-            return o;
-        }
-
-        Obstacle cylinder(const Eigen::Vector3d &center, const Eigen::Vector3d &axis, double radius, double length)
-        {
-            Obstacle o;
-            o.type = Obstacle::Type::Cylinder;
-            o.center = center;
-            o.axis = axis.normalized();
-            o.radius = radius;
-            o.length = length;
-            return o;
-        }
-
-        /// An axis-aligned cube of edge `edge` as a closed mesh, placed and scaled.
-        Obstacle cubeMesh(double edge, const Eigen::Isometry3d &pose, double scale)
-        {
-            auto mesh = std::make_shared<TriangleMesh>(test::unitCube());
-            for (Eigen::Vector3d &v : mesh->vertices)
-                v *= edge;
-            Obstacle o;
-            o.type = Obstacle::Type::Mesh;
-            o.mesh = mesh;
-            o.pose = pose;
-            o.scale = scale;
-            return o;
-        }
+        using test::box;
+        using test::cubeMesh;
+        using test::cylinder;
+        using test::sphere;
     } // namespace
 
     TEST(ObstacleGeometry, SphereAndCapsuleClosedForms)

@@ -6,7 +6,8 @@
 #include "crplan/collision/Voxelizer.hpp"
 
 #include "CliRunner.hpp"
-#include "SceneFiles.hpp"
+#include "Obstacles.hpp"
+#include "Randomized.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -28,18 +29,7 @@ namespace crplan
             return node && tree.isNodeOccupied(node);
         }
 
-        /// Occupied leaves as (key, depth), sorted: pruning is canonical for equal occupancies, so
-        /// equal lists mean equal occupied sets, without expanding large trees.
-        std::vector<std::array<unsigned, 4>> occupiedLeaves(const octomap::OcTree &tree)
-        {
-            std::vector<std::array<unsigned, 4>> leaves;
-            for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it)
-                if (tree.isNodeOccupied(*it))
-                    leaves.push_back({it.getKey()[0], it.getKey()[1], it.getKey()[2], it.getDepth()});
-            std::sort(leaves.begin(), leaves.end());
-            return leaves;
-        }
-
+        using test::occupiedLeaves;
     } // namespace
 
     TEST(Voxelizer, PipeVoxelsHugTheCylinder)

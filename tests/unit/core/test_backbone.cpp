@@ -1,12 +1,11 @@
 // Points along the arm's backbone (docs/kinematics.md §2-3 "Sampling the body"): counts, ownership, and agreement
 // with forward kinematics and the section frames.
 #include "Randomized.hpp"
+#include "Robots.hpp"
 
 #include "crplan/core/BackboneSampler.hpp"
 #include "crplan/core/detail/SampleBatch.hpp"
 #include "crplan/core/JonesLimits.hpp"
-#include "crplan/scene/DataDirectories.hpp"
-#include "crplan/scene/RobotLoader.hpp"
 #include "crplan/base/ShapeSampling.hpp"
 
 #include <gtest/gtest.h>
@@ -17,10 +16,7 @@ namespace crplan
 {
     namespace
     {
-        Robot octArm()
-        {
-            return loadRobot(bundledFile("robots/octarm6.yaml"));
-        }
+        using test::octArm;
 
         /// Index in Backbone::points of arc sample j (1..m) of section i; the dead-length midpoint
         /// and end follow at j = m + 1 and m + 2.

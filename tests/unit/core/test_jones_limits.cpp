@@ -1,10 +1,9 @@
 // Actuator lengths and the Jones actuator-length limits (docs/jones-limits.md, eq. 51-53, 55), and the shape
 // sampler that draws within them.
 #include "Randomized.hpp"
+#include "Robots.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
-#include "crplan/scene/DataDirectories.hpp"
-#include "crplan/scene/RobotLoader.hpp"
 #include "crplan/base/ShapeSampling.hpp"
 
 #include <gtest/gtest.h>
@@ -17,10 +16,7 @@ namespace crplan
 {
     namespace
     {
-        Robot octArm()
-        {
-            return loadRobot(bundledFile("robots/octarm6.yaml"));
-        }
+        using test::octArm;
 
         /// Where the three actuators sit around the backbone (angle in the section's cross-section):
         /// +y, then 120° apart. The actuator facing the bending direction φ is on the inside of

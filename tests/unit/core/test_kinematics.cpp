@@ -1,11 +1,10 @@
 // Forward and inverse kinematics (docs/kinematics.md §2-5, eq. 33-47): known values, round trips, singular cases
 // and agreement with an independent chain of eq. 37 transforms.
 #include "Randomized.hpp"
+#include "Robots.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/core/Kinematics.hpp"
-#include "crplan/scene/DataDirectories.hpp"
-#include "crplan/scene/RobotLoader.hpp"
 #include "crplan/base/ShapeSampling.hpp"
 
 #include <gtest/gtest.h>
@@ -21,16 +20,8 @@ namespace crplan
 {
     namespace
     {
-        Robot octArm()
-        {
-            return loadRobot(bundledFile("robots/octarm6.yaml"));
-        }
-
-        /// A one-section robot whose limits do not matter to the kinematics.
-        Robot oneSection()
-        {
-            return Robot("one", {{10.0, 60.0, 2.0, 0.0, 1.0}});
-        }
+        using test::octArm;
+        using test::oneSection;
 
         /// φ1 − φ2 wrapped into [−π, π].
         double angleDifference(double a, double b)

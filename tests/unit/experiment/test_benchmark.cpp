@@ -1,8 +1,8 @@
 // `crplan benchmark`: strict config loading, shards, the OMPL log (version, extra properties), its
 // Planner Arena database (planners × runs rows) and sharded runs merging to the same counts.
 #include "CliRunner.hpp"
-#include "SceneFiles.hpp"
-#include "TempDir.hpp"
+#include "Files.hpp"
+#include "InputErrors.hpp"
 
 #include "PlannerOutcomes.hpp"
 #include "crplan/experiment/BenchmarkRun.hpp"

@@ -2,7 +2,8 @@
 #include "crplan/experiment/PathMeasures.hpp"
 #include "crplan/core/ConfigurationDistances.hpp"
 
-#include "SceneFiles.hpp"
+#include "InputErrors.hpp"
+#include "Robots.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,16 +13,8 @@ using namespace crplan;
 
 namespace
 {
-    /// OctArm VI (docs/kinematics.md §1).
-    Robot octArm()
-    {
-        return Robot("OctArm VI", {{28.0, 42.0, 3.0, 6.0, 4.5}, {26.5, 44.0, 3.0, 6.0, 4.5}, {32.5, 53.5, 1.7321, 4.0, 4.5}});
-    }
-
-    Robot baseSectionOnly()
-    {
-        return Robot("base", {{28.0, 42.0, 3.0, 6.0, 4.5}});
-    }
+    using test::octArm;
+    using test::oneSection;
 
     Shape straight(double s1, double s2, double s3)
     {
@@ -81,7 +74,7 @@ TEST(PathMeasures, SumsAndMaximaOverAThreeConfigurationPath)
 
 TEST(PathMeasures, BendingToHalfTheLimitCurvature)
 {
-    const Robot robot = baseSectionOnly();
+    const Robot robot = oneSection();
     const double kappa = 0.5 * baseKappaMaxAt35;
     const Shape straightSection = {{35.0, 0.0, 0.0}}, bent = {{35.0, kappa, 0.0}};
     // Actuators s·(1 + κ·d·f_j) with f = (0, √3/2, −√3/2): 35, 35 + 3.5, 35 − 3.5.
@@ -106,7 +99,7 @@ TEST(PathMeasures, BendingToHalfTheLimitCurvature)
 TEST(PathMeasures, SectionsAtALengthLimitAddNoCurvatureRatio)
 {
     // s = l_max: κ_max = 0, the ratio is undefined and left out (docs/path-measures.md "where κ_max > 0").
-    const Robot robot = baseSectionOnly();
+    const Robot robot = oneSection();
     class Zero final : public ObstaclePotential
     {
     public:

@@ -1,8 +1,8 @@
 // The thesis experiment (docs/experiment.md): its 64 weight vectors, the sweep runner and `crplan thesis-sweep`.
 #include "CliRunner.hpp"
+#include "Files.hpp"
+#include "InputErrors.hpp"
 #include "PngImage.hpp"
-#include "SceneFiles.hpp"
-#include "TempDir.hpp"
 
 #include "crplan/render/Charts.hpp"
 #include "crplan/experiment/ThesisExperiment.hpp"
@@ -16,20 +16,16 @@
 #include <sstream>
 
 using namespace crplan;
+using crplan::test::readFile;
 using crplan::test::runCrplan;
 
 namespace
 {
-    std::string slurp(const std::string &path)
-    {
-        return crplan::test::detail::readWhole(path);
-    }
-
     /// CSV rows as cells, header first.
     std::vector<std::vector<std::string>> readCsv(const std::string &path)
     {
         std::vector<std::vector<std::string>> rows;
-        std::istringstream lines(slurp(path));
+        std::istringstream lines(readFile(path));
         std::string line;
         while (std::getline(lines, line))
         {
@@ -148,7 +144,7 @@ TEST(CliThesisSweep, SubsetWritesOneRowPerWeightAndCountsTheValidOnes)
     ASSERT_EQ(rows.size(), 1u + 3u);
     EXPECT_EQ(rows[0].front(), "index");
     EXPECT_EQ(rows[0].back(), "time_s");
-    const auto summary = nlohmann::json::parse(slurp(one.file("summary.json")));
+    const auto summary = nlohmann::json::parse(readFile(one.file("summary.json")));
     std::size_t validRows = 0;
     for (std::size_t k = 1; k < rows.size(); ++k)
     {

@@ -10,7 +10,8 @@
 #include "crplan/potential/Potentials.hpp"
 #include "crplan/planners/BestFirstPotential.hpp"
 
-#include "SceneFiles.hpp"
+#include "Planning.hpp"
+#include "Randomized.hpp"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -25,7 +26,7 @@ namespace
 {
     PlanningContextPtr pipeContext(const std::string &scene)
     {
-        return std::make_shared<const PlanningContext>(loadScene(bundledFile(scene)));
+        return test::contextFor(scene);
     }
 
     /// The thesis' reference weights (cos π/16, 0, sin π/16), shared by both planners under test.

@@ -3,6 +3,9 @@
 #include "crplan/scene/RobotLoader.hpp"
 #include "crplan/planners/GreedyWalk.hpp"
 
+#include "Obstacles.hpp"
+#include "Robots.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,10 +15,7 @@ using namespace crplan;
 
 namespace
 {
-    Robot oneSection()
-    {
-        return Robot("one", {{28.0, 42.0, 3.0, 6.0, 4.5}});
-    }
+    using test::oneSection;
 
     /// No obstacles: U_obs = 0 everywhere.
     class NoObstacles final : public ObstaclePotential
@@ -30,17 +30,6 @@ namespace
         c.xyz = xyz;
         c.shape = inverseKinematics(robot, xyz);
         return c;
-    }
-
-    Obstacle thesisPipe()
-    {
-        Obstacle pipe;
-        pipe.type = Obstacle::Type::Cylinder;
-        pipe.name = "pipe";
-        pipe.center = {0, -30, 80};
-        pipe.axis = {1, 0, 0};
-        pipe.radius = 8.5;
-        return pipe;
     }
 } // namespace
 
@@ -153,7 +142,7 @@ TEST(GreedyWalk, ThesisReferenceRunPlanarReachesTheGoalExactly)
     const Points start{{0, 0, 30}, {0, 0, 66}, {0, 0, 107}};
     const Points waypoint{{0, 12, 30}, {0, 15, 65}, {0, -25, 65}};
     const Points goal{{0, -3, 35}, {0, -29, 58}, {0, -65, 81}};
-    Scene scene{"thesis", robot, MotionMode::PlanarYZ, {thesisPipe()}, {}, {}, {}, 15.0};
+    Scene scene{"thesis", robot, MotionMode::PlanarYZ, {test::pipe()}, {}, {}, {}, 15.0};
     const auto obstacle = makeThesisPotential(scene, ObstacleVariant::Obs1);
     PotentialSettings settings;
     settings.weights = {std::cos(M_PI / 16), 0.0, std::sin(M_PI / 16)};

@@ -5,6 +5,9 @@
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 
+#include "Planning.hpp"
+#include "Randomized.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,15 +17,8 @@ using namespace crplan;
 
 namespace
 {
-    PlanningContextPtr contextFor(const std::string &scene)
-    {
-        return std::make_shared<const PlanningContext>(loadScene(bundledFile(scene)));
-    }
-
-    bool sanitized()
-    {
-        return std::getenv("CRPLAN_SANITIZED") != nullptr;
-    }
+    using test::contextFor;
+    using test::sanitized;
 
     PlanRequest greedyRequest(bool waypoints)
     {

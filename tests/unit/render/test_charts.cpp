@@ -1,7 +1,7 @@
 // Result pictures (Charts.hpp): file formats and sizes, markers where the projection puts them,
 // bad input rejected with nothing written.
+#include "Files.hpp"
 #include "PngImage.hpp"
-#include "TempDir.hpp"
 
 #include "crplan/render/Charts.hpp"
 #include "crplan/core/Error.hpp"

@@ -2,8 +2,9 @@
 // the arm where forward kinematics puts it in its sections' colours, obstacles where they are,
 // every view of every bundled scene, frame choice, bad input with nothing written.
 #include "CliRunner.hpp"
+#include "Files.hpp"
 #include "PngImage.hpp"
-#include "TempDir.hpp"
+#include "Scenes.hpp"
 
 #include "crplan/core/Error.hpp"
 #include "crplan/scene/DataDirectories.hpp"
@@ -17,6 +18,7 @@
 #include <memory>
 
 using crplan::test::near;
+using crplan::test::nothingAt;
 using crplan::test::PngImage;
 using crplan::test::runCrplan;
 
@@ -26,8 +28,7 @@ namespace
 
     const crplan::Scene &pipe()
     {
-        static const crplan::Scene scene = crplan::loadScene(pipeScene);
-        return scene;
+        return crplan::test::bundledScene("octarm6_pipe.yaml");
     }
 
     crplan::RenderOptions options(crplan::View view, int width = 600, int height = 450)
@@ -95,11 +96,6 @@ namespace
             list.push_back(state);
         }
         return nlohmann::json{{"states", list}}.dump();
-    }
-
-    bool nothingAt(const std::string &path)
-    {
-        return !std::filesystem::exists(path) && !std::filesystem::exists(path + ".partial");
     }
 } // namespace
 

@@ -1,6 +1,6 @@
 // Reading robots from YAML (docs/kinematics.md §1): the bundled OctArm VI, and an InputError naming the file
 // and the field for every kind of bad input.
-#include "TempDir.hpp"
+#include "Files.hpp"
 
 #include "crplan/core/Error.hpp"
 #include "crplan/scene/DataDirectories.hpp"

@@ -7,8 +7,9 @@
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 
-#include "SceneFiles.hpp"
-#include "TempDir.hpp"
+#include "Files.hpp"
+#include "InputErrors.hpp"
+#include "Meshes.hpp"
 
 #include <gtest/gtest.h>
 
