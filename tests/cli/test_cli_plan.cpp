@@ -118,3 +118,16 @@ TEST(CliPlan, PlannersListsEveryPlannerWithItsParameters)
                                       "max_iterations", "thesis_compat"})
                 EXPECT_TRUE(p["parameters"].contains(param)) << param;
 }
+
+// --objective (the objectives themselves: tests/unit/base/test_path_objectives.cpp).
+namespace crplan
+{
+    TEST(PathObjectives, PlanRejectsAnUnknownObjectiveNamingIt)
+    {
+        const auto r = test::runCrplan({"plan", bundledFile("octarm6_pipe.yaml"), "--planner", "RRTConnect",
+                                        "--objective", "shortest", "--time", "0.1"});
+        EXPECT_EQ(r.exitCode, 2) << r.describe();
+        EXPECT_NE(r.err.find("unknown objective 'shortest'"), std::string::npos) << r.err;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+    }
+} // namespace crplan

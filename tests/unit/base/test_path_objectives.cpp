@@ -1,6 +1,5 @@
 // OMPL objectives for the path measures: motion costs against hand computations, path costs
 // against measurePath, names, and RRT* actually optimising the workspace path length.
-#include "CliRunner.hpp"
 #include "InputErrors.hpp"
 #include "Planning.hpp"
 
@@ -133,15 +132,6 @@ TEST(PathObjectives, ProblemsCarryTheRequestedObjective)
     const auto path = asOmplPath(*context, handMadePath());
     EXPECT_NEAR(path.cost(pdef->getOptimizationObjective()).value(),
                 path.cost(makeObjective(PathObjective::ActuatorChange, context->spaceInformation())).value(), 1e-12);
-}
-
-TEST(PathObjectives, PlanRejectsAnUnknownObjectiveNamingIt)
-{
-    const auto r = test::runCrplan({"plan", bundledFile("octarm6_pipe.yaml"), "--planner", "RRTConnect", "--objective",
-                                    "shortest", "--time", "0.1"});
-    EXPECT_EQ(r.exitCode, 2) << r.describe();
-    EXPECT_NE(r.err.find("unknown objective 'shortest'"), std::string::npos) << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 // RRT* minimising η1 reports the cost of each better solution it finds: those costs never increase,

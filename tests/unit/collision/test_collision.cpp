@@ -597,19 +597,6 @@ namespace crplan
         EXPECT_EQ(fclObject(octomapObstacle(std::make_shared<octomap::OcTree>(0.1)), clip), nullptr);
     }
 
-    TEST(SceneBounds, HoldsReachAndFiniteObstaclesButNotInfiniteOnes)
-    {
-        const Robot robot = octArm();
-        const double reach = robot.reach();
-        const Scene reachOnly = sceneWith({pipe()});
-        EXPECT_TRUE(reachOnly.bounds().isApprox(
-            Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-reach), Eigen::Vector3d::Constant(reach))));
-        const Scene far = sceneWith({sphere({400, 0, 0}, 10), octomapObstacle(voxelCube(), 100)});
-        EXPECT_DOUBLE_EQ(far.bounds().max().x(), 410.0);
-        EXPECT_DOUBLE_EQ(far.bounds().min().x(), -reach);
-        EXPECT_DOUBLE_EQ(far.bounds().max().z(), reach);
-    }
-
     TEST(CollisionWorld, BuildingMapAgreesWithFcl)
     {
         // The real map (metres → cm), when present. The arm stands 10 cm above the floor (its top

@@ -1,16 +1,14 @@
-// Voxelising obstacles into octrees, in-process and through `crplan voxelize`.
+// Voxelising obstacles into octrees (Voxelizer.hpp); `crplan voxelize` is tested in tests/cli/test_cli_voxelize.cpp.
 #include "crplan/collision/PointObstacleDistance.hpp"
 #include "crplan/scene/detail/OctomapLoader.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/collision/Voxelizer.hpp"
 
-#include "CliRunner.hpp"
 #include "Obstacles.hpp"
 #include "Randomized.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <octomap/OcTree.h>
 #include <ompl/util/RandomNumbers.h>
@@ -124,28 +122,5 @@ namespace crplan
         EXPECT_THROW(voxelize(pipe.obstacles, pipe.bounds(), std::nan("")), InputError);
         // 1 mm voxels over ±155 cm exceed the 65 536-voxel key range per axis.
         EXPECT_THROW(voxelize(pipe.obstacles, pipe.bounds(), 0.001), InputError);
-    }
-
-    TEST(Voxelizer, CliWritesTheSameMapAsTheLibrary)
-    {
-        const test::TempDir dir;
-        const std::string out = (dir.path() / "rubble.bt").string();
-        const std::string scenePath = bundledFile("octarm6_rubble.yaml");
-        const test::CliResult run = test::runCrplan({"voxelize", scenePath, "--resolution", "2", "-o", out, "--json"});
-        ASSERT_EQ(run.exitCode, 0) << run.describe();
-        const auto summary = nlohmann::json::parse(run.out);
-        const auto written = loadOctomap(out);
-        EXPECT_EQ(summary["occupied_leaves"].get<std::size_t>(), occupiedLeafCount(*written));
-        EXPECT_EQ(summary["resolution"].get<double>(), 2.0);
-
-        const Scene scene = loadScene(scenePath);
-        EXPECT_TRUE(occupiedLeaves(*written) == occupiedLeaves(*voxelize(scene.obstacles, scene.bounds(), 2.0)));
-
-        const test::CliResult badOutput =
-            test::runCrplan({"voxelize", scenePath, "--resolution", "2", "-o", dir.file("map.txt")});
-        EXPECT_EQ(badOutput.exitCode, 2) << badOutput.describe();
-        EXPECT_NE(badOutput.err.find("map.txt"), std::string::npos);
-        EXPECT_TRUE(badOutput.out.empty());
-        EXPECT_NE(test::runCrplan({"voxelize", scenePath, "--resolution", "-1", "-o", out}).exitCode, 0);
     }
 } // namespace crplan

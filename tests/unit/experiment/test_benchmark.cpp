@@ -1,5 +1,6 @@
-// `crplan benchmark`: strict config loading, shards, the OMPL log (version, extra properties), its
-// Planner Arena database (planners × runs rows) and sharded runs merging to the same counts.
+// OMPL benchmarks as `crplan benchmark` runs them (BenchmarkConfig.hpp, BenchmarkRun.hpp): strict config
+// loading, shards, the OMPL log (version, extra properties), its Planner Arena database (planners × runs
+// rows), sharded runs merging to the same counts, and the outcomes the CLI charts (tests/cli has the command).
 #include "CliRunner.hpp"
 #include "Files.hpp"
 #include "InputErrors.hpp"
@@ -258,38 +259,6 @@ TEST(BenchmarkShards, ShardsMergeToTheCountsOfOneRun)
     buildDatabase(dir.file("merged.db"), logs);
     // An unsharded run's database has these counts (ParsesIntoADatabaseWithPlannersTimesRunsRows).
     EXPECT_EQ(runCounts(dir.file("merged.db")), "geometric_RRTConnect=2;geometric_greedy=2\n");
-}
-
-// The database step is covered above; here the CLI runs without ompl_benchmark_statistics on PATH
-// (its matplotlib import and plots take seconds), which must still succeed and say so.
-TEST(CliBenchmark, WritesTheLogWithoutTheToolAndRejectsBadInput)
-{
-    const TempDir dir;
-    const std::string config = dir.write("cheap.yaml", "name: cli\nscene: " + pipeScene +
-                                                           "\nplanners: [{planner: RRTConnect}]\n"
-                                                           "runs: 1\ntime_limit: 0.2\n");
-    const auto ok = test::runCommand({"env", "PATH=" + dir.file("nothing"), CRPLAN_CLI, "benchmark", config,
-                                      "--out", dir.file("out")});
-    ASSERT_EQ(ok.exitCode, 0) << ok.describe();
-    std::vector<std::string> written;
-    for (const auto &entry : std::filesystem::directory_iterator(dir.file("out")))
-        written.push_back(entry.path().filename().string());
-    std::sort(written.begin(), written.end());
-    EXPECT_EQ(written, (std::vector<std::string>{"cli.log", "cli.png"})); // the log and the comparison chart
-    EXPECT_NE(ok.err.find("[1/1] RRTConnect run 0"), std::string::npos) << ok.err; // progress on stderr
-    EXPECT_NE(ok.err.find("ompl_benchmark_statistics is not on PATH"), std::string::npos) << ok.err;
-    EXPECT_NE(ok.out.find("RRTConnect: "), std::string::npos) << ok.out;
-    EXPECT_NE(ok.out.find("/1 solved"), std::string::npos) << ok.out;
-
-    const std::string bad = dir.write("bad.yaml", "name: bad\nscene: " + pipeScene + "\nplanners: [{planner: RRT}]\nruns: -2\n");
-    const auto rejected = test::runCrplan({"benchmark", bad, "--out", dir.file("bad")});
-    EXPECT_EQ(rejected.exitCode, 2) << rejected.describe();
-    EXPECT_NE(rejected.err.find("bad.yaml: runs"), std::string::npos) << rejected.err;
-    EXPECT_FALSE(std::filesystem::exists(dir.file("bad")));
-
-    const auto badShard = test::runCrplan({"benchmark", config, "--out", dir.file("shard"), "--shard", "2/1"});
-    EXPECT_EQ(badShard.exitCode, 2) << badShard.describe();
-    EXPECT_FALSE(std::filesystem::exists(dir.file("shard")));
 }
 
 TEST(BenchmarkConfig, BundledConfigsLoadAndThePipeOneHasEveryPlanner)

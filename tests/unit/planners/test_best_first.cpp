@@ -1,7 +1,6 @@
 // The best-first potential planner (docs/planners.md "next step"): it leaves the greedy walk's local minimum
 // on the pipe scenes without the waypoint (docs/experiment.md), reports exactly what it reached, honours its
-// termination condition and expansion cap, and is deterministic. Also the LatticeKey it uses.
-#include "crplan/potential/detail/LatticeKey.hpp"
+// termination condition and expansion cap, and is deterministic.
 #include "crplan/core/ConfigurationDistances.hpp"
 #include "crplan/experiment/PlanRunner.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
@@ -77,20 +76,6 @@ namespace
         EXPECT_GT(result.path.size(), 2u);
     }
 } // namespace
-
-TEST(LatticeKey, EqualCoordinatesGiveEqualKeysAndHashes)
-{
-    const std::vector<Eigen::Vector3i> a{{1, -2, 3}, {0, 0, 7}}, b = a;
-    std::vector<Eigen::Vector3i> moved = a;
-    moved[1].z() = 8;
-    // The same integers split differently over sections are a different configuration.
-    const std::vector<Eigen::Vector3i> threeSections{{1, -2, 3}, {0, 0, 7}, {0, 0, 0}};
-    EXPECT_EQ(LatticeKey(a), LatticeKey(b));
-    EXPECT_EQ(LatticeKey::Hash{}(LatticeKey(a)), LatticeKey::Hash{}(LatticeKey(b)));
-    EXPECT_FALSE(LatticeKey(a) == LatticeKey(moved));
-    EXPECT_FALSE(LatticeKey(a) == LatticeKey(threeSections));
-    EXPECT_TRUE(LatticeKey(a) < LatticeKey(moved) != LatticeKey(moved) < LatticeKey(a));
-}
 
 TEST(BestFirst, SolvesThePlanarPipeWithoutWaypointWhereGreedyIsStuck)
 {

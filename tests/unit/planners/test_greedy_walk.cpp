@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <set>
 
 using namespace crplan;
 
@@ -32,69 +31,6 @@ namespace
         return c;
     }
 } // namespace
-
-TEST(EndpointLattice, SizesAndCurrentIndexFollowTheThesisOrder)
-{
-    const EndpointLattice full(3, 1.0, Neighbourhood::Full);
-    EXPECT_EQ(full.size(), 19683u);
-    const EndpointLattice planar(3, 1.0, Neighbourhood::PlanarYZ);
-    EXPECT_EQ(planar.size(), 729u);
-    const EndpointLattice axis(3, 1.0, Neighbourhood::Axis);
-    EXPECT_EQ(axis.size(), 19u);
-    for (const EndpointLattice *l : {&full, &planar, &axis})
-        for (std::size_t i = 0; i < 3; ++i)
-            EXPECT_EQ(l->offset(l->currentIndex(), i), Eigen::Vector3i::Zero());
-    // Candidate 0 is all −δ; section 1's x varies fastest, then y, then z, then section 2.
-    EXPECT_EQ(full.offset(0, 0), Eigen::Vector3i(-1, -1, -1));
-    EXPECT_EQ(full.offset(1, 0), Eigen::Vector3i(0, -1, -1));
-    EXPECT_EQ(full.offset(3, 0), Eigen::Vector3i(-1, 0, -1));
-    EXPECT_EQ(full.offset(27, 0), Eigen::Vector3i(-1, -1, -1));
-    EXPECT_EQ(full.offset(27, 1), Eigen::Vector3i(0, -1, -1));
-    // Planar moves y then z, never x.
-    EXPECT_EQ(planar.offset(1, 0), Eigen::Vector3i(0, 0, -1));
-    EXPECT_EQ(planar.offset(3, 0), Eigen::Vector3i(0, -1, 0));
-    for (std::size_t c = 0; c < planar.size(); ++c)
-        for (std::size_t i = 0; i < 3; ++i)
-            EXPECT_EQ(planar.offset(c, i).x(), 0);
-    // Every full candidate is distinct.
-    std::set<std::vector<int>> seen;
-    for (std::size_t c = 0; c < full.size(); ++c)
-    {
-        std::vector<int> key;
-        for (std::size_t i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j)
-                key.push_back(full.offset(c, i)[j]);
-        EXPECT_TRUE(seen.insert(key).second);
-    }
-}
-
-TEST(Potentials, NormalisationKeepsInfinityAndDefinesPlateaus)
-{
-    std::vector<double> v{2.0, 4.0, std::numeric_limits<double>::infinity(), 3.0};
-    normalisePotentials(v);
-    EXPECT_DOUBLE_EQ(v[0], 0.0);
-    EXPECT_DOUBLE_EQ(v[1], 1.0);
-    EXPECT_TRUE(std::isinf(v[2]));
-    EXPECT_DOUBLE_EQ(v[3], 0.5);
-    std::vector<double> flat{5.0, 5.0};
-    normalisePotentials(flat);
-    EXPECT_EQ(flat, std::vector<double>({0.0, 0.0}));
-}
-
-TEST(Potentials, KnownValues)
-{
-    const Points a{{0, 0, 0}, {0, 0, 0}}, b{{3, 4, 0}, {0, 0, 12}};
-    EXPECT_DOUBLE_EQ(attractivePotential(a.data(), b.data(), 2, AttractiveVariant::Eq49), 13.0);
-    EXPECT_DOUBLE_EQ(attractivePotential(a.data(), b.data(), 2, AttractiveVariant::Eq50), 17.0);
-    const Robot robot = oneSection();
-    const SectionShape mid{35.0, 0.0, 0.0}, top{42.0, 0.0, 0.0}, beyond{43.0, 0.0, 0.0};
-    EXPECT_DOUBLE_EQ(limitPotential(robot, &mid, 2), 0.0);
-    EXPECT_DOUBLE_EQ(limitPotential(robot, &top, 2), 1.0);
-    EXPECT_DOUBLE_EQ(limitPotential(robot, &top, 4), 1.0);
-    const SectionShape quarter{38.5, 0.0, 0.0}; // halfway between mid and top: (2·3.5/14)^2
-    EXPECT_DOUBLE_EQ(limitPotential(robot, &quarter, 2), 0.25);
-    EXPECT_TRUE(std::isinf(limitPotential(robot, &beyond, 2)));
-}
 
 TEST(GreedyWalk, HandComputedAxisWalk)
 {

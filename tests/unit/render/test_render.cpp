@@ -1,7 +1,6 @@
-// Scene pictures (SceneRenderer.hpp, `crplan render`, `crplan plan --render`): sizes and formats,
-// the arm where forward kinematics puts it in its sections' colours, obstacles where they are,
-// every view of every bundled scene, frame choice, bad input with nothing written.
-#include "CliRunner.hpp"
+// Scene pictures (SceneRenderer.hpp): sizes and formats, the arm where forward kinematics puts it in
+// its sections' colours, obstacles where they are, every view of every bundled scene, frame choice,
+// bad input with nothing written. `crplan render` and `plan --render`: tests/cli/test_cli_render.cpp.
 #include "Files.hpp"
 #include "PngImage.hpp"
 #include "Scenes.hpp"
@@ -12,7 +11,6 @@
 #include "crplan/render/SceneRenderer.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <memory>
@@ -20,12 +18,9 @@
 using crplan::test::near;
 using crplan::test::nothingAt;
 using crplan::test::PngImage;
-using crplan::test::runCrplan;
 
 namespace
 {
-    const std::string pipeScene = crplan::bundledFile("octarm6_pipe.yaml");
-
     const crplan::Scene &pipe()
     {
         return crplan::test::bundledScene("octarm6_pipe.yaml");
@@ -74,28 +69,6 @@ namespace
         const std::string png = dir.file("picture.png");
         crplan::renderScene(scene, path, o, png);
         return {crplan::sceneProjection(scene, path, o), std::make_unique<PngImage>(png)};
-    }
-
-    /// A path file as `crplan plan --out` writes it (skp rows only, or with xyz).
-    std::string pathJson(const std::vector<crplan::Shape> &states, const crplan::Robot *withXyzOf = nullptr)
-    {
-        nlohmann::json list = nlohmann::json::array();
-        for (const auto &shape : states)
-        {
-            nlohmann::json skp = nlohmann::json::array();
-            for (const auto &s : shape)
-                skp.push_back({s.s, s.kappa, s.phi});
-            nlohmann::json state = {{"skp", skp}};
-            if (withXyzOf)
-            {
-                nlohmann::json xyz = nlohmann::json::array();
-                for (const auto &p : crplan::forwardKinematics(*withXyzOf, shape))
-                    xyz.push_back({p.x(), p.y(), p.z()});
-                state["xyz"] = xyz;
-            }
-            list.push_back(state);
-        }
-        return nlohmann::json{{"states", list}}.dump();
     }
 } // namespace
 
@@ -223,79 +196,4 @@ TEST(Render, BadPathsAndOutputsThrowAndWriteNothing)
     EXPECT_TRUE(nothingAt(png));
     EXPECT_TRUE(nothingAt(dir.file("bad.bmp")));
     EXPECT_THROW(crplan::parseView("zy"), crplan::InputError);
-}
-
-TEST(CliRender, DrawsAScenePathFileAtTheGivenSize)
-{
-    crplan::test::TempDir dir;
-    const auto &scene = pipe();
-    const std::string path = dir.write("path.json", pathJson({scene.start.shape, scene.goal.shape}, &scene.robot));
-    const std::string out = dir.file("r.png");
-    const auto r = runCrplan({"render", pipeScene, "--path", path, "--view", "iso", "--frames", "3", "--size",
-                              "500x400", "-o", out});
-    ASSERT_EQ(r.exitCode, 0) << r.describe();
-    const PngImage image(out);
-    EXPECT_EQ(image.width(), 500);
-    EXPECT_EQ(image.height(), 400);
-    EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
-}
-
-TEST(CliRender, BadPathFilesExitWithTwoAndWriteNothing)
-{
-    crplan::test::TempDir dir;
-    const auto &scene = pipe();
-    const std::string out = dir.file("r.png");
-    crplan::Shape twoSections(scene.start.shape.begin(), scene.start.shape.begin() + 2);
-    const crplan::Robot otherRobot("other", {{20, 30, 2, 1, 3}, {20, 30, 2, 1, 3}, {20, 30, 2, 1, 3}});
-    const std::vector<std::pair<std::string, std::string>> badPaths{
-        {"missing", dir.file("absent.json")},
-        {"not JSON", dir.write("a.json", "{\"states\": [")},
-        {"NaN literal", dir.write("b.json", "{\"states\": [{\"skp\": [[NaN, 0, 0], [30, 0, 0], [35, 0, 0]]}]}")},
-        {"null value", dir.write("c.json", "{\"states\": [{\"skp\": [[null, 0, 0], [30, 0, 0], [35, 0, 0]]}]}")},
-        {"no states", dir.write("d.json", "{\"states\": []}")},
-        {"wrong section count", dir.write("e.json", pathJson({twoSections}))},
-        {"negative kappa", dir.write("f.json", "{\"states\": [{\"skp\": [[30, -1, 0], [30, 0, 0], [35, 0, 0]]}]}")},
-        {"xyz of another robot", dir.write("g.json", pathJson({scene.start.shape}, &otherRobot))}};
-    for (const auto &[what, file] : badPaths)
-    {
-        const auto r = runCrplan({"render", pipeScene, "--path", file, "-o", out});
-        EXPECT_EQ(r.exitCode, 2) << what << "\n" << r.describe();
-        EXPECT_NE(r.err.find("--path"), std::string::npos) << what << "\n" << r.err;
-    }
-    EXPECT_TRUE(nothingAt(out));
-}
-
-TEST(CliRender, BadOptionsExitWithTwoAndWriteNothing)
-{
-    crplan::test::TempDir dir;
-    const std::string out = dir.file("r.png");
-    const std::vector<std::vector<std::string>> badOptions{
-        {"--view", "side"},   {"--size", "0x100"}, {"--size", "100000x100"}, {"--size", "big"},
-        {"--frames", "0"},    {"--frames", "x"},  {"-o", dir.file("r.gif")}, {"-o", dir.file("no/dir/r.png")}};
-    for (const auto &extra : badOptions)
-    {
-        std::vector<std::string> args{"render", pipeScene};
-        if (extra[0] != "-o")
-            args.insert(args.end(), {"-o", out});
-        args.insert(args.end(), extra.begin(), extra.end());
-        const auto r = runCrplan(args);
-        EXPECT_EQ(r.exitCode, 2) << extra[0] << " " << extra[1] << "\n" << r.describe();
-        EXPECT_FALSE(r.err.empty());
-    }
-    EXPECT_TRUE(nothingAt(out));
-    EXPECT_TRUE(nothingAt(dir.file("r.gif")));
-}
-
-TEST(CliRender, PlanRendersItsPath)
-{
-    crplan::test::TempDir dir;
-    const std::string out = dir.file("plan.png");
-    const auto bad = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "5", "--render", dir.file("plan.jpg")});
-    EXPECT_EQ(bad.exitCode, 2) << bad.describe();
-    EXPECT_TRUE(nothingAt(dir.file("plan.jpg")));
-    const auto r = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "5", "--render", out});
-    ASSERT_EQ(r.exitCode, 0) << r.describe();
-    const PngImage image(out);
-    EXPECT_EQ(image.width(), crplan::RenderOptions{}.width);
-    EXPECT_EQ(image.height(), crplan::RenderOptions{}.height);
 }

@@ -1,7 +1,12 @@
-// Obstacle and scene bounding boxes (Scene.hpp) against the obstacles' own geometry.
+// Obstacle and scene bounding boxes (Scene.hpp): tight around the obstacles' own geometry, and a
+// scene's holding the reach and its finite obstacles but not infinite ones.
 #include "crplan/collision/PointObstacleDistance.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
+
+#include "Obstacles.hpp"
+#include "Robots.hpp"
+#include "Scenes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +16,13 @@ namespace crplan
 {
     namespace
     {
+        using test::octArm;
+        using test::octomapObstacle;
+        using test::pipe;
+        using test::sceneWith;
+        using test::sphere;
+        using test::voxelCube;
+
         /// Points on the obstacle's surface found by bisection along random rays from an inside
         /// point: all lie in bounds(), and they come close to each of its six faces.
         void expectTightBounds(const Obstacle &obstacle, const Eigen::Vector3d &inside, double tolerance)
@@ -78,5 +90,18 @@ namespace crplan
             EXPECT_TRUE(bounds.contains(o.bounds())) << o.name;
         const Eigen::Vector3d reach = Eigen::Vector3d::Constant(rubble.robot.reach());
         EXPECT_TRUE(bounds.contains(Eigen::AlignedBox3d(-reach, reach)));
+    }
+
+    TEST(SceneBounds, HoldsReachAndFiniteObstaclesButNotInfiniteOnes)
+    {
+        const Robot robot = octArm();
+        const double reach = robot.reach();
+        const Scene reachOnly = sceneWith({pipe()});
+        EXPECT_TRUE(reachOnly.bounds().isApprox(
+            Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-reach), Eigen::Vector3d::Constant(reach))));
+        const Scene far = sceneWith({sphere({400, 0, 0}, 10), octomapObstacle(voxelCube(), 100)});
+        EXPECT_DOUBLE_EQ(far.bounds().max().x(), 410.0);
+        EXPECT_DOUBLE_EQ(far.bounds().min().x(), -reach);
+        EXPECT_DOUBLE_EQ(far.bounds().max().z(), reach);
     }
 } // namespace crplan

@@ -1,0 +1,117 @@
+// `crplan thesis-sweep`, run as a subprocess: a subset of the weights writes one CSV row per weight,
+// the summary and the weight-octant picture, whatever the thread count; bad input writes nothing.
+#include "CliRunner.hpp"
+#include "Files.hpp"
+#include "PngImage.hpp"
+
+#include "crplan/render/Charts.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace crplan;
+using crplan::test::readFile;
+using crplan::test::runCrplan;
+
+namespace
+{
+    /// CSV rows as cells, header first.
+    std::vector<std::vector<std::string>> readCsv(const std::string &path)
+    {
+        std::vector<std::vector<std::string>> rows;
+        std::istringstream lines(readFile(path));
+        std::string line;
+        while (std::getline(lines, line))
+        {
+            std::vector<std::string> cells;
+            std::istringstream row(line);
+            std::string cell;
+            while (std::getline(row, cell, ','))
+                cells.push_back(cell);
+            rows.push_back(cells);
+        }
+        return rows;
+    }
+
+    /// Every cell but the run times, which are the only thing allowed to differ between runs.
+    std::vector<std::vector<std::string>> withoutTimes(std::vector<std::vector<std::string>> rows)
+    {
+        for (auto &row : rows)
+            row.pop_back();
+        return rows;
+    }
+
+    /// Planar weights whose runs end within ~50 iterations per leg (cheap under ASan too, with the
+    /// thesis' cheaper body model), out of order: two reach the goal, 55 does not.
+    const std::string cheapSubset = "55,0,9";
+} // namespace
+
+TEST(CliThesisSweep, SubsetWritesOneRowPerWeightAndCountsTheValidOnes)
+{
+    test::TempDir one, two;
+    for (const auto *dir : {&one, &two})
+    {
+        const std::string threads = dir == &one ? "1" : "2";
+        const auto r = runCrplan({"thesis-sweep", "--experiment", "planar", "--thesis-compat", "--weights", cheapSubset,
+                                  "--threads", threads, "--out", dir->path().string()});
+        ASSERT_EQ(r.exitCode, 0) << r.describe();
+        EXPECT_NE(r.err.find("[3/3]"), std::string::npos) << r.err;
+    }
+    const auto rows = readCsv(one.file("runs.csv"));
+    ASSERT_EQ(rows.size(), 1u + 3u);
+    EXPECT_EQ(rows[0].front(), "index");
+    EXPECT_EQ(rows[0].back(), "time_s");
+    const auto summary = nlohmann::json::parse(readFile(one.file("summary.json")));
+    std::size_t validRows = 0;
+    for (std::size_t k = 1; k < rows.size(); ++k)
+    {
+        ASSERT_EQ(rows[k].size(), rows[0].size());
+        validRows += rows[k][7] == "1";
+        EXPECT_EQ(summary["runs"][k - 1]["index"].get<std::size_t>(), std::stoul(rows[k][0]));
+        EXPECT_EQ(summary["runs"][k - 1]["valid"].get<bool>(), rows[k][7] == "1");
+    }
+    // In weight order, whatever order they were given in.
+    EXPECT_EQ(rows[1][0], "0");
+    EXPECT_EQ(rows[2][0], "9");
+    EXPECT_EQ(rows[3][0], "55");
+    EXPECT_EQ(summary["valid_count"].get<std::size_t>(), validRows);
+    EXPECT_EQ(summary["runs_count"].get<std::size_t>(), 3u);
+    const test::PngImage picture(one.file("weights.png"));
+    EXPECT_EQ(picture.width(), weightOctantWidth);
+    EXPECT_EQ(picture.height(), weightOctantHeight);
+    // The thread count changes nothing but the times.
+    EXPECT_EQ(withoutTimes(rows), withoutTimes(readCsv(two.file("runs.csv"))));
+}
+
+TEST(CliThesisSweep, BadInputExitsTwoAndWritesNothing)
+{
+    test::TempDir dir;
+    const std::string blocker = dir.write("a-file", "x");
+    const std::string out = dir.file("out");
+    const std::vector<std::vector<std::string>> cases = {
+        {"--experiment", "planer", "--out", out},
+        {"--experiment", "planar", "--step", "0", "--out", out},
+        {"--experiment", "planar", "--step", "-1", "--out", out},
+        {"--experiment", "planar", "--step", "nan", "--out", out},
+        {"--experiment", "planar", "--attractive", "eq51", "--out", out},
+        {"--experiment", "planar", "--weights", "64", "--out", out},
+        {"--experiment", "planar", "--weights", "1,x", "--out", out},
+        {"--experiment", "planar", "--weights", "1,,2", "--out", out},
+        {"--experiment", "planar", "--weights", "-1", "--out", out},
+        {"--experiment", "planar", "--weights", "2,2", "--out", out},
+        {"--experiment", "planar", "--weights", "0", "--out", blocker + "/sub"},
+    };
+    for (auto args : cases)
+    {
+        args.insert(args.begin(), "thesis-sweep");
+        const auto r = runCrplan(args);
+        EXPECT_EQ(r.exitCode, 2) << r.describe();
+        EXPECT_NE(r.err.find("error"), std::string::npos) << r.describe();
+        EXPECT_FALSE(std::filesystem::exists(out)) << r.describe();
+    }
+}
