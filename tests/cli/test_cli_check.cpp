@@ -90,7 +90,7 @@ namespace crplan
         }
     }
 
-    TEST(CliBench, ValidityReportsARateAndTheValidFraction)
+    TEST(CliCheckBench, ValidityReportsARateAndTheValidFraction)
     {
         const test::CliResult r = test::runCrplan(
             {"bench", "--kind", "validity", pipeScene, "--batch", "200", "--repeats", "3", "--threads", "2", "--json"});

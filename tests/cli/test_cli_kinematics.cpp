@@ -171,7 +171,7 @@ namespace crplan
         expectCleanFailure({}, {});
     }
 
-    TEST(CliBench, ReportsPerSectionTimes)
+    TEST(CliKinematicsBench, ReportsPerSectionTimes)
     {
         const json out =
             runJson({"bench", "--kind", "ik", "--sections", "6", "--batch", "200", "--repeats", "3", "--seed", "4"});

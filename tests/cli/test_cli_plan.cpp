@@ -122,7 +122,7 @@ TEST(CliPlan, PlannersListsEveryPlannerWithItsParameters)
 // --objective (the objectives themselves: tests/unit/base/test_path_objectives.cpp).
 namespace crplan
 {
-    TEST(PathObjectives, PlanRejectsAnUnknownObjectiveNamingIt)
+    TEST(CliPlan, PlanRejectsAnUnknownObjectiveNamingIt)
     {
         const auto r = test::runCrplan({"plan", bundledFile("octarm6_pipe.yaml"), "--planner", "RRTConnect",
                                         "--objective", "shortest", "--time", "0.1"});

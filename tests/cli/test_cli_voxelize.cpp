@@ -20,7 +20,7 @@ namespace crplan
         using test::occupiedLeaves;
     } // namespace
 
-    TEST(Voxelizer, CliWritesTheSameMapAsTheLibrary)
+    TEST(CliVoxelize, CliWritesTheSameMapAsTheLibrary)
     {
         const test::TempDir dir;
         const std::string out = (dir.path() / "rubble.bt").string();

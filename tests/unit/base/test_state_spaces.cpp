@@ -466,11 +466,11 @@ namespace crplan
         }
 
         /// The same random robots, planar only.
-        class PlanarStateSpaces : public StateSpaces
+        class StateSpacesPlanar : public StateSpaces
         {
         };
 
-        TEST_P(PlanarStateSpaces, StatesStayPlanar)
+        TEST_P(StateSpacesPlanar, StatesStayPlanar)
         {
             ScopedState<ShapeStateSpace> a(shapes_), b(shapes_), m(shapes_);
             ScopedState<EndpointStateSpace> endpoint(endpoints_);
@@ -538,11 +538,11 @@ namespace crplan
                                  ::testing::Combine(::testing::Range(1, 7),
                                                     ::testing::Values(MotionMode::Spatial, MotionMode::PlanarYZ)),
                                  caseName);
-        INSTANTIATE_TEST_SUITE_P(RandomRobots, PlanarStateSpaces,
+        INSTANTIATE_TEST_SUITE_P(RandomRobots, StateSpacesPlanar,
                                  ::testing::Combine(::testing::Range(1, 7), ::testing::Values(MotionMode::PlanarYZ)),
                                  caseName);
 
-        TEST(ShapeStateSpace, SpecInterpolationCanLeaveTheLimitsWhenLengthChanges)
+        TEST(StateSpacesShape, SpecInterpolationCanLeaveTheLimitsWhenLengthChanges)
         {
             // docs/path-measures.md says (κ cos φ, κ sin φ)-with-s-linear interpolation keeps the actuators within
             // limits; the product rule above says otherwise once s changes. OctArm's base section
@@ -569,7 +569,7 @@ namespace crplan
                 space.freeState(state);
         }
 
-        TEST(EndpointStateSpace, ShapesBeyondAFullTurnComeBackAFullCircleShorter)
+        TEST(StateSpacesEndpoint, ShapesBeyondAFullTurnComeBackAFullCircleShorter)
         {
             // OctArm's tip may curl past θ = 2π within its limits; its end-point is then that of the
             // arc with one full circle (2π/κ of length) removed, which is all IK can return.
@@ -587,7 +587,7 @@ namespace crplan
             space.freeState(state);
         }
 
-        TEST(ShapeStateSpace, StraightStatesDifferingOnlyInPhiAreEqual)
+        TEST(StateSpacesShape, StraightStatesDifferingOnlyInPhiAreEqual)
         {
             const ShapeStateSpace space(octArm());
             ompl::base::State *a = space.allocState(), *b = space.allocState();
@@ -604,7 +604,7 @@ namespace crplan
             space.freeState(b);
         }
 
-        TEST(ShapeStateSpace, InterpolationThroughStraightKeepsAConvention)
+        TEST(StateSpacesShape, InterpolationThroughStraightKeepsAConvention)
         {
             const ShapeStateSpace spatial(octArm()), planar(octArm(), MotionMode::PlanarYZ);
             ompl::base::State *a = spatial.allocState(), *b = spatial.allocState(), *m = spatial.allocState();
@@ -629,7 +629,7 @@ namespace crplan
                 spatial.freeState(state);
         }
 
-        TEST(ShapeStateSpace, EnforceBoundsKnownValues)
+        TEST(StateSpacesShape, EnforceBoundsKnownValues)
         {
             const Robot robot = octArm();
             const ShapeStateSpace spatial(robot), planar(robot, MotionMode::PlanarYZ);
@@ -661,7 +661,7 @@ namespace crplan
             spatial.freeState(state);
         }
 
-        TEST(ShapeStateSpace, MetricScaleMatchesTheTipsSidewaysMotion)
+        TEST(StateSpacesShape, MetricScaleMatchesTheTipsSidewaysMotion)
         {
             // w = s_mid²/2: at s = s_mid a small κ moves the end-point sideways by about w·κ.
             const Robot robot("one", {octArm().section(2)});

@@ -103,7 +103,7 @@ namespace crplan
         }
     } // namespace
 
-    TEST(ArmValidityChecker, ThesisConfigurations)
+    TEST(ValidityChecker, ThesisConfigurations)
     {
         const PipeProblem problem(pipeScene());
         const auto &checker = *problem.si->getStateValidityChecker();
@@ -140,7 +140,7 @@ namespace crplan
         EXPECT_TRUE(checker.isValid(problem.state(overBent).get()));
     }
 
-    TEST(ArmValidityChecker, AgreesWithLimitsAndWorldOnSampledStates)
+    TEST(ValidityChecker, AgreesWithLimitsAndWorldOnSampledStates)
     {
         // Limit-valid shapes, every other one with its curvatures redrawn over the whole bounds
         // (often beyond the limits): violations, collisions and free states all occur.
@@ -173,7 +173,7 @@ namespace crplan
         EXPECT_GT(valid, count / 50);
     }
 
-    TEST(ArmValidityChecker, RejectsForeignSpacesAndRobots)
+    TEST(ValidityChecker, RejectsForeignSpacesAndRobots)
     {
         const auto vectors = std::make_shared<ompl::base::RealVectorStateSpace>(9);
         vectors->setBounds(0, 1);
@@ -186,7 +186,7 @@ namespace crplan
         EXPECT_THROW(ArmValidityChecker(other, nullptr), InputError);
     }
 
-    TEST(ArmMotionValidator, ChecksCeilDistanceOverStepStates)
+    TEST(ValidityCheckerMotion, ChecksCeilDistanceOverStepStates)
     {
         const PipeProblem problem(pipeScene());
         const auto counting = std::make_shared<CountingChecker>(problem.si, problem.si->getStateValidityChecker());
@@ -222,7 +222,7 @@ namespace crplan
         EXPECT_THROW(ArmMotionValidator(problem.si, MotionResolution::fractionOfExtent(1.5)), InputError);
     }
 
-    TEST(ArmMotionValidator, FindsAnObstacleBetweenValidEnds)
+    TEST(ValidityCheckerMotion, FindsAnObstacleBetweenValidEnds)
     {
         // Bent one way, then the other: both ends clear the ball above the straight tip, the
         // straight arm half-way does not.
@@ -257,7 +257,7 @@ namespace crplan
         EXPECT_NEAR(back.second, lastValid.second, 1.5 / n);
     }
 
-    TEST(ArmMotionValidator, ConcurrentChecksMatchSerialResults)
+    TEST(ValidityCheckerMotion, ConcurrentChecksMatchSerialResults)
     {
         const PipeProblem problem(pipeScene(true));
         auto sampler = problem.space->allocStateSampler();

@@ -110,7 +110,7 @@ namespace crplan
         }
     } // namespace
 
-    TEST(CapsuleChain, FollowsTheArcsOfEquation33)
+    TEST(CollisionCapsuleChain, FollowsTheArcsOfEquation33)
     {
         // The chain's points are eq. 33 at t = j/m in each section's frame (from the frames of the
         // forward kinematics), then the dead length's midpoint and end; radii per owning section.
@@ -216,7 +216,7 @@ namespace crplan
         EXPECT_LT(contacts, count - count / 20);
     }
 
-    TEST(AnalyticDistance, AgreesWithFclOnRandomSegments)
+    TEST(CollisionAnalyticDistance, AgreesWithFclOnRandomSegments)
     {
         // Each primitive against an FCL capsule of radius r: FCL's distance is the analytic one − r.
         const std::vector<Obstacle> primitives = {cylinder({3, -2, 1}, {1, 2, 3}, 4, inf),
@@ -576,7 +576,7 @@ namespace crplan
         EXPECT_THROW((CollisionWorld(sceneWith({}), BodyOptions{0, false, true})), InputError);
     }
 
-    TEST(FclGeometry, OctreeBoxFromContentAndInfiniteCylinderCoversTheClipBox)
+    TEST(CollisionFclGeometry, OctreeBoxFromContentAndInfiniteCylinderCoversTheClipBox)
     {
         const Eigen::AlignedBox3d clip(Eigen::Vector3d(-300, -200, -100), Eigen::Vector3d(300, 200, 400));
         // fcl::OcTree alone would claim 2^16 voxels each way; the object's box is the occupied cube.

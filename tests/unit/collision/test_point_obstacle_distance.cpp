@@ -1,4 +1,4 @@
-// Point–obstacle signed distances (ObstacleGeometry) against closed forms and brute force.
+// Point–obstacle signed distances (PointObstacleDistance.hpp) against closed forms and brute force.
 #include "crplan/collision/PointObstacleDistance.hpp"
 
 #include "Obstacles.hpp"
@@ -20,7 +20,7 @@ namespace crplan
         using test::sphere;
     } // namespace
 
-    TEST(ObstacleGeometry, SphereAndCapsuleClosedForms)
+    TEST(PointObstacleDistance, SphereAndCapsuleClosedForms)
     {
         EXPECT_DOUBLE_EQ(signedDistance(sphere({1, 2, 3}, 2.0), {1, 2, 8}), 3.0);
         EXPECT_DOUBLE_EQ(signedDistance(sphere({1, 2, 3}, 2.0), {1, 2, 3}), -2.0);
@@ -36,7 +36,7 @@ namespace crplan
         EXPECT_DOUBLE_EQ(signedDistance(capsule, {0, 0, 5}), 4.0);
     }
 
-    TEST(ObstacleGeometry, CylinderFiniteAndInfinite)
+    TEST(PointObstacleDistance, CylinderFiniteAndInfinite)
     {
         const Obstacle pipe = cylinder({0, -30, 80}, {1, 0, 0}, 8.5, INFINITY);
         EXPECT_NEAR(signedDistance(pipe, {1e6, -30, 100}), 11.5, 1e-9); // x is irrelevant
@@ -49,7 +49,7 @@ namespace crplan
         EXPECT_NEAR(signedDistance(can, {0, 0, 4.5}), -0.5, 1e-12);               // inside, near a cap
     }
 
-    TEST(ObstacleGeometry, RotatedBoxAgreesWithItsLocalFrame)
+    TEST(PointObstacleDistance, RotatedBoxAgreesWithItsLocalFrame)
     {
         const Eigen::Vector3d rpy(0.3, -0.7, 1.1);
         const Obstacle b = box({5, -2, 7}, {4, 6, 2}, rpy);
@@ -62,7 +62,7 @@ namespace crplan
         EXPECT_NEAR(signedDistance(b, b.pose * (corner + off)), off.norm(), 1e-12);
     }
 
-    TEST(ObstacleGeometry, ClosedMeshCubeMatchesTheBoxPrimitive)
+    TEST(PointObstacleDistance, ClosedMeshCubeMatchesTheBoxPrimitive)
     {
         // The same cube as a mesh (edge 2, scaled by 3, placed and rotated) and as a box (edge 6).
         const Eigen::Isometry3d pose = BasePose{{10, 0, -4}, {0.2, 0.4, -0.9}}.transform();
@@ -76,7 +76,7 @@ namespace crplan
         }
     }
 
-    TEST(ObstacleGeometry, OctomapClearanceCountsVoxelHalfDiagonal)
+    TEST(PointObstacleDistance, OctomapClearanceCountsVoxelHalfDiagonal)
     {
         auto tree = std::make_shared<octomap::OcTree>(1.0);
         tree->updateNode(octomap::point3d(0.5f, 0.5f, 0.5f), true); // voxel centred at (0.5, 0.5, 0.5)

@@ -9,7 +9,7 @@ namespace crplan
 {
     namespace
     {
-        TEST(WrapAngle, LeavesCanonicalRangeUntouchedAndFoldsTheRest)
+        TEST(BendingVectorWrapAngle, LeavesCanonicalRangeUntouchedAndFoldsTheRest)
         {
             for (const double phi : {-M_PI, -1.0, 0.0, 0.5, std::nextafter(M_PI, 0.0)})
                 EXPECT_EQ(wrapAngle(phi), phi);

@@ -296,7 +296,7 @@ namespace crplan
         }
     }
 
-    TEST(InverseKinematics, ArcPastAWholeTurnSolvesToTheShorterArc)
+    TEST(KinematicsInverse, ArcPastAWholeTurnSolvesToTheShorterArc)
     {
         // The OctArm VI tip may subtend more than 2π within its limits (up to ≈ 8.08 rad at
         // s = (2·l_min + l_max)/3); its end-point is that of the arc with the whole turn removed.
@@ -312,7 +312,7 @@ namespace crplan
         EXPECT_LE((sectionRotation(solved) - sectionRotation(q)).norm(), 1e-12);
     }
 
-    TEST(InverseKinematics, OnPositiveAxisIsStraightAndKeepsPhi)
+    TEST(KinematicsInverse, OnPositiveAxisIsStraightAndKeepsPhi)
     {
         for (const double r : {0.0, 1e-13})
         {
@@ -324,7 +324,7 @@ namespace crplan
         }
     }
 
-    TEST(InverseKinematics, StraightSectionsKeepThePreviousPhi)
+    TEST(KinematicsInverse, StraightSectionsKeepThePreviousPhi)
     {
         const Robot robot = octArm();
         const Points start{{0, 0, 30}, {0, 0, 66}, {0, 0, 107}};
@@ -338,7 +338,7 @@ namespace crplan
         }
     }
 
-    TEST(InverseKinematics, SingularAndNonFiniteEndpointsAreRejected)
+    TEST(KinematicsInverse, SingularAndNonFiniteEndpointsAreRejected)
     {
         const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
         struct Case
@@ -363,7 +363,7 @@ namespace crplan
         }
     }
 
-    TEST(InverseKinematics, NeverReturnsNonFiniteShapes)
+    TEST(KinematicsInverse, NeverReturnsNonFiniteShapes)
     {
         // Every combination of coordinates across the double range, including the tolerance's
         // neighbourhood, subnormals and values whose squares overflow.
@@ -392,7 +392,7 @@ namespace crplan
         EXPECT_GT(solved, signedValues.size() * signedValues.size());
     }
 
-    TEST(InverseKinematics, NearTheAxisStaysAccurate)
+    TEST(KinematicsInverse, NearTheAxisStaysAccurate)
     {
         // r = 1e-9 is well above the on-axis tolerance: a very slightly bent section.
         ompl::RNG rng(16);
@@ -411,7 +411,7 @@ namespace crplan
         }
     }
 
-    TEST(InverseKinematics, SideBySideSolvesEqualOneAtATime)
+    TEST(KinematicsInverse, SideBySideSolvesEqualOneAtATime)
     {
         // solveSections (the prefix tree's siblings) gives solveSection's solutions, bends and
         // failures to the bit, for any number of end-points (past one chunk of 32 too), in both
@@ -457,7 +457,7 @@ namespace crplan
         }
     }
 
-    TEST(InverseKinematics, ThrowingFormNamesTheSection)
+    TEST(KinematicsInverse, ThrowingFormNamesTheSection)
     {
         const Robot robot = octArm();
         // Section 2's end-point coincides with the end of section 1's dead length.

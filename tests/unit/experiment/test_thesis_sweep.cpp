@@ -12,7 +12,7 @@
 
 using namespace crplan;
 
-TEST(ThesisWeights, AreTheSixtyFourUnitVectorsOfTheFirstOctant)
+TEST(ThesisSweepWeights, AreTheSixtyFourUnitVectorsOfTheFirstOctant)
 {
     const auto weights = thesisWeights();
     ASSERT_EQ(weights.size(), 64u);
@@ -35,7 +35,7 @@ TEST(ThesisWeights, AreTheSixtyFourUnitVectorsOfTheFirstOctant)
     EXPECT_EQ(weights.back().lambda, 1.0);
 }
 
-TEST(ThesisWeights, FollowTheSevenByNineGrid)
+TEST(ThesisSweepWeights, FollowTheSevenByNineGrid)
 {
     // (cos a·cos b, cos a·sin b, sin a) for a = iπ/16, i = 1…7 (outer) and b = jπ/16, j = 0…8.
     const auto weights = thesisWeights();
