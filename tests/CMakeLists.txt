@@ -31,12 +31,22 @@ function(crplan_test name folder)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-crplan_test(core unit/core LINK crplan_cli_commands CLI)
-crplan_test(scene unit/scene LINK crplan_cli_commands CLI)
-crplan_test(collision unit/collision LINK crplan_cli_commands CLI)
-crplan_test(base unit/base LINK crplan_cli_commands CLI)
-crplan_test(potential unit/potential LINK crplan_cli_commands CLI)
-crplan_test(planners unit/planners LINK crplan_cli_commands CLI)
-crplan_test(experiment unit/experiment LINK crplan_cli_commands CLI)
-crplan_test(render unit/render LINK crplan_cli_commands CLI)
+# OMPL for the tests that draw random numbers (ompl::RNG) without using a module that brings it;
+# Debian's OMPL config exports variables only (no imported target).
+add_library(crplan_test_ompl INTERFACE)
+target_include_directories(crplan_test_ompl INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(crplan_test_ompl INTERFACE ${OMPL_LIBRARIES})
+
+# What each folder's tests use besides the module they test: the bundled robot (scene) and the shape
+# sampler (base) as inputs, independent computations as references (e.g. signed distances for
+# bounds, path measures for objectives, FCL for the analytic distances), planners run through
+# PlanRunner (experiment), and for the experiment tests the CLI's subprocess runner and chart data.
+crplan_test(core unit/core LINK crplan_core crplan_scene crplan_base)
+crplan_test(scene unit/scene LINK crplan_scene crplan_collision crplan_test_ompl)
+crplan_test(collision unit/collision LINK crplan_collision crplan_base fcl)
+crplan_test(base unit/base LINK crplan_base crplan_potential crplan_planners crplan_experiment)
+crplan_test(potential unit/potential LINK crplan_potential)
+crplan_test(planners unit/planners LINK crplan_planners crplan_experiment)
+crplan_test(experiment unit/experiment LINK crplan_experiment crplan_cli_commands)
+crplan_test(render unit/render LINK crplan_render)
 crplan_test(cli cli LINK crplan_cli_commands CLI)
