@@ -10,9 +10,9 @@
 #
 # The goal reaches through the doorway and curls behind the wall to the right of it (tip 0.6 m
 # above the floor, 1.1 m beyond the base, 0.4 m sideways); the direct interpolation from the start
-# runs into that wall. By construction (tests/test_scene_loader.cpp): start and goal within the
-# Jones limits, and no occupied voxel centre within radius + 5 cm + the voxel half-diagonal
-# (6.9 cm) of any backbone sample. Units: cm.
+# runs into that wall. By construction (tests/unit/scene/test_scene_loader.cpp): start and goal
+# within the Jones limits, and no occupied voxel centre within radius + 5 cm + the voxel
+# half-diagonal (6.9 cm) of any backbone sample. Units: cm.
 robot: robots/octarm6.yaml
 motion: spatial
 obstacles:

@@ -2,8 +2,8 @@
 # rock mesh), a bent rebar across the front and a broken pipe stub behind. The goal puts the tip
 # under the shelf board, between the board and the rock; the rebar crosses the direct way there
 # (interpolating start to goal hits it), so the arm has to bend around it.
-# By construction (tests/test_scene_loader.cpp): start and goal within the Jones limits, and every
-# backbone sample (16 per section) is more than radius + 2 cm from every obstacle. Units: cm.
+# By construction (tests/unit/scene/test_scene_loader.cpp): start and goal within the Jones limits,
+# and every backbone sample (16 per section) is more than radius + 2 cm from every obstacle. Units: cm.
 robot: robots/octarm6.yaml
 motion: spatial
 obstacles:
