@@ -30,6 +30,11 @@ namespace
         c.shape = inverseKinematics(robot, xyz);
         return c;
     }
+
+    Obstacle thesisPipe()
+    {
+        return test::pipe();
+    }
 } // namespace
 
 TEST(GreedyWalk, HandComputedAxisWalk)
@@ -78,7 +83,7 @@ TEST(GreedyWalk, ThesisReferenceRunPlanarReachesTheGoalExactly)
     const Points start{{0, 0, 30}, {0, 0, 66}, {0, 0, 107}};
     const Points waypoint{{0, 12, 30}, {0, 15, 65}, {0, -25, 65}};
     const Points goal{{0, -3, 35}, {0, -29, 58}, {0, -65, 81}};
-    Scene scene{"thesis", robot, MotionMode::PlanarYZ, {test::pipe()}, {}, {}, {}, 15.0};
+    Scene scene{"thesis", robot, MotionMode::PlanarYZ, {thesisPipe()}, {}, {}, {}, 15.0};
     const auto obstacle = makeThesisPotential(scene, ObstacleVariant::Obs1);
     PotentialSettings settings;
     settings.weights = {std::cos(M_PI / 16), 0.0, std::sin(M_PI / 16)};
