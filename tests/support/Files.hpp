@@ -1,0 +1,65 @@
+#pragma once
+// Files of a test: a scratch directory, removed with everything in it when the object goes away;
+// reading a file back; checking that a failed output left nothing behind.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace crplan::test
+{
+    class TempDir
+    {
+    public:
+        TempDir()
+        {
+            std::string pattern = (std::filesystem::temp_directory_path() / "crplan-test-XXXXXX").string();
+            if (!::mkdtemp(pattern.data()))
+                throw std::runtime_error("cannot create a temporary directory from " + pattern);
+            path_ = pattern;
+        }
+        ~TempDir()
+        {
+            std::error_code ignored;
+            std::filesystem::remove_all(path_, ignored);
+        }
+        TempDir(const TempDir &) = delete;
+        TempDir &operator=(const TempDir &) = delete;
+
+        const std::filesystem::path &path() const { return path_; }
+
+        /// Path of `name` inside the directory (the file need not exist).
+        std::string file(const std::string &name) const { return (path_ / name).string(); }
+
+        /// Writes `content` to `name` inside the directory and returns its path.
+        std::string write(const std::string &name, const std::string &content) const
+        {
+            const std::string target = file(name);
+            std::ofstream out(target, std::ios::binary);
+            out << content;
+            if (!out)
+                throw std::runtime_error("cannot write " + target);
+            return target;
+        }
+
+    private:
+        std::filesystem::path path_;
+    };
+
+    /// Every byte of the file at `path` (empty if it cannot be read).
+    inline std::string readFile(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+
+    /// True when neither `path` nor the `path.partial` that crplan writes before renaming it exists.
+    inline bool nothingAt(const std::string &path)
+    {
+        return !std::filesystem::exists(path) && !std::filesystem::exists(path + ".partial");
+    }
+} // namespace crplan::test
