@@ -184,7 +184,7 @@ namespace crplan
         const auto other = std::make_shared<SpaceInformation>(std::make_shared<ShapeStateSpace>(Robot("x", sections)));
         EXPECT_THROW(ArmValidityChecker(other, world), InputError);
         EXPECT_THROW(ArmValidityChecker(other, nullptr), InputError);
-        Robot moved = octarm();
+        Robot moved = octArm();
         moved.setBasePose({Eigen::Vector3d(0.0, 0.0, 10.0), Eigen::Vector3d::Zero()});
         const auto elsewhere = std::make_shared<SpaceInformation>(std::make_shared<ShapeStateSpace>(moved));
         EXPECT_THROW(ArmValidityChecker(elsewhere, world), InputError);
