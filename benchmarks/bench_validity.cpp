@@ -11,7 +11,6 @@
 #include <octomap/OcTree.h>
 #include <ompl/base/ScopedState.h>
 
-#include <filesystem>
 #include <memory>
 #include <vector>
 
@@ -24,14 +23,6 @@ namespace
         Pipe,
         Building
     };
-
-    std::string buildingMap()
-    {
-        for (const std::string path : {bundledFile("maps/geb079.bt"), std::string("/work/shared/data/geb079.bt")})
-            if (std::filesystem::exists(path))
-                return path;
-        return {};
-    }
 
     Scene scene(Place place)
     {
@@ -47,7 +38,7 @@ namespace
         else
         {
             o.type = Obstacle::Type::Octomap;
-            o.octree = std::make_shared<octomap::OcTree>(buildingMap());
+            o.octree = std::make_shared<octomap::OcTree>(bundledFile("maps/geb079.bt"));
             o.scale = 100; // metres → cm; map point (15.56, −0.70, 0.20) m at the base
             o.pose.translation() = Eigen::Vector3d(-1556, 70, -20);
         }
@@ -91,11 +82,6 @@ namespace
 
     template <typename Query> void run(benchmark::State &loop, Place place, bool analytic, Query query)
     {
-        if (place == Place::Building && buildingMap().empty())
-        {
-            loop.SkipWithError("geb079.bt not found");
-            return;
-        }
         const Fixture &f = fixture(place, analytic);
         std::size_t i = 0;
         for (auto _ : loop)

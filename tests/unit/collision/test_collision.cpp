@@ -599,14 +599,10 @@ namespace crplan
 
     TEST(CollisionWorld, BuildingMapAgreesWithFcl)
     {
-        // The real map (metres → cm), when present. The arm stands 10 cm above the floor (its top
-        // face at z = 0) of a room, walls about a metre away: the straight arm clears the floor by
-        // 10 − 4.5.
-        std::string path = std::string(CRPLAN_SOURCE_DIR) + "/environments/maps/geb079.bt";
-        if (!std::filesystem::exists(path))
-            path = "/work/shared/data/geb079.bt";
-        if (!std::filesystem::exists(path))
-            GTEST_SKIP() << "geb079.bt not available";
+        // The bundled real map (metres → cm). The arm stands 10 cm above the floor (its top face at
+        // z = 0) of a room, walls about a metre away: the straight arm clears the floor by 10 − 4.5.
+        const std::string path = std::string(CRPLAN_SOURCE_DIR) + "/environments/maps/geb079.bt";
+        ASSERT_TRUE(std::filesystem::exists(path)) << path;
         auto tree = std::make_shared<octomap::OcTree>(path);
         ASSERT_GT(tree->size(), 0u);
         Robot robot = octArm();
