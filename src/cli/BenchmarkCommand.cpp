@@ -1,5 +1,6 @@
-// `crplan benchmark CONFIG.yaml --out DIR [--shard K/N]`: an OMPL benchmark of a scene's planners,
-// written as OMPL's log, and (with ompl_benchmark_statistics installed) a Planner Arena database.
+// `crplan benchmark CONFIG.yaml --out DIR [--shard K/N] [--resume] [--merge N]`: an OMPL benchmark of
+// a scene's planners, each run in a child process and kept in DIR/<stem>.journal as it ends, written
+// as OMPL's log and (with ompl_benchmark_statistics installed) a Planner Arena database.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 #include "PlannerOutcomes.hpp"
@@ -9,8 +10,10 @@
 #include "crplan/core/Error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -27,14 +30,40 @@ namespace crplan::cli
             std::string config;
             std::string out;
             std::string shard{"1/1"};
+            bool resume{false};
+            unsigned merge{0};
         };
 
         constexpr const char *statisticsTool = "ompl_benchmark_statistics";
 
+        std::string duration(double seconds)
+        {
+            const long whole = std::lround(seconds);
+            std::ostringstream text;
+            if (whole >= 3600)
+                text << whole / 3600 << "h" << std::setw(2) << std::setfill('0') << whole % 3600 / 60 << "m";
+            else if (whole >= 60)
+                text << whole / 60 << "m" << std::setw(2) << std::setfill('0') << whole % 60 << "s";
+            else
+                text << whole << "s";
+            return text.str();
+        }
+
+        /// "[12/260] FMT run 3: solved in 0.21 s · 1 crashed so far · ETA 3m12s"
         void reportRun(const RunReport &r)
         {
-            std::cerr << "[" << r.done << "/" << r.total << "] " << r.planner << " run " << r.run << ": "
-                      << (r.solved ? "solved" : "not solved") << " in " << r.time << " s\n";
+            std::ostringstream line;
+            line << "[" << r.done << "/" << r.total << "] " << r.planner << " run " << r.run << ": ";
+            if (r.status == ompl::base::PlannerStatus::CRASH)
+                line << "CRASHED after " << r.time << " s";
+            else if (r.killed)
+                line << "killed after " << r.time << " s (" << ompl::base::PlannerStatus(r.status).asString() << ")";
+            else
+                line << (r.solved ? "solved" : "not solved") << " in " << r.time << " s";
+            line << " · " << r.crashes << " crashed so far";
+            if (r.eta >= 0.0)
+                line << " · ETA " << duration(r.eta);
+            std::cerr << line.str() << "\n" << std::flush;
         }
 
         std::string readWhole(const std::string &path)
@@ -104,15 +133,44 @@ namespace crplan::cli
             return out.str();
         }
 
+        fs::path journalPath(const fs::path &dir, const BenchmarkConfig &config, Shard shard)
+        {
+            return dir / (outputStem(config, shard) + ".journal");
+        }
+
+        /// Runs the benchmark or shard into its journal, or merges the shards' journals.
+        BenchmarkResult runOrMerge(const BenchmarkOptions &o, const BenchmarkConfig &config, Shard shard)
+        {
+            const fs::path dir = o.out;
+            if (o.merge > 0)
+                return mergeBenchmark(config, o.merge,
+                                      [&](Shard k) { return journalPath(dir, config, k).string(); });
+            const fs::path journal = journalPath(dir, config, shard);
+            if (o.resume && fs::exists(journal))
+                std::cerr << "crplan: resuming the runs recorded in " << journal.string() << "\n";
+            try
+            {
+                return runBenchmark(config, shard, journal.string(),
+                                    o.resume ? RunJournal::Mode::Resume : RunJournal::Mode::Create, reportRun);
+            }
+            catch (const BenchmarkInterrupted &e)
+            {
+                std::cerr << "crplan: " << e.what() << "\n" << std::flush;
+                throw ExitCode{128 + e.signal()};
+            }
+        }
+
         void runBenchmarkCommand(const BenchmarkOptions &o)
         {
             const Shard shard = parseShard(o.shard);
+            if (o.merge > 0 && shard.count != 1)
+                throw InputError("--merge and --shard: a merge combines all shards; give --merge N alone");
             const BenchmarkConfig config = loadBenchmarkConfig(o.config);
             prepareOutputDirectory(o.out);
             const fs::path dir = o.out;
 
             const std::string stem = outputStem(config, shard);
-            const BenchmarkResult result = runBenchmark(config, shard, reportRun);
+            const BenchmarkResult result = runOrMerge(o, config, shard);
             std::vector<std::string> written{(dir / (stem + ".log")).string()};
             writeAtomically(written.back(), result.log);
             if (const std::string tool = findOnPath(statisticsTool); !tool.empty())
@@ -142,6 +200,9 @@ namespace crplan::cli
         cmd->add_option("config", o->config, "benchmark YAML (see benchmarks/README.md)")->required();
         cmd->add_option("--out", o->out, "output directory")->required();
         cmd->add_option("--shard", o->shard, "run only the K-th of N slices of the runs: K/N");
+        cmd->add_flag("--resume", o->resume, "continue the benchmark recorded in DIR's journal");
+        cmd->add_option("--merge", o->merge, "combine the journals of shards 1/N … N/N into one log")
+            ->check(CLI::PositiveNumber);
         cmd->callback([o] { runBenchmarkCommand(*o); });
     }
 } // namespace crplan::cli

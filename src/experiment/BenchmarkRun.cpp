@@ -1,6 +1,8 @@
 #include "crplan/experiment/BenchmarkRun.hpp"
 
+#include "crplan/experiment/detail/ChildProcess.hpp"
 #include "crplan/experiment/detail/CountingValidityChecker.hpp"
+#include "crplan/experiment/detail/RecordedBenchmark.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/experiment/PathMeasures.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
@@ -8,13 +10,19 @@
 #include "crplan/potential/Potentials.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 
+#include <nlohmann/json.hpp>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <regex>
+#include <set>
 #include <sstream>
 
 namespace crplan
@@ -46,11 +54,12 @@ namespace crplan
 
         std::shared_ptr<CheckCountingPlanner> makeConfiguredPlanner(const BenchmarkPlanner &spec,
                                                                     const ompl::base::SpaceInformationPtr &si,
-                                                                    const std::shared_ptr<CountingValidityChecker> &counter)
+                                                                    const std::shared_ptr<CountingValidityChecker> &counter,
+                                                                    const PlannerFactory &factory)
         {
             try
             {
-                ompl::base::PlannerPtr planner = makePlanner(spec.planner, si);
+                ompl::base::PlannerPtr planner = factory ? factory(spec.planner, si) : makePlanner(spec.planner, si);
                 setPlannerParameters(*planner, spec.parameters);
                 return std::make_shared<CheckCountingPlanner>(planner, counter, spec.label);
             }
@@ -58,6 +67,15 @@ namespace crplan
             {
                 throw InputError(spec.where + ": " + e.what());
             }
+        }
+
+        /// A REAL property's value, to the last bit.
+        std::string number(double value)
+        {
+            std::ostringstream text;
+            text.precision(17);
+            text << value;
+            return text.str();
         }
 
         /// η1…η6 (docs/path-measures.md) of the run's solution path as "etaK REAL" properties.
@@ -70,18 +88,13 @@ namespace crplan
             const PathMeasures m = measurePath(context.scene().robot, shapes, obstacle);
             const double values[] = {m.eta1, m.eta2, m.eta3, m.eta4, m.eta5, m.eta6};
             for (int k = 0; k < 6; ++k)
-            {
-                std::ostringstream text;
-                text.precision(17);
-                text << values[k];
-                run["eta" + std::to_string(k + 1) + " REAL"] = text.str();
-            }
+                run["eta" + std::to_string(k + 1) + " REAL"] = number(values[k]);
         }
 
         /// What the log's experiment properties record beyond OMPL's own (columns of Planner Arena's
         /// experiments table).
         void describeExperiment(ompl::tools::Benchmark &benchmark, const BenchmarkConfig &config, Shard shard,
-                                RunRange range)
+                                RunRange range, unsigned mergedShards)
         {
             benchmark.addExperimentParameter("scene", "TEXT", config.scene);
             benchmark.addExperimentParameter("leg", "TEXT", config.leg);
@@ -89,6 +102,7 @@ namespace crplan
             benchmark.addExperimentParameter("first_run", "INTEGER", std::to_string(range.first));
             benchmark.addExperimentParameter("shard", "TEXT",
                                              std::to_string(shard.index) + "/" + std::to_string(shard.count));
+            benchmark.addExperimentParameter("shards", "INTEGER", std::to_string(mergedShards));
         }
 
         /// Debian's OMPL build leaves OMPL_VERSION empty, so the log's first line lacks the version
@@ -137,56 +151,299 @@ namespace crplan
         return sum == 0 ? 1u : sum;                 // OMPL refuses 0
     }
 
-    BenchmarkResult runBenchmark(const BenchmarkConfig &config, Shard shard, const ProgressReport &progress)
+    namespace
+    {
+        /// The child's limits: OMPL's own allowance of 25 % over the time limit (its benchmark's
+        /// watchdog), 2 s for set-up and the path measures, the time limit again for simplification.
+        ChildLimits childLimits(const BenchmarkConfig &config)
+        {
+            const double seconds = 1.25 * config.timeLimit + 2.0 + (config.simplify ? config.timeLimit : 0.0);
+            return {seconds, 1.25 * config.memoryLimit};
+        }
+
+        /// One benchmark's problem and planners, made once in the parent process. The parent's
+        /// planners check the configuration and describe the planners; they never solve: each run
+        /// makes its own in its child.
+        class BenchmarkSession
+        {
+        public:
+            BenchmarkSession(const BenchmarkConfig &config, PlannerFactory factory)
+                : config_(config)
+                , factory_(std::move(factory))
+                , context_(loadContext(config))
+                , counter_(std::make_shared<CountingValidityChecker>(
+                      requireArmValidityChecker(*context_->spaceInformation(), "benchmark")))
+                , setup_(context_->spaceInformation())
+                , obstacle_(makeClearancePotential(context_->world(), ObstacleVariant::Obs1))
+            {
+                const ompl::base::SpaceInformationPtr &si = context_->spaceInformation();
+                si->setStateValidityChecker(counter_);
+                si->setup();
+                setup_.getProblemDefinition() = context_->problem(
+                    context_->scene().start.shape, targetOf(config, context_->scene()).xyz, config.objective);
+                for (const BenchmarkPlanner &spec : config.planners)
+                    planners_.push_back(makeConfiguredPlanner(spec, si, counter_, factory_));
+            }
+
+            /// Run `run` of planner `p` in this process (a child), as one run of ompl::tools::Benchmark;
+            /// the record as a line of JSON.
+            std::string runHere(std::size_t p, unsigned run)
+            {
+                reseedOmpl(runSeed(config_.seed, run));
+                const auto planner =
+                    makeConfiguredPlanner(config_.planners[p], context_->spaceInformation(), counter_, factory_);
+                ompl::tools::Benchmark benchmark(setup_, config_.name);
+                benchmark.addPlanner(planner);
+                benchmark.setPostRunEvent(
+                    [&](const ompl::base::PlannerPtr &, ompl::tools::Benchmark::RunProperties &properties)
+                    { addRunMeasures(*planner, properties); });
+                benchmark.benchmark(ompl::tools::Benchmark::Request(
+                    config_.timeLimit, config_.memoryLimit, 1, 0.05 /* s between progress samples */,
+                    false /* no progress bar */, false /* no console-output file */, config_.simplify));
+                const auto &experiment = benchmark.getRecordedExperimentData().planners.at(0);
+                RunRecord record{config_.planners[p].label, run, 0.0, experiment.runs.at(0), {}, experiment.common};
+                if (!experiment.runsProgressData.empty())
+                    record.progress = experiment.runsProgressData.front();
+                return toJsonLine(record);
+            }
+
+            /// The record of a run whose child did not finish: OMPL's status for how it ended, the
+            /// wall time and memory seen, and no progress samples.
+            RunRecord unfinishedRecord(std::size_t p, unsigned run, const ChildOutcome &outcome) const
+            {
+                using Ending = ChildOutcome::Ending;
+                const bool killed = outcome.ending == Ending::OverTime || outcome.ending == Ending::OverMemory;
+                const auto status = outcome.ending == Ending::OverTime     ? ompl::base::PlannerStatus::TIMEOUT
+                                    : outcome.ending == Ending::OverMemory ? ompl::base::PlannerStatus::ABORT
+                                                                           : ompl::base::PlannerStatus::CRASH;
+                RunRecord record{config_.planners[p].label, run, outcome.wallTime, {}, {}, describe(*planners_[p])};
+                record.properties = {{"time REAL", number(outcome.wallTime)},
+                                     {"memory REAL", number(outcome.peakMemoryMB)},
+                                     {"status ENUM", std::to_string(int(status))},
+                                     {"solved BOOLEAN", "0"},
+                                     {"signal INTEGER", std::to_string(killed ? SIGKILL : outcome.signal)}};
+                if (killed)
+                    record.properties["killed BOOLEAN"] = "1";
+                return record;
+            }
+
+            /// OMPL's log of `records` (runs `range` of every planner, in the config's planner order).
+            BenchmarkResult log(const std::vector<RunRecord> &records, Shard shard, RunRange range,
+                                unsigned mergedShards, std::chrono::system_clock::time_point started)
+            {
+                RecordedBenchmark benchmark(setup_, config_.name);
+                describeExperiment(benchmark, config_, shard, range, mergedShards);
+                ompl::tools::Benchmark::CompleteExperiment experiment;
+                experiment.name = config_.name;
+                experiment.host = ompl::machine::getHostname();
+                experiment.cpuInfo = ompl::machine::getCPUInfo();
+                experiment.startTime = started;
+                experiment.maxTime = config_.timeLimit;
+                experiment.maxMem = config_.memoryLimit;
+                experiment.runCount = range.count;
+                experiment.seed = config_.seed;
+                experiment.setupInfo = setupInfo();
+                for (const RunRecord &record : records)
+                    experiment.totalDuration += record.wallTime;
+                for (std::size_t p = 0; p < planners_.size(); ++p)
+                    experiment.planners.push_back(plannerExperiment(p, records));
+                benchmark.setExperiment(std::move(experiment));
+                std::ostringstream log;
+                benchmark.saveResultsToStream(log);
+                return {withOmplVersion(log.str()), benchmark.getRecordedExperimentData()};
+            }
+
+        private:
+            static std::shared_ptr<const PlanningContext> loadContext(const BenchmarkConfig &config)
+            {
+                reseedOmpl(config.seed);
+                return std::make_shared<const PlanningContext>(loadScene(config.scene));
+            }
+
+            /// OMPL's "common" properties: the planner's and the space information's parameters.
+            std::map<std::string, std::string> describe(const ompl::base::Planner &planner) const
+            {
+                std::map<std::string, std::string> common;
+                planner.params().getParams(common);
+                context_->spaceInformation()->params().getParams(common);
+                return common;
+            }
+
+            void addRunMeasures(const CheckCountingPlanner &planner, ompl::tools::Benchmark::RunProperties &run)
+            {
+                run["collision checks INTEGER"] = std::to_string(planner.checksInLastSolve());
+                for (const auto &[name, value] : planner.getPlannerProgressProperties())
+                    run.emplace(name, value());
+                if (setup_.haveSolutionPath())
+                    addPathMeasures(run, *context_, setup_.getSolutionPath(), *obstacle_);
+            }
+
+            /// What OMPL's benchmark records as the set-up: the problem, then every planner's properties.
+            std::string setupInfo()
+            {
+                std::ostringstream info;
+                setup_.print(info);
+                info << "\nProperties of benchmarked planners:\n";
+                for (const auto &planner : planners_)
+                    planner->printProperties(info);
+                return info.str();
+            }
+
+            /// Planner p's runs in run order; its parameters as its first finished run reported them.
+            ompl::tools::Benchmark::PlannerExperiment plannerExperiment(std::size_t p,
+                                                                        const std::vector<RunRecord> &records) const
+            {
+                const std::string &label = config_.planners[p].label;
+                std::vector<const RunRecord *> runs;
+                for (const RunRecord &record : records)
+                    if (record.planner == label)
+                        runs.push_back(&record);
+                std::sort(runs.begin(), runs.end(), [](const RunRecord *a, const RunRecord *b) { return a->run < b->run; });
+                ompl::tools::Benchmark::PlannerExperiment experiment;
+                experiment.name = "geometric_" + label;
+                experiment.common = describe(*planners_[p]);
+                const auto finished = std::find_if(runs.begin(), runs.end(), [](const RunRecord *r)
+                                                   { return r->properties.count("signal INTEGER") == 0; });
+                if (finished != runs.end())
+                    experiment.common = (*finished)->plannerParameters;
+                // As OMPL's benchmark names the progress columns: "time REAL" and the planner's, sorted.
+                const auto &progress = planners_[p]->getPlannerProgressProperties();
+                const bool withProgress = !progress.empty();
+                if (withProgress)
+                {
+                    experiment.progressPropertyNames.emplace_back("time REAL");
+                    for (const auto &entry : progress)
+                        experiment.progressPropertyNames.push_back(entry.first);
+                    std::sort(experiment.progressPropertyNames.begin(), experiment.progressPropertyNames.end());
+                }
+                for (const RunRecord *record : runs)
+                {
+                    experiment.runs.push_back(record->properties);
+                    if (withProgress)
+                        experiment.runsProgressData.push_back(record->progress);
+                }
+                return experiment;
+            }
+
+            const BenchmarkConfig &config_;
+            PlannerFactory factory_;
+            std::shared_ptr<const PlanningContext> context_;
+            std::shared_ptr<CountingValidityChecker> counter_;
+            ompl::geometric::SimpleSetup setup_;
+            std::shared_ptr<const ObstaclePotential> obstacle_;
+            std::vector<std::shared_ptr<CheckCountingPlanner>> planners_;
+        };
+
+        /// Runs finished in this session and their pace, for the ETA.
+        class Pace
+        {
+        public:
+            void add(double wallTime)
+            {
+                seconds_ += wallTime;
+                ++runs_;
+            }
+            double eta(std::size_t remaining) const { return runs_ == 0 ? -1.0 : seconds_ / runs_ * remaining; }
+
+        private:
+            double seconds_{0.0};
+            std::size_t runs_{0};
+        };
+
+        std::string describeInterruption(const std::string &journal, std::size_t kept, int signal)
+        {
+            return std::string("interrupted by ") + strsignal(signal) + ": " + std::to_string(kept) +
+                   " finished run(s) kept in " + journal + "; run the same command with --resume to continue";
+        }
+    } // namespace
+
+    BenchmarkInterrupted::BenchmarkInterrupted(const std::string &message, int signal)
+        : std::runtime_error(message)
+        , signal_(signal)
+    {
+    }
+
+    std::string journalIdentity(const BenchmarkConfig &config, Shard shard)
+    {
+        nlohmann::ordered_json planners = nlohmann::ordered_json::array();
+        for (const BenchmarkPlanner &p : config.planners)
+            planners.push_back({{"planner", p.planner}, {"label", p.label}, {"parameters", p.parameters}});
+        return nlohmann::ordered_json{{"name", config.name},
+                                      {"scene", config.scene},
+                                      {"leg", config.leg},
+                                      {"objective", toString(config.objective)},
+                                      {"runs", config.runs},
+                                      {"time_limit", config.timeLimit},
+                                      {"memory_limit", config.memoryLimit},
+                                      {"seed", config.seed},
+                                      {"simplify", config.simplify},
+                                      {"planners", planners},
+                                      {"shard", std::to_string(shard.index) + "/" + std::to_string(shard.count)}}
+            .dump();
+    }
+
+    BenchmarkResult runBenchmark(const BenchmarkConfig &config, Shard shard, const std::string &journalPath,
+                                 RunJournal::Mode mode, const ProgressReport &progress, const PlannerFactory &factory)
     {
         const RunRange range = shardRuns(config.runs, shard);
-        reseedOmpl(config.seed);
-        const auto context = std::make_shared<const PlanningContext>(loadScene(config.scene));
-        const SceneConfiguration &target = targetOf(config, context->scene());
-
-        const ompl::base::SpaceInformationPtr &si = context->spaceInformation();
-        const auto counter = std::make_shared<CountingValidityChecker>(requireArmValidityChecker(*si, "benchmark"));
-        si->setStateValidityChecker(counter);
-        si->setup();
-
-        ompl::geometric::SimpleSetup setup(si);
-        setup.getProblemDefinition() = context->problem(context->scene().start.shape, target.xyz, config.objective);
-        ompl::tools::Benchmark benchmark(setup, config.name);
-        for (const BenchmarkPlanner &spec : config.planners)
-            benchmark.addPlanner(makeConfiguredPlanner(spec, si, counter));
-        describeExperiment(benchmark, config, shard, range);
-
-        const auto obstacle = makeClearancePotential(context->world(), ObstacleVariant::Obs1);
+        BenchmarkSession session(config, factory);
+        RunJournal journal(journalPath, journalIdentity(config, shard), mode);
+        std::set<std::pair<std::string, unsigned>> recorded;
+        std::size_t crashes = 0;
+        for (const RunRecord &record : journal.records())
+        {
+            recorded.emplace(record.planner, record.run);
+            crashes += record.status() == ompl::base::PlannerStatus::CRASH;
+        }
         const std::size_t total = config.planners.size() * range.count;
-        std::size_t done = 0;
-        benchmark.setPreRunEvent(
-            [&](const ompl::base::PlannerPtr &)
+        Pace pace;
+        for (std::size_t p = 0; p < config.planners.size(); ++p)
+            for (unsigned run = range.first; run < range.first + range.count; ++run)
             {
-                reseedOmpl(runSeed(config.seed, range.first + benchmark.getStatus().activeRun));
-            });
-        benchmark.setPostRunEvent(
-            [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
-            {
-                // Every benchmarked planner is a CheckCountingPlanner (makeConfiguredPlanner).
-                const auto &counted = static_cast<const CheckCountingPlanner &>(*planner);
-                run["collision checks INTEGER"] = std::to_string(counted.checksInLastSolve());
-                for (const auto &[name, value] : planner->getPlannerProgressProperties())
-                    run.emplace(name, value());
-                if (setup.haveSolutionPath())
-                    addPathMeasures(run, *context, setup.getSolutionPath(), *obstacle);
+                if (recorded.count({config.planners[p].label, run}) != 0)
+                    continue;
+                const ChildOutcome outcome = runInChild([&] { return session.runHere(p, run); }, childLimits(config));
+                if (outcome.ending == ChildOutcome::Ending::Interrupted)
+                    throw BenchmarkInterrupted(
+                        describeInterruption(journal.path(), journal.records().size(), outcome.signal), outcome.signal);
+                RunRecord record = outcome.ending == ChildOutcome::Ending::Finished
+                                       ? parseRunRecord(outcome.result, "the child of run " + std::to_string(run))
+                                       : session.unfinishedRecord(p, run, outcome);
+                record.wallTime = outcome.wallTime;
+                journal.append(record);
+                pace.add(outcome.wallTime);
+                crashes += record.status() == ompl::base::PlannerStatus::CRASH;
                 if (progress)
-                    progress({planner->getName(), range.first + benchmark.getStatus().activeRun, ++done, total,
-                              run["solved BOOLEAN"] == "1", std::stod(run["time REAL"])});
-            });
+                    progress({record.planner, run, journal.records().size(), total, record.status(),
+                              record.properties["solved BOOLEAN"] == "1", record.properties.count("killed BOOLEAN") != 0,
+                              std::stod(record.properties["time REAL"]), crashes,
+                              pace.eta(total - journal.records().size())});
+            }
+        return session.log(journal.records(), shard, range, 1, journal.started());
+    }
 
-        const ompl::tools::Benchmark::Request request(config.timeLimit, config.memoryLimit, range.count,
-                                                      0.05 /* s between progress samples */,
-                                                      false /* our own progress report */,
-                                                      false /* no console-output file */, config.simplify);
-        benchmark.benchmark(request);
-
-        std::ostringstream log;
-        benchmark.saveResultsToStream(log);
-        return {withOmplVersion(log.str()), benchmark.getRecordedExperimentData()};
+    BenchmarkResult mergeBenchmark(const BenchmarkConfig &config, unsigned shards,
+                                   const std::function<std::string(Shard)> &journalOf, const PlannerFactory &factory)
+    {
+        if (shards == 0)
+            throw InputError("--merge 0: expected the number of shards, at least 1");
+        BenchmarkSession session(config, factory);
+        std::vector<RunRecord> records;
+        auto started = std::chrono::system_clock::time_point::max();
+        for (unsigned k = 1; k <= shards; ++k)
+        {
+            const Shard shard{k, shards};
+            const std::string path = journalOf(shard);
+            JournalContents contents = readJournal(path, journalIdentity(config, shard));
+            const std::size_t expected = config.planners.size() * shardRuns(config.runs, shard).count;
+            if (contents.records.size() != expected)
+                throw InputError(path + ": shard " + std::to_string(k) + "/" + std::to_string(shards) + " has " +
+                                 std::to_string(contents.records.size()) + " of its " + std::to_string(expected) +
+                                 " runs (still running, failed or stopped: resume it with --shard " +
+                                 std::to_string(k) + "/" + std::to_string(shards) + " --resume)");
+            started = std::min(started, contents.started);
+            records.insert(records.end(), contents.records.begin(), contents.records.end());
+        }
+        return session.log(records, {1, 1}, {0, config.runs}, shards, started);
     }
 } // namespace crplan

@@ -15,7 +15,8 @@ namespace crplan
         unsigned size() const { return size_; }
 
         /// Calls work(w) for w = 0 … size() − 1, w = 0 on the calling thread, and returns when
-        /// every call has; an exception from any call is rethrown here.
+        /// every call has; an exception from any call is rethrown here. In a process forked from one
+        /// that already ran a team, the calls run one after another on the calling thread.
         void run(const std::function<void(unsigned)> &work);
 
     private:

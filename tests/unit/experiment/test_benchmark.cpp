@@ -1,6 +1,8 @@
 // OMPL benchmarks as `crplan benchmark` runs them (BenchmarkConfig.hpp, BenchmarkRun.hpp): strict config
 // loading, shards, the OMPL log (version, extra properties), its Planner Arena database (planners × runs
 // rows), sharded runs merging to the same counts, and the outcomes the CLI charts (tests/cli has the command).
+// How runs in child processes end (crashes, hangs, memory, interruptions) and resuming and merging
+// journals are in test_benchmark_isolation.cpp.
 #include "CliRunner.hpp"
 #include "Files.hpp"
 #include "InputErrors.hpp"
@@ -41,6 +43,12 @@ namespace
         return loadBenchmarkConfig(dir.write("bench.yaml", text));
     }
 
+    /// The benchmark (or shard) run into a new journal in `dir`.
+    BenchmarkResult runInto(const TempDir &dir, const BenchmarkConfig &config, Shard shard = {})
+    {
+        return runBenchmark(config, shard, dir.file(outputStem(config, shard) + ".journal"), RunJournal::Mode::Create);
+    }
+
     std::string statisticsTool() { return test::runCommand({"sh", "-c", "command -v ompl_benchmark_statistics"}).out; }
 
     /// Rows of the `runs` table per planner name, "name=count;…", read with python3's sqlite3.
@@ -73,7 +81,7 @@ namespace
         static void SetUpTestSuite()
         {
             dir_ = new TempDir;
-            result_ = new BenchmarkResult(runBenchmark(loadText(*dir_, cheapConfig()), {}));
+            result_ = new BenchmarkResult(runInto(*dir_, loadText(*dir_, cheapConfig())));
         }
         static void TearDownTestSuite()
         {
@@ -160,13 +168,13 @@ TEST(BenchmarkConfig, UnknownPlannersParametersAndLegsFailBeforeAnyRun)
 {
     const TempDir dir;
     const std::string head = "name: x\nscene: " + pipeScene + "\nruns: 1\ntime_limit: 0.1\n";
-    test::expectInputError([&] { runBenchmark(loadText(dir, head + "planners: [{planner: RRT}, {planner: RTT}]\n"), {}); },
+    test::expectInputError([&] { runInto(dir, loadText(dir, head + "planners: [{planner: RRT}, {planner: RTT}]\n")); },
                            {"bench.yaml: planners[1]", "'RTT'"});
     test::expectInputError(
-        [&] { runBenchmark(loadText(dir, head + "planners: [{planner: RRT, parameters: {rnage: 1}}]\n"), {}); },
+        [&] { runInto(dir, loadText(dir, head + "planners: [{planner: RRT, parameters: {rnage: 1}}]\n")); },
         {"bench.yaml: planners[0]", "'rnage'", "range"});
     test::expectInputError(
-        [&] { runBenchmark(loadText(dir, head + "leg: waypoints[5]\nplanners: [{planner: RRT}]\n"), {}); },
+        [&] { runInto(dir, loadText(dir, head + "leg: waypoints[5]\nplanners: [{planner: RRT}]\n")); },
         {"bench.yaml: leg", "waypoints[5]"});
 }
 
@@ -255,7 +263,7 @@ TEST(BenchmarkShards, ShardsMergeToTheCountsOfOneRun)
     const BenchmarkConfig config = loadText(dir, cheapConfig());
     std::vector<std::string> logs;
     for (unsigned k = 1; k <= 2; ++k)
-        logs.push_back(dir.write(outputStem(config, {k, 2}) + ".log", runBenchmark(config, {k, 2}).log));
+        logs.push_back(dir.write(outputStem(config, {k, 2}) + ".log", runInto(dir, config, {k, 2}).log));
     buildDatabase(dir.file("merged.db"), logs);
     // An unsharded run's database has these counts (ParsesIntoADatabaseWithPlannersTimesRunsRows).
     EXPECT_EQ(runCounts(dir.file("merged.db")), "geometric_RRTConnect=2;geometric_greedy=2\n");

@@ -1,6 +1,7 @@
 // The threads a greedy walk keeps: every worker index runs once per call, the caller being worker
 // 0, off the caller's thread otherwise, and a failure in any worker reaches the caller after all
-// have finished.
+// have finished; in a forked child the calls still all run.
+#include "crplan/experiment/detail/ChildProcess.hpp"
 #include "crplan/planners/WorkerTeam.hpp"
 
 #include <gtest/gtest.h>
@@ -70,4 +71,25 @@ TEST(WorkerTeam, RethrowsAWorkersFailureAfterEveryWorkerHasFinished)
     std::atomic<unsigned> count{0};
     team.run([&](unsigned) { ++count; });
     EXPECT_EQ(count.load(), 3u);
+}
+
+// libgomp deadlocks in a child forked after a team ran (benchmarks run each planner run in such a
+// child): there the team's calls run one after another, and all of them still run.
+TEST(WorkerTeam, RunsEveryCallInAChildForkedAfterATeamRan)
+{
+    WorkerTeam team(2);
+    std::atomic<unsigned> parentCalls{0};
+    team.run([&](unsigned) { ++parentCalls; });
+    ASSERT_EQ(parentCalls.load(), 2u);
+    const ChildOutcome outcome = runInChild(
+        []
+        {
+            WorkerTeam child(3);
+            std::atomic<unsigned> sum{0};
+            child.run([&](unsigned w) { sum += w + 1; });
+            return std::to_string(sum.load());
+        },
+        {20.0, 1024.0});
+    EXPECT_EQ(outcome.ending, ChildOutcome::Ending::Finished); // not OverTime: no deadlock
+    EXPECT_EQ(outcome.result, "6");
 }
