@@ -1,5 +1,7 @@
 #include "PlannerOutcomes.hpp"
 
+#include <ompl/base/PlannerStatus.h>
+
 #include <cmath>
 #include <string>
 
@@ -8,6 +10,7 @@ namespace crplan::cli
     std::vector<PlannerOutcome> plannerOutcomes(const ompl::tools::Benchmark::CompleteExperiment &experiment)
     {
         const std::string prefix = "geometric_";
+        const std::string crash = std::to_string(int(ompl::base::PlannerStatus::CRASH));
         std::vector<PlannerOutcome> outcomes;
         for (const auto &planner : experiment.planners)
         {
@@ -18,6 +21,12 @@ namespace crplan::cli
                 o.measures.push_back({"eta" + std::to_string(k), {}});
             for (const auto &run : planner.runs)
             {
+                // A crashed run's path, if any, came after its planner was cancelled: not a solve.
+                if (const auto status = run.find("status ENUM"); status != run.end() && status->second == crash)
+                {
+                    ++o.crashed;
+                    continue;
+                }
                 if (run.at("solved BOOLEAN") != "1")
                     continue;
                 ++o.solved;

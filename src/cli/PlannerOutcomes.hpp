@@ -8,7 +8,9 @@
 
 namespace crplan::cli
 {
-    /// Per planner (named without OMPL's "geometric_" prefix): runs, solved runs, the solved runs'
-    /// times and their finite η1…η6, for drawPlannerComparison.
+    /// Per planner (named without OMPL's "geometric_" prefix): runs, crashed runs ("status ENUM" CRASH),
+    /// solved runs ("solved BOOLEAN" 1 and not crashed: a path found by a planner that then overran
+    /// and was cancelled does not count), the solved runs' times and their finite η1…η6, for
+    /// drawPlannerComparison.
     std::vector<PlannerOutcome> plannerOutcomes(const ompl::tools::Benchmark::CompleteExperiment &experiment);
 } // namespace crplan::cli

@@ -2,6 +2,7 @@
 
 #include <cairo.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iomanip>
@@ -41,6 +42,17 @@ namespace crplan::drawing
         cairo_show_text(cr, text.c_str());
         cairo_new_path(cr); // show_text leaves a current point that the next arc would join
         cairo_restore(cr);
+    }
+
+    double textWidth(cairo_t *cr, const std::string &text, double size)
+    {
+        cairo_save(cr);
+        cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+        cairo_set_font_size(cr, size);
+        cairo_text_extents_t extents;
+        cairo_text_extents(cr, text.c_str(), &extents);
+        cairo_restore(cr);
+        return extents.x_advance;
     }
 
     std::vector<double> niceTicks(double min, double max, int count)
@@ -172,14 +184,8 @@ namespace crplan::drawing
     {
         const double row = 1.6 * fontSize, mark = fontSize, pad = 0.6 * fontSize;
         double width = 0.0;
-        cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-        cairo_set_font_size(cr, fontSize);
         for (const auto &e : entries)
-        {
-            cairo_text_extents_t extents;
-            cairo_text_extents(cr, e.label.c_str(), &extents);
-            width = std::max(width, extents.x_advance);
-        }
+            width = std::max(width, textWidth(cr, e.label, fontSize));
         const double height = 2 * pad + row * double(entries.size());
         setColour(cr, white, 0.9);
         cairo_rectangle(cr, x, y, 3 * pad + mark + width, height);
@@ -195,6 +201,19 @@ namespace crplan::drawing
             drawText(cr, x + 2 * pad + mark, centre + 0.35 * fontSize, entries[i].label, fontSize);
         }
         return height;
+    }
+
+    double drawLegendLine(cairo_t *cr, double x, double y, const std::vector<LegendEntry> &entries, double fontSize)
+    {
+        const double mark = fontSize, gap = 0.5 * fontSize;
+        for (const auto &e : entries)
+        {
+            drawMark(cr, e, x, y - 0.35 * fontSize, mark);
+            setColour(cr, black);
+            drawText(cr, x + mark + gap, y, e.label, fontSize);
+            x += mark + 2.0 * gap + textWidth(cr, e.label, fontSize) + fontSize;
+        }
+        return x;
     }
 
     void drawPage(cairo_t *cr, double width, const std::string &title, double fontSize)

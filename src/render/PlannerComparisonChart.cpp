@@ -1,15 +1,16 @@
-// drawPlannerComparison (Charts.hpp): one panel each for success rate, solve time and every path
-// measure, planners side by side (distributions as min / quartiles / median / max boxes).
+// drawPlannerComparison (Charts.hpp): a row per planner, laid out by detail/PlannerComparisonLayout.hpp,
+// so that all 28 registered planners read as well as three. Planner Arena is the interactive view of
+// the same runs (benchmarks/README.md).
 #include "crplan/render/CairoDrawing.hpp"
 #include "crplan/render/Charts.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/render/ImageCanvas.hpp"
+#include "crplan/render/detail/PlannerComparisonLayout.hpp"
 
 #include <cairo.h>
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 namespace crplan
 {
@@ -17,7 +18,8 @@ namespace crplan
     {
         using namespace drawing;
 
-        constexpr double fontSize = 13.0;
+        constexpr double f = PlannerComparisonLayout::fontSize;
+        constexpr Colour stripeColour{0.95, 0.95, 0.95}, gridColour{0.82, 0.82, 0.82}, noteColour{0.45, 0.45, 0.45};
 
         void requireFinite(const std::vector<double> &values, const std::string &what)
         {
@@ -30,13 +32,20 @@ namespace crplan
         {
             if (outcomes.empty())
                 throw InputError("planner comparison: no planners given");
+            if (const int height = plannerComparisonHeight(outcomes.size()); height > ImageCanvas::maxSide)
+                throw InputError("planner comparison: " + std::to_string(outcomes.size()) + " planners need " +
+                                 std::to_string(height) + " px, more than " + std::to_string(ImageCanvas::maxSide));
             for (const auto &o : outcomes)
             {
                 const std::string name = "planner " + o.planner;
-                if (o.runs == 0 || o.solved > o.runs)
-                    throw InputError(name + ": " + std::to_string(o.solved) + " solved of " + std::to_string(o.runs) +
-                                     " runs (need 0 <= solved <= runs, runs > 0)");
+                if (o.runs == 0 || o.solved + o.crashed > o.runs)
+                    throw InputError(name + ": " + std::to_string(o.solved) + " solved and " +
+                                     std::to_string(o.crashed) + " crashed of " + std::to_string(o.runs) +
+                                     " runs (need solved + crashed <= runs, runs > 0)");
                 requireFinite(o.solveTimes, name + " solve time");
+                for (double t : o.solveTimes)
+                    if (t < 0.0)
+                        throw InputError(name + ": solve time " + std::to_string(t) + " is negative");
                 for (const auto &[measure, values] : o.measures)
                     requireFinite(values, name + " " + measure);
             }
@@ -51,165 +60,246 @@ namespace crplan
             return sorted[below] + (at - double(below)) * (sorted[above] - sorted[below]);
         }
 
-        /// Measure names in order of first appearance.
-        std::vector<std::string> measureNames(const std::vector<PlannerOutcome> &outcomes)
-        {
-            std::vector<std::string> names;
-            for (const auto &o : outcomes)
-                for (const auto &m : o.measures)
-                    if (std::find(names.begin(), names.end(), m.first) == names.end())
-                        names.push_back(m.first);
-            return names;
-        }
-
-        const std::vector<double> *measureValues(const PlannerOutcome &o, const std::string &name)
+        std::vector<double> measureValues(const PlannerOutcome &o, const std::string &name)
         {
             for (const auto &m : o.measures)
                 if (m.first == name)
-                    return &m.second;
-            return nullptr;
+                    return m.second;
+            return {};
         }
 
-        /// Value range of a panel: from 0 (or below, for negative values) to the largest value.
-        Range valueRange(const std::vector<const std::vector<double> *> &series)
+        /// Value range of a measure column: from 0 (or below, for negative values) to the largest value.
+        Range valueRange(const std::vector<PlannerOutcome> &outcomes, const std::string &measure)
         {
             Range r{0.0, 0.0};
-            for (const auto *values : series)
-                if (values)
-                    for (double v : *values)
-                    {
-                        r.min = std::min(r.min, v);
-                        r.max = std::max(r.max, v);
-                    }
+            for (const auto &o : outcomes)
+                for (double v : measureValues(o, measure))
+                {
+                    r.min = std::min(r.min, v);
+                    r.max = std::max(r.max, v);
+                }
             const double pad = 0.08 * (r.max - r.min);
             return {r.min < 0.0 ? r.min - pad : 0.0, r.max + (pad > 0.0 ? pad : 1.0)};
         }
 
-        /// Planner names under a categorical x axis, slanted so long names fit.
-        void labelPlanners(cairo_t *cr, const PlotArea &plot, const std::vector<PlannerOutcome> &outcomes)
+        struct Tick
         {
-            setColour(cr, black);
-            const double y = plot.pixels().y + plot.pixels().height + 1.2 * fontSize;
-            for (std::size_t i = 0; i < outcomes.size(); ++i)
-                drawText(cr, plot.toPixel(double(i), 0.0).x() + 0.3 * fontSize, y, outcomes[i].planner, 0.9 * fontSize,
-                         Align::Right, M_PI / 6);
+            double x;
+            std::string label; ///< empty: a grid line only
+        };
+
+        /// Every decade of the time axis, labelled as densely as the labels fit.
+        std::vector<Tick> decadeTicks(cairo_t *cr, const PlannerComparisonLayout &layout)
+        {
+            const int first = layout.firstDecade(), last = layout.lastDecade();
+            double widest = 0.0;
+            for (int d = first; d <= last; ++d)
+                widest = std::max(widest, textWidth(cr, decadeLabel(d), f));
+            const double decadeWidth = layout.timeX(std::pow(10.0, first + 1)) - layout.timeX(std::pow(10.0, first));
+            const int every = std::max(1, int(std::ceil((widest + f) / decadeWidth)));
+            std::vector<Tick> ticks;
+            for (int d = first; d <= last; ++d)
+                ticks.push_back({layout.timeX(std::pow(10.0, d)), (d - first) % every == 0 ? decadeLabel(d) : ""});
+            return ticks;
         }
 
-        void drawBox(cairo_t *cr, const PlotArea &plot, double x, const std::vector<double> &values, const Colour &colour)
+        double valueX(const Column &column, const Range &range, double value)
+        {
+            return column.at((value - range.min) / (range.max - range.min));
+        }
+
+        std::vector<Tick> valueTicks(const Column &column, const Range &range)
+        {
+            const std::vector<double> values =
+                niceTicks(range.min, range.max, std::max(3, int(column.width / (5 * f))));
+            std::vector<Tick> ticks;
+            for (double v : values)
+                ticks.push_back({valueX(column, range, v), formatTick(v, values)});
+            return ticks;
+        }
+
+        /// A numeric column: its heading, a frame around the rows, grid lines at the ticks and their
+        /// labels above and below the rows.
+        void drawScale(cairo_t *cr, const PlannerComparisonLayout &layout, std::size_t planners, const Column &column,
+                       const std::vector<Tick> &ticks, const std::string &heading)
+        {
+            const double top = layout.rowTop(0), bottom = layout.rowTop(planners);
+            cairo_set_line_width(cr, 1.0);
+            setColour(cr, gridColour);
+            for (const Tick &t : ticks)
+            {
+                cairo_move_to(cr, t.x, top);
+                cairo_line_to(cr, t.x, bottom);
+            }
+            cairo_stroke(cr);
+            setColour(cr, black);
+            cairo_rectangle(cr, column.left, top, column.width, bottom - top);
+            cairo_stroke(cr);
+            for (const Tick &t : ticks)
+            {
+                drawText(cr, t.x, top - 0.5 * f, t.label, 0.9 * f, Align::Centre);
+                drawText(cr, t.x, bottom + 1.3 * f, t.label, 0.9 * f, Align::Centre);
+            }
+            drawText(cr, column.at(0.5), layout.headingBaseline(), heading, f, Align::Centre);
+        }
+
+        void drawStripes(cairo_t *cr, const PlannerComparisonLayout &layout, std::size_t planners)
+        {
+            setColour(cr, stripeColour);
+            for (std::size_t row = 1; row < planners; row += 2)
+                cairo_rectangle(cr, 0.5 * f, layout.rowTop(row), layout.width() - f, layout.rowHeight());
+            cairo_fill(cr);
+        }
+
+        /// The name at full size when it fits its column, smaller when not.
+        void drawName(cairo_t *cr, const PlannerComparisonLayout &layout, std::size_t row, const std::string &name)
+        {
+            const double room = layout.names().width - f;
+            const double size = f * std::min(1.0, room / std::max(1.0, textWidth(cr, name, f)));
+            setColour(cr, black);
+            drawText(cr, layout.names().left, layout.rowCentre(row) + 0.35 * size, name, size);
+        }
+
+        /// The bar (solved, then crashed, the rest grey) and its count.
+        void drawRuns(cairo_t *cr, const PlannerComparisonLayout &layout, std::size_t row, const PlannerOutcome &o)
+        {
+            const Column &bar = layout.bar();
+            const double height = 0.6 * layout.rowHeight(), top = layout.rowCentre(row) - 0.5 * height;
+            const double solvedEnd = bar.at(double(o.solved) / double(o.runs));
+            const double crashedEnd = bar.at(double(o.solved + o.crashed) / double(o.runs));
+            setColour(cr, unsolvedRunColour);
+            cairo_rectangle(cr, bar.left, top, bar.width, height);
+            cairo_fill(cr);
+            setColour(cr, solvedRunColour);
+            cairo_rectangle(cr, bar.left, top, solvedEnd - bar.left, height);
+            cairo_fill(cr);
+            setColour(cr, crashedRunColour);
+            cairo_rectangle(cr, solvedEnd, top, crashedEnd - solvedEnd, height);
+            cairo_fill(cr);
+
+            const double baseline = layout.rowCentre(row) + 0.35 * f;
+            const std::string solved = solvedCountText(o);
+            setColour(cr, black);
+            drawText(cr, layout.counts().left, baseline, solved, f);
+            setColour(cr, crashedRunColour);
+            drawText(cr, layout.counts().left + textWidth(cr, solved, f), baseline, crashedCountText(o), f);
+        }
+
+        void drawNothing(cairo_t *cr, const Column &column, double centre, const std::string &note)
+        {
+            setColour(cr, noteColour);
+            drawText(cr, column.at(0.5), centre + 0.3 * f, note, 0.85 * f, Align::Centre);
+        }
+
+        /// A dot per solved run, the median as a bar across them.
+        void drawTimes(cairo_t *cr, const PlannerComparisonLayout &layout, std::size_t row, std::vector<double> times)
+        {
+            const double centre = layout.rowCentre(row), h = layout.rowHeight();
+            if (times.empty())
+            {
+                drawNothing(cr, layout.times(), centre, "no solved run");
+                return;
+            }
+            setColour(cr, solveTimeColour, 0.55);
+            for (double t : times)
+            {
+                cairo_arc(cr, layout.timeX(t), centre, 0.2 * h, 0.0, 2.0 * M_PI);
+                cairo_fill(cr);
+            }
+            std::sort(times.begin(), times.end());
+            const double median = layout.timeX(quantile(times, 0.5));
+            setColour(cr, black);
+            cairo_set_line_width(cr, 2.0);
+            cairo_move_to(cr, median, centre - 0.35 * h);
+            cairo_line_to(cr, median, centre + 0.35 * h);
+            cairo_stroke(cr);
+        }
+
+        /// Whiskers from min to max, a box over the quartiles, the median across it.
+        void drawDistribution(cairo_t *cr, const Column &column, const Range &range, double centre, double rowHeight,
+                              std::vector<double> values)
         {
             if (values.empty())
             {
-                const Eigen::Vector2d p = plot.toPixel(x, 0.0);
-                setColour(cr, black);
-                drawText(cr, p.x(), p.y() - 0.5 * fontSize, "none", 0.85 * fontSize, Align::Centre);
+                drawNothing(cr, column, centre, "–");
                 return;
             }
-            std::vector<double> sorted = values;
-            std::sort(sorted.begin(), sorted.end());
-            const double half = 0.25;
-            const auto at = [&](double dx, double v) { return plot.toPixel(x + dx, v); };
-            const Eigen::Vector2d low = at(0, sorted.front()), high = at(0, sorted.back());
-            const Eigen::Vector2d q1 = at(-half, quantile(sorted, 0.25)), q3 = at(half, quantile(sorted, 0.75));
-            cairo_set_line_width(cr, 1.5);
-            setColour(cr, colour, 0.35);
-            cairo_rectangle(cr, q1.x(), q3.y(), q3.x() - q1.x(), std::max(1.0, q1.y() - q3.y()));
+            std::sort(values.begin(), values.end());
+            const auto x = [&](double q) { return valueX(column, range, quantile(values, q)); };
+            const double half = 0.25 * rowHeight;
+            setColour(cr, measureColour);
+            cairo_set_line_width(cr, 1.2);
+            cairo_move_to(cr, x(0.0), centre);
+            cairo_line_to(cr, x(1.0), centre);
+            for (double q : {0.0, 1.0})
+            {
+                cairo_move_to(cr, x(q), centre - 0.6 * half);
+                cairo_line_to(cr, x(q), centre + 0.6 * half);
+            }
+            cairo_stroke(cr);
+            cairo_rectangle(cr, x(0.25), centre - half, std::max(1.0, x(0.75) - x(0.25)), 2.0 * half);
+            setColour(cr, measureColour, 0.35);
             cairo_fill_preserve(cr);
-            setColour(cr, colour);
+            setColour(cr, measureColour);
             cairo_stroke(cr);
-            cairo_move_to(cr, low.x(), low.y());
-            cairo_line_to(cr, low.x(), q1.y());
-            cairo_move_to(cr, high.x(), high.y());
-            cairo_line_to(cr, high.x(), q3.y());
-            for (const Eigen::Vector2d &end : {low, high})
-            {
-                cairo_move_to(cr, end.x() - 0.4 * (q3.x() - q1.x()), end.y());
-                cairo_line_to(cr, end.x() + 0.4 * (q3.x() - q1.x()), end.y());
-            }
-            cairo_stroke(cr);
-            const double median = at(0, quantile(sorted, 0.5)).y();
-            cairo_set_line_width(cr, 3.0);
-            cairo_move_to(cr, q1.x(), median);
-            cairo_line_to(cr, q3.x(), median);
+            setColour(cr, black);
+            cairo_set_line_width(cr, 2.5);
+            cairo_move_to(cr, x(0.5), centre - half);
+            cairo_line_to(cr, x(0.5), centre + half);
             cairo_stroke(cr);
         }
 
-        void drawSuccessBars(cairo_t *cr, const PlotArea &plot, const std::vector<PlannerOutcome> &outcomes)
+        void drawKey(cairo_t *cr, const PlannerComparisonLayout &layout)
         {
-            for (std::size_t i = 0; i < outcomes.size(); ++i)
-            {
-                const auto &o = outcomes[i];
-                const double rate = 100.0 * double(o.solved) / double(o.runs);
-                const Eigen::Vector2d top = plot.toPixel(double(i) - 0.3, rate), base = plot.toPixel(double(i) + 0.3, 0.0);
-                setColour(cr, categoryColour(i));
-                cairo_rectangle(cr, top.x(), top.y(), base.x() - top.x(), base.y() - top.y());
-                cairo_fill(cr);
-                setColour(cr, black);
-                drawText(cr, 0.5 * (top.x() + base.x()), top.y() - 0.4 * fontSize,
-                         std::to_string(o.solved) + "/" + std::to_string(o.runs), 0.85 * fontSize, Align::Centre);
-            }
+            using Mark = LegendEntry::Mark;
+            const double end =
+                drawLegendLine(cr, layout.names().left, layout.keyBaseline(),
+                               {{"solved", solvedRunColour, Mark::FilledBox},
+                                {"crashed (cancelled 25 % past the time limit)", crashedRunColour, Mark::FilledBox},
+                                {"not solved", unsolvedRunColour, Mark::FilledBox},
+                                {"a solved run's time", solveTimeColour, Mark::FilledCircle, 0.55}},
+                               0.9 * f);
+            setColour(cr, black);
+            const std::string distributions = "black bar: median; box: quartiles; whiskers: min … max";
+            drawText(cr, end, layout.keyBaseline(), distributions, 0.9 * f);
         }
-
-        /// The grid cell of panel `index` out of `count`, with room for axes and slanted names.
-        PlotArea panelArea(std::size_t index, std::size_t count, double width, double height, const Range &y,
-                           std::size_t planners)
-        {
-            const std::size_t columns = std::min<std::size_t>(count, 3), rows = (count + columns - 1) / columns;
-            const double top = 3.5 * fontSize, cellWidth = width / double(columns);
-            const double cellHeight = (height - top) / double(rows);
-            const double x = cellWidth * double(index % columns), yTop = top + cellHeight * double(index / columns);
-            const Rect inner{x + 6.5 * fontSize, yTop + 2.2 * fontSize, cellWidth - 8.0 * fontSize,
-                             cellHeight - 10.0 * fontSize};
-            return PlotArea(inner, {-0.5, double(planners) - 0.5}, y);
-        }
-
-        using PanelBody = std::function<void(const PlotArea &)>;
     } // namespace
 
     void drawPlannerComparison(const std::vector<PlannerOutcome> &outcomes, const std::string &title,
                                const std::string &outPath)
     {
         validate(outcomes);
-        ImageCanvas canvas(outPath, plannerComparisonWidth, plannerComparisonHeight);
+        const PlannerComparisonLayout layout = plannerComparisonLayout(outcomes);
+        ImageCanvas canvas(outPath, layout.width(), layout.height());
         cairo_t *cr = canvas.context();
-        drawPage(cr, canvas.width(), title, 1.4 * fontSize);
+        drawPage(cr, canvas.width(), title, 1.4 * f);
+        const std::size_t planners = outcomes.size();
+        drawStripes(cr, layout, planners);
 
-        struct Panel
+        setColour(cr, black);
+        drawText(cr, layout.names().left, layout.headingBaseline(), "planner", f);
+        drawText(cr, layout.bar().left, layout.headingBaseline(), "runs solved / crashed", f);
+        drawScale(cr, layout, planners, layout.times(), decadeTicks(cr, layout), "solve time, solved runs (log scale)");
+        const std::vector<std::string> measures = measureNames(outcomes);
+        std::vector<Range> ranges;
+        for (std::size_t m = 0; m < measures.size(); ++m)
         {
-            std::string title, yLabel;
-            Range y;
-            PanelBody body;
-        };
-        std::vector<Panel> panels;
-        panels.push_back({"success rate", "solved (%)", {0.0, 110.0},
-                          [&](const PlotArea &plot) { drawSuccessBars(cr, plot, outcomes); }});
-        std::vector<const std::vector<double> *> times;
-        for (const auto &o : outcomes)
-            times.push_back(&o.solveTimes);
-        panels.push_back({"solve time (solved runs)", "time (s)", valueRange(times), [&](const PlotArea &plot) {
-                              for (std::size_t i = 0; i < outcomes.size(); ++i)
-                                  drawBox(cr, plot, double(i), outcomes[i].solveTimes, categoryColour(i));
-                          }});
-        for (const std::string &name : measureNames(outcomes))
-        {
-            std::vector<const std::vector<double> *> series;
-            for (const auto &o : outcomes)
-                series.push_back(measureValues(o, name));
-            panels.push_back({name, name, valueRange(series), [&, series](const PlotArea &plot) {
-                                  for (std::size_t i = 0; i < series.size(); ++i)
-                                      drawBox(cr, plot, double(i), series[i] ? *series[i] : std::vector<double>{},
-                                              categoryColour(i));
-                              }});
+            ranges.push_back(valueRange(outcomes, measures[m]));
+            const Column &column = layout.measures()[m];
+            drawScale(cr, layout, planners, column, valueTicks(column, ranges[m]), measures[m]);
         }
 
-        for (std::size_t i = 0; i < panels.size(); ++i)
+        for (std::size_t row = 0; row < planners; ++row)
         {
-            const PlotArea plot = panelArea(i, panels.size(), canvas.width(), canvas.height(), panels[i].y, outcomes.size());
-            panels[i].body(plot);
-            plot.drawAxes(cr, "", panels[i].yLabel, fontSize);
-            labelPlanners(cr, plot, outcomes);
-            drawText(cr, plot.pixels().x + 0.5 * plot.pixels().width, plot.pixels().y - 0.7 * fontSize, panels[i].title,
-                     1.1 * fontSize, Align::Centre);
+            const PlannerOutcome &o = outcomes[row];
+            drawName(cr, layout, row, o.planner);
+            drawRuns(cr, layout, row, o);
+            drawTimes(cr, layout, row, o.solveTimes);
+            for (std::size_t m = 0; m < measures.size(); ++m)
+                drawDistribution(cr, layout.measures()[m], ranges[m], layout.rowCentre(row), layout.rowHeight(),
+                                 measureValues(o, measures[m]));
         }
+        drawKey(cr, layout);
         canvas.save();
     }
 } // namespace crplan

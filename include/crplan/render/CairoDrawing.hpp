@@ -36,6 +36,9 @@ namespace crplan::drawing
     void drawText(cairo_t *cr, double x, double y, const std::string &text, double size, Align align = Align::Left,
                   double angle = 0.0);
 
+    /// Advance width of `text` at `size` in drawText's font.
+    double textWidth(cairo_t *cr, const std::string &text, double size);
+
     /// Round tick values (steps of 1, 2 or 5 × 10^k) inside [min, max], about `count` of them.
     std::vector<double> niceTicks(double min, double max, int count);
 
@@ -92,6 +95,10 @@ namespace crplan::drawing
 
     /// A framed legend with its top-left corner at (x, y); returns its height.
     double drawLegend(cairo_t *cr, double x, double y, const std::vector<LegendEntry> &entries, double fontSize);
+
+    /// The entries side by side on one line, unframed, their text's baseline at y from x on; returns
+    /// the x after the last entry.
+    double drawLegendLine(cairo_t *cr, double x, double y, const std::vector<LegendEntry> &entries, double fontSize);
 
     /// A white page with a title centred at the top.
     void drawPage(cairo_t *cr, double width, const std::string &title, double fontSize);

@@ -1,7 +1,9 @@
 #pragma once
 // Result pictures drawn with cairo; the extension of outPath picks PNG / SVG / PDF; throws
 // crplan::InputError on an unknown extension, an unwritable file or values that cannot be drawn
-// (non-finite, negative weights, more solved runs than runs). Written through a temporary file.
+// (non-finite, negative weights or times, more solved and crashed runs than runs, a picture taller
+// than ImageCanvas::maxSide). Written through a temporary file.
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,7 +12,9 @@ namespace crplan
 {
     /// Picture sizes (pixels for PNG, points for SVG/PDF).
     inline constexpr int weightOctantWidth = 1000, weightOctantHeight = 800;
-    inline constexpr int plannerComparisonWidth = 1200, plannerComparisonHeight = 900;
+    inline constexpr int plannerComparisonWidth = 1600;
+    /// One row per planner under the headings, the key below.
+    int plannerComparisonHeight(std::size_t planners);
 
     struct WeightOutcome
     {
@@ -26,11 +30,16 @@ namespace crplan
     {
         std::string planner;
         std::size_t runs{0}, solved{0};
+        /// Runs OMPL's benchmark recorded as CRASH: the planner had not returned 25 % past the time
+        /// limit and its thread was cancelled. Not among the solved ones.
+        std::size_t crashed{0};
         std::vector<double> solveTimes;                                    ///< seconds, solved runs
         std::vector<std::pair<std::string, std::vector<double>>> measures; ///< e.g. {"eta1", {...}}
     };
 
-    /// Side-by-side comparison of planners: success rate, solve time, path measures.
+    /// Comparison of planners, a row each (any number stays readable: the picture grows): the runs
+    /// solved and crashed as a bar with "k/n, c crashed", each solved run's time on a log axis with
+    /// the median, and per path measure min / quartiles / median / max.
     void drawPlannerComparison(const std::vector<PlannerOutcome> &outcomes, const std::string &title,
                                const std::string &outPath);
 } // namespace crplan

@@ -54,9 +54,10 @@ namespace
 
     std::vector<crplan::PlannerOutcome> comparison()
     {
-        return {{"greedy_potential", 10, 7, {0.1, 0.2, 0.15, 0.3, 0.12, 0.2, 0.22}, {{"eta1", {80, 90, 85}}, {"eta4", {40, 41}}}},
-                {"RRTConnect", 10, 10, std::vector<double>(10, 0.05), {{"eta1", {120, 140}}}},
-                {"PRM", 4, 0, {}, {}}};
+        return {{"greedy_potential", 10, 7, 1, {0.1, 0.2, 0.15, 0.3, 0.12, 0.2, 0.22},
+                 {{"eta1", {80, 90, 85}}, {"eta4", {40, 41}}}},
+                {"RRTConnect", 10, 10, 0, std::vector<double>(10, 0.05), {{"eta1", {120, 140}}}},
+                {"PRM", 4, 0, 4, {}, {}}};
     }
 } // namespace
 
@@ -94,7 +95,7 @@ TEST(Charts, ValidMarkerSitsWhereTheProjectionPutsItsWeight)
 TEST(Charts, PlannerComparisonWritesEachFormatAtItsSize)
 {
     expectEachFormat([](const std::string &path) { crplan::drawPlannerComparison(comparison(), "planners", path); },
-                     crplan::plannerComparisonWidth, crplan::plannerComparisonHeight);
+                     crplan::plannerComparisonWidth, crplan::plannerComparisonHeight(3));
 }
 
 TEST(Charts, BadInputThrowsAndWritesNothing)
@@ -117,6 +118,15 @@ TEST(Charts, BadInputThrowsAndWritesNothing)
     auto tooMany = comparison();
     tooMany[0].solved = 11;
     EXPECT_THROW(crplan::drawPlannerComparison(tooMany, "t", png), crplan::InputError);
+    auto tooManyCrashed = comparison();
+    tooManyCrashed[0].crashed = 4; // 7 solved + 4 crashed of 10
+    EXPECT_THROW(crplan::drawPlannerComparison(tooManyCrashed, "t", png), crplan::InputError);
+    auto negativeTime = comparison();
+    negativeTime[0].solveTimes[0] = -0.1;
+    EXPECT_THROW(crplan::drawPlannerComparison(negativeTime, "t", png), crplan::InputError);
+    // More planners than rows fit in ImageCanvas::maxSide.
+    const std::vector<crplan::PlannerOutcome> tooTall(400, comparison()[2]);
+    EXPECT_THROW(crplan::drawPlannerComparison(tooTall, "t", png), crplan::InputError);
     auto notFinite = comparison();
     notFinite[1].measures[0].second.push_back(INFINITY);
     EXPECT_THROW(crplan::drawPlannerComparison(notFinite, "t", png), crplan::InputError);
