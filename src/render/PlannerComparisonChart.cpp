@@ -35,6 +35,10 @@ namespace crplan
             if (const int height = plannerComparisonHeight(outcomes.size()); height > ImageCanvas::maxSide)
                 throw InputError("planner comparison: " + std::to_string(outcomes.size()) + " planners need " +
                                  std::to_string(height) + " px, more than " + std::to_string(ImageCanvas::maxSide));
+            if (const std::size_t measures = measureNames(outcomes).size();
+                measures > PlannerComparisonLayout::maxMeasures)
+                throw InputError("planner comparison: " + std::to_string(measures) + " path measures, at most " +
+                                 std::to_string(PlannerComparisonLayout::maxMeasures) + " fit");
             for (const auto &o : outcomes)
             {
                 const std::string name = "planner " + o.planner;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 namespace crplan
@@ -34,7 +35,8 @@ namespace crplan
 
     int plannerComparisonHeight(std::size_t planners)
     {
-        return int(std::ceil(rowsTop + rowHeightOf * double(planners) + belowRows));
+        const double height = std::ceil(rowsTop + rowHeightOf * double(planners) + belowRows);
+        return int(std::min(height, double(std::numeric_limits<int>::max())));
     }
 
     PlannerComparisonLayout::PlannerComparisonLayout(std::size_t planners, std::size_t measures, double nameWidth,

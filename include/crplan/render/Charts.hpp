@@ -1,8 +1,8 @@
 #pragma once
 // Result pictures drawn with cairo; the extension of outPath picks PNG / SVG / PDF; throws
 // crplan::InputError on an unknown extension, an unwritable file or values that cannot be drawn
-// (non-finite, negative weights or times, more solved and crashed runs than runs, a picture taller
-// than ImageCanvas::maxSide). Written through a temporary file.
+// (non-finite, negative weights or times, more solved and crashed runs than runs, more planners or
+// path measures than fit into ImageCanvas::maxSide or the width). Written through a temporary file.
 #include <cstddef>
 #include <string>
 #include <utility>

@@ -124,9 +124,13 @@ TEST(Charts, BadInputThrowsAndWritesNothing)
     auto negativeTime = comparison();
     negativeTime[0].solveTimes[0] = -0.1;
     EXPECT_THROW(crplan::drawPlannerComparison(negativeTime, "t", png), crplan::InputError);
-    // More planners than rows fit in ImageCanvas::maxSide.
+    // More planners than rows fit into ImageCanvas::maxSide, more measures than columns fit across.
     const std::vector<crplan::PlannerOutcome> tooTall(400, comparison()[2]);
     EXPECT_THROW(crplan::drawPlannerComparison(tooTall, "t", png), crplan::InputError);
+    auto tooWide = comparison();
+    for (int k = 0; k < 13; ++k)
+        tooWide[0].measures.push_back({"m" + std::to_string(k), {1.0}});
+    EXPECT_THROW(crplan::drawPlannerComparison(tooWide, "t", png), crplan::InputError);
     auto notFinite = comparison();
     notFinite[1].measures[0].second.push_back(INFINITY);
     EXPECT_THROW(crplan::drawPlannerComparison(notFinite, "t", png), crplan::InputError);

@@ -30,6 +30,8 @@ namespace crplan
     {
     public:
         static constexpr double fontSize = 13.0;
+        /// Most measure columns that keep room for their tick labels.
+        static constexpr std::size_t maxMeasures = 12;
 
         /// `nameWidth` and `countWidth`: the widest planner name and count text at fontSize; names wider
         /// than a fifth of the picture get that fifth (drawn smaller). Solve times span the decades
