@@ -113,26 +113,6 @@ namespace crplan::cli
             return {db.string(), pdf.string()};
         }
 
-        double median(std::vector<double> values)
-        {
-            std::sort(values.begin(), values.end());
-            const std::size_t n = values.size();
-            return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-        }
-
-        std::string summaryText(const std::vector<PlannerOutcome> &outcomes)
-        {
-            std::ostringstream out;
-            for (const PlannerOutcome &o : outcomes)
-            {
-                out << o.planner << ": " << o.solved << "/" << o.runs << " solved";
-                if (!o.solveTimes.empty())
-                    out << ", median time " << median(o.solveTimes) << " s";
-                out << "\n";
-            }
-            return out.str();
-        }
-
         fs::path journalPath(const fs::path &dir, const BenchmarkConfig &config, Shard shard)
         {
             return dir / (outputStem(config, shard) + ".journal");
@@ -186,7 +166,7 @@ namespace crplan::cli
             written.push_back((dir / (stem + ".png")).string());
             drawPlannerComparison(outcomes, stem + ": " + fs::path(config.scene).filename().string(), written.back());
             std::ostringstream text;
-            text << summaryText(outcomes);
+            text << outcomeSummary(outcomes);
             for (const std::string &file : written)
                 text << "wrote " << file << "\n";
             emit(false, {}, text.str());

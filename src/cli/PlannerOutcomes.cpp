@@ -2,11 +2,23 @@
 
 #include <ompl/base/PlannerStatus.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 namespace crplan::cli
 {
+    namespace
+    {
+        double median(std::vector<double> values)
+        {
+            std::sort(values.begin(), values.end());
+            const std::size_t n = values.size();
+            return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+        }
+    } // namespace
+
     std::vector<PlannerOutcome> plannerOutcomes(const ompl::tools::Benchmark::CompleteExperiment &experiment)
     {
         const std::string prefix = "geometric_";
@@ -38,5 +50,20 @@ namespace crplan::cli
             outcomes.push_back(std::move(o));
         }
         return outcomes;
+    }
+
+    std::string outcomeSummary(const std::vector<PlannerOutcome> &outcomes)
+    {
+        std::ostringstream out;
+        for (const PlannerOutcome &o : outcomes)
+        {
+            out << o.planner << ": " << o.solved << "/" << o.runs << " solved";
+            if (o.crashed > 0)
+                out << ", " << o.crashed << " crashed";
+            if (!o.solveTimes.empty())
+                out << ", median time " << median(o.solveTimes) << " s";
+            out << "\n";
+        }
+        return out.str();
     }
 } // namespace crplan::cli

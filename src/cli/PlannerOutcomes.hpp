@@ -4,6 +4,7 @@
 
 #include <ompl/tools/benchmark/Benchmark.h>
 
+#include <string>
 #include <vector>
 
 namespace crplan::cli
@@ -13,4 +14,8 @@ namespace crplan::cli
     /// and was cancelled does not count), the solved runs' times and their finite η1…η6, for
     /// drawPlannerComparison.
     std::vector<PlannerOutcome> plannerOutcomes(const ompl::tools::Benchmark::CompleteExperiment &experiment);
+
+    /// One line per planner, as `crplan benchmark` prints them:
+    /// "<planner>: k/n solved[, c crashed][, median time t s]".
+    std::string outcomeSummary(const std::vector<PlannerOutcome> &outcomes);
 } // namespace crplan::cli

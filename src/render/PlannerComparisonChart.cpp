@@ -259,7 +259,7 @@ namespace crplan
             const double end =
                 drawLegendLine(cr, layout.names().left, layout.keyBaseline(),
                                {{"solved", solvedRunColour, Mark::FilledBox},
-                                {"crashed (cancelled 25 % past the time limit)", crashedRunColour, Mark::FilledBox},
+                                {"crashed (the run's process died, or OMPL cancelled it)", crashedRunColour, Mark::FilledBox},
                                 {"not solved", unsolvedRunColour, Mark::FilledBox},
                                 {"a solved run's time", solveTimeColour, Mark::FilledCircle, 0.55}},
                                0.9 * f);
@@ -281,7 +281,7 @@ namespace crplan
         drawStripes(cr, layout, planners);
 
         setColour(cr, black);
-        drawText(cr, layout.names().left, layout.headingBaseline(), "planner", f);
+        drawText(cr, layout.names().left, layout.headingBaseline(), plannerHeading, f);
         drawText(cr, layout.bar().left, layout.headingBaseline(), "runs solved / crashed", f);
         drawScale(cr, layout, planners, layout.times(), decadeTicks(cr, layout), "solve time, solved runs (log scale)");
         const std::vector<std::string> measures = measureNames(outcomes);

@@ -87,7 +87,7 @@ namespace crplan
     PlannerComparisonLayout plannerComparisonLayout(const std::vector<PlannerOutcome> &outcomes)
     {
         const auto cr = measuringContext();
-        double nameWidth = 0.0, countWidth = 0.0;
+        double nameWidth = drawing::textWidth(cr.get(), plannerHeading, f), countWidth = 0.0;
         double fastest = INFINITY, slowest = -INFINITY;
         for (const PlannerOutcome &o : outcomes)
         {

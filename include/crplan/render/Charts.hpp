@@ -30,8 +30,9 @@ namespace crplan
     {
         std::string planner;
         std::size_t runs{0}, solved{0};
-        /// Runs OMPL's benchmark recorded as CRASH: the planner had not returned 25 % past the time
-        /// limit and its thread was cancelled. Not among the solved ones.
+        /// Runs recorded as CRASH: the run's process died on a signal (crplan's benchmark,
+        /// benchmarks/README.md), or OMPL's own benchmark cancelled a planner that had not returned
+        /// 25 % past its time limit. Not among the solved ones.
         std::size_t crashed{0};
         std::vector<double> solveTimes;                                    ///< seconds, solved runs
         std::vector<std::pair<std::string, std::vector<double>>> measures; ///< e.g. {"eta1", {...}}

@@ -342,3 +342,14 @@ TEST(BenchmarkOutcomes, CrashedRunsCountApartFromTheSolvedOnes)
     EXPECT_EQ(outcomes[1].crashed, 0u);
     EXPECT_EQ(outcomes[1].solved, 0u);
 }
+
+TEST(BenchmarkOutcomes, TheSummaryCountsSolvedAndCrashedRunsWithTheMedianTime)
+{
+    std::vector<PlannerOutcome> outcomes(3);
+    outcomes[0] = {"RRT", 4, 3, 1, {0.5, 0.125, 0.25}, {}};
+    outcomes[1] = {"PRM", 2, 0, 0, {}, {}};
+    outcomes[2] = {"EST", 2, 2, 0, {0.5, 1.5}, {}};
+    EXPECT_EQ(cli::outcomeSummary(outcomes), "RRT: 3/4 solved, 1 crashed, median time 0.25 s\n"
+                                             "PRM: 0/2 solved\n"
+                                             "EST: 2/2 solved, median time 1 s\n");
+}

@@ -17,6 +17,9 @@ namespace crplan
     inline constexpr drawing::Colour solveTimeColour{0.12, 0.47, 0.71};   ///< a solved run's dot
     inline constexpr drawing::Colour measureColour{0.58, 0.40, 0.74};     ///< quartile boxes
 
+    /// The name column's heading: the column is at least as wide.
+    inline constexpr const char *plannerHeading = "planner";
+
     /// Horizontal extent of a column.
     struct Column
     {
