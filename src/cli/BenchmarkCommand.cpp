@@ -53,6 +53,7 @@ namespace crplan::cli
         void reportRun(const RunReport &r)
         {
             std::ostringstream line;
+            line.precision(3);
             line << "[" << r.done << "/" << r.total << "] " << r.planner << " run " << r.run << ": ";
             if (r.status == ompl::base::PlannerStatus::CRASH)
                 line << "CRASHED after " << r.time << " s";

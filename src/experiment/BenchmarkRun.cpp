@@ -190,6 +190,9 @@ namespace crplan
             std::string runHere(std::size_t p, unsigned run)
             {
                 reseedOmpl(runSeed(config_.seed, run));
+                // The parent made this planner already and showed what OMPL warned about its parameters;
+                // OMPL's benchmark then runs it without output. This process ends with the run.
+                ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
                 const auto planner =
                     makeConfiguredPlanner(config_.planners[p], context_->spaceInformation(), counter_, factory_);
                 ompl::tools::Benchmark benchmark(setup_, config_.name);
