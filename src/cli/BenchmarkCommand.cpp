@@ -147,7 +147,9 @@ namespace crplan::cli
             if (o.merge > 0 && shard.count != 1)
                 throw InputError("--merge and --shard: a merge combines all shards; give --merge N alone");
             const BenchmarkConfig config = loadBenchmarkConfig(o.config);
-            prepareOutputDirectory(o.out);
+            if (o.merge > 0)
+                prepareOutputDirectory(o.out);
+            // Otherwise the journal makes DIR once the scene, leg, planners and parameters are checked.
             const fs::path dir = o.out;
 
             const std::string stem = outputStem(config, shard);

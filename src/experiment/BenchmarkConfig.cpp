@@ -26,8 +26,8 @@ namespace crplan
         std::string readLeg(const yaml::Field &field)
         {
             const std::string leg = field.toString();
-            if (leg != "goal" && !std::regex_match(leg, std::regex(R"(waypoints\[[0-9]+\])")))
-                field.fail("expected 'goal' or 'waypoints[i]'");
+            if (leg != "goal" && !std::regex_match(leg, std::regex(R"(waypoints\[[0-9]{1,9}\])")))
+                field.fail("expected 'goal' or 'waypoints[i]' (i of at most 9 digits)");
             return leg;
         }
 

@@ -126,6 +126,12 @@ namespace crplan
                 throw InputError(systemError(path_, "open the run journal for appending"));
             return;
         }
+        // The folder is made only now, once the caller has checked everything else.
+        std::error_code error;
+        const std::filesystem::path dir = std::filesystem::absolute(path_).parent_path();
+        std::filesystem::create_directories(dir, error);
+        if (error)
+            throw InputError(dir.string() + ": cannot create the directory (" + error.message() + ")");
         fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
         if (fd_ < 0)
             throw InputError(systemError(path_, "create the run journal"));

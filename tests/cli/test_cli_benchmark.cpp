@@ -89,6 +89,13 @@ TEST(CliBenchmark, WritesTheLogWithoutTheToolAndRejectsBadInput)
     const auto badShard = test::runCrplan({"benchmark", config, "--out", dir.file("shard"), "--shard", "2/1"});
     EXPECT_EQ(badShard.exitCode, 2) << badShard.describe();
     EXPECT_FALSE(std::filesystem::exists(dir.file("shard")));
+
+    // Planners are checked when they are made, after the file is read: still before --out exists.
+    const std::string unknown = dir.write("unknown.yaml", "name: u\nscene: " + pipeScene + "\nplanners: [{planner: RTT}]\n");
+    const auto rejectedPlanner = test::runCrplan({"benchmark", unknown, "--out", dir.file("unknown")});
+    EXPECT_EQ(rejectedPlanner.exitCode, 2) << rejectedPlanner.describe();
+    EXPECT_NE(rejectedPlanner.err.find("unknown.yaml: planners[0]"), std::string::npos) << rejectedPlanner.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("unknown")));
 }
 
 // SIGKILL of the whole benchmark (as a node that dies) mid-way, then --resume: the runs already in

@@ -16,7 +16,7 @@ namespace crplan
     public:
         enum class Mode
         {
-            Create, ///< a new journal; InputError when `path` exists
+            Create, ///< a new journal (and its folder); InputError when `path` exists
             Resume  ///< continue the journal at `path`, or create it when there is none
         };
 

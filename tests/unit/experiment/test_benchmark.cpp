@@ -136,6 +136,7 @@ TEST(BenchmarkConfig, BadFilesNameTheKeyAndValue)
         {base + "seed: 0\n", {"seed", "0"}},
         {base + "objective: fastest\n", {"objective", "'fastest'", "workspace_length"}},
         {base + "leg: somewhere\n", {"leg", "somewhere"}},
+        {base + "leg: 'waypoints[99999999999999999999]'\n", {"leg", "99999999999999999999", "9 digits"}},
         {base + "simplify: maybe\n", {"simplify", "maybe"}},
         {"name: x\nscene: nowhere.yaml\nplanners: [{planner: RRT}]\n", {"scene", "nowhere.yaml"}},
         {"name: a/b\nscene: " + pipeScene + "\nplanners: [{planner: RRT}]\n", {"name", "a/b"}},
