@@ -33,6 +33,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(fcl REQUIRED)
 find_package(octomap REQUIRED)
+find_package(dynamicEDT3D REQUIRED) # OctoMap's distance transform: the potentials' distance fields
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

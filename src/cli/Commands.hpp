@@ -8,6 +8,7 @@ namespace crplan::cli
     void addKinematicsCommands(CLI::App &app);  // fk, ik
     void addPerfCommand(CLI::App &app);         // perf
     void addVoxelizeCommand(CLI::App &app);     // voxelize
+    void addDistanceFieldCommand(CLI::App &app); // distance-field
     void addPlanCommands(CLI::App &app);        // plan, planners
     void addCheckCommand(CLI::App &app);        // check
     void addBenchmarkCommand(CLI::App &app);    // benchmark

@@ -14,6 +14,7 @@ int main(int argc, char **argv)
     crplan::cli::addKinematicsCommands(app);
     crplan::cli::addPerfCommand(app);
     crplan::cli::addVoxelizeCommand(app);
+    crplan::cli::addDistanceFieldCommand(app);
     crplan::cli::addPlanCommands(app);
     crplan::cli::addCheckCommand(app);
     crplan::cli::addBenchmarkCommand(app);

@@ -1,6 +1,7 @@
 #include "crplan/potential/Potentials.hpp"
 #include "crplan/core/detail/SampleBatch.hpp"
 
+#include "crplan/collision/FieldClearances.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/core/JonesLimits.hpp"
 
@@ -46,8 +47,11 @@ namespace crplan
         class ClearancePotential final : public ObstaclePotential
         {
         public:
-            ClearancePotential(const CollisionWorld &world, ObstacleVariant variant)
+            /// `fields` (optional) measures what has a distance field instead of `world`.
+            ClearancePotential(const CollisionWorld &world, std::unique_ptr<const FieldClearances> fields,
+                               ObstacleVariant variant)
                 : world_(world)
+                , fields_(std::move(fields))
                 , variant_(variant)
             {
             }
@@ -59,12 +63,12 @@ namespace crplan
                 clearances.assign(world_.obstacleCount(), kInfinity);
                 const Robot &robot = world_.robot();
                 const std::size_t perSection = world_.options().samplesPerSection + 2;
-                if (world_.measuresChains() && backbone.points.size() == 1 + robot.size() * perSection)
+                if (measuresChains() && backbone.points.size() == 1 + robot.size() * perSection)
                     // The capsules of the given backbone, section by section, as lowerMinima takes them.
                     for (std::size_t i = 0; i < robot.size(); ++i)
                     {
                         section.assign(&backbone.points[i * perSection], perSection + 1);
-                        world_.lowerObstacleClearances(section, robot.section(i).radius, clearances.data());
+                        lowerClearances(section, robot.section(i).radius, clearances.data());
                     }
                 else
                     world_.obstacleClearances(shape, clearances.data());
@@ -73,12 +77,12 @@ namespace crplan
 
             bool sectionwise(unsigned samplesPerSection) const override
             {
-                return world_.measuresChains() && world_.options().samplesPerSection == samplesPerSection;
+                return measuresChains() && world_.options().samplesPerSection == samplesPerSection;
             }
             std::size_t minimaCount() const override { return world_.obstacleCount(); }
             void lowerMinima(const SampleBatch &batch, double radius, double *minima, bool *clear) const override
             {
-                world_.lowerObstacleClearances(batch, radius, minima);
+                lowerClearances(batch, radius, minima);
                 const std::size_t count = minimaCount();
                 for (std::size_t l = 0; l < batch.lanes(); ++l)
                     clear[l] =
@@ -92,7 +96,17 @@ namespace crplan
             bool usesHeights() const override { return variant_ == ObstacleVariant::Obs2; }
 
         private:
+            bool measuresChains() const { return fields_ || world_.measuresChains(); }
+            void lowerClearances(const SampleBatch &batch, double radius, double *minima) const
+            {
+                if (fields_)
+                    fields_->lowerObstacleClearances(batch, radius, minima);
+                else
+                    world_.lowerObstacleClearances(batch, radius, minima);
+            }
+
             const CollisionWorld &world_;
+            std::unique_ptr<const FieldClearances> fields_;
             ObstacleVariant variant_;
         };
 
@@ -268,7 +282,9 @@ namespace crplan
 
     std::unique_ptr<ObstaclePotential> makeClearancePotential(const CollisionWorld &world, ObstacleVariant variant)
     {
-        return std::make_unique<ClearancePotential>(world, variant);
+        // Octomaps and meshes cost ms per body when measured exactly (docs/potentials.md §4.3).
+        auto fields = usesDistanceFields(world) ? std::make_unique<const FieldClearances>(world) : nullptr;
+        return std::make_unique<ClearancePotential>(world, std::move(fields), variant);
     }
 
     std::unique_ptr<ObstaclePotential> makeThesisPotential(const CollisionWorld &world, ObstacleVariant variant)

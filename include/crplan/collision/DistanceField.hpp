@@ -1,0 +1,122 @@
+#pragma once
+// A Euclidean distance field of one octomap or mesh obstacle on a regular world-aligned grid, for
+// the potentials' obstacle terms (docs/potentials.md §4.3): distances looked up and trilinearly
+// interpolated instead of measured. Validity never reads it.
+#include "crplan/scene/Scene.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace crplan
+{
+    /// `$CRPLAN_CACHE_DIR`, else `$XDG_CACHE_HOME/crplan`, else `$HOME/.cache/crplan`, with
+    /// `/distance-fields` appended; empty when none of them is set.
+    std::string defaultCacheDirectory();
+
+    struct DistanceFieldOptions
+    {
+        /// Cell edge (world units); 0 picks the default: an octomap's voxel (times its scale), for
+        /// meshes the arm's reach / 128, doubled until the grid has at most kMaxCells cells.
+        double resolution{0.0};
+        /// Where built fields are kept between runs (never in the repository); empty = no cache.
+        std::string cacheDirectory{defaultCacheDirectory()};
+
+        static constexpr double kMaxCells = 16e6;
+    };
+
+    /// Distances from the obstacle's occupied cells, sampled at cell centres origin + (i + ½)·h.
+    /// Inside the grid the value agrees with the exact distance to the obstacle within
+    /// errorBound(); past the grid it continues as the distance to the nearest grid centre plus
+    /// that centre's value (an upper bound, continuous). An obstacle with nothing occupied gives +inf.
+    class DistanceField
+    {
+    public:
+        DistanceField() = default;
+        DistanceField(Eigen::Vector3d origin, double resolution, Eigen::Vector3i cells, std::vector<float> values);
+
+        double resolution() const { return h_; }
+        const Eigen::Vector3i &cells() const { return n_; }
+        std::size_t cellCount() const { return values_.size(); }
+        std::size_t bytes() const { return values_.size() * sizeof(float); }
+        /// The world box the cells cover.
+        Eigen::AlignedBox3d bounds() const { return {origin_, origin_ + h_ * n_.cast<double>()}; }
+        /// |value − exact distance| inside the grid: half a cell diagonal from discretising the
+        /// obstacle, half a diagonal more from interpolating between centres.
+        double errorBound() const { return std::sqrt(3.0) * h_; }
+        /// Cell (x, y, z)'s value (world units).
+        float value(int x, int y, int z) const { return values_[index(x, y, z)]; }
+
+        /// Trilinearly interpolated distance at `p` (world units).
+        double distance(double px, double py, double pz) const
+        {
+            if (values_.empty())
+                return std::numeric_limits<double>::infinity();
+            // Continuous index of p (cell centres at integers), clamped to the grid's centres.
+            const double u[3] = {(px - origin_.x()) * inverse_ - 0.5, (py - origin_.y()) * inverse_ - 0.5,
+                                 (pz - origin_.z()) * inverse_ - 0.5};
+            int i[3];
+            double t[3], outside = 0.0;
+            for (int r = 0; r < 3; ++r)
+            {
+                const double c = std::clamp(u[r], 0.0, last_[r]);
+                outside += (u[r] - c) * (u[r] - c);
+                i[r] = std::min(int(c), n_[r] - 2);
+                t[r] = c - i[r];
+            }
+            const std::size_t o = index(i[0], i[1], i[2]);
+            const std::size_t dy = std::size_t(n_.x()), dz = std::size_t(n_.x()) * std::size_t(n_.y());
+            const float *v = values_.data() + o;
+            const double x00 = v[0] + t[0] * (v[1] - v[0]);
+            const double x10 = v[dy] + t[0] * (v[dy + 1] - v[dy]);
+            const double x01 = v[dz] + t[0] * (v[dz + 1] - v[dz]);
+            const double x11 = v[dz + dy] + t[0] * (v[dz + dy + 1] - v[dz + dy]);
+            const double y0 = x00 + t[1] * (x10 - x00), y1 = x01 + t[1] * (x11 - x01);
+            const double inside = y0 + t[2] * (y1 - y0);
+            return outside > 0.0 ? inside + h_ * std::sqrt(outside) : inside;
+        }
+        double distance(const Eigen::Vector3d &p) const { return distance(p.x(), p.y(), p.z()); }
+
+        /// Writes the field in a binary form that load() reads; throws InputError on I/O failure.
+        void save(const std::string &path) const;
+        /// The field save() wrote; throws InputError naming the file when it is not one.
+        static DistanceField load(const std::string &path);
+
+    private:
+        std::size_t index(int x, int y, int z) const
+        {
+            return (std::size_t(z) * std::size_t(n_.y()) + std::size_t(y)) * std::size_t(n_.x()) + std::size_t(x);
+        }
+
+        Eigen::Vector3d origin_{Eigen::Vector3d::Zero()};
+        double h_{1.0}, inverse_{1.0};
+        Eigen::Vector3i n_{Eigen::Vector3i::Zero()};
+        double last_[3]{0.0, 0.0, 0.0}; ///< n − 1 per axis: the last centre's index
+        std::vector<float> values_;     ///< [(z · ny + y) · nx + x]
+    };
+
+    /// What building a field took.
+    struct DistanceFieldBuild
+    {
+        DistanceField field;
+        double seconds{0.0};   ///< to build, or to read from the cache
+        bool fromCache{false};
+        std::string cacheFile; ///< empty without a cache
+    };
+
+    /// The field of an octomap or mesh obstacle over the part of the world the arm of `robot` can
+    /// reach (Scene::bounds()' reach box) near the obstacle: its occupied bounds grown by 32 cells,
+    /// within the reach box grown by 32 cells. Octomaps count their occupied leaves, meshes are
+    /// voxelised (Voxelizer.hpp). Reads and writes the cache of `options` when it names one (keyed
+    /// by the obstacle's contents, pose, scale, the region and the resolution). Throws InputError
+    /// for other obstacle types or a non-positive resolution.
+    DistanceFieldBuild buildDistanceField(const Obstacle &obstacle, const Robot &robot,
+                                          const DistanceFieldOptions &options);
+
+    /// Whether buildDistanceField takes obstacles of this type (octomaps and meshes).
+    bool hasDistanceField(Obstacle::Type type);
+} // namespace crplan

@@ -1,0 +1,47 @@
+#pragma once
+// The body's per-obstacle clearances as the potentials read them when a scene has octomaps or
+// meshes (docs/potentials.md §4.3): primitives in closed form, as CollisionWorld measures them,
+// octomaps and meshes from their distance fields. Validity never uses it.
+#include "crplan/collision/CollisionWorld.hpp"
+#include "crplan/collision/DistanceField.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace crplan
+{
+    class SampleBatch; ///< core/detail: a batch of sibling sections' samples, lane by lane
+    class PrimitiveObstacle;
+
+    /// Const queries are thread-safe.
+    class FieldClearances
+    {
+    public:
+        /// Builds (or reads from the cache) a field per octomap and mesh obstacle of `world`.
+        explicit FieldClearances(const CollisionWorld &world, const DistanceFieldOptions &options = {});
+        ~FieldClearances();
+
+        std::size_t obstacleCount() const { return fields_.size(); }
+        /// Obstacle o's field; null for a primitive.
+        const DistanceField *field(std::size_t o) const { return fields_[o].get(); }
+        /// How each field was had (index as field()); empty entries for primitives.
+        const std::vector<DistanceFieldBuild> &builds() const { return builds_; }
+        /// The largest field's error bound (0 without fields): a field obstacle's clearance
+        /// agrees with CollisionWorld's within it, for capsules shorter than a cell.
+        double errorBound() const;
+
+        /// As CollisionWorld::lowerObstacleClearances: for each lane l of `batch`, the capsules of
+        /// radius `radius` between its consecutive points lower out[l · obstacleCount() + o]. A
+        /// field obstacle's capsule clearance is the least field distance at its two ends minus
+        /// the radius (at least 0).
+        void lowerObstacleClearances(const SampleBatch &batch, double radius, double *out) const;
+
+    private:
+        std::vector<std::unique_ptr<const DistanceField>> fields_;  ///< per obstacle
+        std::vector<std::unique_ptr<PrimitiveObstacle>> primitives_; ///< the others, in closed form
+        std::vector<DistanceFieldBuild> builds_;
+    };
+
+    /// Whether `world` has an obstacle with a distance field (an octomap or a mesh).
+    bool usesDistanceFields(const CollisionWorld &world);
+} // namespace crplan

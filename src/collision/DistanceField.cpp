@@ -1,0 +1,265 @@
+#include "crplan/collision/DistanceField.hpp"
+
+#include "crplan/collision/Voxelizer.hpp"
+#include "crplan/collision/detail/GridDistanceTransform.hpp"
+#include "crplan/collision/detail/OctreeGeometry.hpp"
+#include "crplan/core/Error.hpp"
+#include "crplan/scene/ObstacleGeometry.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace crplan
+{
+    namespace
+    {
+        constexpr char kMagic[8] = {'C', 'R', 'P', 'D', 'F', 'L', 'D', '1'};
+        constexpr double kBandCells = 32.0; ///< cells of the grid around the obstacle and the reach box
+
+        /// FNV-1a over byte strings: a stable key for the cache (std::hash may change between builds).
+        class ContentKey
+        {
+        public:
+            void add(const void *data, std::size_t size)
+            {
+                const auto *bytes = static_cast<const unsigned char *>(data);
+                for (std::size_t i = 0; i < size; ++i)
+                    hash_ = (hash_ ^ bytes[i]) * 1099511628211ull;
+            }
+            template <class T> void add(const T &value) { add(&value, sizeof value); }
+            std::string hex() const
+            {
+                std::ostringstream out;
+                out << std::hex << hash_;
+                return out.str();
+            }
+
+        private:
+            std::uint64_t hash_{14695981039346656037ull};
+        };
+
+        /// Where the obstacle's cells sit: an octomap's voxel boundaries (unrotated maps then
+        /// give each voxel whole cells), the world origin for voxelised meshes.
+        Eigen::Vector3d gridAnchor(const Obstacle &obstacle)
+        {
+            return obstacle.type == Obstacle::Type::Octomap ? Eigen::Vector3d(obstacle.pose.translation())
+                                                            : Eigen::Vector3d::Zero();
+        }
+
+        Eigen::AlignedBox3d occupiedWorldBounds(const Obstacle &obstacle)
+        {
+            if (obstacle.type == Obstacle::Type::Mesh)
+                return obstacle.bounds();
+            const Eigen::AlignedBox3d local = occupiedBounds(*obstacle.octree);
+            if (local.isEmpty())
+                return local;
+            return transformedBox({obstacle.scale * local.min(), obstacle.scale * local.max()}, obstacle.pose);
+        }
+
+        double defaultResolution(const Obstacle &obstacle, const Robot &robot)
+        {
+            return obstacle.type == Obstacle::Type::Octomap ? obstacle.octree->getResolution() * obstacle.scale
+                                                            : robot.reach() / 128.0;
+        }
+
+        Eigen::AlignedBox3d grown(const Eigen::AlignedBox3d &box, double by)
+        {
+            return {box.min() - Eigen::Vector3d::Constant(by), box.max() + Eigen::Vector3d::Constant(by)};
+        }
+
+        /// The grid at resolution h: origin on the anchor's lattice, at least two cells per axis.
+        OccupancyGrid gridAt(const Eigen::AlignedBox3d &occupied, const Eigen::AlignedBox3d &reach,
+                             const Eigen::Vector3d &anchor, double h)
+        {
+            const Eigen::AlignedBox3d region = grown(occupied, kBandCells * h).intersection(grown(reach, kBandCells * h));
+            const Eigen::Vector3d origin = anchor + h * ((region.min() - anchor) / h).array().floor().matrix();
+            Eigen::Vector3i n;
+            for (int r = 0; r < 3; ++r)
+                n[r] = std::max(2, int(std::ceil((region.max()[r] - origin[r]) / h)));
+            return {origin, h, n};
+        }
+
+        double cellCount(const OccupancyGrid &grid)
+        {
+            return double(grid.n.x()) * double(grid.n.y()) * double(grid.n.z());
+        }
+
+        std::string cacheKey(const Obstacle &obstacle, const OccupancyGrid &grid)
+        {
+            ContentKey key;
+            key.add(kMagic, sizeof kMagic);
+            key.add(obstacle.type);
+            if (obstacle.type == Obstacle::Type::Octomap)
+            {
+                std::ostringstream data;
+                obstacle.octree->writeBinaryConst(data);
+                const std::string bytes = data.str();
+                key.add(bytes.data(), bytes.size());
+            }
+            else
+            {
+                key.add(obstacle.mesh->vertices.data(), obstacle.mesh->vertices.size() * sizeof(Eigen::Vector3d));
+                key.add(obstacle.mesh->triangles.data(), obstacle.mesh->triangles.size() * sizeof(Eigen::Vector3i));
+            }
+            key.add(obstacle.pose.matrix().data(), 16 * sizeof(double));
+            key.add(obstacle.scale);
+            key.add(grid.origin.data(), 3 * sizeof(double));
+            key.add(grid.h);
+            key.add(grid.n.data(), 3 * sizeof(int));
+            return key.hex();
+        }
+
+        DistanceField computeField(const Obstacle &obstacle, OccupancyGrid grid)
+        {
+            if (obstacle.type == Obstacle::Type::Octomap)
+                markOccupiedLeaves(*obstacle.octree, obstacle.pose, obstacle.scale, grid);
+            else
+                // World-unit voxels on the grid's own cells (the grid's origin is on the voxel lattice).
+                markOccupiedLeaves(*voxelize({obstacle}, grid.bounds(), grid.h), Eigen::Isometry3d::Identity(), 1.0,
+                                   grid);
+            std::vector<float> values = euclideanDistances(grid);
+            return {grid.origin, grid.h, grid.n, std::move(values)};
+        }
+
+        template <class T> void write(std::ostream &out, const T &value)
+        {
+            out.write(reinterpret_cast<const char *>(&value), sizeof value);
+        }
+        template <class T> void read(std::istream &in, T &value)
+        {
+            in.read(reinterpret_cast<char *>(&value), sizeof value);
+        }
+    } // namespace
+
+    std::string defaultCacheDirectory()
+    {
+        std::string base;
+        if (const char *dir = std::getenv("CRPLAN_CACHE_DIR"); dir && *dir)
+            base = dir;
+        else if (const char *xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+            base = std::string(xdg) + "/crplan";
+        else if (const char *home = std::getenv("HOME"); home && *home)
+            base = std::string(home) + "/.cache/crplan";
+        return base.empty() ? base : base + "/distance-fields";
+    }
+
+    DistanceField::DistanceField(Eigen::Vector3d origin, double resolution, Eigen::Vector3i cells,
+                                 std::vector<float> values)
+        : origin_(std::move(origin))
+        , h_(resolution)
+        , inverse_(1.0 / resolution)
+        , n_(std::move(cells))
+        , values_(std::move(values))
+    {
+        if (n_.minCoeff() < 2 || values_.size() != std::size_t(n_.x()) * std::size_t(n_.y()) * std::size_t(n_.z()))
+            throw InputError("distance field: " + std::to_string(values_.size()) + " values for a grid of " +
+                             std::to_string(n_.x()) + " × " + std::to_string(n_.y()) + " × " +
+                             std::to_string(n_.z()) + " cells (at least 2 per axis)");
+        for (int r = 0; r < 3; ++r)
+            last_[r] = double(n_[r] - 1);
+    }
+
+    void DistanceField::save(const std::string &path) const
+    {
+        const std::string partial = path + ".partial";
+        {
+            std::ofstream out(partial, std::ios::binary);
+            out.write(kMagic, sizeof kMagic);
+            write(out, origin_);
+            write(out, h_);
+            write(out, n_);
+            out.write(reinterpret_cast<const char *>(values_.data()), std::streamsize(bytes()));
+            if (!out)
+                throw InputError("distance field: cannot write '" + partial + "'");
+        }
+        // Renamed when complete, so that a concurrent reader never sees half a file.
+        std::error_code error;
+        std::filesystem::rename(partial, path, error);
+        if (error)
+            throw InputError("distance field: cannot rename '" + partial + "' to '" + path + "': " + error.message());
+    }
+
+    DistanceField DistanceField::load(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        char magic[sizeof kMagic]{};
+        in.read(magic, sizeof magic);
+        if (!in || !std::equal(magic, magic + sizeof magic, kMagic))
+            throw InputError("distance field '" + path + "': not a crplan distance field");
+        Eigen::Vector3d origin;
+        double h = 0.0;
+        Eigen::Vector3i n;
+        read(in, origin);
+        read(in, h);
+        read(in, n);
+        if (!in || !(h > 0.0) || n.minCoeff() < 2 || double(n.x()) * n.y() * n.z() > 64 * DistanceFieldOptions::kMaxCells)
+            throw InputError("distance field '" + path + "': malformed header");
+        std::vector<float> values(std::size_t(n.x()) * std::size_t(n.y()) * std::size_t(n.z()));
+        in.read(reinterpret_cast<char *>(values.data()), std::streamsize(values.size() * sizeof(float)));
+        if (!in || in.peek() != std::ifstream::traits_type::eof())
+            throw InputError("distance field '" + path + "': truncated or overlong");
+        return {origin, h, n, std::move(values)};
+    }
+
+    bool hasDistanceField(Obstacle::Type type)
+    {
+        return type == Obstacle::Type::Octomap || type == Obstacle::Type::Mesh;
+    }
+
+    DistanceFieldBuild buildDistanceField(const Obstacle &obstacle, const Robot &robot,
+                                          const DistanceFieldOptions &options)
+    {
+        if (!hasDistanceField(obstacle.type))
+            throw InputError(std::string("distance field: obstacle '") + obstacle.name + "' is a " +
+                             toString(obstacle.type) + "; only octomaps and meshes have one");
+        double h = options.resolution > 0.0 ? options.resolution : defaultResolution(obstacle, robot);
+        if (!std::isfinite(h) || !(h > 0.0) || options.resolution < 0.0)
+            throw InputError("distance field: resolution must be a finite number > 0, got " +
+                             std::to_string(options.resolution));
+        const auto start = std::chrono::steady_clock::now();
+        const auto seconds = [&start]
+        { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+        DistanceFieldBuild build;
+        const Eigen::AlignedBox3d occupied = occupiedWorldBounds(obstacle);
+        if (occupied.isEmpty())
+            return build; // nothing to be near: +inf everywhere
+        const Eigen::Vector3d base = robot.base().translation();
+        const Eigen::AlignedBox3d reach(base - Eigen::Vector3d::Constant(robot.reach()),
+                                        base + Eigen::Vector3d::Constant(robot.reach()));
+        OccupancyGrid grid = gridAt(occupied, reach, gridAnchor(obstacle), h);
+        for (; cellCount(grid) > DistanceFieldOptions::kMaxCells; grid = gridAt(occupied, reach, gridAnchor(obstacle), h))
+            h *= 2.0; // doubling keeps an octomap's coarser cells on its voxel boundaries
+        if (!options.cacheDirectory.empty())
+            build.cacheFile = options.cacheDirectory + "/" + cacheKey(obstacle, grid) + ".field";
+        if (!build.cacheFile.empty() && std::filesystem::exists(build.cacheFile))
+        {
+            build.field = DistanceField::load(build.cacheFile);
+            build.fromCache = true;
+            build.seconds = seconds();
+            return build;
+        }
+        build.field = computeField(obstacle, std::move(grid));
+        build.seconds = seconds();
+        if (!build.cacheFile.empty())
+        {
+            // A cache that cannot be written only costs the next run the build.
+            std::error_code error;
+            std::filesystem::create_directories(options.cacheDirectory, error);
+            try
+            {
+                build.field.save(build.cacheFile);
+            }
+            catch (const InputError &)
+            {
+                build.cacheFile.clear();
+            }
+        }
+        return build;
+    }
+} // namespace crplan
