@@ -85,6 +85,24 @@ TEST(Planning, GreedyWithWaypointReachesTheGoalPlanar)
     expectRevalidates(*context, r);
 }
 
+TEST(Planning, GreedyOnThePipeOctomapWalksAsOnTheAnalyticPipe)
+{
+    // The octomap's potentials read its distance field (docs/potentials.md §4.3); the walk still
+    // reaches the waypoint and the goal, exactly, in about as many steps, and its path is valid
+    // against the voxels themselves.
+    const auto analytic = contextFor("octarm6_pipe.yaml");
+    const auto voxels = contextFor("octarm6_pipe_octomap.yaml");
+    const PlanResult a = planScene(analytic, greedyRequest(true));
+    const PlanResult v = planScene(voxels, greedyRequest(true));
+    ASSERT_EQ(a.status, PlanStatus::Exact);
+    EXPECT_EQ(v.status, PlanStatus::Exact);
+    ASSERT_EQ(v.legs.size(), 2u);
+    for (const LegResult &leg : v.legs)
+        EXPECT_EQ(leg.status, PlanStatus::Exact);
+    EXPECT_NEAR(double(v.path.size()), double(a.path.size()), 0.1 * double(a.path.size()));
+    expectRevalidates(*voxels, v);
+}
+
 TEST(Planning, GreedyWithoutWaypointIsStuckOutsideThePipe)
 {
     // The thesis (docs/experiment.md): without the waypoint the greedy walk goes round the outside of the

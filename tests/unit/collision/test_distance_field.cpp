@@ -1,0 +1,202 @@
+// Distance fields (DistanceField.hpp) and the potentials' field clearances (FieldClearances.hpp):
+// known values, continuity, the file round trip, and agreement with the exact clearances on the
+// bundled octomap and mesh scenes.
+#include "crplan/base/ShapeSampling.hpp"
+#include "crplan/collision/CollisionWorld.hpp"
+#include "crplan/collision/DistanceField.hpp"
+#include "crplan/collision/FieldClearances.hpp"
+#include "crplan/core/detail/SampleBatch.hpp"
+#include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
+
+#include "Files.hpp"
+#include "Obstacles.hpp"
+#include "Randomized.hpp"
+#include "Robots.hpp"
+
+#include <gtest/gtest.h>
+
+#include <octomap/OcTree.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+#include <limits>
+
+namespace crplan
+{
+    namespace
+    {
+        /// No cache: every test builds what it checks.
+        DistanceFieldOptions uncached(double resolution = 0.0)
+        {
+            DistanceFieldOptions options;
+            options.resolution = resolution;
+            options.cacheDirectory.clear();
+            return options;
+        }
+
+        /// The field of the 10 cm voxel cube centred at (20, 0, 50) cm (5 cm voxels, scale 100).
+        DistanceField cubeField()
+        {
+            return buildDistanceField(test::octomapObstacle(test::voxelCube(), 100.0), test::octArm(), uncached())
+                .field;
+        }
+
+        /// Each obstacle's clearance of the body of `shape` as the potentials read it: the backbone's
+        /// sections one after another, as ClearancePotential passes them.
+        std::vector<double> fieldClearances(const FieldClearances &fields, const Robot &robot, const Shape &shape)
+        {
+            const BackboneSampler sampler(16);
+            const Backbone backbone = sampler.sample(robot, shape);
+            const std::size_t perSection = sampler.pointsPerSection();
+            std::vector<double> out(fields.obstacleCount(), std::numeric_limits<double>::infinity());
+            SampleBatch section;
+            for (std::size_t i = 0; i < robot.size(); ++i)
+            {
+                section.assign(&backbone.points[i * perSection], perSection + 1);
+                fields.lowerObstacleClearances(section, robot.section(i).radius, out.data());
+            }
+            return out;
+        }
+    } // namespace
+
+    TEST(DistanceField, CellCentresHoldTheDistanceToTheNearestOccupiedCentre)
+    {
+        const DistanceField field = cubeField();
+        ASSERT_EQ(field.resolution(), 5.0);
+        // The cube's voxels are whole cells: centres at 17.5 and 22.5 cm along x; the centre
+        // 12.5 cm beyond the cube's face along x is 15 cm from the nearest occupied centre.
+        EXPECT_NEAR(field.distance(22.5, 2.5, 52.5), 0.0, 1e-6);
+        EXPECT_NEAR(field.distance(37.5, 2.5, 52.5), 15.0, 1e-5);
+        EXPECT_NEAR(field.distance(37.5, 12.5, 52.5), std::hypot(15.0, 10.0), 1e-5);
+    }
+
+    TEST(DistanceField, InterpolationIsContinuousAndLinearAlongAnAxis)
+    {
+        const DistanceField field = cubeField();
+        // Along x beyond the cube the centre values grow by one cell per cell: linear in between.
+        EXPECT_NEAR(field.distance(33.0, 2.5, 52.5), 10.5, 1e-5);
+        // Across a cell face the value does not jump.
+        for (double x = 20.0; x < 60.0; x += 2.5)
+            EXPECT_NEAR(field.distance(x - 1e-7, 7.0, 51.0), field.distance(x + 1e-7, 7.0, 51.0), 1e-5) << x;
+    }
+
+    TEST(DistanceField, PastTheGridTheDistanceContinuesThroughTheNearestCentre)
+    {
+        const DistanceField field = cubeField();
+        const Eigen::AlignedBox3d box = field.bounds();
+        const Eigen::Vector3d edge(box.max().x() - 2.5, 2.5, 52.5); // the last centre along x
+        EXPECT_NEAR(field.distance(edge + Eigen::Vector3d(30.0, 0.0, 0.0)), field.distance(edge) + 30.0, 1e-5);
+        EXPECT_GE(field.distance(box.max() + Eigen::Vector3d::Constant(1.0)), field.distance(box.max()));
+    }
+
+    TEST(DistanceField, AnEmptyMapIsInfinitelyFar)
+    {
+        const auto empty = std::make_shared<octomap::OcTree>(0.05);
+        empty->updateNode(0.0, 0.0, 1.0, false); // known free, nothing occupied
+        const DistanceField field =
+            buildDistanceField(test::octomapObstacle(empty, 100.0), test::octArm(), uncached()).field;
+        EXPECT_EQ(field.cellCount(), 0u);
+        EXPECT_EQ(field.distance(0.0, 0.0, 0.0), std::numeric_limits<double>::infinity());
+    }
+
+    TEST(DistanceField, SavedFieldsLoadEqualAndBadFilesAreInputErrors)
+    {
+        const DistanceField field = cubeField();
+        const test::TempDir dir;
+        const std::string path = dir.file("cube.field");
+        field.save(path);
+        const DistanceField loaded = DistanceField::load(path);
+        ASSERT_EQ(loaded.cells(), field.cells());
+        EXPECT_EQ(loaded.bounds().min(), field.bounds().min());
+        for (int z = 0; z < field.cells().z(); ++z)
+            for (int y = 0; y < field.cells().y(); ++y)
+                for (int x = 0; x < field.cells().x(); ++x)
+                    ASSERT_EQ(loaded.value(x, y, z), field.value(x, y, z));
+        EXPECT_THROW(DistanceField::load(dir.write("bad.field", "not a field")), InputError);
+        EXPECT_THROW(DistanceField::load(dir.file("missing.field")), InputError);
+    }
+
+    TEST(DistanceField, TheCacheReturnsTheFieldItStored)
+    {
+        const test::TempDir dir;
+        DistanceFieldOptions options = uncached();
+        options.cacheDirectory = dir.file("fields");
+        const Obstacle cube = test::octomapObstacle(test::voxelCube(), 100.0);
+        const DistanceFieldBuild built = buildDistanceField(cube, test::octArm(), options);
+        EXPECT_FALSE(built.fromCache);
+        const DistanceFieldBuild cached = buildDistanceField(cube, test::octArm(), options);
+        EXPECT_TRUE(cached.fromCache);
+        EXPECT_EQ(cached.cacheFile, built.cacheFile);
+        EXPECT_EQ(cached.field.distance(31.0, 4.0, 47.0), built.field.distance(31.0, 4.0, 47.0));
+        // Another resolution is another field.
+        options.resolution = 10.0;
+        EXPECT_FALSE(buildDistanceField(cube, test::octArm(), options).fromCache);
+    }
+
+    TEST(DistanceField, PrimitivesAndBadResolutionsAreInputErrors)
+    {
+        EXPECT_THROW(buildDistanceField(test::sphere({0, 0, 50}, 5), test::octArm(), uncached()), InputError);
+        const Obstacle cube = test::octomapObstacle(test::voxelCube(), 100.0);
+        EXPECT_THROW(buildDistanceField(cube, test::octArm(), uncached(-1.0)), InputError);
+    }
+
+    /// On random valid configurations of the bundled scenes with octomaps or meshes, each field
+    /// obstacle's clearance as the potentials read it agrees with CollisionWorld's exact one within
+    /// the field's error bound plus half the longest capsule (the field is read at capsule ends)
+    /// wherever the body comes within the grid's band (16 of its 32 cells, to be sure the nearest
+    /// point is inside the grid); farther, it is never below the exact one by more than that.
+    class FieldClearancesOnBundledScenes : public testing::TestWithParam<const char *>
+    {
+    };
+
+    TEST_P(FieldClearancesOnBundledScenes, AgreeWithTheExactClearanceWithinTheBound)
+    {
+        const Scene scene = loadScene(bundledFile(GetParam()));
+        const CollisionWorld world(scene);
+        const FieldClearances fields(world, DistanceFieldOptions{}); // the planners' fields, cached
+        const BackboneSampler sampler(16);
+        ompl::RNG rng(13);
+        std::size_t checked = 0, near = 0;
+        double worst = 0.0;
+        for (std::size_t trial = 0; checked < test::trials(200) && trial < 100000; ++trial)
+        {
+            const Shape shape = sampleShape(scene.robot, rng, scene.motionMode);
+            if (world.inCollision(shape.data()))
+                continue;
+            ++checked;
+            std::vector<double> exact(world.obstacleCount());
+            world.obstacleClearances(shape.data(), exact.data());
+            const std::vector<double> approximate = fieldClearances(fields, scene.robot, shape);
+            const Backbone backbone = sampler.sample(scene.robot, shape);
+            double longest = 0.0;
+            for (std::size_t k = 1; k < backbone.points.size(); ++k)
+                longest = std::max(longest, (backbone.points[k] - backbone.points[k - 1]).norm());
+            for (std::size_t o = 0; o < world.obstacleCount(); ++o)
+            {
+                const DistanceField *field = fields.field(o);
+                if (field == nullptr)
+                {
+                    EXPECT_NEAR(approximate[o], exact[o], 1e-9 * (1.0 + exact[o])) << "primitive " << o;
+                    continue;
+                }
+                const double bound = field->errorBound() + 0.5 * longest;
+                if (exact[o] > 16.0 * field->resolution())
+                {
+                    EXPECT_GE(approximate[o], exact[o] - bound) << GetParam() << " obstacle " << o << " trial " << trial;
+                    continue;
+                }
+                ++near;
+                EXPECT_NEAR(approximate[o], exact[o], bound) << GetParam() << " obstacle " << o << " trial " << trial;
+                worst = std::max(worst, std::abs(approximate[o] - exact[o]) / field->resolution());
+            }
+        }
+        EXPECT_EQ(checked, test::trials(200));
+        EXPECT_GE(near, 10u) << "too few configurations near the obstacles to test the bound";
+        RecordProperty("worst_error_in_cells", std::to_string(worst));
+    }
+
+    INSTANTIATE_TEST_SUITE_P(OctomapsAndMeshes, FieldClearancesOnBundledScenes,
+                             testing::Values("octarm6_pipe_octomap.yaml", "octarm6_geb079.yaml",
+                                             "octarm6_rubble.yaml"));
+} // namespace crplan
