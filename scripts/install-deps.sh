@@ -9,6 +9,7 @@ packages=(
   python3-matplotlib              # ompl_benchmark_statistics --plot (benchmark PDFs)
   libfcl-dev libccd-dev           # collision and distance queries
   liboctomap-dev                  # voxel maps
+  libdynamicedt3d-dev             # OctoMap's distance transform: the potentials' distance fields
   libeigen3-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev                 # robot, scene and benchmark files
   libassimp-dev                   # mesh obstacles (STL, ASCII and binary)

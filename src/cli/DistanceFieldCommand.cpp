@@ -1,5 +1,5 @@
 // `crplan distance-field SCENE [--resolution R] [-o FILE] [--json]`: the distance fields the
-// potentials read for a scene's octomaps and meshes (docs/potentials.md §4.3), built or read from
+// potentials read for a scene's octomaps and meshes (docs/potentials.md §4.4), built or read from
 // the cache, with their resolution, bounds, cells, memory and build time.
 #include "CliSupport.hpp"
 #include "Commands.hpp"

@@ -282,7 +282,7 @@ namespace crplan
 
     std::unique_ptr<ObstaclePotential> makeClearancePotential(const CollisionWorld &world, ObstacleVariant variant)
     {
-        // Octomaps and meshes cost ms per body when measured exactly (docs/potentials.md §4.3).
+        // Octomaps and meshes cost ms per body when measured exactly (docs/potentials.md §4.4).
         auto fields = usesDistanceFields(world) ? std::make_unique<const FieldClearances>(world) : nullptr;
         return std::make_unique<ClearancePotential>(world, std::move(fields), variant);
     }

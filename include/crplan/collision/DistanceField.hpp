@@ -1,6 +1,6 @@
 #pragma once
 // A Euclidean distance field of one octomap or mesh obstacle on a regular world-aligned grid, for
-// the potentials' obstacle terms (docs/potentials.md §4.3): distances looked up and trilinearly
+// the potentials' obstacle terms (docs/potentials.md §4.4): distances looked up and trilinearly
 // interpolated instead of measured. Validity never reads it.
 #include "crplan/scene/Scene.hpp"
 

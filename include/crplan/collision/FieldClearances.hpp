@@ -1,6 +1,6 @@
 #pragma once
 // The body's per-obstacle clearances as the potentials read them when a scene has octomaps or
-// meshes (docs/potentials.md §4.3): primitives in closed form, as CollisionWorld measures them,
+// meshes (docs/potentials.md §4.4): primitives in closed form, as CollisionWorld measures them,
 // octomaps and meshes from their distance fields. Validity never uses it.
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/collision/DistanceField.hpp"

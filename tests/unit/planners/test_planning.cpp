@@ -87,7 +87,7 @@ TEST(Planning, GreedyWithWaypointReachesTheGoalPlanar)
 
 TEST(Planning, GreedyOnThePipeOctomapWalksAsOnTheAnalyticPipe)
 {
-    // The octomap's potentials read its distance field (docs/potentials.md §4.3); the walk still
+    // The octomap's potentials read its distance field (docs/potentials.md §4.4); the walk still
     // reaches the waypoint and the goal, exactly, in about as many steps, and its path is valid
     // against the voxels themselves.
     const auto analytic = contextFor("octarm6_pipe.yaml");

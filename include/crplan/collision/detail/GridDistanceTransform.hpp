@@ -1,6 +1,6 @@
 #pragma once
 // The occupancy grid a distance field is computed from, and its Euclidean distance transform
-// (OctoMap's dynamicEDT3D, docs/potentials.md §4.3).
+// (OctoMap's dynamicEDT3D, docs/potentials.md §4.4).
 #include <Eigen/Geometry>
 
 #include <cstdint>
