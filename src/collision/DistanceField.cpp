@@ -1,6 +1,7 @@
 #include "crplan/collision/DistanceField.hpp"
 
 #include "crplan/collision/Voxelizer.hpp"
+#include "crplan/collision/detail/FieldLookup.hpp"
 #include "crplan/collision/detail/GridDistanceTransform.hpp"
 #include "crplan/collision/detail/OctreeGeometry.hpp"
 #include "crplan/core/Error.hpp"
@@ -163,6 +164,11 @@ namespace crplan
                              std::to_string(n_.z()) + " cells (at least 2 per axis)");
         for (int r = 0; r < 3; ++r)
             last_[r] = double(n_[r] - 1);
+    }
+
+    double DistanceField::distance(double px, double py, double pz) const
+    {
+        return values_.empty() ? std::numeric_limits<double>::infinity() : distanceAt(px, py, pz);
     }
 
     void DistanceField::save(const std::string &path) const

@@ -1,6 +1,8 @@
 #include "crplan/collision/FieldClearances.hpp"
 
+#include "crplan/collision/detail/FieldLookup.hpp"
 #include "crplan/collision/detail/PrimitiveObstacle.hpp"
+#include "crplan/core/detail/HotLoop.hpp"
 #include "crplan/core/detail/SampleBatch.hpp"
 
 #include <algorithm>
@@ -41,19 +43,32 @@ namespace crplan
         const std::size_t perLane = obstacleCount();
         for (const auto &primitive : primitives_)
             primitive->lowerClearances(batch, radius, out, perLane);
+        double nearest[SampleBatch::kMaxLanes];
         for (std::size_t o = 0; o < perLane; ++o)
         {
-            if (!fields_[o])
-                continue;
-            const DistanceField &field = *fields_[o];
+            if (!fields_[o] || fields_[o]->cellCount() == 0)
+                continue; // a primitive, or nothing occupied: +inf stays
+            nearestLanes(*fields_[o], batch, nearest);
             for (std::size_t l = 0; l < batch.lanes(); ++l)
             {
-                double nearest = field.distance(batch.x(0)[l], batch.y(0)[l], batch.z(0)[l]);
-                for (std::size_t j = 1; j < batch.points(); ++j)
-                    nearest = std::min(nearest, field.distance(batch.x(j)[l], batch.y(j)[l], batch.z(j)[l]));
                 double &best = out[l * perLane + o];
-                best = std::min(best, std::max(0.0, nearest - radius));
+                best = std::min(best, std::max(0.0, nearest[l] - radius));
             }
+        }
+    }
+
+    CRPLAN_HOT_LOOP void FieldClearances::nearestLanes(const DistanceField &field, const SampleBatch &batch,
+                                                       double *nearest)
+    {
+        // Four lanes at a time over the padded lanes (those past lanes() repeat a real one).
+        for (std::size_t l = 0; l < batch.paddedLanes(); l += kLanes4)
+        {
+            Lanes4 least = field.distanceAt(loadLanes(batch.x(0) + l), loadLanes(batch.y(0) + l),
+                                            loadLanes(batch.z(0) + l));
+            for (std::size_t j = 1; j < batch.points(); ++j)
+                least = lanesMin(least, field.distanceAt(loadLanes(batch.x(j) + l), loadLanes(batch.y(j) + l),
+                                                         loadLanes(batch.z(j) + l)));
+            storeLanes(nearest + l, least);
         }
     }
 

@@ -52,34 +52,10 @@ namespace crplan
         float value(int x, int y, int z) const { return values_[index(x, y, z)]; }
 
         /// Trilinearly interpolated distance at `p` (world units).
-        double distance(double px, double py, double pz) const
-        {
-            if (values_.empty())
-                return std::numeric_limits<double>::infinity();
-            // Continuous index of p (cell centres at integers), clamped to the grid's centres.
-            const double u[3] = {(px - origin_.x()) * inverse_ - 0.5, (py - origin_.y()) * inverse_ - 0.5,
-                                 (pz - origin_.z()) * inverse_ - 0.5};
-            int i[3];
-            double t[3], outside = 0.0;
-            for (int r = 0; r < 3; ++r)
-            {
-                const double c = std::clamp(u[r], 0.0, last_[r]);
-                outside += (u[r] - c) * (u[r] - c);
-                i[r] = std::min(int(c), n_[r] - 2);
-                t[r] = c - i[r];
-            }
-            const std::size_t o = index(i[0], i[1], i[2]);
-            const std::size_t dy = std::size_t(n_.x()), dz = std::size_t(n_.x()) * std::size_t(n_.y());
-            const float *v = values_.data() + o;
-            const double x00 = v[0] + t[0] * (v[1] - v[0]);
-            const double x10 = v[dy] + t[0] * (v[dy + 1] - v[dy]);
-            const double x01 = v[dz] + t[0] * (v[dz + 1] - v[dz]);
-            const double x11 = v[dz + dy] + t[0] * (v[dz + dy + 1] - v[dz + dy]);
-            const double y0 = x00 + t[1] * (x10 - x00), y1 = x01 + t[1] * (x11 - x01);
-            const double inside = y0 + t[2] * (y1 - y0);
-            return outside > 0.0 ? inside + h_ * std::sqrt(outside) : inside;
-        }
+        double distance(double px, double py, double pz) const;
         double distance(const Eigen::Vector3d &p) const { return distance(p.x(), p.y(), p.z()); }
+        /// The same for `double` or for four points at once (Lanes4); defined in detail/FieldLookup.hpp.
+        template <class T> T distanceAt(const T &px, const T &py, const T &pz) const;
 
         /// Writes the field in a binary form that load() reads; throws InputError on I/O failure.
         void save(const std::string &path) const;

@@ -37,6 +37,9 @@ namespace crplan
         void lowerObstacleClearances(const SampleBatch &batch, double radius, double *out) const;
 
     private:
+        /// Per lane of `batch`, the least field distance at its points (nearest[0 … paddedLanes()).
+        static void nearestLanes(const DistanceField &field, const SampleBatch &batch, double *nearest);
+
         std::vector<std::unique_ptr<const DistanceField>> fields_;  ///< per obstacle
         std::vector<std::unique_ptr<PrimitiveObstacle>> primitives_; ///< the others, in closed form
         std::vector<DistanceFieldBuild> builds_;

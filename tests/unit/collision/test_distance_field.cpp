@@ -5,6 +5,7 @@
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/collision/DistanceField.hpp"
 #include "crplan/collision/FieldClearances.hpp"
+#include "crplan/collision/detail/FieldLookup.hpp"
 #include "crplan/core/detail/SampleBatch.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
@@ -199,4 +200,24 @@ namespace crplan
     INSTANTIATE_TEST_SUITE_P(OctomapsAndMeshes, FieldClearancesOnBundledScenes,
                              testing::Values("octarm6_pipe_octomap.yaml", "octarm6_geb079.yaml",
                                              "octarm6_rubble.yaml"));
+} // namespace crplan
+
+namespace crplan
+{
+    TEST(DistanceField, FourPointsAtOnceEqualOneAtATime)
+    {
+        const DistanceField field = cubeField();
+        ompl::RNG rng(5);
+        const Eigen::AlignedBox3d box = field.bounds();
+        for (int trial = 0; trial < 200; ++trial)
+        {
+            double xyz[3][4];
+            for (int l = 0; l < 4; ++l)
+                for (int r = 0; r < 3; ++r) // some inside the grid, some past it
+                    xyz[r][l] = rng.uniformReal(box.min()[r] - 20.0, box.max()[r] + 20.0);
+            const Lanes4 d = field.distanceAt(loadLanes(xyz[0]), loadLanes(xyz[1]), loadLanes(xyz[2]));
+            for (int l = 0; l < 4; ++l)
+                ASSERT_EQ(d[l], field.distance(xyz[0][l], xyz[1][l], xyz[2][l])) << trial << " lane " << l;
+        }
+    }
 } // namespace crplan
