@@ -202,6 +202,11 @@ namespace crplan
                                              "octarm6_rubble.yaml"));
 } // namespace crplan
 
+// Lanes4 values cross no library boundary here (-Wpsabi's note does not apply, as in Lanes.hpp).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 namespace crplan
 {
     TEST(DistanceField, FourPointsAtOnceEqualOneAtATime)
