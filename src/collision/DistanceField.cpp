@@ -78,7 +78,8 @@ namespace crplan
         OccupancyGrid gridAt(const Eigen::AlignedBox3d &occupied, const Eigen::AlignedBox3d &reach,
                              const Eigen::Vector3d &anchor, double h)
         {
-            const Eigen::AlignedBox3d region = grown(occupied, kBandCells * h).intersection(grown(reach, kBandCells * h));
+            const Eigen::AlignedBox3d region =
+                grown(occupied, kBandCells * h).intersection(grown(reach, kBandCells * h));
             const Eigen::Vector3d origin = anchor + h * ((region.min() - anchor) / h).array().floor().matrix();
             Eigen::Vector3i n;
             for (int r = 0; r < 3; ++r)
@@ -204,7 +205,8 @@ namespace crplan
         read(in, origin);
         read(in, h);
         read(in, n);
-        if (!in || !(h > 0.0) || n.minCoeff() < 2 || double(n.x()) * n.y() * n.z() > 64 * DistanceFieldOptions::kMaxCells)
+        const double cells = double(n.x()) * n.y() * n.z();
+        if (!in || !(h > 0.0) || n.minCoeff() < 2 || cells > 64 * DistanceFieldOptions::kMaxCells)
             throw InputError("distance field '" + path + "': malformed header");
         std::vector<float> values(std::size_t(n.x()) * std::size_t(n.y()) * std::size_t(n.z()));
         in.read(reinterpret_cast<char *>(values.data()), std::streamsize(values.size() * sizeof(float)));
@@ -239,8 +241,11 @@ namespace crplan
         const Eigen::AlignedBox3d reach(base - Eigen::Vector3d::Constant(robot.reach()),
                                         base + Eigen::Vector3d::Constant(robot.reach()));
         OccupancyGrid grid = gridAt(occupied, reach, gridAnchor(obstacle), h);
-        for (; cellCount(grid) > DistanceFieldOptions::kMaxCells; grid = gridAt(occupied, reach, gridAnchor(obstacle), h))
+        while (cellCount(grid) > DistanceFieldOptions::kMaxCells)
+        {
             h *= 2.0; // doubling keeps an octomap's coarser cells on its voxel boundaries
+            grid = gridAt(occupied, reach, gridAnchor(obstacle), h);
+        }
         if (!options.cacheDirectory.empty())
             build.cacheFile = options.cacheDirectory + "/" + cacheKey(obstacle, grid) + ".field";
         if (!build.cacheFile.empty() && std::filesystem::exists(build.cacheFile))
