@@ -16,6 +16,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace crplan
 {
     namespace
@@ -174,7 +176,9 @@ namespace crplan
 
     void DistanceField::save(const std::string &path) const
     {
-        const std::string partial = path + ".partial";
+        // Each process writes its own file and renames it when complete, so that concurrent
+        // builds of one field (parallel tests) never mix and a reader never sees half a file.
+        const std::string partial = path + ".partial." + std::to_string(::getpid());
         {
             std::ofstream out(partial, std::ios::binary);
             out.write(kMagic, sizeof kMagic);
@@ -185,11 +189,14 @@ namespace crplan
             if (!out)
                 throw InputError("distance field: cannot write '" + partial + "'");
         }
-        // Renamed when complete, so that a concurrent reader never sees half a file.
         std::error_code error;
         std::filesystem::rename(partial, path, error);
         if (error)
+        {
+            std::error_code ignored;
+            std::filesystem::remove(partial, ignored);
             throw InputError("distance field: cannot rename '" + partial + "' to '" + path + "': " + error.message());
+        }
     }
 
     DistanceField DistanceField::load(const std::string &path)
