@@ -1,6 +1,7 @@
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/core/detail/SampleBatch.hpp"
 
+#include "crplan/collision/FieldClearances.hpp"
 #include "crplan/collision/detail/AnalyticDistance.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/collision/detail/FclObstacles.hpp"
@@ -138,6 +139,8 @@ namespace crplan
         std::vector<Obstacle> obstacles;
         std::vector<std::unique_ptr<ObstacleModel>> models;
         mutable std::mutex poolMutex;
+        mutable std::once_flag fieldsBuilt;
+        mutable std::shared_ptr<const FieldClearances> fields;
         mutable std::vector<std::unique_ptr<BodyQuery>> pool; ///< one per thread that ever queried
     };
 
@@ -210,5 +213,16 @@ namespace crplan
     {
         const Impl::Lease lease(*impl_, shape);
         return impl_->selfClearance((*lease).body, infinity);
+    }
+
+    std::shared_ptr<const FieldClearances> CollisionWorld::distanceFields() const
+    {
+        std::call_once(impl_->fieldsBuilt,
+                       [this]
+                       {
+                           if (usesDistanceFields(*this))
+                               impl_->fields = std::make_shared<const FieldClearances>(*this);
+                       });
+        return impl_->fields;
     }
 } // namespace crplan

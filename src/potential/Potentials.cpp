@@ -48,7 +48,7 @@ namespace crplan
         {
         public:
             /// `fields` (optional) measures what has a distance field instead of `world`.
-            ClearancePotential(const CollisionWorld &world, std::unique_ptr<const FieldClearances> fields,
+            ClearancePotential(const CollisionWorld &world, std::shared_ptr<const FieldClearances> fields,
                                ObstacleVariant variant)
                 : world_(world)
                 , fields_(std::move(fields))
@@ -106,7 +106,7 @@ namespace crplan
             }
 
             const CollisionWorld &world_;
-            std::unique_ptr<const FieldClearances> fields_;
+            std::shared_ptr<const FieldClearances> fields_;
             ObstacleVariant variant_;
         };
 
@@ -283,8 +283,7 @@ namespace crplan
     std::unique_ptr<ObstaclePotential> makeClearancePotential(const CollisionWorld &world, ObstacleVariant variant)
     {
         // Octomaps and meshes cost ms per body when measured exactly (docs/potentials.md §4.4).
-        auto fields = usesDistanceFields(world) ? std::make_unique<const FieldClearances>(world) : nullptr;
-        return std::make_unique<ClearancePotential>(world, std::move(fields), variant);
+        return std::make_unique<ClearancePotential>(world, world.distanceFields(), variant);
     }
 
     std::unique_ptr<ObstaclePotential> makeThesisPotential(const CollisionWorld &world, ObstacleVariant variant)

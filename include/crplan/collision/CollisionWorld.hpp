@@ -9,6 +9,7 @@
 namespace crplan
 {
     class SampleBatch; ///< core/detail: a batch of sibling sections' samples, lane by lane
+    class FieldClearances;
 
     struct BodyOptions
     {
@@ -63,6 +64,11 @@ namespace crplan
         /// Clearance between the surfaces of non-adjacent sections (+inf with fewer than 3
         /// sections), whatever options().selfCollision says.
         double selfClearance(const SectionShape *shape) const;
+
+        /// The distance fields of the world's octomaps and meshes for the potentials
+        /// (FieldClearances.hpp), built (or read from the cache) on the first call and shared by
+        /// every later one — also by processes forked after it; null when there are none.
+        std::shared_ptr<const FieldClearances> distanceFields() const;
 
     private:
         struct Impl;

@@ -199,6 +199,18 @@ namespace crplan
         RecordProperty("worst_error_in_cells", std::to_string(worst));
     }
 
+    // Built once per world and shared, so planners made one after another (a benchmark's runs, a
+    // sweep's weights) do not each build or read the fields again.
+    TEST(DistanceField, AWorldBuildsItsFieldsOnceAndOnlyWhenItHasMapsOrMeshes)
+    {
+        const CollisionWorld rubble(loadScene(bundledFile("octarm6_rubble.yaml")));
+        const auto first = rubble.distanceFields();
+        ASSERT_NE(first, nullptr);
+        EXPECT_EQ(rubble.distanceFields(), first);
+        EXPECT_EQ(first->obstacleCount(), rubble.obstacleCount());
+        EXPECT_EQ(CollisionWorld(loadScene(bundledFile("octarm6_pipe.yaml"))).distanceFields(), nullptr);
+    }
+
     INSTANTIATE_TEST_SUITE_P(OctomapsAndMeshes, FieldClearancesOnBundledScenes,
                              testing::Values("octarm6_pipe_octomap.yaml", "octarm6_geb079.yaml",
                                              "octarm6_rubble.yaml"));
