@@ -2,13 +2,24 @@
 #include "crplan/core/ConfigurationDistances.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/core/JonesLimits.hpp"
 
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/RandomNumbers.h>
 
 namespace crplan
 {
+    namespace
+    {
+        /// The goal's random numbers, one generator per thread: sampleGoal() is const and planners may
+        /// sample goals from several threads.
+        ompl::RNG &goalRng()
+        {
+            thread_local ompl::RNG rng;
+            return rng;
+        }
+    } // namespace
+
     EndpointGoal::EndpointGoal(const ompl::base::SpaceInformationPtr &si, Points endpoints, double tolerance)
         : ompl::base::GoalSampleableRegion(si)
         , space_(requireShapeStateSpace(*si->getStateSpace(), "end-point goal"))
@@ -32,39 +43,61 @@ namespace crplan
         return endpointDistanceSum(xyz.data(), endpoints_.data(), xyz.size());
     }
 
-    void EndpointGoal::sampleGoal(ompl::base::State *state) const
+    bool EndpointGoal::toGoalState(const Shape &shape, ompl::base::State *state) const
     {
-        thread_local ompl::RNG rng;
+        space_.fromShape(shape, state);
+        // IK gives φ by atan2: planar shapes come out a rounding error off ±π/2, and φ = π occurs.
+        space_.enforceBounds(state);
+        return space_.satisfiesBounds(state) && isSatisfied(state) && si_->isValid(state);
+    }
+
+    bool EndpointGoal::drawGoalState(ompl::base::State *state) const
+    {
+        ompl::RNG &rng = goalRng();
         const Robot &robot = space_.robot();
         const std::size_t n = robot.size();
         const Eigen::Matrix3d base = robot.base().rotation();
         const double perSection = threshold_ / double(n);
         Points xyz(n);
-        Shape shape(n);
-        for (int attempt = 0; attempt < 64; ++attempt)
+        for (std::size_t i = 0; i < n; ++i)
         {
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                // A random offset in the ball (planar: disc in the base YZ plane) of radius perSection.
-                Eigen::Vector3d u(rng.gaussian01(), rng.gaussian01(), rng.gaussian01());
-                if (space_.motionMode() == MotionMode::PlanarYZ)
-                    u.x() = 0.0;
-                const double radius = perSection * std::cbrt(rng.uniform01());
-                xyz[i] = endpoints_[i] + base * (radius * u.normalized());
-            }
-            if (inverseKinematics(robot, xyz.data(), shape.data(), nullptr, exact_.data()) != IkFailure::None ||
-                !withinLimits(robot, shape.data()))
-                continue;
-            space_.fromShape(shape, state);
-            if (si_->isValid(state))
-                return;
+            // A random offset in the ball (planar: disc in the base YZ plane) of radius perSection.
+            Eigen::Vector3d u(rng.gaussian01(), rng.gaussian01(), rng.gaussian01());
+            if (space_.motionMode() == MotionMode::PlanarYZ)
+                u.x() = 0.0;
+            const double radius = perSection * std::cbrt(rng.uniform01());
+            xyz[i] = endpoints_[i] + base * (radius * u.normalized());
         }
-        space_.fromShape(exact_, state);
+        Shape shape(n);
+        return inverseKinematics(robot, xyz.data(), shape.data(), nullptr, exact_.data()) == IkFailure::None &&
+               toGoalState(shape, state);
+    }
+
+    const std::optional<Shape> &EndpointGoal::reference() const
+    {
+        std::call_once(searched_,
+                       [this]
+                       {
+                           ompl::base::ScopedState<> state(si_);
+                           bool found = toGoalState(exact_, state.get());
+                           for (int draw = 0; draw < kReferenceDraws && !found; ++draw)
+                               found = drawGoalState(state.get());
+                           if (found)
+                               reference_ = space_.toShape(state.get());
+                       });
+        return reference_;
+    }
+
+    void EndpointGoal::sampleGoal(ompl::base::State *state) const
+    {
+        for (int draw = 0; draw < kDrawsPerSample; ++draw)
+            if (drawGoalState(state))
+                return;
+        space_.fromShape(reference().value_or(exact_), state);
     }
 
     unsigned int EndpointGoal::maxSampleCount() const
     {
-        // Finite: planners such as BIT* draw goal samples until this count is reached.
-        return kGoalSamples;
+        return reference() ? kGoalSamples : 0;
     }
 } // namespace crplan

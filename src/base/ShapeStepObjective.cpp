@@ -1,6 +1,7 @@
 #include "crplan/base/detail/ShapeStepObjective.hpp"
 
-#include <ompl/base/samplers/informed/RejectionInfSampler.h>
+#include "crplan/base/detail/BoundedRejectionSampler.hpp"
+#include "crplan/base/detail/HeuristicMargin.hpp"
 
 namespace crplan
 {
@@ -23,13 +24,13 @@ namespace crplan
     ompl::base::Cost ShapeStepObjective::motionCostHeuristic(const ompl::base::State *s1,
                                                              const ompl::base::State *s2) const
     {
-        return motionCost(s1, s2);
+        return ompl::base::Cost(strictlyBelow(motionCost(s1, s2).value()));
     }
 
     ompl::base::InformedSamplerPtr
     ShapeStepObjective::allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
                                                   unsigned int maxNumberCalls) const
     {
-        return std::make_shared<ompl::base::RejectionInfSampler>(probDefn, maxNumberCalls);
+        return allocBoundedRejectionSampler(probDefn, maxNumberCalls);
     }
 } // namespace crplan

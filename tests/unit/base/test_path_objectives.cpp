@@ -2,20 +2,25 @@
 // against measurePath, names, and RRT* actually optimising the workspace path length.
 #include "InputErrors.hpp"
 #include "Planning.hpp"
+#include "Randomized.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/experiment/PathMeasures.hpp"
+#include "crplan/base/EndpointGoal.hpp"
 #include "crplan/base/PathObjectives.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
 #include "crplan/base/PlanningContext.hpp"
+#include "crplan/base/detail/ShapePathLength.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace crplan;
 
@@ -162,4 +167,93 @@ TEST(PathObjectives, RrtStarImprovesWorkspaceLength)
     const double eta1 = measurePath(scene.robot, shapes, *obstacle).eta1;
     EXPECT_NEAR(eta1, reported.back(), 1e-9 * eta1);
     EXPECT_LE(eta1, reported.front() * (1.0 + 1e-9));
+}
+
+// The bound behind the path length's cost-to-go (ShapePathLength.hpp): the section end-points, summed,
+// move at most L per unit of the metric, for random robots and for far and near pairs of states
+// anywhere within the bounds (not only within the Jones limits).
+TEST(PathObjectives, EndpointSumLipschitzBoundsTheEndpointMotion)
+{
+    ompl::RNG rng(14);
+    for (std::size_t trial = 0; trial < test::trials(300); ++trial)
+    {
+        const Robot robot = test::randomRobot(rng);
+        const MotionMode motion = rng.uniformBool() ? MotionMode::Spatial : MotionMode::PlanarYZ;
+        const auto space = std::make_shared<ShapeStateSpace>(robot, motion);
+        const double lipschitz = endpointSumLipschitz(*space);
+        const auto within = [&](std::size_t i, double s, double kappa, double phi) -> SectionShape
+        {
+            const SectionParams &p = robot.section(i);
+            if (motion == MotionMode::PlanarYZ)
+                phi = std::copysign(M_PI / 2.0, phi);
+            return {std::clamp(s, p.lMin, p.lMax), std::clamp(kappa, 0.0, space->limits(i).kappaBound()), phi};
+        };
+        Shape a(robot.size()), far(robot.size()), near(robot.size());
+        for (std::size_t i = 0; i < robot.size(); ++i)
+        {
+            const SectionParams &p = robot.section(i);
+            const double bound = space->limits(i).kappaBound();
+            a[i] = within(i, rng.uniformReal(p.lMin, p.lMax), rng.uniformReal(0.0, bound), rng.uniformReal(-M_PI, M_PI));
+            far[i] = within(i, rng.uniformReal(p.lMin, p.lMax), rng.uniformReal(0.0, bound), rng.uniformReal(-M_PI, M_PI));
+            near[i] = within(i, a[i].s + rng.uniformReal(-1e-3, 1e-3), a[i].kappa + rng.uniformReal(-1e-5, 1e-5),
+                             a[i].phi + rng.uniformReal(-1e-3, 1e-3));
+        }
+        ompl::base::ScopedState<> sa(space), sb(space);
+        space->fromShape(a, sa.get());
+        const Points pa = forwardKinematics(robot, a);
+        for (const Shape &b : {far, near})
+        {
+            space->fromShape(b, sb.get());
+            const Points pb = forwardKinematics(robot, b);
+            double moved = 0.0;
+            for (std::size_t i = 0; i < pa.size(); ++i)
+                moved += (pa[i] - pb[i]).norm();
+            EXPECT_LE(moved, lipschitz * space->distance(sa.get(), sb.get()) * (1.0 + 1e-9) + 1e-9) << trial;
+        }
+    }
+}
+
+// The path length's cost-to-go never exceeds the length of a straight motion to a goal state, so it
+// is admissible; OMPL's default (the end-point distance beyond the tolerance) is up to ~8x above it here.
+TEST(PathObjectives, PathLengthCostToGoIsAdmissible)
+{
+    const auto context = pipeContext();
+    const auto &si = context->spaceInformation();
+    const Scene &scene = context->scene();
+    const auto pdef = context->problem(scene.start.shape, scene.goal.xyz);
+    const auto &objective = *pdef->getOptimizationObjective();
+    ASSERT_TRUE(objective.hasCostToGoHeuristic());
+    const auto sampler = si->allocStateSampler();
+    ompl::base::ScopedState<> goalState(si), state(si);
+    const auto &goal = *pdef->getGoal()->as<EndpointGoal>();
+    for (int k = 0; k < 500; ++k)
+    {
+        goal.sampleGoal(goalState.get());
+        if (k % 2 == 0)
+            sampler->sampleUniform(state.get());
+        else
+            sampler->sampleUniformNear(state.get(), goalState.get(), 5.0);
+        EXPECT_LE(objective.costToGo(state.get(), pdef->getGoal().get()).value(),
+                  si->distance(state.get(), goalState.get()) + 1e-9) << k;
+    }
+    EXPECT_EQ(objective.costToGo(goalState.get(), pdef->getGoal().get()).value(), 0.0);
+}
+
+// BIT* and ABIT* ask for informed samples with unlimited draws; with an empty informed set (no state
+// costs less than nothing) the objectives' sampler must give up and say so.
+TEST(PathObjectives, InformedSamplersGiveUpOnAnEmptyInformedSet)
+{
+    const auto context = pipeContext();
+    const Scene &scene = context->scene();
+    for (PathObjective objective : {PathObjective::PathLength, PathObjective::WorkspaceLength,
+                                    PathObjective::ActuatorChange})
+    {
+        const auto pdef = context->problem(scene.start.shape, scene.goal.xyz, objective);
+        const auto sampler = pdef->getOptimizationObjective()->allocInformedStateSampler(
+            pdef, std::numeric_limits<unsigned int>::max());
+        ompl::base::ScopedState<> state(context->spaceInformation());
+        EXPECT_FALSE(sampler->sampleUniform(state.get(), ompl::base::Cost(0.0))) << toString(objective);
+        EXPECT_FALSE(sampler->sampleUniform(state.get(), ompl::base::Cost(0.0), ompl::base::Cost(0.0)))
+            << toString(objective);
+    }
 }

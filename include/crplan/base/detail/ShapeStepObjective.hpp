@@ -22,8 +22,10 @@ namespace crplan
         /// 0: the measure lives on motions only.
         ompl::base::Cost stateCost(const ompl::base::State *state) const override;
         ompl::base::Cost motionCost(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+        /// The step less the margin of HeuristicMargin.hpp.
         ompl::base::Cost motionCostHeuristic(const ompl::base::State *s1, const ompl::base::State *s2) const override;
-        /// Rejection sampling: OMPL's direct informed samplers need a Euclidean-like space.
+        /// Bounded rejection sampling (BoundedRejectionSampler.hpp): OMPL's direct informed samplers need a
+        /// Euclidean-like space.
         ompl::base::InformedSamplerPtr allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
                                                                  unsigned int maxNumberCalls) const override;
 

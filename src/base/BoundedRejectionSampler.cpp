@@ -1,0 +1,14 @@
+#include "crplan/base/detail/BoundedRejectionSampler.hpp"
+
+#include <ompl/base/samplers/informed/RejectionInfSampler.h>
+
+#include <algorithm>
+
+namespace crplan
+{
+    ompl::base::InformedSamplerPtr allocBoundedRejectionSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
+                                                                unsigned int maxNumberCalls)
+    {
+        return std::make_shared<ompl::base::RejectionInfSampler>(probDefn, std::min(maxNumberCalls, kInformedDraws));
+    }
+} // namespace crplan
