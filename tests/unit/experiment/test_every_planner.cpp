@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <thread>
 
 using namespace crplan;
@@ -68,8 +69,19 @@ namespace
     {
         std::string planner;
         std::uint32_t seed{1};
-        double timeLimit{0.25}; ///< seconds
+        double timeLimit{0.2}; ///< seconds
+        std::map<std::string, std::string> parameters;
     };
+
+    /// The potential planners check the time between lattice iterations (docs/planners.md §2), and one
+    /// iteration over the greedy planner's full neighbourhood can take seconds among meshes: they walk
+    /// the neighbourhood best-first search uses by default, so that an iteration is short.
+    std::map<std::string, std::string> parametersFor(const PlannerEntry &entry, const Scene &scene)
+    {
+        if (entry.kind != PlannerKind::Potential)
+            return {};
+        return {{"neighbourhood", scene.motionMode == MotionMode::PlanarYZ ? "planar_yz" : "axis"}};
+    }
 
     std::vector<Shape> shapesOf(const PlanningContext &context, const ompl::geometric::PathGeometric &path)
     {
@@ -86,6 +98,7 @@ namespace
         const Scene &scene = context.scene();
         const QuietSeededOmpl seeded(solve.seed);
         const ompl::base::PlannerPtr planner = makePlanner(solve.planner, context.spaceInformation());
+        setPlannerParameters(*planner, solve.parameters);
         const ompl::base::ProblemDefinitionPtr pdef = context.problem(scene.start.shape, scene.goal.xyz);
         planner->setProblemDefinition(pdef);
         planner->setup();
@@ -124,7 +137,7 @@ TEST(EveryPlanner, SolvesEveryBundledSceneTruthfullyWithinItsTimeLimit)
         const auto context = std::make_shared<const PlanningContext>(loadScene(bundledFile(file)));
         for (const PlannerEntry &entry : plannerCatalogue())
             for (std::uint32_t seed : seeds)
-                expectTruthfulSolve(*context, {entry.name, seed});
+                expectTruthfulSolve(*context, {entry.name, seed, 0.2, parametersFor(entry, context->scene())});
     }
 }
 
