@@ -170,7 +170,7 @@ namespace crplan
                 // Every benchmarked planner is a CheckCountingPlanner (makeConfiguredPlanner).
                 const auto &counted = static_cast<const CheckCountingPlanner &>(*planner);
                 run["collision checks INTEGER"] = std::to_string(counted.checksInLastSolve());
-                for (const auto &[name, value] : planner->getPlannerProgressProperties())
+                for (const auto &[name, value] : counted.finalProgressProperties())
                     run.emplace(name, value());
                 if (setup.haveSolutionPath())
                     addPathMeasures(run, *context, setup.getSolutionPath(), *obstacle);
@@ -180,7 +180,7 @@ namespace crplan
             });
 
         const ompl::tools::Benchmark::Request request(config.timeLimit, config.memoryLimit, range.count,
-                                                      0.05 /* s between progress samples */,
+                                                      0.05 /* s between progress samples: none are taken */,
                                                       false /* our own progress report */,
                                                       false /* no console-output file */, config.simplify);
         benchmark.benchmark(request);

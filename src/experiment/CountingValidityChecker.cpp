@@ -28,7 +28,6 @@ namespace crplan
     {
         specs_ = inner_->getSpecs();
         params_ = inner_->params(); // the parameters stay bound to the inner planner
-        plannerProgressProperties_ = inner_->getPlannerProgressProperties();
     }
 
     ompl::base::PlannerStatus CheckCountingPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)

@@ -32,8 +32,10 @@ namespace crplan
         mutable std::atomic<std::size_t> count_{0};
     };
 
-    /// Behaves as `inner` (same space information, specs, parameters and progress properties)
-    /// under the name `name`.
+    /// Behaves as `inner` (same space information, specs and parameters) under the name `name`, but
+    /// declares no progress properties: ompl::tools::Benchmark would read them from another thread
+    /// while the planner solves, and BIT*'s walk the graph it is changing (a crash, docs/planners.md
+    /// §8). Their final values are read after solve(), from finalProgressProperties().
     class CheckCountingPlanner : public ompl::base::Planner
     {
     public:
@@ -46,6 +48,12 @@ namespace crplan
         void clear() override;
         void checkValidity() override;
         void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /// The inner planner's progress properties, to be read only while it is not solving.
+        const PlannerProgressProperties &finalProgressProperties() const
+        {
+            return inner_->getPlannerProgressProperties();
+        }
 
         /// Validity checks made during the last solve().
         std::size_t checksInLastSolve() const { return checks_; }
