@@ -193,8 +193,10 @@ TEST(PathObjectives, EndpointSumLipschitzBoundsTheEndpointMotion)
         {
             const SectionParams &p = robot.section(i);
             const double bound = space->limits(i).kappaBound();
-            a[i] = within(i, rng.uniformReal(p.lMin, p.lMax), rng.uniformReal(0.0, bound), rng.uniformReal(-M_PI, M_PI));
-            far[i] = within(i, rng.uniformReal(p.lMin, p.lMax), rng.uniformReal(0.0, bound), rng.uniformReal(-M_PI, M_PI));
+            const auto anywhere = [&] { return within(i, rng.uniformReal(p.lMin, p.lMax), rng.uniformReal(0.0, bound),
+                                                      rng.uniformReal(-M_PI, M_PI)); };
+            a[i] = anywhere();
+            far[i] = anywhere();
             near[i] = within(i, a[i].s + rng.uniformReal(-1e-3, 1e-3), a[i].kappa + rng.uniformReal(-1e-5, 1e-5),
                              a[i].phi + rng.uniformReal(-1e-3, 1e-3));
         }
