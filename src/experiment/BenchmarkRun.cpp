@@ -201,17 +201,14 @@ namespace crplan
                     [&](const ompl::base::PlannerPtr &, ompl::tools::Benchmark::RunProperties &properties)
                     { addRunMeasures(*planner, properties); });
                 benchmark.benchmark(ompl::tools::Benchmark::Request(
-                    config_.timeLimit, config_.memoryLimit, 1, 0.05 /* s between progress samples */,
+                    config_.timeLimit, config_.memoryLimit, 1, 0.05 /* s between progress samples: none are taken */,
                     false /* no progress bar */, false /* no console-output file */, config_.simplify));
                 const auto &experiment = benchmark.getRecordedExperimentData().planners.at(0);
-                RunRecord record{config_.planners[p].label, run, 0.0, experiment.runs.at(0), {}, experiment.common};
-                if (!experiment.runsProgressData.empty())
-                    record.progress = experiment.runsProgressData.front();
-                return toJsonLine(record);
+                return toJsonLine({config_.planners[p].label, run, 0.0, experiment.runs.at(0), experiment.common});
             }
 
             /// The record of a run whose child did not finish: OMPL's status for how it ended, the
-            /// wall time and memory seen, and no progress samples.
+            /// wall time and memory seen.
             RunRecord unfinishedRecord(std::size_t p, unsigned run, const ChildOutcome &outcome) const
             {
                 using Ending = ChildOutcome::Ending;
@@ -219,7 +216,7 @@ namespace crplan
                 const auto status = outcome.ending == Ending::OverTime     ? ompl::base::PlannerStatus::TIMEOUT
                                     : outcome.ending == Ending::OverMemory ? ompl::base::PlannerStatus::ABORT
                                                                            : ompl::base::PlannerStatus::CRASH;
-                RunRecord record{config_.planners[p].label, run, outcome.wallTime, {}, {}, describe(*planners_[p])};
+                RunRecord record{config_.planners[p].label, run, outcome.wallTime, {}, describe(*planners_[p])};
                 record.properties = {{"time REAL", number(outcome.wallTime)},
                                      {"memory REAL", number(outcome.peakMemoryMB)},
                                      {"status ENUM", std::to_string(int(status))},
@@ -275,7 +272,7 @@ namespace crplan
             void addRunMeasures(const CheckCountingPlanner &planner, ompl::tools::Benchmark::RunProperties &run)
             {
                 run["collision checks INTEGER"] = std::to_string(planner.checksInLastSolve());
-                for (const auto &[name, value] : planner.getPlannerProgressProperties())
+                for (const auto &[name, value] : planner.finalProgressProperties())
                     run.emplace(name, value());
                 if (setup_.haveSolutionPath())
                     addPathMeasures(run, *context_, setup_.getSolutionPath(), *obstacle_);
@@ -309,22 +306,9 @@ namespace crplan
                                                    { return r->properties.count("signal INTEGER") == 0; });
                 if (finished != runs.end())
                     experiment.common = (*finished)->plannerParameters;
-                // As OMPL's benchmark names the progress columns: "time REAL" and the planner's, sorted.
-                const auto &progress = planners_[p]->getPlannerProgressProperties();
-                const bool withProgress = !progress.empty();
-                if (withProgress)
-                {
-                    experiment.progressPropertyNames.emplace_back("time REAL");
-                    for (const auto &entry : progress)
-                        experiment.progressPropertyNames.push_back(entry.first);
-                    std::sort(experiment.progressPropertyNames.begin(), experiment.progressPropertyNames.end());
-                }
+                // No progress series: the planners declare no progress properties (CheckCountingPlanner).
                 for (const RunRecord *record : runs)
-                {
                     experiment.runs.push_back(record->properties);
-                    if (withProgress)
-                        experiment.runsProgressData.push_back(record->progress);
-                }
                 return experiment;
             }
 

@@ -9,14 +9,6 @@ namespace crplan
     namespace
     {
         using Json = nlohmann::ordered_json;
-
-        Json progressJson(const ompl::tools::Benchmark::RunProgressData &progress)
-        {
-            Json samples = Json::array();
-            for (const auto &sample : progress)
-                samples.push_back(sample);
-            return samples;
-        }
     } // namespace
 
     ompl::base::PlannerStatus::StatusType RunRecord::status() const
@@ -42,7 +34,6 @@ namespace crplan
                            {"run", record.run},
                            {"wall_time", record.wallTime},
                            {"properties", record.properties},
-                           {"progress", progressJson(record.progress)},
                            {"planner_parameters", record.plannerParameters}};
         return line.dump(); // escapes line breaks inside strings: one line
     }
@@ -57,8 +48,6 @@ namespace crplan
             record.run = json.at("run").get<unsigned>();
             record.wallTime = json.at("wall_time").get<double>();
             record.properties = json.at("properties").get<ompl::tools::Benchmark::RunProperties>();
-            for (const Json &sample : json.at("progress"))
-                record.progress.push_back(sample.get<std::map<std::string, std::string>>());
             record.plannerParameters = json.at("planner_parameters").get<std::map<std::string, std::string>>();
             return record;
         }

@@ -22,7 +22,6 @@ namespace
         r.run = run;
         r.wallTime = 0.125 + run;
         r.properties = {{"time REAL", "0.1"}, {"status ENUM", "6"}, {"solved BOOLEAN", "1"}};
-        r.progress = {{{"time REAL", "0.05"}, {"iterations INTEGER", "12"}}, {{"time REAL", "0.1"}, {"iterations INTEGER", "30"}}};
         r.plannerParameters = {{"range", "0.5"}};
         return r;
     }
@@ -33,7 +32,6 @@ namespace
         EXPECT_EQ(a.run, b.run);
         EXPECT_DOUBLE_EQ(a.wallTime, b.wallTime);
         EXPECT_EQ(a.properties, b.properties);
-        EXPECT_EQ(a.progress, b.progress);
         EXPECT_EQ(a.plannerParameters, b.plannerParameters);
     }
 } // namespace
