@@ -17,6 +17,7 @@ packages=(
   libcairo2-dev                   # pictures (PNG/SVG/PDF)
   libgtest-dev libgmock-dev       # unit tests
   libbenchmark-dev                # micro-benchmarks
+  slurm-wlm munge                 # the --slurm tests' private single-node cluster (tests/slurm/)
 )
 
 missing=()

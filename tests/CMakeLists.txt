@@ -10,11 +10,12 @@ if(CRPLAN_STRAY_TESTS)
                       "${CRPLAN_STRAY_TESTS}")
 endif()
 
-# crplan_test(<name> <folder> LINK <targets>… [CLI])
+# crplan_test(<name> <folder> LINK <targets>… [CLI] [PROPERTIES <ctest properties>…])
 # crplan_test_<name> from every <folder>/test_*.cpp, linked with <targets> and GTest. CLI: the tests
-# run the `crplan` executable (CRPLAN_CLI names it, and it is built first).
+# run the `crplan` executable (CRPLAN_CLI names it, and it is built first). PROPERTIES are set on
+# each of its tests besides the timeout.
 function(crplan_test name folder)
-  cmake_parse_arguments(ARG "CLI" "" "LINK" ${ARGN})
+  cmake_parse_arguments(ARG "CLI" "" "LINK;PROPERTIES" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
   if(NOT sources)
     message(FATAL_ERROR "crplan_test(${name}): no test_*.cpp in tests/${folder}")
@@ -28,7 +29,7 @@ function(crplan_test name folder)
     target_compile_definitions(${target} PRIVATE CRPLAN_CLI="$<TARGET_FILE:crplan_cli>")
     add_dependencies(${target} crplan_cli)
   endif()
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()
 
 # OMPL for the tests that draw random numbers (ompl::RNG) without using a module that brings it;
@@ -50,3 +51,19 @@ crplan_test(planners unit/planners LINK crplan_planners crplan_experiment)
 crplan_test(experiment unit/experiment LINK crplan_experiment crplan_cli_commands)
 crplan_test(render unit/render LINK crplan_render)
 crplan_test(cli cli LINK crplan_cli_commands CLI)
+
+# slurm/: `crplan … --slurm` against a real single-node Slurm cluster that the fixture starts before
+# these tests and stops after them (slurm/slurm-cluster.sh; needs root, Debian's slurm-wlm and munge).
+find_program(CRPLAN_SLURMCTLD slurmctld PATHS /usr/sbin)
+find_program(CRPLAN_MUNGED munged PATHS /usr/sbin)
+if(CRPLAN_SLURMCTLD AND CRPLAN_MUNGED)
+  set(cluster ${CMAKE_CURRENT_BINARY_DIR}/slurm-cluster)
+  add_test(NAME SlurmCluster.Start COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm-cluster.sh start ${cluster})
+  add_test(NAME SlurmCluster.Stop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm-cluster.sh stop ${cluster})
+  set_tests_properties(SlurmCluster.Start PROPERTIES FIXTURES_SETUP slurm)
+  set_tests_properties(SlurmCluster.Stop PROPERTIES FIXTURES_CLEANUP slurm)
+  crplan_test(slurm slurm LINK crplan_cli_commands CLI
+              PROPERTIES FIXTURES_REQUIRED slurm ENVIRONMENT SLURM_CONF=${cluster}/slurm.conf)
+else()
+  message(WARNING "slurmctld or munged not found (scripts/install-deps.sh installs them): no Slurm tests")
+endif()

@@ -1,5 +1,6 @@
-// `crplan benchmark CONFIG.yaml --out DIR [--shard K/N]`: an OMPL benchmark of a scene's planners,
+// `crplan benchmark CONFIG.yaml --out DIR [--shard K/N | --slurm …]`: an OMPL benchmark of a scene's planners,
 // written as OMPL's log, and (with ompl_benchmark_statistics installed) a Planner Arena database.
+#include "BenchmarkOnSlurm.hpp"
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 #include "PlannerOutcomes.hpp"
@@ -27,6 +28,7 @@ namespace crplan::cli
             std::string config;
             std::string out;
             std::string shard{"1/1"};
+            SlurmOptions slurm;
         };
 
         constexpr const char *statisticsTool = "ompl_benchmark_statistics";
@@ -106,6 +108,8 @@ namespace crplan::cli
 
         void runBenchmarkCommand(const BenchmarkOptions &o)
         {
+            if (o.slurm.slurm)
+                return runBenchmarkOnSlurm(o.config, o.out, o.slurm);
             const Shard shard = parseShard(o.shard);
             const BenchmarkConfig config = loadBenchmarkConfig(o.config);
             prepareOutputDirectory(o.out);
@@ -141,7 +145,8 @@ namespace crplan::cli
         CLI::App *cmd = app.add_subcommand("benchmark", "OMPL benchmark of planners on a scene (Planner Arena)");
         cmd->add_option("config", o->config, "benchmark YAML (see benchmarks/README.md)")->required();
         cmd->add_option("--out", o->out, "output directory")->required();
-        cmd->add_option("--shard", o->shard, "run only the K-th of N slices of the runs: K/N");
+        CLI::Option *slurm = addSlurmOptions(*cmd, o->slurm);
+        cmd->add_option("--shard", o->shard, "run only the K-th of N slices of the runs: K/N")->excludes(slurm);
         cmd->callback([o] { runBenchmarkCommand(*o); });
     }
 } // namespace crplan::cli

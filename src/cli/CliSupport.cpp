@@ -121,6 +121,14 @@ namespace crplan::cli
         std::filesystem::rename(temporary, path);
     }
 
+    std::string readWholeFile(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+
     void prepareOutputDirectory(const std::string &dir)
     {
         std::error_code error;

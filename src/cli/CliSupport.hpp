@@ -30,6 +30,9 @@ namespace crplan::cli
     /// half a file; throws InputError naming the path when it cannot be written.
     void writeAtomically(const std::string &path, const std::string &text);
 
+    /// Every byte of the file at `path`; empty when it is missing or unreadable.
+    std::string readWholeFile(const std::string &path);
+
     /// Creates the output directory `dir` (given as --out) if needed and proves it writable, so
     /// that long work never runs for nothing; InputError naming it otherwise.
     void prepareOutputDirectory(const std::string &dir);

@@ -1,20 +1,26 @@
 // `crplan thesis-sweep`: the thesis experiment (docs/experiment.md) over its 64 weight vectors, written as
-// DIR/runs.csv, DIR/summary.json and DIR/weights.png.
+// DIR/runs.csv, DIR/summary.json and DIR/weights.png; or one shard of it (--shard K/N), the merge of
+// the shards (--merge N), or both as Slurm jobs (--slurm, benchmarks/README.md).
 #include "CliSupport.hpp"
 #include "Commands.hpp"
+#include "SlurmJobs.hpp"
+#include "SweepFiles.hpp"
 
-#include "crplan/render/Charts.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/experiment/BenchmarkRun.hpp"
 #include "crplan/experiment/ThesisExperiment.hpp"
 
 #include <filesystem>
 #include <iostream>
+#include <regex>
 #include <sstream>
 
 namespace crplan::cli
 {
     namespace
     {
+        namespace fs = std::filesystem;
+
         struct SweepOptions
         {
             std::string experiment;
@@ -26,6 +32,9 @@ namespace crplan::cli
             unsigned threads{0};
             std::string weights;
             std::string out;
+            std::string shard{"1/1"};
+            unsigned merge{0};
+            SlurmOptions slurm;
         };
 
         /// "0,7,63" → {0, 7, 63}; the range and repeats are checked by runThesisSweep.
@@ -47,77 +56,6 @@ namespace crplan::cli
             return indices;
         }
 
-        std::string runsCsv(const SweepResult &result)
-        {
-            std::ostringstream csv;
-            csv.precision(12);
-            csv << "index,alpha,beta,lambda,states_leg1,states_leg2,goal_distance,valid,eta1,eta2,eta3,eta4,eta5,eta6,"
-                   "time_s\n";
-            for (const SweepRun &r : result.runs)
-            {
-                const PathMeasures &m = r.measures;
-                csv << r.index << ',' << r.weights.alpha << ',' << r.weights.beta << ',' << r.weights.lambda << ','
-                    << r.statesLeg1 << ',' << r.statesLeg2 << ',' << r.goalDistance << ',' << (r.valid() ? 1 : 0)
-                    << ',' << m.eta1 << ',' << m.eta2 << ',' << m.eta3 << ',' << m.eta4 << ',' << m.eta5 << ','
-                    << m.eta6 << ',' << r.time << '\n';
-            }
-            return csv.str();
-        }
-
-        std::string validDefinition(bool thesisCompat)
-        {
-            return std::string("goal distance sum <= 15 (the scene's tolerance, docs/planners.md) and the path re-validates: ") +
-                   (thesisCompat ? "every configuration within the Jones limits and clear of the pipe by the thesis' "
-                                   "point-sample body (capsule_check: the capsule body and motions)"
-                                 : "every state and motion against the capsule body");
-        }
-
-        nlohmann::ordered_json summaryJson(const SweepSettings &settings, const SweepResult &result)
-        {
-            nlohmann::ordered_json runs = nlohmann::ordered_json::array();
-            for (const SweepRun &r : result.runs)
-            {
-                nlohmann::ordered_json run = {{"index", r.index},
-                                              {"alpha", r.weights.alpha},
-                                              {"beta", r.weights.beta},
-                                              {"lambda", r.weights.lambda},
-                                              {"valid", r.valid()},
-                                              {"reached_goal", r.reachedGoal},
-                                              {"revalidated", r.revalidated}};
-                if (!r.revalidated)
-                    run["invalid_reason"] = r.invalidReason;
-                if (settings.thesisCompat)
-                    run["capsule_check"] = r.capsuleInvalidReason.empty() ? "valid" : r.capsuleInvalidReason;
-                runs.push_back(run);
-            }
-            return {{"experiment", toString(settings.experiment)},
-                    {"attractive", settings.attractive},
-                    {"obstacle", settings.obstacle},
-                    {"step", settings.step},
-                    {"thesis_compat", settings.thesisCompat},
-                    {"waypoint", settings.waypoint},
-                    {"max_iterations", settings.maxIterations},
-                    {"valid_definition", validDefinition(settings.thesisCompat)},
-                    {"runs_count", result.runs.size()},
-                    {"valid_count", result.validCount()},
-                    {"time_s", result.time},
-                    {"runs", runs}};
-        }
-
-        /// The thesis' Figs 4.5–4.10 for this sweep.
-        void drawOutcomes(const SweepSettings &settings, const SweepResult &result, const std::string &path)
-        {
-            std::vector<WeightOutcome> outcomes;
-            for (const SweepRun &r : result.runs)
-                outcomes.push_back({r.weights.alpha, r.weights.beta, r.weights.lambda, r.valid()});
-            std::ostringstream title;
-            title << toString(settings.experiment) << ", " << settings.attractive << ", " << settings.obstacle
-                  << ", step " << settings.step << (settings.thesisCompat ? ", thesis-compat" : "")
-                  << (settings.waypoint ? "" : ", no waypoint") << ": " << result.validCount() << " of "
-                  << result.runs.size() << " valid";
-            drawWeightOctant(outcomes, title.str(), path);
-        }
-
         void reportProgress(const SweepRun &r, std::size_t done, std::size_t total)
         {
             std::ostringstream line;
@@ -129,7 +67,7 @@ namespace crplan::cli
             std::cerr << line.str() << std::flush;
         }
 
-        void runSweep(const SweepOptions &o)
+        SweepSettings settingsOf(const SweepOptions &o)
         {
             SweepSettings settings;
             settings.experiment = parseThesisExperiment(o.experiment);
@@ -142,14 +80,133 @@ namespace crplan::cli
             if (!o.weights.empty())
                 settings.weights = parseIndices(o.weights);
             checkSweepSettings(settings);
-            prepareOutputDirectory(o.out);
-            const SweepResult result = runThesisSweep(settings, reportProgress);
-            const std::filesystem::path dir(o.out);
-            writeAtomically((dir / "runs.csv").string(), runsCsv(result));
-            writeAtomically((dir / "summary.json").string(), summaryJson(settings, result).dump(2) + "\n");
-            drawOutcomes(settings, result, (dir / "weights.png").string());
+            return settings;
+        }
+
+        /// The shard's contiguous slice of the sweep's weight indices (ascending), split as a
+        /// benchmark's runs are (crplan::shardRuns).
+        std::vector<std::size_t> shardWeights(const SweepSettings &settings, Shard shard)
+        {
+            const std::vector<std::size_t> all = sweepIndices(settings);
+            if (shard.count > all.size())
+                throw InputError("--shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+                                 ": the sweep has only " + std::to_string(all.size()) + " weight vector(s)");
+            const RunRange range = shardRuns(unsigned(all.size()), shard);
+            return {all.begin() + range.first, all.begin() + range.first + range.count};
+        }
+
+        fs::path shardDirectory(const std::string &out, Shard shard)
+        {
+            return fs::path(out) / ("shard" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count));
+        }
+
+        void reportTotals(const SweepResult &result)
+        {
             std::cerr << result.validCount() << " of " << result.runs.size() << " runs valid, " << result.time
                       << " s\n";
+        }
+
+        /// One sweep, or with --shard K/N its K-th slice of the weights into DIR/shardK-of-N/.
+        void runSweep(const SweepOptions &o)
+        {
+            SweepSettings settings = settingsOf(o);
+            const Shard shard = parseShard(o.shard);
+            const fs::path dir = shard.count == 1 ? fs::path(o.out) : shardDirectory(o.out, shard);
+            if (shard.count > 1)
+                settings.weights = shardWeights(settings, shard);
+            prepareOutputDirectory(dir.string());
+            const SweepResult result = runThesisSweep(settings, reportProgress);
+            writeSweepFiles(settings, result, dir);
+            reportTotals(result);
+        }
+
+        /// --merge N: DIR/shard1-of-N … DIR/shardN-of-N into DIR's own files, as one sweep would have
+        /// written them; the sweep's time is the sum of the shards'.
+        void mergeShards(const SweepOptions &o)
+        {
+            const SweepSettings settings = settingsOf(o);
+            SweepResult merged;
+            for (unsigned k = 1; k <= o.merge; ++k)
+            {
+                const Shard shard{k, o.merge};
+                const fs::path dir = shardDirectory(o.out, shard);
+                SweepResult part;
+                try
+                {
+                    part = readSweepFiles(settings, dir);
+                }
+                catch (const InputError &e)
+                {
+                    throw InputError("--merge " + std::to_string(o.merge) + ": shard " + std::to_string(k) +
+                                     " did not finish, or not with these settings: " + e.what());
+                }
+                std::vector<std::size_t> indices;
+                for (const SweepRun &run : part.runs)
+                    indices.push_back(run.index);
+                if (indices != shardWeights(settings, shard))
+                    throw InputError("--merge " + std::to_string(o.merge) + ": " + dir.string() +
+                                     " holds other weights than shard " + std::to_string(k) + " of this sweep");
+                merged.runs.insert(merged.runs.end(), part.runs.begin(), part.runs.end());
+                merged.time += part.time;
+            }
+            prepareOutputDirectory(o.out);
+            writeSweepFiles(settings, merged, o.out);
+            reportTotals(merged);
+        }
+
+        /// How many runs shard K has reported in its Slurm error file (reportProgress' "[done/total]").
+        ShardProgress reportedProgress(const fs::path &errors)
+        {
+            static const std::regex reported(R"(^\[([0-9]+)/[0-9]+\] weight )");
+            std::istringstream lines(readWholeFile(errors.string()));
+            ShardProgress progress;
+            std::smatch m;
+            for (std::string line; std::getline(lines, line);)
+                if (std::regex_search(line, m, reported))
+                    progress.done = std::stoul(m[1]);
+            return progress;
+        }
+
+        /// --slurm: the shards as a job array, their merge as a dependent job, with this command's options.
+        void runSweepOnSlurm(const SweepOptions &o)
+        {
+            const SweepSettings settings = settingsOf(o);
+            const std::size_t runs = sweepIndices(settings).size();
+            if (o.slurm.shards > runs)
+                throw InputError("--shards " + std::to_string(o.slurm.shards) + ": the sweep has only " +
+                                 std::to_string(runs) + " weight vector(s)");
+            prepareOutputDirectory(o.out);
+            std::ostringstream step;
+            step.precision(17);
+            step << o.step;
+            SlurmWork work;
+            work.name = "thesis-sweep";
+            work.dir = fs::canonical(o.out);
+            work.command = {runningExecutable(), "thesis-sweep", "--experiment", o.experiment, "--attractive",
+                            o.attractive, "--obstacle", o.obstacle, "--step", step.str()};
+            if (o.thesisCompat)
+                work.command.push_back("--thesis-compat");
+            if (o.noWaypoint)
+                work.command.push_back("--no-waypoint");
+            if (o.threads > 0)
+                work.command.insert(work.command.end(), {"--threads", std::to_string(o.threads)});
+            if (!o.weights.empty())
+                work.command.insert(work.command.end(), {"--weights", o.weights});
+            work.command.insert(work.command.end(), {"--out", work.dir.string()});
+            work.runs = runs;
+            work.progress = [dir = work.dir](unsigned shard, unsigned)
+            { return reportedProgress(shardErrors(dir, shard)); };
+            runOnSlurm(work, o.slurm);
+        }
+
+        void runSweepCommand(const SweepOptions &o)
+        {
+            if (o.slurm.slurm)
+                runSweepOnSlurm(o);
+            else if (o.merge > 0)
+                mergeShards(o);
+            else
+                runSweep(o);
         }
     } // namespace
 
@@ -166,6 +223,14 @@ namespace crplan::cli
         cmd->add_option("--threads", o->threads, "runs in parallel (default: hardware concurrency)");
         cmd->add_option("--weights", o->weights, "only these weight indices, e.g. 0,7,63 (default all 64)");
         cmd->add_option("--out", o->out, "output directory (runs.csv, summary.json, weights.png)")->required();
-        cmd->callback([o] { runSweep(*o); });
+        CLI::Option *slurm = addSlurmOptions(*cmd, o->slurm);
+        CLI::Option *shard =
+            cmd->add_option("--shard", o->shard, "only the K-th of N slices of the weights, into DIR/shardK-of-N: K/N")
+                ->excludes(slurm);
+        cmd->add_option("--merge", o->merge, "merge DIR/shard1-of-N … DIR/shardN-of-N into DIR: N")
+            ->check(CLI::PositiveNumber)
+            ->excludes(slurm)
+            ->excludes(shard);
+        cmd->callback([o] { runSweepCommand(*o); });
     }
 } // namespace crplan::cli

@@ -116,28 +116,6 @@ namespace crplan
             return run;
         }
 
-        std::vector<std::size_t> chosenIndices(const SweepSettings &settings, std::size_t available)
-        {
-            if (settings.weights.empty())
-            {
-                std::vector<std::size_t> all(available);
-                for (std::size_t i = 0; i < available; ++i)
-                    all[i] = i;
-                return all;
-            }
-            std::set<std::size_t> seen;
-            for (std::size_t i : settings.weights)
-            {
-                if (i >= available)
-                    throw InputError("weight index " + std::to_string(i) + " is out of range: there are " +
-                                     std::to_string(available) + " weight vectors (0 … " +
-                                     std::to_string(available - 1) + ")");
-                if (!seen.insert(i).second)
-                    throw InputError("weight index " + std::to_string(i) + " is given twice");
-            }
-            return {seen.begin(), seen.end()}; // weight order, however they were given
-        }
-
         std::string sceneFileOf(ThesisExperiment experiment)
         {
             return bundledFile(experiment == ThesisExperiment::Planar ? "octarm6_pipe_planar.yaml"
@@ -180,11 +158,34 @@ namespace crplan
         return count;
     }
 
+    std::vector<std::size_t> sweepIndices(const SweepSettings &settings)
+    {
+        const std::size_t available = thesisWeights().size();
+        if (settings.weights.empty())
+        {
+            std::vector<std::size_t> all(available);
+            for (std::size_t i = 0; i < available; ++i)
+                all[i] = i;
+            return all;
+        }
+        std::set<std::size_t> seen;
+        for (std::size_t i : settings.weights)
+        {
+            if (i >= available)
+                throw InputError("weight index " + std::to_string(i) + " is out of range: there are " +
+                                 std::to_string(available) + " weight vectors (0 … " +
+                                 std::to_string(available - 1) + ")");
+            if (!seen.insert(i).second)
+                throw InputError("weight index " + std::to_string(i) + " is given twice");
+        }
+        return {seen.begin(), seen.end()}; // weight order, however they were given
+    }
+
     void checkSweepSettings(const SweepSettings &settings)
     {
         if (!(settings.step > 0.0) || !std::isfinite(settings.step))
             throw InputError("step " + exact(settings.step) + " must be a finite number > 0");
-        chosenIndices(settings, thesisWeights().size());
+        sweepIndices(settings);
         // The planner's own parameter setters check the rest (potential variants).
         const auto context = std::make_shared<const PlanningContext>(loadScene(sceneFileOf(settings.experiment)));
         setPlannerParameters(*makePlanner("greedy_potential", context->spaceInformation()),
@@ -195,7 +196,7 @@ namespace crplan
     {
         checkSweepSettings(settings);
         const std::vector<PotentialWeights> weights = thesisWeights();
-        const std::vector<std::size_t> indices = chosenIndices(settings, weights.size());
+        const std::vector<std::size_t> indices = sweepIndices(settings);
         const Scene scene = loadScene(sceneFileOf(settings.experiment));
 
         const Clock::time_point started = Clock::now();

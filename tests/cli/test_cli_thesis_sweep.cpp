@@ -115,3 +115,45 @@ TEST(CliThesisSweep, BadInputExitsTwoAndWritesNothing)
         EXPECT_FALSE(std::filesystem::exists(out)) << r.describe();
     }
 }
+
+TEST(CliThesisSweep, ShardsMergeIntoTheFilesOfOneSweep)
+{
+    test::TempDir whole, sharded;
+    const std::vector<std::string> sweep{"thesis-sweep", "--experiment", "planar", "--thesis-compat", "--weights",
+                                         cheapSubset, "--threads", "1"};
+    const auto with = [&](std::vector<std::string> more)
+    {
+        std::vector<std::string> args = sweep;
+        args.insert(args.end(), more.begin(), more.end());
+        return runCrplan(args);
+    };
+    ASSERT_EQ(with({"--out", whole.path().string()}).exitCode, 0);
+    for (const char *shard : {"1/2", "2/2"})
+    {
+        const auto r = with({"--out", sharded.path().string(), "--shard", shard});
+        ASSERT_EQ(r.exitCode, 0) << r.describe();
+    }
+    // Contiguous slices of the ascending indices: 0 and 9, then 55.
+    EXPECT_EQ(readCsv(sharded.file("shard1-of-2/runs.csv")).size(), 1u + 2u);
+    EXPECT_EQ(readCsv(sharded.file("shard2-of-2/runs.csv"))[1][0], "55");
+
+    const auto merged = with({"--out", sharded.path().string(), "--merge", "2"});
+    ASSERT_EQ(merged.exitCode, 0) << merged.describe();
+    EXPECT_EQ(withoutTimes(readCsv(sharded.file("runs.csv"))), withoutTimes(readCsv(whole.file("runs.csv"))));
+    auto summary = nlohmann::json::parse(readFile(sharded.file("summary.json")));
+    auto reference = nlohmann::json::parse(readFile(whole.file("summary.json")));
+    summary.erase("time_s");
+    reference.erase("time_s");
+    EXPECT_EQ(summary, reference);
+    EXPECT_EQ(readFile(sharded.file("weights.png")), readFile(whole.file("weights.png")));
+
+    // A missing shard, shards of other settings and --merge with --shard are refused.
+    const auto missing = with({"--out", sharded.path().string(), "--merge", "3"});
+    EXPECT_EQ(missing.exitCode, 2) << missing.describe();
+    EXPECT_NE(missing.err.find("--merge 3: shard 1 did not finish"), std::string::npos) << missing.err;
+    EXPECT_NE(missing.err.find("shard1-of-3/summary.json: missing"), std::string::npos) << missing.err;
+    const auto other = with({"--out", sharded.path().string(), "--merge", "2", "--obstacle", "obs2"});
+    EXPECT_EQ(other.exitCode, 2) << other.describe();
+    EXPECT_NE(other.err.find("obstacle is \"obs1\", but this sweep has \"obs2\""), std::string::npos) << other.err;
+    EXPECT_EQ(with({"--out", sharded.path().string(), "--merge", "2", "--shard", "1/2"}).exitCode, 2);
+}

@@ -69,6 +69,10 @@ namespace crplan
     /// Called after each run, serialised (never two at once): the run, how many are done, of how many.
     using SweepProgress = std::function<void(const SweepRun &run, std::size_t done, std::size_t total)>;
 
+    /// The weight indices the sweep runs, ascending: settings.weights, or all 64 when it is empty.
+    /// InputError on an index ≥ 64 or a repeated index.
+    std::vector<std::size_t> sweepIndices(const SweepSettings &settings);
+
     /// InputError on an index ≥ 64, a repeated index, an unknown potential variant or a step that
     /// is not a finite number > 0.
     void checkSweepSettings(const SweepSettings &settings);

@@ -1,0 +1,32 @@
+#include "BenchmarkOnSlurm.hpp"
+
+#include "CliSupport.hpp"
+#include "JournalProgress.hpp"
+
+#include "crplan/core/Error.hpp"
+#include "crplan/experiment/BenchmarkRun.hpp"
+
+#include <filesystem>
+
+namespace crplan::cli
+{
+    void runBenchmarkOnSlurm(const std::string &configFile, const std::string &out, const SlurmOptions &options)
+    {
+        namespace fs = std::filesystem;
+        const BenchmarkConfig config = loadBenchmarkConfig(configFile);
+        if (options.shards > config.runs)
+            throw InputError("--shards " + std::to_string(options.shards) + ": " + config.file + " has only " +
+                             std::to_string(config.runs) + " run(s) per planner");
+        prepareOutputDirectory(out);
+        SlurmWork work;
+        work.name = config.name;
+        work.dir = fs::canonical(out);
+        work.command = {runningExecutable(), "benchmark", fs::canonical(configFile).string(), "--out",
+                        work.dir.string()};
+        work.runs = std::size_t(config.runs) * config.planners.size();
+        work.progress = [config, dir = work.dir](unsigned shard, unsigned shards) {
+            return journalProgress((dir / (outputStem(config, {shard, shards}) + ".journal")).string());
+        };
+        runOnSlurm(work, options);
+    }
+} // namespace crplan::cli

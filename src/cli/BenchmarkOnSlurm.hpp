@@ -1,0 +1,13 @@
+#pragma once
+// `crplan benchmark CONFIG --out DIR --slurm [--shards N] …`: the benchmark's runs as a Slurm job array of
+// N shards (`--shard K/N`) and a merge job (`--merge N`) that writes DIR/<name>.log, .db and .png.
+#include "SlurmJobs.hpp"
+
+#include <string>
+
+namespace crplan::cli
+{
+    /// Checks the config and the shard count (at most the runs per planner) before submitting;
+    /// progress comes from the shards' journals.
+    void runBenchmarkOnSlurm(const std::string &config, const std::string &out, const SlurmOptions &options);
+} // namespace crplan::cli

@@ -1,0 +1,195 @@
+#include "SweepFiles.hpp"
+
+#include "CliSupport.hpp"
+
+#include "crplan/core/Error.hpp"
+#include "crplan/render/Charts.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+namespace crplan::cli
+{
+    namespace
+    {
+        namespace fs = std::filesystem;
+
+        const char *const csvHeader = "index,alpha,beta,lambda,states_leg1,states_leg2,goal_distance,valid,"
+                                      "eta1,eta2,eta3,eta4,eta5,eta6,time_s";
+
+        std::string runsCsv(const SweepResult &result)
+        {
+            std::ostringstream csv;
+            csv.precision(12);
+            csv << csvHeader << '\n';
+            for (const SweepRun &r : result.runs)
+            {
+                const PathMeasures &m = r.measures;
+                csv << r.index << ',' << r.weights.alpha << ',' << r.weights.beta << ',' << r.weights.lambda << ','
+                    << r.statesLeg1 << ',' << r.statesLeg2 << ',' << r.goalDistance << ',' << (r.valid() ? 1 : 0) << ','
+                    << m.eta1 << ',' << m.eta2 << ',' << m.eta3 << ',' << m.eta4 << ',' << m.eta5 << ',' << m.eta6
+                    << ',' << r.time << '\n';
+            }
+            return csv.str();
+        }
+
+        std::string validDefinition(bool thesisCompat)
+        {
+            return std::string("goal distance sum <= 15 (the scene's tolerance, docs/planners.md) and the path "
+                               "re-validates: ") +
+                   (thesisCompat ? "every configuration within the Jones limits and clear of the pipe by the thesis' "
+                                   "point-sample body (capsule_check: the capsule body and motions)"
+                                 : "every state and motion against the capsule body");
+        }
+
+        /// The summary's leading fields: what the sweep was run with.
+        nlohmann::ordered_json settingsJson(const SweepSettings &settings)
+        {
+            return {{"experiment", toString(settings.experiment)},
+                    {"attractive", settings.attractive},
+                    {"obstacle", settings.obstacle},
+                    {"step", settings.step},
+                    {"thesis_compat", settings.thesisCompat},
+                    {"waypoint", settings.waypoint},
+                    {"max_iterations", settings.maxIterations},
+                    {"valid_definition", validDefinition(settings.thesisCompat)}};
+        }
+
+        nlohmann::ordered_json summaryJson(const SweepSettings &settings, const SweepResult &result)
+        {
+            nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+            for (const SweepRun &r : result.runs)
+            {
+                nlohmann::ordered_json run = {{"index", r.index},
+                                              {"alpha", r.weights.alpha},
+                                              {"beta", r.weights.beta},
+                                              {"lambda", r.weights.lambda},
+                                              {"valid", r.valid()},
+                                              {"reached_goal", r.reachedGoal},
+                                              {"revalidated", r.revalidated}};
+                if (!r.revalidated)
+                    run["invalid_reason"] = r.invalidReason;
+                if (settings.thesisCompat)
+                    run["capsule_check"] = r.capsuleInvalidReason.empty() ? "valid" : r.capsuleInvalidReason;
+                runs.push_back(run);
+            }
+            nlohmann::ordered_json summary = settingsJson(settings);
+            summary["runs_count"] = result.runs.size();
+            summary["valid_count"] = result.validCount();
+            summary["time_s"] = result.time;
+            summary["runs"] = runs;
+            return summary;
+        }
+
+        /// The thesis' Figs 4.5–4.10 for this sweep.
+        void drawOutcomes(const SweepSettings &settings, const SweepResult &result, const std::string &path)
+        {
+            std::vector<WeightOutcome> outcomes;
+            for (const SweepRun &r : result.runs)
+                outcomes.push_back({r.weights.alpha, r.weights.beta, r.weights.lambda, r.valid()});
+            std::ostringstream title;
+            title << toString(settings.experiment) << ", " << settings.attractive << ", " << settings.obstacle
+                  << ", step " << settings.step << (settings.thesisCompat ? ", thesis-compat" : "")
+                  << (settings.waypoint ? "" : ", no waypoint") << ": " << result.validCount() << " of "
+                  << result.runs.size() << " valid";
+            drawWeightOctant(outcomes, title.str(), path);
+        }
+
+        nlohmann::ordered_json readSummary(const SweepSettings &settings, const fs::path &file)
+        {
+            if (!fs::exists(file))
+                throw InputError(file.string() + ": missing");
+            const nlohmann::ordered_json summary =
+                nlohmann::ordered_json::parse(readWholeFile(file.string()), nullptr, false);
+            if (!summary.is_object() || !summary.contains("runs") || !summary["runs"].is_array() ||
+                !summary.contains("time_s") || !summary["time_s"].is_number())
+                throw InputError(file.string() + ": not a thesis-sweep summary");
+            const nlohmann::ordered_json expected = settingsJson(settings);
+            for (const auto &[key, value] : expected.items())
+                if (!summary.contains(key) || summary[key] != value)
+                    throw InputError(file.string() + ": " + key + " is " +
+                                     (summary.contains(key) ? summary[key].dump() : "missing") +
+                                     ", but this sweep has " + value.dump());
+            return summary;
+        }
+
+        std::vector<std::string> csvCells(const std::string &line)
+        {
+            std::vector<std::string> cells;
+            std::istringstream row(line);
+            for (std::string cell; std::getline(row, cell, ',');)
+                cells.push_back(cell);
+            return cells;
+        }
+
+        /// Fills the run's numbers from its runs.csv row (the columns of csvHeader).
+        void readCsvRow(const std::string &line, const std::string &where, SweepRun &run)
+        {
+            const std::vector<std::string> c = csvCells(line);
+            try
+            {
+                if (c.size() != 15 || std::stoul(c[0]) != run.index)
+                    throw std::invalid_argument("columns");
+                run.statesLeg1 = std::stoul(c[4]);
+                run.statesLeg2 = std::stoul(c[5]);
+                run.goalDistance = std::stod(c[6]);
+                run.measures = {std::stod(c[8]),  std::stod(c[9]),  std::stod(c[10]),
+                                std::stod(c[11]), std::stod(c[12]), std::stod(c[13])};
+                run.time = std::stod(c[14]);
+            }
+            catch (const std::logic_error &)
+            {
+                throw InputError(where + ": '" + line + "' is not the row of weight " + std::to_string(run.index));
+            }
+        }
+
+        SweepRun runFromSummary(const nlohmann::ordered_json &entry, const std::string &where)
+        {
+            const std::vector<PotentialWeights> weights = thesisWeights();
+            const auto isBoolean = [&](const char *key) { return entry.contains(key) && entry[key].is_boolean(); };
+            if (!entry.is_object() || !entry.contains("index") || !entry["index"].is_number_unsigned() ||
+                entry["index"].get<std::size_t>() >= weights.size() || !isBoolean("reached_goal") ||
+                !isBoolean("revalidated"))
+                throw InputError(where + ": run " + entry.dump() + " lacks a valid index, reached_goal or revalidated");
+            SweepRun run;
+            run.index = entry["index"].get<std::size_t>();
+            run.weights = weights[run.index];
+            run.reachedGoal = entry["reached_goal"].get<bool>();
+            run.revalidated = entry["revalidated"].get<bool>();
+            run.invalidReason = entry.value("invalid_reason", "");
+            const std::string capsule = entry.value("capsule_check", "valid");
+            run.capsuleInvalidReason = capsule == "valid" ? "" : capsule;
+            return run;
+        }
+    } // namespace
+
+    void writeSweepFiles(const SweepSettings &settings, const SweepResult &result, const fs::path &dir)
+    {
+        writeAtomically((dir / "runs.csv").string(), runsCsv(result));
+        writeAtomically((dir / "summary.json").string(), summaryJson(settings, result).dump(2) + "\n");
+        drawOutcomes(settings, result, (dir / "weights.png").string());
+    }
+
+    SweepResult readSweepFiles(const SweepSettings &settings, const fs::path &dir)
+    {
+        const fs::path summaryFile = dir / "summary.json", csvFile = dir / "runs.csv";
+        const nlohmann::ordered_json summary = readSummary(settings, summaryFile);
+        std::istringstream csv(readWholeFile(csvFile.string()));
+        std::string line;
+        if (!std::getline(csv, line) || line != csvHeader)
+            throw InputError(csvFile.string() + ": missing, or not a thesis-sweep runs.csv");
+        SweepResult result;
+        result.time = summary["time_s"].get<double>();
+        for (const auto &entry : summary["runs"])
+        {
+            result.runs.push_back(runFromSummary(entry, summaryFile.string()));
+            if (!std::getline(csv, line))
+                throw InputError(csvFile.string() + ": no row for weight " + std::to_string(result.runs.back().index));
+            readCsvRow(line, csvFile.string(), result.runs.back());
+        }
+        if (std::getline(csv, line))
+            throw InputError(csvFile.string() + ": more rows than " + summaryFile.string() + " has runs");
+        return result;
+    }
+} // namespace crplan::cli

@@ -1,0 +1,17 @@
+#pragma once
+// The thesis sweep's output files (docs/experiment.md): DIR/runs.csv (one row per weight vector),
+// DIR/summary.json (the settings, the counts, each run's verdict) and DIR/weights.png (the thesis'
+// weight octant), and reading the first two back, so that the shards of a sharded sweep can be merged.
+#include "crplan/experiment/ThesisExperiment.hpp"
+
+#include <filesystem>
+
+namespace crplan::cli
+{
+    void writeSweepFiles(const SweepSettings &settings, const SweepResult &result, const std::filesystem::path &dir);
+
+    /// The result whose files writeSweepFiles wrote into `dir`: every run as it was (the weights
+    /// from their index, the numbers as runs.csv printed them) and the sweep's time. InputError
+    /// naming the file when one is missing or malformed, or was written for other settings.
+    SweepResult readSweepFiles(const SweepSettings &settings, const std::filesystem::path &dir);
+} // namespace crplan::cli

@@ -1,0 +1,179 @@
+// `crplan benchmark --slurm` and `crplan thesis-sweep --slurm` on a real single-node Slurm cluster (the CTest
+// fixture slurm-cluster.sh starts it, SLURM_CONF names it): the job array's shards and the merge job give
+// what a local run gives, and the follower reports progress and the job ids.
+#include "CliRunner.hpp"
+#include "Files.hpp"
+
+#include "crplan/scene/DataDirectories.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace crplan;
+using crplan::test::readFile;
+using crplan::test::runCrplan;
+using crplan::test::TempDir;
+
+namespace
+{
+    /// Three planners, two deterministic ones among them, × 4 runs × at most 0.2 s on the pipe scene.
+    std::string tinyConfig(const TempDir &dir)
+    {
+        return dir.write("tiny.yaml", "name: tiny\nscene: " + bundledFile("octarm6_pipe.yaml") +
+                                          "\nplanners:\n"
+                                          "  - {planner: RRTConnect}\n"
+                                          "  - {planner: greedy_potential, label: greedy}\n"
+                                          "  - {planner: greedy_potential, label: greedy3, "
+                                          "parameters: {max_iterations: 3}}\n"
+                                          "runs: 4\ntime_limit: 0.2\nseed: 3\n");
+    }
+
+    /// Per planner (by name), its runs' solved flags in run order ("1001"), read from a Planner Arena
+    /// database with python3's sqlite3.
+    std::string solvedFlags(const std::string &db)
+    {
+        const auto r = test::runCommand(
+            {"python3", "-c",
+             "import sqlite3, sys\n"
+             "c = sqlite3.connect(sys.argv[1])\n"
+             "for name, in c.execute('SELECT name FROM plannerConfigs ORDER BY name').fetchall():\n"
+             "    flags = c.execute('SELECT r.solved FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id '\n"
+             "                      'WHERE p.name = ? ORDER BY r.id', (name,)).fetchall()\n"
+             "    print(name, ''.join(str(f) for f, in flags))\n",
+             db});
+        EXPECT_EQ(r.exitCode, 0) << r.describe();
+        return r.out;
+    }
+
+    /// "name flags" lines, keeping the flags of the planners in `deterministic` and only the run count of the others.
+    std::string comparable(const std::string &flags, const std::vector<std::string> &deterministic)
+    {
+        std::istringstream lines(flags);
+        std::ostringstream kept;
+        std::string name, runs;
+        while (lines >> name >> runs)
+        {
+            const bool exact = std::find(deterministic.begin(), deterministic.end(), name) != deterministic.end();
+            kept << name << " " << (exact ? runs : std::to_string(runs.size()) + " runs") << "\n";
+        }
+        return kept.str();
+    }
+
+    bool benchmarkCanMerge()
+    {
+        return runCrplan({"benchmark", "--help"}).out.find("--merge") != std::string::npos;
+    }
+
+    /// runs.csv without its last column (the run time, which alone may differ between runs).
+    std::string withoutTimes(const std::string &csv)
+    {
+        std::istringstream lines(csv);
+        std::ostringstream kept;
+        for (std::string line; std::getline(lines, line);)
+            kept << line.substr(0, line.rfind(',')) << "\n";
+        return kept.str();
+    }
+
+    nlohmann::json withoutTime(nlohmann::json summary)
+    {
+        summary.erase("time_s");
+        return summary;
+    }
+} // namespace
+
+TEST(SlurmBenchmark, TwoShardsGiveTheRunsOfALocalRun)
+{
+    ASSERT_NE(std::getenv("SLURM_CONF"), nullptr) << "run through ctest, whose fixture starts the cluster";
+    const TempDir dir;
+    const std::string config = tinyConfig(dir);
+    const auto local = runCrplan({"benchmark", config, "--out", dir.file("local")});
+    ASSERT_EQ(local.exitCode, 0) << local.describe();
+    const auto slurm = runCrplan({"benchmark", config, "--out", dir.file("slurm"), "--slurm", "--shards", "2"});
+
+    // Progress from the shards' journals, and the scripts left for inspection.
+    EXPECT_NE(slurm.err.find("[Slurm] submitted the shards as job array "), std::string::npos) << slurm.err;
+    EXPECT_NE(slurm.err.find("runs done, "), std::string::npos) << slurm.err;
+    EXPECT_TRUE(std::filesystem::exists(dir.file("slurm/slurm/shards.sbatch")));
+    EXPECT_TRUE(std::filesystem::exists(dir.file("slurm/slurm/merge.sbatch")));
+
+    const std::vector<std::string> deterministic{"geometric_greedy", "geometric_greedy3"};
+    const std::string expected = comparable(solvedFlags(dir.file("local/tiny.db")), deterministic);
+    ASSERT_EQ(expected.substr(0, expected.find("geometric_greedy ")), "geometric_RRTConnect 4 runs\n") << expected;
+    EXPECT_NE(expected.find("\ngeometric_greedy3 "), std::string::npos) << expected;
+    for (unsigned k = 1; k <= 2; ++k)
+        EXPECT_TRUE(std::filesystem::exists(dir.file("slurm/tiny.shard" + std::to_string(k) + "-of-2.log"))) << k;
+
+    if (!benchmarkCanMerge())
+    {
+        // Until `crplan benchmark --merge N` exists (the crash-safe branch), the merge job fails, and the
+        // follower says so, exits 1 and quotes the merge's messages; the shards' logs are merged here instead.
+        EXPECT_EQ(slurm.exitCode, 1) << slurm.describe();
+        EXPECT_NE(slurm.err.find("the merge job "), std::string::npos) << slurm.err;
+        EXPECT_NE(slurm.err.find("ended FAILED"), std::string::npos) << slurm.err;
+        EXPECT_NE(slurm.err.find("--merge"), std::string::npos) << slurm.err;
+        const auto merged =
+            test::runCommand({"ompl_benchmark_statistics", "-d", dir.file("shards.db"),
+                              dir.file("slurm/tiny.shard1-of-2.log"), dir.file("slurm/tiny.shard2-of-2.log")});
+        ASSERT_EQ(merged.exitCode, 0) << merged.describe();
+        EXPECT_EQ(comparable(solvedFlags(dir.file("shards.db")), deterministic), expected);
+        return;
+    }
+    // MERGE-DEPENDENT (needs `crplan benchmark --merge N`): the merge job writes what a local run writes.
+    ASSERT_EQ(slurm.exitCode, 0) << slurm.describe();
+    for (const char *file : {"tiny.log", "tiny.db", "tiny.png"})
+        EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("slurm/") + file))) << file;
+    EXPECT_EQ(comparable(solvedFlags(dir.file("slurm/tiny.db")), deterministic), expected);
+    EXPECT_NE(slurm.out.find("wrote " + dir.file("slurm/tiny.log")), std::string::npos) << slurm.out;
+}
+
+TEST(SlurmThesisSweep, TwoShardsGiveTheFilesOfALocalSweep)
+{
+    ASSERT_NE(std::getenv("SLURM_CONF"), nullptr) << "run through ctest, whose fixture starts the cluster";
+    const TempDir dir;
+    // Cheap planar weights (tests/cli/test_cli_thesis_sweep.cpp): two reach the goal, 55 does not.
+    const std::vector<std::string> sweep{
+        "thesis-sweep", "--experiment", "planar", "--thesis-compat", "--weights", "55,0,9", "--threads", "1", "--out"};
+    auto localArgs = sweep, slurmArgs = sweep;
+    localArgs.push_back(dir.file("local"));
+    slurmArgs.insert(slurmArgs.end(), {dir.file("slurm"), "--slurm", "--shards", "2"});
+    const auto local = runCrplan(localArgs);
+    ASSERT_EQ(local.exitCode, 0) << local.describe();
+    const auto slurm = runCrplan(slurmArgs);
+    ASSERT_EQ(slurm.exitCode, 0) << slurm.describe();
+
+    EXPECT_NE(slurm.err.find("[Slurm] 3/3 runs done, 0 crashed"), std::string::npos) << slurm.err;
+    EXPECT_EQ(withoutTimes(readFile(dir.file("slurm/runs.csv"))), withoutTimes(readFile(dir.file("local/runs.csv"))));
+    EXPECT_EQ(withoutTime(nlohmann::json::parse(readFile(dir.file("slurm/summary.json")))),
+              withoutTime(nlohmann::json::parse(readFile(dir.file("local/summary.json")))));
+    EXPECT_EQ(readFile(dir.file("slurm/weights.png")), readFile(dir.file("local/weights.png")));
+    // Shard 1 had weights 0 and 9, shard 2 weight 55 (contiguous slices of the ascending indices).
+    EXPECT_EQ(nlohmann::json::parse(readFile(dir.file("slurm/shard2-of-2/summary.json")))["runs_count"], 1);
+}
+
+TEST(SlurmThesisSweep, DetachedSubmissionPrintsTheJobIdsAndTheJobsStillMerge)
+{
+    ASSERT_NE(std::getenv("SLURM_CONF"), nullptr) << "run through ctest, whose fixture starts the cluster";
+    const TempDir dir;
+    const auto r = runCrplan({"thesis-sweep", "--experiment", "planar", "--thesis-compat", "--weights", "0",
+                              "--threads", "1", "--out", dir.file("out"), "--slurm", "--shards", "1", "--detach"});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    std::istringstream ids(r.out);
+    std::string shards, shardsWord, merge, mergeWord, job;
+    ids >> shardsWord >> job >> shards >> mergeWord >> job >> merge;
+    ASSERT_EQ(shardsWord + mergeWord, "shardsmerge") << r.out;
+    // Wait for the merge job to leave the queue (squeue prints nothing for it then).
+    for (int second = 0; second < 300; ++second)
+    {
+        if (test::runCommand({"squeue", "-h", "-j", merge}).out.empty())
+            break;
+        test::runCommand({"sleep", "1"});
+    }
+    EXPECT_EQ(nlohmann::json::parse(readFile(dir.file("out/summary.json")))["runs_count"], 1);
+}
