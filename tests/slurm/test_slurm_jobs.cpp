@@ -23,16 +23,20 @@ using crplan::test::TempDir;
 
 namespace
 {
-    /// Three planners, two deterministic ones among them, × 4 runs × at most 0.2 s on the pipe scene.
+    /// Three planners × 3 runs on the planar pipe, start → goal: RRTConnect and two deterministic ones, greedy
+    /// stopped after 3 iterations (not solved) and best-first (solved in about a second, well within a time
+    /// limit that keeps their outcome independent of the machine's load; ten times longer under the sanitizers).
     std::string tinyConfig(const TempDir &dir)
     {
-        return dir.write("tiny.yaml", "name: tiny\nscene: " + bundledFile("octarm6_pipe.yaml") +
+        const std::string timeLimit = std::getenv("CRPLAN_SANITIZED") != nullptr ? "50" : "5";
+        return dir.write("tiny.yaml", "name: tiny\nscene: " + bundledFile("octarm6_pipe_planar.yaml") +
                                           "\nplanners:\n"
                                           "  - {planner: RRTConnect}\n"
-                                          "  - {planner: greedy_potential, label: greedy}\n"
                                           "  - {planner: greedy_potential, label: greedy3, "
                                           "parameters: {max_iterations: 3}}\n"
-                                          "runs: 4\ntime_limit: 0.2\nseed: 3\n");
+                                          "  - {planner: best_first_potential, label: best_first}\n"
+                                          "runs: 3\ntime_limit: " +
+                                          timeLimit + "\nseed: 3\n");
     }
 
     /// Per planner (by name), its runs' solved flags in run order ("1001"), read from a Planner Arena
@@ -103,10 +107,9 @@ TEST(SlurmBenchmark, TwoShardsGiveTheRunsOfALocalRun)
     EXPECT_TRUE(std::filesystem::exists(dir.file("slurm/slurm/shards.sbatch")));
     EXPECT_TRUE(std::filesystem::exists(dir.file("slurm/slurm/merge.sbatch")));
 
-    const std::vector<std::string> deterministic{"geometric_greedy", "geometric_greedy3"};
+    const std::vector<std::string> deterministic{"geometric_best_first", "geometric_greedy3"};
     const std::string expected = comparable(solvedFlags(dir.file("local/tiny.db")), deterministic);
-    ASSERT_EQ(expected.substr(0, expected.find("geometric_greedy ")), "geometric_RRTConnect 4 runs\n") << expected;
-    EXPECT_NE(expected.find("\ngeometric_greedy3 "), std::string::npos) << expected;
+    EXPECT_EQ(expected, "geometric_RRTConnect 3 runs\ngeometric_best_first 111\ngeometric_greedy3 000\n");
     for (unsigned k = 1; k <= 2; ++k)
         EXPECT_TRUE(std::filesystem::exists(dir.file("slurm/tiny.shard" + std::to_string(k) + "-of-2.log"))) << k;
 
