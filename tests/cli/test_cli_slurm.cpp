@@ -7,6 +7,7 @@
 #include "JournalProgress.hpp"
 #include "SlurmJobs.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/experiment/RunRecord.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 
 #include <gtest/gtest.h>
@@ -129,14 +130,16 @@ TEST(CliSlurmProgress, CountsCompleteRunLinesAndTheCrashedOnes)
 {
     const TempDir dir;
     EXPECT_EQ(cli::journalProgress(dir.file("none.journal")).done, 0u);
-    const std::string journal = dir.write(
-        "cheap.shard1-of-2.journal",
-        "{\"header\": true, \"properties\": {}}\n"
-        "{\"planner\": \"RRT\", \"run\": 0, \"properties\": {\"status ENUM\": \"6\", \"solved BOOLEAN\": \"1\"}}\n"
-        "{\"planner\": \"RRT\", \"run\": 1, \"properties\": {\"status ENUM\": \"7\", \"solved BOOLEAN\": \"0\"}}\n"
-        "{\"planner\": \"greedy\", \"run\": 0, \"properties\": {\"status ENUM\": \"4\"}}\n"
-        "{\"planner\": \"greedy\", \"run\": 1, \"properties\": {\"status E"); // still being written
-    const cli::ShardProgress p = cli::journalProgress(journal);
+    std::string journal = "{\"crplan_run_journal\": 1, \"identity\": \"cheap\"}\n";
+    for (const char *status : {"6", "7", "4"})
+    {
+        RunRecord record;
+        record.planner = "RRT";
+        record.properties["status ENUM"] = status;
+        journal += toJsonLine(record) + "\n";
+    }
+    journal += toJsonLine(RunRecord{}).substr(0, 20); // a line still being written
+    const cli::ShardProgress p = cli::journalProgress(dir.write("cheap.shard1-of-2.journal", journal));
     EXPECT_EQ(p.done, 3u);
     EXPECT_EQ(p.crashes, 1u);
 }

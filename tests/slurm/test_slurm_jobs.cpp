@@ -70,11 +70,6 @@ namespace
         return kept.str();
     }
 
-    bool benchmarkCanMerge()
-    {
-        return runCrplan({"benchmark", "--help"}).out.find("--merge") != std::string::npos;
-    }
-
     /// runs.csv without its last column (the run time, which alone may differ between runs).
     std::string withoutTimes(const std::string &csv)
     {
@@ -113,27 +108,30 @@ TEST(SlurmBenchmark, TwoShardsGiveTheRunsOfALocalRun)
     for (unsigned k = 1; k <= 2; ++k)
         EXPECT_TRUE(std::filesystem::exists(dir.file("slurm/tiny.shard" + std::to_string(k) + "-of-2.log"))) << k;
 
-    if (!benchmarkCanMerge())
-    {
-        // Until `crplan benchmark --merge N` exists (the crash-safe branch), the merge job fails, and the
-        // follower says so, exits 1 and quotes the merge's messages; the shards' logs are merged here instead.
-        EXPECT_EQ(slurm.exitCode, 1) << slurm.describe();
-        EXPECT_NE(slurm.err.find("the merge job "), std::string::npos) << slurm.err;
-        EXPECT_NE(slurm.err.find("ended FAILED"), std::string::npos) << slurm.err;
-        EXPECT_NE(slurm.err.find("--merge"), std::string::npos) << slurm.err;
-        const auto merged =
-            test::runCommand({"ompl_benchmark_statistics", "-d", dir.file("shards.db"),
-                              dir.file("slurm/tiny.shard1-of-2.log"), dir.file("slurm/tiny.shard2-of-2.log")});
-        ASSERT_EQ(merged.exitCode, 0) << merged.describe();
-        EXPECT_EQ(comparable(solvedFlags(dir.file("shards.db")), deterministic), expected);
-        return;
-    }
-    // MERGE-DEPENDENT (needs `crplan benchmark --merge N`): the merge job writes what a local run writes.
+    // The merge job wrote what a local run writes, with the same runs.
     ASSERT_EQ(slurm.exitCode, 0) << slurm.describe();
     for (const char *file : {"tiny.log", "tiny.db", "tiny.png"})
         EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("slurm/") + file))) << file;
     EXPECT_EQ(comparable(solvedFlags(dir.file("slurm/tiny.db")), deterministic), expected);
     EXPECT_NE(slurm.out.find("wrote " + dir.file("slurm/tiny.log")), std::string::npos) << slurm.out;
+    EXPECT_NE(slurm.out.find("best_first: 3/3 solved"), std::string::npos) << slurm.out;
+}
+
+TEST(SlurmBenchmark, AFailedShardFailsTheMergeAndIsNamed)
+{
+    ASSERT_NE(std::getenv("SLURM_CONF"), nullptr) << "run through ctest, whose fixture starts the cluster";
+    const TempDir dir;
+    // A stale journal in the way of shard 2 (a shard never overwrites one): shard 2 fails at once.
+    std::filesystem::create_directories(dir.file("out"));
+    dir.write("out/tiny.shard2-of-2.journal", "left over\n");
+    const auto r = runCrplan({"benchmark", tinyConfig(dir), "--out", dir.file("out"), "--slurm", "--shards", "2"});
+    EXPECT_EQ(r.exitCode, 1) << r.describe();
+    EXPECT_NE(r.err.find("ended FAILED"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("shard 2 of 2 (job "), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("shard 1 of 2 (job "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("see " + dir.file("out/slurm/shard-2.err")), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("tiny.shard2-of-2.journal"), std::string::npos) << r.err; // the merge's own message
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out/tiny.log")));
 }
 
 TEST(SlurmThesisSweep, TwoShardsGiveTheFilesOfALocalSweep)
