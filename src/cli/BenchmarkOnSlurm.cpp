@@ -23,6 +23,7 @@ namespace crplan::cli
         work.dir = fs::canonical(out);
         work.command = {runningExecutable(), "benchmark", fs::canonical(configFile).string(), "--out",
                         work.dir.string()};
+        work.shardOptions = {"--resume"};
         work.runs = std::size_t(config.runs) * config.planners.size();
         work.progress = [config, dir = work.dir](unsigned shard, unsigned shards) {
             return journalProgress((dir / (outputStem(config, {shard, shards}) + ".journal")).string());

@@ -7,7 +7,8 @@
 
 namespace crplan::cli
 {
-    /// Checks the config and the shard count (at most the runs per planner) before submitting;
-    /// progress comes from the shards' journals.
+    /// Checks the config and the shard count (at most the runs per planner) before submitting. The
+    /// shards run with --resume, so that a requeued or resubmitted shard continues its journal;
+    /// progress comes from the journals.
     void runBenchmarkOnSlurm(const std::string &config, const std::string &out, const SlurmOptions &options);
 } // namespace crplan::cli

@@ -6,6 +6,7 @@
 
 #include "crplan/core/Error.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -20,9 +21,9 @@ namespace crplan::cli
         namespace fs = std::filesystem;
         using Clock = std::chrono::steady_clock;
 
-        /// Between two looks at the jobs: short enough for a test's few-second jobs, long enough not
-        /// to load a real cluster's controller.
-        constexpr std::chrono::seconds pollInterval{3};
+        /// Between two looks at the jobs: from a quarter second (a small job's result comes at once),
+        /// doubling up to 3 s (not to load a real cluster's controller).
+        constexpr std::chrono::milliseconds firstPoll{250}, pollInterval{3000};
 
         fs::path slurmDir(const fs::path &dir)
         {
@@ -221,7 +222,7 @@ namespace crplan::cli
         {
             const Clock::time_point start = Clock::now();
             ShardProgress shown{std::size_t(-1), 0};
-            for (;;)
+            for (std::chrono::milliseconds wait = firstPoll;; wait = std::min(2 * wait, pollInterval))
             {
                 const std::vector<JobRecord> merge = jobRecords(work.dir, mergeId);
                 std::string state = merge.empty() ? accountedState(work.dir, mergeId) : merge[0].at("JobState");
@@ -234,7 +235,7 @@ namespace crplan::cli
                     reportProgress(work, shown = p, elapsed);
                 if (ended)
                     return state;
-                std::this_thread::sleep_for(pollInterval);
+                std::this_thread::sleep_for(wait);
             }
         }
     } // namespace
@@ -269,7 +270,8 @@ namespace crplan::cli
         scripts.shards = scriptHeader(work, options, "shard $SLURM_ARRAY_TASK_ID of " + n, "crplan-" + work.name,
                                       slurm / "shard-%a.out", slurm / "shard-%a.err") +
                          ": \"${SLURM_ARRAY_TASK_ID:?submit as a job array: sbatch --array=1-" + n + " $0}\"\n" +
-                         "exec " + commandLine(work.command) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\"\n";
+                         "exec " + commandLine(work.command) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\"" +
+                         (work.shardOptions.empty() ? "" : " " + commandLine(work.shardOptions)) + "\n";
         scripts.merge = scriptHeader(work, options, "the merge of the " + n + " shards",
                                      "crplan-" + work.name + "-merge", slurm / "merge.out", slurm / "merge.err") +
                         "exec " + commandLine(work.command) + " --merge " + n + "\n";

@@ -37,6 +37,9 @@ namespace crplan::cli
         std::filesystem::path dir; ///< the absolute output directory; the scripts and job output go to dir/slurm
         /// The crplan command line with absolute paths (the executable first), without --shard or --merge.
         std::vector<std::string> command;
+        /// Options only the shards get, after --shard K/N (e.g. --resume, so that a task Slurm requeues
+        /// or a user resubmits continues where it stopped).
+        std::vector<std::string> shardOptions;
         std::size_t runs{0}; ///< over all shards
         /// Shard K's (1-based, of N) progress from its files; called while the jobs run.
         std::function<ShardProgress(unsigned shard, unsigned shards)> progress;

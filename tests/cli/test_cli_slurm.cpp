@@ -70,10 +70,14 @@ namespace
 TEST(CliSlurmScripts, TaskKRunsTheCommandWordForWordWithShardKOfN)
 {
     const TempDir dir;
-    const cli::SlurmScripts scripts = cli::slurmScripts(printingWork(dir.path().string()), threeShards());
+    cli::SlurmWork work = printingWork(dir.path().string());
+    work.shardOptions = {"--resume", "x y"};
+    const cli::SlurmScripts scripts = cli::slurmScripts(work, threeShards());
     const auto r = runScript(dir, scripts.shards, {"SLURM_ARRAY_TASK_ID=2"});
     ASSERT_EQ(r.exitCode, 0) << r.describe();
-    EXPECT_EQ(r.out, "[it's][a b][$HOME][--out][" + dir.path().string() + "][--shard][2/3]");
+    EXPECT_EQ(r.out, "[it's][a b][$HOME][--out][" + dir.path().string() + "][--shard][2/3][--resume][x y]");
+    const auto merge = runScript(dir, scripts.merge, {});
+    EXPECT_EQ(merge.out.find("--resume"), std::string::npos) << merge.out; // the merge runs nothing
 }
 
 TEST(CliSlurmScripts, TheMergeRunsTheCommandWithMergeN)

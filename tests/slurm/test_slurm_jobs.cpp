@@ -70,6 +70,23 @@ namespace
         return kept.str();
     }
 
+    /// Waits until the job `id` has left the queue (squeue prints nothing for it then), at most 5 minutes.
+    void waitForJob(const std::string &id)
+    {
+        for (int second = 0; second < 300 && !test::runCommand({"squeue", "-h", "-j", id}).out.empty(); ++second)
+            test::runCommand({"sleep", "1"});
+    }
+
+    /// sbatch's job id for `arguments`.
+    std::string submit(const std::vector<std::string> &arguments)
+    {
+        std::vector<std::string> argv{"sbatch", "--parsable"};
+        argv.insert(argv.end(), arguments.begin(), arguments.end());
+        const auto r = test::runCommand(argv);
+        EXPECT_EQ(r.exitCode, 0) << r.describe();
+        return r.out.substr(0, r.out.find_first_of(";\n"));
+    }
+
     /// runs.csv without its last column (the run time, which alone may differ between runs).
     std::string withoutTimes(const std::string &csv)
     {
@@ -132,6 +149,15 @@ TEST(SlurmBenchmark, AFailedShardFailsTheMergeAndIsNamed)
     EXPECT_NE(r.err.find("see " + dir.file("out/slurm/shard-2.err")), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("tiny.shard2-of-2.journal"), std::string::npos) << r.err; // the merge's own message
     EXPECT_FALSE(std::filesystem::exists(dir.file("out/tiny.log")));
+
+    // Out of the way, the shard resubmitted by hand and then the merge (benchmarks/README.md) finish the job.
+    std::filesystem::remove(dir.file("out/tiny.shard2-of-2.journal"));
+    const std::string shard = submit({"--array=2", dir.file("out/slurm/shards.sbatch")});
+    const std::string merge = submit({"--dependency=afterany:" + shard, dir.file("out/slurm/merge.sbatch")});
+    waitForJob(merge);
+    EXPECT_NE(readFile(dir.file("out/slurm/merge.out")).find("best_first: 3/3 solved"), std::string::npos)
+        << readFile(dir.file("out/slurm/merge.err"));
+    EXPECT_TRUE(std::filesystem::exists(dir.file("out/tiny.log")));
 }
 
 TEST(SlurmThesisSweep, TwoShardsGiveTheFilesOfALocalSweep)
@@ -169,12 +195,6 @@ TEST(SlurmThesisSweep, DetachedSubmissionPrintsTheJobIdsAndTheJobsStillMerge)
     std::string shards, shardsWord, merge, mergeWord, job;
     ids >> shardsWord >> job >> shards >> mergeWord >> job >> merge;
     ASSERT_EQ(shardsWord + mergeWord, "shardsmerge") << r.out;
-    // Wait for the merge job to leave the queue (squeue prints nothing for it then).
-    for (int second = 0; second < 300; ++second)
-    {
-        if (test::runCommand({"squeue", "-h", "-j", merge}).out.empty())
-            break;
-        test::runCommand({"sleep", "1"});
-    }
+    waitForJob(merge);
     EXPECT_EQ(nlohmann::json::parse(readFile(dir.file("out/summary.json")))["runs_count"], 1);
 }
