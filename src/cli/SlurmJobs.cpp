@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -47,13 +46,17 @@ namespace crplan::cli
             return line;
         }
 
+        bool hasWhiteSpace(const std::string &text)
+        {
+            return text.find_first_of(" \t\n\r") != std::string::npos;
+        }
+
         void checkSbatchArg(const std::string &arg)
         {
             if (arg.size() < 2 || arg[0] != '-')
                 throw InputError("--sbatch-arg '" + arg +
-                                 "': not an sbatch option (write e.g. "
-                                 "--sbatch-arg=--partition=short)");
-            if (arg.find_first_of(" \t\n\r") != std::string::npos)
+                                 "': not an sbatch option (e.g. --sbatch-arg=--partition=short)");
+            if (hasWhiteSpace(arg))
                 throw InputError("--sbatch-arg '" + arg + "': white space cannot go into an #SBATCH line");
         }
 
@@ -264,6 +267,10 @@ namespace crplan::cli
             throw InputError("--shards 0: need at least one shard");
         for (const std::string &arg : options.sbatchArgs)
             checkSbatchArg(arg);
+        if (hasWhiteSpace(work.dir.string()))
+            throw InputError("--out " + work.dir.string() +
+                             ": with --slurm, the path may not hold white space (the "
+                             "#SBATCH --output lines could not hold it)");
         const std::string n = std::to_string(options.shards);
         const fs::path slurm = slurmDir(work.dir);
         SlurmScripts scripts;
@@ -276,11 +283,6 @@ namespace crplan::cli
                                      "crplan-" + work.name + "-merge", slurm / "merge.out", slurm / "merge.err") +
                         "exec " + commandLine(work.command) + " --merge " + n + "\n";
         return scripts;
-    }
-
-    fs::path shardOutput(const fs::path &dir, unsigned shard)
-    {
-        return slurmDir(dir) / ("shard-" + std::to_string(shard) + ".out");
     }
 
     fs::path shardErrors(const fs::path &dir, unsigned shard)
@@ -326,6 +328,8 @@ namespace crplan::cli
         const std::string state = follow(work, options.shards, mergeId);
         if (state != "COMPLETED")
         {
+            if (!finished(state.substr(0, state.find(' '))))
+                runTool(work.dir, "scancel", {mergeId}); // a merge that can never start
             std::cerr << "crplan: --slurm: " << failureReport(work, options.shards, arrayId, mergeId, state);
             throw ExitCode{1};
         }

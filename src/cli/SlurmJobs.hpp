@@ -55,8 +55,8 @@ namespace crplan::cli
     /// option or that an #SBATCH line cannot hold (white space), or on --shards 0.
     SlurmScripts slurmScripts(const SlurmWork &work, const SlurmOptions &options);
 
-    /// Where the array job's task K writes its standard output and error (dir/slurm/shard-K.out, .err).
-    std::filesystem::path shardOutput(const std::filesystem::path &dir, unsigned shard);
+    /// Where the array job's task K writes its standard error (dir/slurm/shard-K.err; its stdout goes
+    /// to shard-K.out).
     std::filesystem::path shardErrors(const std::filesystem::path &dir, unsigned shard);
 
     /// The absolute path of the running crplan executable, for the job scripts.

@@ -125,6 +125,7 @@ TEST(CliSlurmScripts, SbatchArgumentsThatNoDirectiveCanHoldAreRejected)
     const cli::SlurmWork work = printingWork("/data/out");
     EXPECT_THROW(cli::slurmScripts(work, threeShards({"partition=short"})), InputError);
     EXPECT_THROW(cli::slurmScripts(work, threeShards({"--comment=two words"})), InputError);
+    EXPECT_THROW(cli::slurmScripts(printingWork("/data/my out"), threeShards()), InputError);
     cli::SlurmOptions none = threeShards();
     none.shards = 0;
     EXPECT_THROW(cli::slurmScripts(work, none), InputError);

@@ -20,7 +20,7 @@ free_port() {
   local port
   for _ in $(seq 100); do
     port=$((20000 + RANDOM % 20000))
-    if ! ss -Htln "sport = :$port" | grep -q .; then
+    if ! command -v ss >/dev/null || ! ss -Htln "sport = :$port" | grep -q .; then
       echo "$port"
       return
     fi
