@@ -56,6 +56,7 @@ namespace crplan::cli
         void reportRun(const RunReport &r)
         {
             std::ostringstream line;
+            line.precision(3);
             line << "[" << r.done << "/" << r.total << "] " << r.planner << " run " << r.run << ": ";
             if (r.status == ompl::base::PlannerStatus::CRASH)
                 line << "CRASHED after " << r.time << " s";
@@ -116,26 +117,6 @@ namespace crplan::cli
             return {db.string(), pdf.string()};
         }
 
-        double median(std::vector<double> values)
-        {
-            std::sort(values.begin(), values.end());
-            const std::size_t n = values.size();
-            return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-        }
-
-        std::string summaryText(const std::vector<PlannerOutcome> &outcomes)
-        {
-            std::ostringstream out;
-            for (const PlannerOutcome &o : outcomes)
-            {
-                out << o.planner << ": " << o.solved << "/" << o.runs << " solved";
-                if (!o.solveTimes.empty())
-                    out << ", median time " << median(o.solveTimes) << " s";
-                out << "\n";
-            }
-            return out.str();
-        }
-
         fs::path journalPath(const fs::path &dir, const BenchmarkConfig &config, Shard shard)
         {
             return dir / (outputStem(config, shard) + ".journal");
@@ -171,7 +152,9 @@ namespace crplan::cli
             if (o.merge > 0 && shard.count != 1)
                 throw InputError("--merge and --shard: a merge combines all shards; give --merge N alone");
             const BenchmarkConfig config = loadBenchmarkConfig(o.config);
-            prepareOutputDirectory(o.out);
+            if (o.merge > 0)
+                prepareOutputDirectory(o.out);
+            // Otherwise the journal makes DIR once the scene, leg, planners and parameters are checked.
             const fs::path dir = o.out;
 
             const std::string stem = outputStem(config, shard);
@@ -191,7 +174,7 @@ namespace crplan::cli
             written.push_back((dir / (stem + ".png")).string());
             drawPlannerComparison(outcomes, stem + ": " + fs::path(config.scene).filename().string(), written.back());
             std::ostringstream text;
-            text << summaryText(outcomes);
+            text << outcomeSummary(outcomes);
             for (const std::string &file : written)
                 text << "wrote " << file << "\n";
             emit(false, {}, text.str());
