@@ -1,6 +1,8 @@
-// `crplan benchmark CONFIG.yaml --out DIR [--shard K/N] [--resume] [--merge N]`: an OMPL benchmark of
-// a scene's planners, each run in a child process and kept in DIR/<stem>.journal as it ends, written
-// as OMPL's log and (with ompl_benchmark_statistics installed) a Planner Arena database.
+// `crplan benchmark CONFIG.yaml --out DIR [--shard K/N] [--resume] [--merge N] [--slurm …]`: an OMPL
+// benchmark of a scene's planners, each run in a child process and kept in DIR/<stem>.journal as it ends,
+// written as OMPL's log and (with ompl_benchmark_statistics installed) a Planner Arena database; --slurm
+// runs the shards and their merge as Slurm jobs (BenchmarkOnSlurm.hpp).
+#include "BenchmarkOnSlurm.hpp"
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 #include "PlannerOutcomes.hpp"
@@ -32,6 +34,7 @@ namespace crplan::cli
             std::string shard{"1/1"};
             bool resume{false};
             unsigned merge{0};
+            SlurmOptions slurm;
         };
 
         constexpr const char *statisticsTool = "ompl_benchmark_statistics";
@@ -143,6 +146,8 @@ namespace crplan::cli
 
         void runBenchmarkCommand(const BenchmarkOptions &o)
         {
+            if (o.slurm.slurm)
+                return runBenchmarkOnSlurm(o.config, o.out, o.slurm);
             const Shard shard = parseShard(o.shard);
             if (o.merge > 0 && shard.count != 1)
                 throw InputError("--merge and --shard: a merge combines all shards; give --merge N alone");
@@ -182,10 +187,12 @@ namespace crplan::cli
         CLI::App *cmd = app.add_subcommand("benchmark", "OMPL benchmark of planners on a scene (Planner Arena)");
         cmd->add_option("config", o->config, "benchmark YAML (see benchmarks/README.md)")->required();
         cmd->add_option("--out", o->out, "output directory")->required();
-        cmd->add_option("--shard", o->shard, "run only the K-th of N slices of the runs: K/N");
-        cmd->add_flag("--resume", o->resume, "continue the benchmark recorded in DIR's journal");
+        CLI::Option *slurm = addSlurmOptions(*cmd, o->slurm);
+        cmd->add_option("--shard", o->shard, "run only the K-th of N slices of the runs: K/N")->excludes(slurm);
+        cmd->add_flag("--resume", o->resume, "continue the benchmark recorded in DIR's journal")->excludes(slurm);
         cmd->add_option("--merge", o->merge, "combine the journals of shards 1/N … N/N into one log")
-            ->check(CLI::PositiveNumber);
+            ->check(CLI::PositiveNumber)
+            ->excludes(slurm);
         cmd->callback([o] { runBenchmarkCommand(*o); });
     }
 } // namespace crplan::cli
