@@ -44,6 +44,23 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(src)
 
+# The Python bindings (python/), with Debian's interpreter: pybind11-dev and python3-numpy belong to
+# /usr/bin/python3, not to another python3 that may come first on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG)
+endif()
+set(crplan_python_default OFF)
+# Not under the sanitizers: the interpreter is not instrumented, so ASan would have to be preloaded into it.
+if(Python3_FOUND AND pybind11_FOUND AND NOT CRPLAN_SANITIZE)
+  set(crplan_python_default ON)
+endif()
+option(CRPLAN_BUILD_PYTHON "Build the crplan Python module (needs Python 3, NumPy and pybind11)"
+  ${crplan_python_default})
+
 install(DIRECTORY environments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/crplan/environments)
 install(EXPORT crplanTargets NAMESPACE crplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/crplan)
 include(CMakePackageConfigHelpers)
@@ -60,8 +77,11 @@ if(CRPLAN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# After enable_testing(), so that the examples' tests are registered.
+# After enable_testing(), so that the examples' and the Python module's tests are registered.
 add_subdirectory(examples)
+if(CRPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(CRPLAN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

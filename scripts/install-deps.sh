@@ -17,6 +17,9 @@ packages=(
   libcairo2-dev                   # pictures (PNG/SVG/PDF)
   libgtest-dev libgmock-dev       # unit tests
   libbenchmark-dev                # micro-benchmarks
+  pybind11-dev python3-dev        # the crplan Python module (python/), for Debian's /usr/bin/python3
+  python3-numpy                   # its arrays in and out
+  python3-pytest                  # its tests (ctest runs them)
 )
 
 missing=()

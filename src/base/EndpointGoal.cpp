@@ -5,7 +5,6 @@
 #include "crplan/core/JonesLimits.hpp"
 
 #include <ompl/base/SpaceInformation.h>
-#include <ompl/util/RandomNumbers.h>
 
 namespace crplan
 {
@@ -34,7 +33,7 @@ namespace crplan
 
     void EndpointGoal::sampleGoal(ompl::base::State *state) const
     {
-        thread_local ompl::RNG rng;
+        const std::lock_guard<std::mutex> lock(rngMutex_);
         const Robot &robot = space_.robot();
         const std::size_t n = robot.size();
         const Eigen::Matrix3d base = robot.base().rotation();
@@ -46,10 +45,10 @@ namespace crplan
             for (std::size_t i = 0; i < n; ++i)
             {
                 // A random offset in the ball (planar: disc in the base YZ plane) of radius perSection.
-                Eigen::Vector3d u(rng.gaussian01(), rng.gaussian01(), rng.gaussian01());
+                Eigen::Vector3d u(rng_.gaussian01(), rng_.gaussian01(), rng_.gaussian01());
                 if (space_.motionMode() == MotionMode::PlanarYZ)
                     u.x() = 0.0;
-                const double radius = perSection * std::cbrt(rng.uniform01());
+                const double radius = perSection * std::cbrt(rng_.uniform01());
                 xyz[i] = endpoints_[i] + base * (radius * u.normalized());
             }
             if (inverseKinematics(robot, xyz.data(), shape.data(), nullptr, exact_.data()) != IkFailure::None ||

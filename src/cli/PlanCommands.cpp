@@ -147,16 +147,9 @@ namespace crplan::cli
             nlohmann::ordered_json list = nlohmann::ordered_json::array();
             std::ostringstream text;
             ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); // reading some defaults warns of no-op options
-            // Planners are made on a one-section, obstacle-free scene just to read their parameters.
-            const Robot robot("probe", {{28.0, 42.0, 3.0, 6.0, 4.5}});
-            SceneConfiguration straight;
-            straight.shape = {{35.0, 0.0, 0.0}};
-            straight.xyz = forwardKinematics(robot, straight.shape);
-            const Scene probe{"probe", robot, MotionMode::Spatial, {}, straight, {}, straight, 15.0};
-            const auto context = std::make_shared<const PlanningContext>(probe);
             for (const auto &entry : plannerCatalogue())
             {
-                const auto params = plannerParameters(*makePlanner(entry.name, context->spaceInformation()));
+                const auto params = plannerDefaults(entry.name);
                 list.push_back({{"name", entry.name},
                                 {"kind", toString(entry.kind)},
                                 {"description", entry.description},

@@ -1,5 +1,6 @@
 #include "crplan/planners/PlannerRegistry.hpp"
 
+#include "crplan/base/PlanningContext.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/planners/BestFirstPotential.hpp"
 #include "crplan/planners/GreedyPotential.hpp"
@@ -176,5 +177,17 @@ namespace crplan
         std::map<std::string, std::string> out;
         planner.params().getParams(out);
         return out;
+    }
+
+    std::map<std::string, std::string> plannerDefaults(const std::string &name)
+    {
+        // Parameters do not depend on the problem, so the smallest one will do.
+        const Robot robot("probe", {{28.0, 42.0, 3.0, 6.0, 4.5}});
+        SceneConfiguration straight;
+        straight.shape = {{35.0, 0.0, 0.0}};
+        straight.xyz = forwardKinematics(robot, straight.shape);
+        const Scene probe{"probe", robot, MotionMode::Spatial, {}, straight, {}, straight, 15.0};
+        const PlanningContext context(probe);
+        return plannerParameters(*makePlanner(name, context.spaceInformation()));
     }
 } // namespace crplan

@@ -5,6 +5,9 @@
 #include "crplan/base/ShapeStateSpace.hpp"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <mutex>
 
 namespace crplan
 {
@@ -32,5 +35,9 @@ namespace crplan
         const ShapeStateSpace &space_;
         Points endpoints_;
         Shape exact_; ///< IK of the goal end-points
+        /// The goal's own generator, seeded from OMPL's seed when the goal is made, so that a seeded
+        /// plan repeats in a process that planned before (a generator per thread would carry on).
+        mutable ompl::RNG rng_;
+        mutable std::mutex rngMutex_; ///< planners may sample the goal from several threads
     };
 } // namespace crplan

@@ -43,4 +43,8 @@ namespace crplan
 
     /// Parameter name → current value (the defaults on a fresh planner).
     std::map<std::string, std::string> plannerParameters(const ompl::base::Planner &planner);
+
+    /// The parameters and defaults of the planner `name` (a fresh one on a one-section, obstacle-free
+    /// problem); throws InputError for an unknown name. OMPL may warn while defaults are read.
+    std::map<std::string, std::string> plannerDefaults(const std::string &name);
 } // namespace crplan

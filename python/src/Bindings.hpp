@@ -1,0 +1,13 @@
+#pragma once
+// The parts of the crplan Python module, one per concept, each adding its names to the module.
+#include <pybind11/pybind11.h>
+
+namespace crplan::python
+{
+    namespace py = pybind11;
+
+    void bindErrors(py::module_ &module);     ///< InputError → ValueError, the rest → RuntimeError
+    void bindKinematics(py::module_ &module); ///< Robot, Section, fk, ik, actuator lengths, limits
+    void bindScene(py::module_ &module);      ///< Scene: loading, check, batch clearance
+    void bindPlanning(py::module_ &module);   ///< plan, PlanResult, planners
+} // namespace crplan::python

@@ -1,0 +1,173 @@
+// Planning a scene with any registered planner (docs/planners.md) and the planners' catalogue.
+#include "Arrays.hpp"
+#include "Bindings.hpp"
+#include "SceneHandle.hpp"
+
+#include "crplan/core/Error.hpp"
+#include "crplan/experiment/PathMeasures.hpp"
+#include "crplan/experiment/PlanRunner.hpp"
+#include "crplan/planners/PlannerRegistry.hpp"
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <optional>
+
+namespace crplan::python
+{
+    namespace
+    {
+        /// A plan with what Python reads of it.
+        struct PlanOutcome
+        {
+            PlanResult result;
+            Robot robot;
+            long seed{0};
+            std::optional<PathMeasures> measures; ///< none without a path
+        };
+
+        /// OMPL parameters are strings; Python's True/False become OMPL's 1/0.
+        std::map<std::string, std::string> parameterStrings(const py::dict &params)
+        {
+            std::map<std::string, std::string> out;
+            for (const auto &[key, value] : params)
+            {
+                const std::string name = py::str(key);
+                out[name] = py::isinstance<py::bool_>(value) ? (value.cast<bool>() ? "1" : "0")
+                                                              : std::string(py::str(value));
+            }
+            return out;
+        }
+
+        /// OMPL derives every planner's random numbers from this seed, so the same seed gives the same
+        /// path. After the first plan OMPL logs an error that seeding comes late; it still reseeds the
+        /// generator of the seeds of RNGs made later, which is all planning needs.
+        void seedOmpl(long seed)
+        {
+            const auto level = ompl::msg::getLogLevel();
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            ompl::RNG::setSeed(std::uint_fast32_t(seed));
+            ompl::msg::setLogLevel(level);
+        }
+
+        PlanOutcome plan(const SceneHandle &h, const std::string &planner, const py::dict &params, double time,
+                         std::optional<long> seed, bool waypoints, bool simplify, const std::string &objective)
+        {
+            if (!(time > 0.0) || !std::isfinite(time))
+                throw InputError("time must be a finite number of seconds > 0");
+            if (seed && (*seed < 0 || *seed > 4294967295L))
+                throw InputError("seed must be in [0, 4294967295], got " + std::to_string(*seed));
+            PlanRequest request;
+            request.planner = planner;
+            request.parameters = parameterStrings(params);
+            request.timePerLeg = time;
+            request.waypoints = waypoints;
+            request.simplify = simplify;
+            request.objective = parsePathObjective(objective);
+            PlanOutcome outcome{{}, h.scene->robot, 0, std::nullopt};
+            py::gil_scoped_release release;
+            if (seed)
+                seedOmpl(*seed);
+            outcome.seed = seed ? *seed : long(ompl::RNG::getSeed());
+            // A context per plan: nothing is shared between plans in concurrent threads.
+            const auto context = std::make_shared<const PlanningContext>(*h.scene);
+            outcome.result = planScene(context, request);
+            if (!outcome.result.path.empty())
+                outcome.measures = measurePath(h.scene->robot, outcome.result.path,
+                                               *makeClearancePotential(context->world(), ObstacleVariant::Obs1));
+            return outcome;
+        }
+
+        py::object measures(const PlanOutcome &o)
+        {
+            if (!o.measures)
+                return py::none();
+            const PathMeasures &m = *o.measures;
+            return py::dict(py::arg("eta1") = m.eta1, py::arg("eta2") = m.eta2, py::arg("eta3") = m.eta3,
+                            py::arg("eta4") = m.eta4, py::arg("eta5") = m.eta5, py::arg("eta6") = m.eta6);
+        }
+
+        py::array_t<double> pathXyz(const PlanOutcome &o)
+        {
+            std::vector<Points> points;
+            for (const Shape &shape : o.result.path)
+                points.push_back(forwardKinematics(o.robot, shape));
+            return pointsArray(points, o.robot.size());
+        }
+
+        py::list planners()
+        {
+            py::list out;
+            std::vector<std::pair<PlannerEntry, std::map<std::string, std::string>>> entries;
+            {
+                py::gil_scoped_release release;
+                const auto level = ompl::msg::getLogLevel();
+                ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); // reading some defaults warns of no-op options
+                for (const auto &entry : plannerCatalogue())
+                    entries.emplace_back(entry, plannerDefaults(entry.name));
+                ompl::msg::setLogLevel(level);
+            }
+            for (const auto &[entry, parameters] : entries)
+                out.append(py::dict(py::arg("name") = entry.name, py::arg("kind") = toString(entry.kind),
+                                    py::arg("description") = entry.description,
+                                    py::arg("parameters") = parameters));
+            return out;
+        }
+    } // namespace
+
+    void bindPlanning(py::module_ &m)
+    {
+        py::class_<LegResult>(m, "Leg", "One leg of a plan: from the previous target to `target`.")
+            .def_readonly("target", &LegResult::target, "\"waypoints[i]\" or \"goal\"")
+            .def_property_readonly("status", [](const LegResult &l) { return toString(l.status); },
+                                   "\"exact\", \"approximate\" or \"failed\"")
+            .def_readonly("states", &LegResult::states)
+            .def_readonly("time", &LegResult::time, "seconds")
+            .def_readonly("goal_distance", &LegResult::goalDistance, "to this leg's target [cm]")
+            .def_readonly("iterations", &LegResult::iterations);
+
+        py::class_<PlanOutcome>(m, "PlanResult", "What plan() returns.")
+            .def_property_readonly("planner", [](const PlanOutcome &o) { return o.result.planner; })
+            .def_property_readonly("status", [](const PlanOutcome &o) { return toString(o.result.status); },
+                                   "\"exact\", \"approximate\" or \"failed\"")
+            .def_property_readonly("exact", [](const PlanOutcome &o) { return o.result.status == PlanStatus::Exact; },
+                                   "the path ends within the goal tolerance and re-validates")
+            .def_property_readonly("valid", [](const PlanOutcome &o) { return o.result.valid; },
+                                   "every state and motion of the path re-validated")
+            .def_property_readonly("invalid_reason", [](const PlanOutcome &o) { return o.result.invalidReason; })
+            .def_property_readonly("time", [](const PlanOutcome &o) { return o.result.time; }, "seconds")
+            .def_property_readonly("goal_distance", [](const PlanOutcome &o) { return o.result.goalDistance; },
+                                   "last configuration to the scene's goal [cm]")
+            .def_property_readonly("iterations", [](const PlanOutcome &o) { return o.result.iterations; })
+            .def_readonly("seed", &PlanOutcome::seed, "OMPL's seed for this plan (give it to plan() to repeat it)")
+            .def_property_readonly(
+                "path", [](const PlanOutcome &o) { return shapesArray(o.result.path, o.robot.size()); },
+                "every configuration, start first: (M, n, 3) s kappa phi")
+            .def_property_readonly("path_xyz", &pathXyz, "the path's section end-points, (M, n, 3) [cm]")
+            .def_property_readonly("legs", [](const PlanOutcome &o) { return o.result.legs; })
+            .def_property_readonly("measures", &measures,
+                                   "path measures eta1..eta6 (docs/path-measures.md) as a dict, None without a path")
+            .def("__repr__",
+                 [](const PlanOutcome &o)
+                 {
+                     return "PlanResult(" + o.result.planner + ", " + toString(o.result.status) + ", " +
+                            std::to_string(o.result.path.size()) + " states)";
+                 });
+
+        m.def("plan", &plan, py::arg("scene"), py::arg("planner") = "RRTConnect", py::arg("params") = py::dict(),
+              py::arg("time") = 5.0, py::arg("seed") = py::none(), py::arg("waypoints") = true,
+              py::arg("simplify") = true, py::arg("objective") = "path_length",
+              "Plans the scene start -> waypoints -> goal (as `crplan plan`), without the GIL.\n\n"
+              "planner: a name from planners(); params: planner parameters by name (values as str(value), "
+              "bools as 1/0); time: seconds per leg; seed: OMPL's seed (same seed, same path); waypoints: plan "
+              "through the scene's waypoints; simplify: shortcut sampling planners' paths; objective: "
+              "path_length, workspace_length, actuator_change or clearance. ValueError on an unknown planner, "
+              "parameter or value.");
+        m.def("planners", &planners,
+              "Every planner: list of dicts with name, kind (\"potential\" or \"sampling\"), description and "
+              "parameters (name -> default, as strings).");
+    }
+} // namespace crplan::python

@@ -1,0 +1,99 @@
+"""Planning through the bindings: results against the command line, errors, and the GIL released."""
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import crplan
+from conftest import PIPE, run_cli
+
+
+def test_planners_list_matches_the_command_line():
+    ours = crplan.planners()
+    cli = run_cli("planners")["planners"]
+    assert [p["name"] for p in ours] == [p["name"] for p in cli]
+    for mine, theirs in zip(ours, cli):
+        assert mine["kind"] == theirs["kind"]
+        assert mine["parameters"] == theirs["parameters"]
+    rrt = next(p for p in ours if p["name"] == "RRTConnect")
+    assert rrt["kind"] == "sampling" and "range" in rrt["parameters"]
+
+
+def test_plan_pipe_scene(pipe):
+    result = crplan.plan(pipe, "RRTConnect", time=5.0, seed=7)
+    assert result.status == "exact" and result.exact and result.valid
+    n = len(pipe.robot)
+    assert result.path.shape[1:] == (n, 3) and result.path.shape[0] >= 2
+    np.testing.assert_allclose(result.path[0], pipe.start, atol=1e-9)
+    np.testing.assert_allclose(result.path_xyz, crplan.fk(pipe.robot, result.path), atol=1e-12)
+    assert crplan.within_limits(pipe.robot, result.path).all()
+    assert not pipe.in_collision(result.path).any()
+    end_distance = np.linalg.norm(result.path_xyz[-1] - pipe.goal_xyz, axis=1).sum()
+    assert end_distance == pytest.approx(result.goal_distance, abs=1e-9)
+    assert end_distance <= pipe.goal_tolerance
+    assert [leg.target for leg in result.legs] == ["waypoints[0]", "goal"]
+    m = result.measures
+    steps = np.diff(result.path_xyz, axis=0).reshape(len(result.path) - 1, -1)
+    assert m["eta1"] == pytest.approx(np.linalg.norm(steps, axis=1).sum(), rel=1e-12)  # eq. 63
+    assert 0 < m["eta6"] <= 1 + 1e-9 and m["eta5"] >= m["eta6"]
+    assert result.seed == 7
+
+
+def test_same_seed_same_path(pipe):
+    first = crplan.plan(pipe, "RRTConnect", time=5.0, seed=11, waypoints=False)
+    again = crplan.plan(pipe, "RRTConnect", time=5.0, seed=11, waypoints=False)
+    np.testing.assert_array_equal(first.path, again.path)
+
+
+def test_plan_matches_the_command_line_summary(pipe):
+    cli = run_cli("plan", str(PIPE), "--planner", "greedy_potential", "--seed", "3")
+    ours = crplan.plan(pipe, "greedy_potential", seed=3)
+    assert ours.status == cli["status"]
+    assert ours.path.shape[0] == cli["states"]
+    assert ours.goal_distance == pytest.approx(cli["goal_distance"], abs=1e-9)
+    assert [leg.states for leg in ours.legs] == [leg["states"] for leg in cli["legs"]]
+
+
+def test_planner_parameters(pipe):
+    result = crplan.plan(pipe, "RRTConnect", params={"range": 2.5}, time=5.0, seed=1, waypoints=False)
+    assert result.exact
+    with pytest.raises(ValueError, match="no_such_parameter"):
+        crplan.plan(pipe, "RRTConnect", params={"no_such_parameter": 1})
+    with pytest.raises(ValueError, match="NoSuchPlanner"):
+        crplan.plan(pipe, "NoSuchPlanner")
+    with pytest.raises(ValueError, match="time must be"):
+        crplan.plan(pipe, time=0.0)
+    with pytest.raises(ValueError, match="objective"):
+        crplan.plan(pipe, objective="shortest")
+
+
+def longest_pause_while(work):
+    """Runs work() in a thread while this thread keeps counting; the longest gap between counts (s)."""
+    thread = threading.Thread(target=work)
+    thread.start()
+    longest, last = 0.0, time.monotonic()
+    while thread.is_alive():
+        now = time.monotonic()
+        longest, last = max(longest, now - last), now
+    thread.join()
+    return longest
+
+
+def test_planning_releases_the_gil(pipe):
+    # RRTstar keeps optimising for its whole time limit; holding the GIL would stop the counting for it.
+    results = []
+    started = time.monotonic()
+    pause = longest_pause_while(lambda: results.append(crplan.plan(pipe, "RRTstar", time=1.5, seed=5,
+                                                                   waypoints=False)))
+    assert time.monotonic() - started >= 1.5
+    assert pause < 0.5
+    assert results[0].path.shape[0] >= 2
+
+
+def test_batch_calls_release_the_gil(robot):
+    skp = np.tile(np.array([[30.0, 0.01, 0.0], [30.0, 0.01, 0.0], [35.0, 0.01, 0.0]]), (1000000, 1, 1))
+    started = time.monotonic()
+    crplan.fk(robot, skp)
+    one_call = time.monotonic() - started
+    assert longest_pause_while(lambda: crplan.fk(robot, skp)) < one_call / 2
