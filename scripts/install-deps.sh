@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libompl-dev ompl-demos          # planners, state spaces, benchmarking (+ ompl_benchmark_statistics)
-  python3-matplotlib              # ompl_benchmark_statistics --plot (benchmark PDFs)
+  python3-matplotlib              # ompl_benchmark_statistics --plot (benchmark PDFs); examples/python_workspace.py
   libfcl-dev libccd-dev           # collision and distance queries
   liboctomap-dev                  # voxel maps
   libeigen3-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
