@@ -140,12 +140,14 @@ namespace crplan::python
                  "ValueError naming the field on a bad parameter.")
             .def_static("load", &loadRobot, py::arg("path"),
                         "Reads a robot YAML file; ValueError naming the file and field on any problem.")
-            .def_property_readonly("name", &Robot::name)
+            .def_property_readonly("name", &Robot::name, "the robot file's name")
             .def_property_readonly("sections", &Robot::sections, "the sections' constants, base first")
-            .def_property_readonly("base_position", [](const Robot &r) { return r.basePose().position; })
-            .def_property_readonly("base_rpy", [](const Robot &r) { return r.basePose().rpy; })
+            .def_property_readonly(
+                "base_position", [](const Robot &r) { return r.basePose().position; }, "the base's world position [cm]")
+            .def_property_readonly(
+                "base_rpy", [](const Robot &r) { return r.basePose().rpy; }, "the base's roll, pitch, yaw [rad]")
             .def_property_readonly("reach", &Robot::reach, "upper bound on the distance from the base to the body [cm]")
-            .def("__len__", &Robot::size)
+            .def("__len__", &Robot::size, "the number of sections")
             .def("__repr__", [](const Robot &r)
                  { return "Robot('" + r.name() + "', " + std::to_string(r.size()) + " sections)"; });
 

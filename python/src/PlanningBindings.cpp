@@ -124,30 +124,33 @@ namespace crplan::python
             .def_readonly("target", &LegResult::target, "\"waypoints[i]\" or \"goal\"")
             .def_property_readonly("status", [](const LegResult &l) { return toString(l.status); },
                                    "\"exact\", \"approximate\" or \"failed\"")
-            .def_readonly("states", &LegResult::states)
+            .def_readonly("states", &LegResult::states, "configurations of this leg, its start included")
             .def_readonly("time", &LegResult::time, "seconds")
             .def_readonly("goal_distance", &LegResult::goalDistance, "to this leg's target [cm]")
-            .def_readonly("iterations", &LegResult::iterations);
+            .def_readonly("iterations", &LegResult::iterations, "the planner's iterations on this leg");
 
         py::class_<PlanOutcome>(m, "PlanResult", "What plan() returns.")
-            .def_property_readonly("planner", [](const PlanOutcome &o) { return o.result.planner; })
+            .def_property_readonly("planner", [](const PlanOutcome &o) { return o.result.planner; }, "the planner's name")
             .def_property_readonly("status", [](const PlanOutcome &o) { return toString(o.result.status); },
                                    "\"exact\", \"approximate\" or \"failed\"")
             .def_property_readonly("exact", [](const PlanOutcome &o) { return o.result.status == PlanStatus::Exact; },
                                    "the path ends within the goal tolerance and re-validates")
             .def_property_readonly("valid", [](const PlanOutcome &o) { return o.result.valid; },
                                    "every state and motion of the path re-validated")
-            .def_property_readonly("invalid_reason", [](const PlanOutcome &o) { return o.result.invalidReason; })
+            .def_property_readonly("invalid_reason", [](const PlanOutcome &o) { return o.result.invalidReason; },
+                                   "what failed re-validation (empty when valid)")
             .def_property_readonly("time", [](const PlanOutcome &o) { return o.result.time; }, "seconds")
             .def_property_readonly("goal_distance", [](const PlanOutcome &o) { return o.result.goalDistance; },
                                    "last configuration to the scene's goal [cm]")
-            .def_property_readonly("iterations", [](const PlanOutcome &o) { return o.result.iterations; })
+            .def_property_readonly("iterations", [](const PlanOutcome &o) { return o.result.iterations; },
+                                   "the planner's iterations over all legs")
             .def_readonly("seed", &PlanOutcome::seed, "OMPL's seed for this plan (give it to plan() to repeat it)")
             .def_property_readonly(
                 "path", [](const PlanOutcome &o) { return shapesArray(o.result.path, o.robot.size()); },
                 "every configuration, start first: (M, n, 3) s kappa phi")
             .def_property_readonly("path_xyz", &pathXyz, "the path's section end-points, (M, n, 3) [cm]")
-            .def_property_readonly("legs", [](const PlanOutcome &o) { return o.result.legs; })
+            .def_property_readonly("legs", [](const PlanOutcome &o) { return o.result.legs; },
+                                   "one Leg per target: the waypoints in order, then the goal")
             .def_property_readonly("measures", &measures,
                                    "path measures eta1..eta6 (docs/path-measures.md) as a dict, None without a path")
             .def("__repr__",

@@ -97,11 +97,12 @@ namespace crplan::python
             .def_static("load", &load, py::arg("path"),
                         "Reads and validates a scene file (environments/README.md); ValueError naming the file, "
                         "key and value on any problem.")
-            .def_property_readonly("path", [](const SceneHandle &h) { return h.scene->path; })
-            .def_property_readonly("robot", [](const SceneHandle &h) { return h.scene->robot; })
+            .def_property_readonly("path", [](const SceneHandle &h) { return h.scene->path; }, "the scene file")
+            .def_property_readonly("robot", [](const SceneHandle &h) { return h.scene->robot; }, "the robot on its base")
             .def_property_readonly("motion_mode",
                                    [](const SceneHandle &h)
-                                   { return h.scene->motionMode == MotionMode::Spatial ? "spatial" : "planar_yz"; })
+                                   { return h.scene->motionMode == MotionMode::Spatial ? "spatial" : "planar_yz"; },
+                                   "\"spatial\" or \"planar_yz\" (bending only in the base's YZ plane)")
             .def_property_readonly("goal_tolerance", [](const SceneHandle &h) { return h.scene->goalTolerance; },
                                    "largest sum over sections of end-point distances to the goal [cm]")
             .def_property_readonly("obstacles", &obstacles,
