@@ -10,4 +10,5 @@ namespace crplan::python
     void bindKinematics(py::module_ &module); ///< Robot, Section, fk, ik, actuator lengths, limits
     void bindScene(py::module_ &module);      ///< Scene: loading, check, batch clearance
     void bindPlanning(py::module_ &module);   ///< plan, PlanResult, planners
+    void bindRender(py::module_ &module);     ///< render (pictures of a scene and a path)
 } // namespace crplan::python

@@ -1,0 +1,44 @@
+// Pictures of a scene and a path (as `crplan render` draws them).
+#include "Arrays.hpp"
+#include "Bindings.hpp"
+#include "SceneHandle.hpp"
+
+#include "crplan/render/SceneRenderer.hpp"
+
+namespace crplan::python
+{
+    namespace
+    {
+        void render(const SceneHandle &h, const std::string &out, const py::object &path, const std::string &view,
+                    std::size_t frames, int width, int height, const std::string &title)
+        {
+            RenderOptions options;
+            options.view = parseView(view);
+            options.frames = frames;
+            options.width = width;
+            options.height = height;
+            options.title = title;
+            std::vector<Shape> shapes;
+            if (!path.is_none())
+            {
+                const ConfigurationArray states(path, h.scene->robot.size(), "path");
+                shapes.resize(states.count());
+                forEachShape(states, [&](std::size_t i, const Shape &shape) { shapes[i] = shape; });
+            }
+            py::gil_scoped_release release;
+            renderScene(*h.scene, shapes, options, out);
+        }
+    } // namespace
+
+    void bindRender(py::module_ &m)
+    {
+        m.def("render", &render, py::arg("scene"), py::arg("out"), py::arg("path") = py::none(),
+              py::arg("view") = "yz", py::arg("frames") = 8, py::arg("width") = 1200, py::arg("height") = 900,
+              py::arg("title") = "",
+              "Draws the scene and a path to `out` (.png, .svg or .pdf), as `crplan render` does, without the GIL.\n\n"
+              "path: None or the path's configurations (M, n, 3) s kappa phi (e.g. PlanResult.path); view: yz, "
+              "xz, xy or iso; frames: configurations of the path drawn, equidistant by index; width, height: "
+              "pixels (PNG) or points; title: empty for the scene file's name, the view and the path length. "
+              "ValueError on a bad view, size, extension or path, or an unwritable file.");
+    }
+} // namespace crplan::python
