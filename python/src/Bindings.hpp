@@ -10,5 +10,6 @@ namespace crplan::python
     void bindKinematics(py::module_ &module); ///< Robot, Section, fk, ik, actuator lengths, limits
     void bindScene(py::module_ &module);      ///< Scene: loading, check, batch clearance
     void bindPlanning(py::module_ &module);   ///< plan, PlanResult, planners
+    void bindPotentials(py::module_ &module); ///< potentials (the field's terms at configurations)
     void bindRender(py::module_ &module);     ///< render (pictures of a scene and a path)
 } // namespace crplan::python

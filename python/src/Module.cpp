@@ -5,12 +5,13 @@
 
 PYBIND11_MODULE(_crplan, module)
 {
-    module.doc() = "crplan: motion planning of multi-section continuum manipulators (kinematics, scenes, planning, pictures)";
+    module.doc() = "crplan: motion planning of multi-section continuum manipulators (kinematics, scenes, planning, potentials, pictures)";
     // As the command line does: OMPL's progress messages are not for library users.
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     crplan::python::bindErrors(module);
     crplan::python::bindKinematics(module);
     crplan::python::bindScene(module);
     crplan::python::bindPlanning(module);
+    crplan::python::bindPotentials(module);
     crplan::python::bindRender(module);
 }
