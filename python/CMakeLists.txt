@@ -3,7 +3,8 @@
 # into the interpreter's platform site-packages under the install prefix.
 pybind11_add_module(_crplan MODULE
   src/Module.cpp src/Errors.cpp src/Arrays.cpp src/KinematicsBindings.cpp src/SceneBindings.cpp
-  src/PlanningBindings.cpp src/PotentialBindings.cpp src/RenderBindings.cpp)
+  src/PlanningBindings.cpp src/PotentialBindings.cpp src/SweepBindings.cpp
+  src/RenderBindings.cpp)
 target_link_libraries(_crplan PRIVATE crplan_experiment crplan_planners crplan_render crplan_scene crplan_core)
 target_compile_options(_crplan PRIVATE -Wall -Wextra)
 

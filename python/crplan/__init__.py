@@ -7,7 +7,7 @@ one configuration (n, 3). Batch calls release the GIL. Bad input raises ValueErr
 message; other failures RuntimeError.
 """
 from ._crplan import (Leg, PlanResult, Robot, Scene, Section, actuator_lengths, fk, ik, kappa_max, plan,
-                      planners, potentials, render, within_limits)
+                      planners, potentials, render, thesis_sweep, thesis_weights, within_limits)
 
 __all__ = ["Leg", "PlanResult", "Robot", "Scene", "Section", "actuator_lengths", "fk", "ik", "kappa_max",
-           "plan", "planners", "potentials", "render", "within_limits"]
+           "plan", "planners", "potentials", "render", "thesis_sweep", "thesis_weights", "within_limits"]

@@ -11,5 +11,6 @@ namespace crplan::python
     void bindScene(py::module_ &module);      ///< Scene: loading, check, batch clearance
     void bindPlanning(py::module_ &module);   ///< plan, PlanResult, planners
     void bindPotentials(py::module_ &module); ///< potentials (the field's terms at configurations)
+    void bindSweep(py::module_ &module);      ///< thesis_weights, thesis_sweep
     void bindRender(py::module_ &module);     ///< render (pictures of a scene and a path)
 } // namespace crplan::python

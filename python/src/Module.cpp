@@ -5,7 +5,7 @@
 
 PYBIND11_MODULE(_crplan, module)
 {
-    module.doc() = "crplan: motion planning of multi-section continuum manipulators (kinematics, scenes, planning, potentials, pictures)";
+    module.doc() = "crplan: motion planning of multi-section continuum manipulators (kinematics, scenes, planning, potentials, the thesis sweep, pictures)";
     // As the command line does: OMPL's progress messages are not for library users.
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     crplan::python::bindErrors(module);
@@ -13,5 +13,6 @@ PYBIND11_MODULE(_crplan, module)
     crplan::python::bindScene(module);
     crplan::python::bindPlanning(module);
     crplan::python::bindPotentials(module);
+    crplan::python::bindSweep(module);
     crplan::python::bindRender(module);
 }
