@@ -69,3 +69,14 @@ def test_scene_errors_are_value_errors_with_crplan_message(tmp_path, pipe):
         pipe.check(np.stack([pipe.start] * 2))
     with pytest.raises(ValueError, match=r"expected shape \(N, 3, 3\)"):
         pipe.clearance(np.zeros((4, 2, 3)))
+
+
+@pytest.mark.parametrize("path", sorted(ENVIRONMENTS.glob("*.yaml")), ids=lambda p: p.name)
+def test_every_bundled_scene_loads_and_checks_as_the_command_line(path):
+    scene = crplan.Scene.load(str(path))
+    ours = scene.check(scene.start)
+    cli = run_cli("check", str(path), "--skp", rows(scene.start))
+    assert ours["valid"] and cli["valid"]
+    expected = float("inf") if cli["clearance"] is None else cli["clearance"]
+    assert ours["clearance"] == pytest.approx(expected, abs=1e-9)
+    assert len(scene.obstacles) > 0
