@@ -168,7 +168,9 @@ namespace crplan::python
               "bools as 1/0); time: seconds per leg; seed: OMPL's seed (same seed, same path); waypoints: plan "
               "through the scene's waypoints; simplify: shortcut sampling planners' paths; objective: "
               "path_length, workspace_length, actuator_change or clearance. ValueError on an unknown planner, "
-              "parameter or value.");
+              "parameter or value, or a start, waypoint or goal in contact.\n\n"
+              "OMPL's seed is process-wide: seeded plans repeat when run one after the other, not when "
+              "several threads plan at once.");
         m.def("planners", &planners,
               "Every planner: list of dicts with name, kind (\"potential\" or \"sampling\"), description and "
               "parameters (name -> default, as strings).");
