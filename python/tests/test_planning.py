@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import crplan
-from conftest import PIPE, run_cli
+from conftest import ENVIRONMENTS, PIPE, run_cli
 
 
 def test_planners_list_matches_the_command_line():
@@ -97,3 +97,14 @@ def test_batch_calls_release_the_gil(robot):
     crplan.fk(robot, skp)
     one_call = time.monotonic() - started
     assert longest_pause_while(lambda: crplan.fk(robot, skp)) < one_call / 2
+
+
+def test_start_in_contact_is_a_value_error(tmp_path):
+    scene_file = tmp_path / "blocked.yaml"
+    scene_file.write_text(PIPE.read_text().replace("robots/octarm6.yaml", str(ENVIRONMENTS / "robots" / "octarm6.yaml"))
+                          .replace("obstacles:\n", "obstacles:\n  - {name: ball, type: sphere, center: [0, 0, 107], "
+                                                   "radius: 3}\n"))
+    scene = crplan.Scene.load(str(scene_file))
+    assert scene.check(scene.start)["collision"]
+    with pytest.raises(ValueError, match="start"):
+        crplan.plan(scene, "RRTConnect", time=1.0)
