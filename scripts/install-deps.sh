@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libompl-dev ompl-demos          # planners, state spaces, benchmarking (+ ompl_benchmark_statistics)
-  python3-matplotlib              # ompl_benchmark_statistics --plot (benchmark PDFs)
+  python3-matplotlib              # ompl_benchmark_statistics --plot (benchmark PDFs); examples/python_workspace.py
   libfcl-dev libccd-dev           # collision and distance queries
   liboctomap-dev                  # voxel maps
   libdynamicedt3d-dev             # OctoMap's distance transform: the potentials' distance fields
@@ -19,6 +19,9 @@ packages=(
   libgtest-dev libgmock-dev       # unit tests
   libbenchmark-dev                # micro-benchmarks
   slurm-wlm munge                 # the --slurm tests' private single-node cluster (tests/slurm/)
+  pybind11-dev python3-dev        # the crplan Python module (python/), for Debian's /usr/bin/python3
+  python3-numpy                   # its arrays in and out
+  python3-pytest                  # its tests (ctest runs them)
 )
 
 missing=()

@@ -9,17 +9,6 @@
 
 namespace crplan
 {
-    namespace
-    {
-        /// The goal's random numbers, one generator per thread: sampleGoal() is const and planners may
-        /// sample goals from several threads.
-        ompl::RNG &goalRng()
-        {
-            thread_local ompl::RNG rng;
-            return rng;
-        }
-    } // namespace
-
     EndpointGoal::EndpointGoal(const ompl::base::SpaceInformationPtr &si, Points endpoints, double tolerance)
         : ompl::base::GoalSampleableRegion(si)
         , space_(requireShapeStateSpace(*si->getStateSpace(), "end-point goal"))
@@ -53,19 +42,19 @@ namespace crplan
 
     bool EndpointGoal::drawGoalState(ompl::base::State *state) const
     {
-        ompl::RNG &rng = goalRng();
         const Robot &robot = space_.robot();
         const std::size_t n = robot.size();
         const Eigen::Matrix3d base = robot.base().rotation();
         const double perSection = threshold_ / double(n);
         Points xyz(n);
+        const std::lock_guard<std::mutex> lock(rngMutex_);
         for (std::size_t i = 0; i < n; ++i)
         {
             // A random offset in the ball (planar: disc in the base YZ plane) of radius perSection.
-            Eigen::Vector3d u(rng.gaussian01(), rng.gaussian01(), rng.gaussian01());
+            Eigen::Vector3d u(rng_.gaussian01(), rng_.gaussian01(), rng_.gaussian01());
             if (space_.motionMode() == MotionMode::PlanarYZ)
                 u.x() = 0.0;
-            const double radius = perSection * std::cbrt(rng.uniform01());
+            const double radius = perSection * std::cbrt(rng_.uniform01());
             xyz[i] = endpoints_[i] + base * (radius * u.normalized());
         }
         Shape shape(n);

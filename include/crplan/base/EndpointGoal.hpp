@@ -5,6 +5,7 @@
 #include "crplan/base/ShapeStateSpace.hpp"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <mutex>
 #include <optional>
@@ -54,5 +55,9 @@ namespace crplan
         Shape exact_; ///< IK of the goal end-points
         mutable std::once_flag searched_;
         mutable std::optional<Shape> reference_;
+        /// The goal's own generator, seeded from OMPL's seed when the goal is made, so that a seeded
+        /// plan repeats in a process that planned before (a generator per thread would carry on).
+        mutable ompl::RNG rng_;
+        mutable std::mutex rngMutex_; ///< planners may sample the goal from several threads
     };
 } // namespace crplan
