@@ -179,8 +179,7 @@ namespace crplan
                 const ompl::base::SpaceInformationPtr &si = context_->spaceInformation();
                 si->setStateValidityChecker(counter_);
                 si->setup();
-                setup_.getProblemDefinition() = context_->problem(
-                    context_->scene().start.shape, targetOf(config, context_->scene()).xyz, config.objective);
+                makeProblem();
                 for (const BenchmarkPlanner &spec : config.planners)
                     planners_.push_back(makeConfiguredPlanner(spec, si, counter_, factory_));
             }
@@ -190,6 +189,7 @@ namespace crplan
             std::string runHere(std::size_t p, unsigned run)
             {
                 reseedOmpl(runSeed(config_.seed, run));
+                makeProblem(); // the goal's sampler too draws from the run's seed
                 // The parent made this planner already and showed what OMPL warned about its parameters;
                 // OMPL's benchmark then runs it without output. This process ends with the run.
                 ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
@@ -258,6 +258,13 @@ namespace crplan
             {
                 reseedOmpl(config.seed);
                 return std::make_shared<const PlanningContext>(loadScene(config.scene));
+            }
+
+            /// The benchmarked problem, start → the config's leg, anew (with a goal seeded now).
+            void makeProblem()
+            {
+                setup_.getProblemDefinition() = context_->problem(
+                    context_->scene().start.shape, targetOf(config_, context_->scene()).xyz, config_.objective);
             }
 
             /// OMPL's "common" properties: the planner's and the space information's parameters.

@@ -4,16 +4,21 @@
 #include "Files.hpp"
 #include "InputErrors.hpp"
 
+#include "crplan/base/ShapeStateSpace.hpp"
 #include "crplan/experiment/BenchmarkRun.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 
 #include <gtest/gtest.h>
 #include <ompl/base/Planner.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 
 #include <csignal>
 #include <cstring>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <vector>
 
 using namespace crplan;
@@ -55,8 +60,40 @@ namespace
         std::string how_;
     };
 
+    /// Samples the problem's goal once and reports the sample's first arc length as a planner data
+    /// property ("goal s REAL"), which OMPL's benchmark records per run.
+    class GoalSamplingPlanner : public ompl::base::Planner
+    {
+    public:
+        explicit GoalSamplingPlanner(const ompl::base::SpaceInformationPtr &si)
+            : ompl::base::Planner(si, "goal_sampler")
+        {
+        }
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &) override
+        {
+            ompl::base::ScopedState<> state(si_);
+            pdef_->getGoal()->as<ompl::base::GoalSampleableRegion>()->sampleGoal(state.get());
+            firstArc_ = si_->getStateSpace()->as<ShapeStateSpace>()->toShape(state.get())[0].s;
+            return ompl::base::PlannerStatus::TIMEOUT;
+        }
+
+        void getPlannerData(ompl::base::PlannerData &data) const override
+        {
+            std::ostringstream text;
+            text.precision(17);
+            text << firstArc_;
+            data.properties["goal s REAL"] = text.str();
+        }
+
+    private:
+        double firstArc_{0.0};
+    };
+
     ompl::base::PlannerPtr makeTestPlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si)
     {
+        if (name == "goal_sampler")
+            return std::make_shared<GoalSamplingPlanner>(si);
         for (const char *how : {"segfault", "hang", "hog", "throw", "sigterm"})
             if (name == how)
                 return std::make_shared<MisbehavingPlanner>(si, name);
@@ -218,4 +255,23 @@ TEST(BenchmarkIsolation, MergedShardsGiveTheRunsOfOneRun)
     EXPECT_EQ(merged.experiment.parameters.at("shards INTEGER"), "2");
     EXPECT_EQ(one.experiment.parameters.at("shards INTEGER"), "1");
     test::expectInputError([&] { mergeBenchmark(c, 3, journalOf, makeTestPlanner); }, {"iso.shard1-of-3.journal"});
+}
+
+// Each run draws its goal samples from its own seed: the goal is made anew in the run's child (a goal
+// made once in the parent gave every run the same goal samples; FMT and BFMT then failed together).
+TEST(BenchmarkIsolation, EachRunSamplesTheGoalFromItsOwnSeed)
+{
+    const TempDir dir;
+    const BenchmarkConfig c = config(dir, "{planner: goal_sampler}", 4);
+    const BenchmarkResult whole = run(dir, c);
+    const auto &runs = planner(whole, "goal_sampler").runs;
+    std::set<std::string> samples;
+    for (const auto &r : runs)
+        samples.insert(r.at("goal s REAL"));
+    EXPECT_EQ(samples.size(), 4u);
+    const TempDir again;
+    const BenchmarkResult shard = run(again, config(again, "{planner: goal_sampler}", 4), {2, 2});
+    const auto &repeated = planner(shard, "goal_sampler").runs;
+    ASSERT_EQ(repeated.size(), 2u);
+    EXPECT_EQ(repeated[0].at("goal s REAL"), runs[2].at("goal s REAL")); // run 2, in a shard of its own
 }
