@@ -224,6 +224,8 @@ namespace crplan
                                      {"signal INTEGER", std::to_string(killed ? SIGKILL : outcome.signal)}};
                 if (killed)
                     record.properties["killed BOOLEAN"] = "1";
+                else if (outcome.signal == 0) // exited without a result (e.g. a sanitizer's report)
+                    record.properties["exit status INTEGER"] = std::to_string(outcome.exitStatus);
                 return record;
             }
 

@@ -85,7 +85,8 @@ namespace crplan
     /// A run that crashes is recorded with status CRASH, one that outlives its time limit by OMPL's
     /// 25 % plus 2 s (plus the time limit again with `simplify`) is killed and recorded as TIMEOUT,
     /// one whose memory grows past 1.25 × the memory limit is killed and recorded as ABORT; those runs
-    /// carry "signal INTEGER" and, when killed, "killed BOOLEAN". Besides OMPL's per-run properties,
+    /// carry "signal INTEGER" (0 when the child exited, with "exit status INTEGER") and, when killed,
+    /// "killed BOOLEAN". Besides OMPL's per-run properties,
     /// each finished run records "collision checks INTEGER" (the planner's own state validity checks),
     /// the final values of the planner's progress properties (iterations, expansions, evaluations,
     /// best cost…) and, when a path was found, "eta1 REAL" … "eta6 REAL" of it (docs/path-measures.md).

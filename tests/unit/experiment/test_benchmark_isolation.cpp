@@ -3,6 +3,7 @@
 // the finished runs; a resumed journal and merged shards give the runs of one uninterrupted run.
 #include "Files.hpp"
 #include "InputErrors.hpp"
+#include "Randomized.hpp"
 
 #include "crplan/base/ShapeStateSpace.hpp"
 #include "crplan/experiment/BenchmarkRun.hpp"
@@ -161,7 +162,10 @@ TEST(BenchmarkIsolation, MisbehavingPlannersAreRecordedAndTheRestRuns)
     for (const auto &run : planner(r, "segfault").runs)
     {
         EXPECT_EQ(status(run), Status::CRASH);
-        EXPECT_EQ(run.at("signal INTEGER"), std::to_string(SIGSEGV));
+        if (test::sanitized()) // ASan catches the segfault, reports it and exits 1
+            EXPECT_NE(run.at("exit status INTEGER"), "0");
+        else
+            EXPECT_EQ(run.at("signal INTEGER"), std::to_string(SIGSEGV));
         EXPECT_EQ(run.at("solved BOOLEAN"), "0");
         EXPECT_EQ(run.count("killed BOOLEAN"), 0u);
     }

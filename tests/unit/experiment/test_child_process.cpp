@@ -1,5 +1,7 @@
 // Work in a child process (experiment/detail/ChildProcess.hpp): its result comes back, and a child
 // that crashes, loops, exhausts memory, throws or is interrupted is reported as such, in time.
+#include "Randomized.hpp"
+
 #include "crplan/experiment/detail/ChildProcess.hpp"
 
 #include <gtest/gtest.h>
@@ -46,7 +48,10 @@ TEST(ChildProcess, ASegfaultIsACrashWithItsSignal)
         },
         generous);
     EXPECT_EQ(outcome.ending, Ending::Crashed);
-    EXPECT_EQ(outcome.signal, SIGSEGV);
+    if (test::sanitized()) // ASan catches the segfault, reports it and exits 1
+        EXPECT_NE(outcome.exitStatus, 0);
+    else
+        EXPECT_EQ(outcome.signal, SIGSEGV);
     EXPECT_TRUE(outcome.result.empty());
 }
 
