@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -70,19 +69,11 @@ namespace crplan::cli
             std::cerr << line.str() << "\n" << std::flush;
         }
 
-        std::string readWhole(const std::string &path)
-        {
-            std::ifstream in(path);
-            std::ostringstream text;
-            text << in.rdbuf();
-            return text.str();
-        }
-
         /// Runs the tool on `argv`; returns its exit status and output.
         std::pair<int, std::string> runTool(const std::vector<std::string> &argv, const fs::path &messages)
         {
             const int status = runProgram(argv, messages.string());
-            std::string output = readWhole(messages.string());
+            std::string output = readWholeFile(messages.string());
             fs::remove(messages);
             return {status, std::move(output)};
         }

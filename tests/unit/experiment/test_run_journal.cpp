@@ -34,6 +34,15 @@ namespace
         EXPECT_EQ(a.properties, b.properties);
         EXPECT_EQ(a.plannerParameters, b.plannerParameters);
     }
+
+    /// A journal of identity "id" holding sampleRecord(0), closed; its path.
+    std::string journalOfOneRun(const TempDir &dir)
+    {
+        const std::string path = dir.file("b.journal");
+        RunJournal journal(path, "id", RunJournal::Mode::Create);
+        journal.append(sampleRecord(0));
+        return path;
+    }
 } // namespace
 
 TEST(RunRecord, RoundTripsThroughOneLine)
@@ -70,11 +79,7 @@ TEST(RunJournal, ResumeReadsBackWhatWasAppended)
 TEST(RunJournal, ATornLastLineIsDroppedOnResume)
 {
     const TempDir dir;
-    const std::string path = dir.file("b.journal");
-    {
-        RunJournal journal(path, "id", RunJournal::Mode::Create);
-        journal.append(sampleRecord(0));
-    }
+    const std::string path = journalOfOneRun(dir);
     const std::string whole = test::readFile(path);
     const std::string second = toJsonLine(sampleRecord(1));
     dir.write("b.journal", whole + second.substr(0, second.size() / 2)); // killed mid-write
@@ -87,11 +92,7 @@ TEST(RunJournal, ATornLastLineIsDroppedOnResume)
 TEST(RunJournal, RefusesAnExistingOneWithoutResumeAndAnotherBenchmarksOrAMalformedOne)
 {
     const TempDir dir;
-    const std::string path = dir.file("b.journal");
-    {
-        RunJournal journal(path, "id", RunJournal::Mode::Create);
-        journal.append(sampleRecord(0));
-    }
+    const std::string path = journalOfOneRun(dir);
     const std::string before = test::readFile(path);
     test::expectInputError([&] { RunJournal(path, "id", RunJournal::Mode::Create); }, {path, "--resume"});
     test::expectInputError([&] { RunJournal(path, "other", RunJournal::Mode::Resume); }, {path, "another benchmark"});
