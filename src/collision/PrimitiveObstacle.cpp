@@ -6,10 +6,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace crplan
 {
+    namespace
+    {
+        /// Half extents of the solid's box in its own frame (obstacleFrame: centred, a round
+        /// solid's axis along z).
+        Eigen::Vector3d localHalfExtents(const Obstacle &o)
+        {
+            switch (o.type)
+            {
+            case Obstacle::Type::Box:
+                return 0.5 * o.size;
+            case Obstacle::Type::Cylinder:
+                return {o.radius, o.radius, 0.5 * o.length};
+            case Obstacle::Type::Capsule:
+                return {o.radius, o.radius, 0.5 * (o.b - o.a).norm() + o.radius};
+            default: // a sphere
+                return Eigen::Vector3d::Constant(o.radius);
+            }
+        }
+    } // namespace
+
     PrimitiveObstacle::PrimitiveObstacle(const Obstacle &obstacle, std::size_t sceneIndex)
         : type_(obstacle.type)
         , infinite_(!std::isfinite(obstacle.length))
@@ -21,6 +42,7 @@ namespace crplan
         , half_(0.5 * obstacle.size)
         , radius_(obstacle.radius)
         , halfLength_(0.5 * obstacle.length)
+        , localHalf_(localHalfExtents(obstacle))
         , bounds_(obstacleBounds(obstacle))
         , sceneIndex_(sceneIndex)
     {
@@ -98,23 +120,61 @@ namespace crplan
             }
             return;
         }
-        const Eigen::Vector3d grow = Eigen::Vector3d::Constant(radius);
-        for (std::size_t l = 0; l < lanes; ++l)
+        double best[SampleBatch::kMaxLanes];
+        for (std::size_t l = 0; l < batch.paddedLanes(); ++l) // padded lanes repeat the last real one
+            best[l] = out[std::min(l, lanes - 1) * perLane + sceneIndex_];
+        LocalPoints local[2];
+        toLocal(batch, 0, local[0]);
+        for (std::size_t k = 1; k < batch.points(); ++k)
         {
-            double &best = out[l * perLane + sceneIndex_];
-            Eigen::Vector3d a = batch.point(0, l);
-            for (std::size_t k = 1; k < batch.points() && best > 0.0; ++k)
-            {
-                const Eigen::Vector3d b = batch.point(k, l);
-                // As clearance(): the grown capsule's box gap bounds its clearance below (compared
-                // squared: no square root for the capsules it rules out).
-                const Eigen::Vector3d gap =
-                    (a.cwiseMin(b) - grow - bounds_.max()).cwiseMax(bounds_.min() - a.cwiseMax(b) - grow);
-                if (gap.cwiseMax(0.0).squaredNorm() < best * best)
-                    best = std::min(best, std::max(0.0, distance(a, b) - radius));
-                a = b;
-            }
+            toLocal(batch, k, local[k % 2]);
+            const std::uint32_t near = gapMask(local[(k - 1) % 2], local[k % 2], batch.paddedLanes(), radius, best);
+            for (std::size_t l = 0; l < lanes; ++l)
+                if (near >> l & 1u)
+                    best[l] = std::min(best[l], std::max(0.0, distance(batch.point(k - 1, l), batch.point(k, l)) - radius));
         }
+        for (std::size_t l = 0; l < lanes; ++l)
+            out[l * perLane + sceneIndex_] = best[l];
+    }
+
+    CRPLAN_HOT_LOOP void PrimitiveObstacle::toLocal(const SampleBatch &batch, std::size_t j, LocalPoints &local) const
+    {
+        const Eigen::Matrix3d &rotation = toLocal_.linear();
+        const Eigen::Vector3d &shift = toLocal_.translation();
+        for (std::size_t l = 0; l < batch.paddedLanes(); l += kLanes4)
+        {
+            const Lanes4 x = loadLanes(batch.x(j) + l), y = loadLanes(batch.y(j) + l), z = loadLanes(batch.z(j) + l);
+            for (int r = 0; r < 3; ++r)
+                storeLanes(local[r] + l, rotation(r, 0) * x + rotation(r, 1) * y + rotation(r, 2) * z + shift[r]);
+        }
+    }
+
+    CRPLAN_HOT_LOOP std::uint32_t PrimitiveObstacle::gapMask(const LocalPoints &a, const LocalPoints &b,
+                                                             std::size_t paddedLanes, double radius,
+                                                             const double *best) const
+    {
+        // In the obstacle's frame, the gap between the grown capsule's box and the solid's box
+        // bounds its clearance below: tight for a box, and for tilted round solids far tighter
+        // than the world's boxes. Compared squared: no square root for the capsules it rules out.
+        const Lanes4 zero{};
+        std::uint32_t near = 0;
+        for (std::size_t l = 0; l < paddedLanes; l += kLanes4)
+        {
+            Lanes4 gapSquared = zero;
+            for (int r = 0; r < 3; ++r)
+            {
+                const Lanes4 p = loadLanes(a[r] + l), q = loadLanes(b[r] + l);
+                const Lanes4 above = lanesMin(p, q) - radius - localHalf_[r];
+                const Lanes4 below = -localHalf_[r] - lanesMax(p, q) - radius;
+                const Lanes4 gap = lanesMax(lanesMax(above, below), zero);
+                gapSquared += gap * gap;
+            }
+            const Lanes4 least = loadLanes(best + l);
+            const auto closer = gapSquared < least * least;
+            for (unsigned i = 0; i < kLanes4; ++i)
+                near |= std::uint32_t(closer[i] != 0) << (l + i);
+        }
+        return near;
     }
 
     CRPLAN_HOT_LOOP void PrimitiveObstacle::chainAxisDistanceSquared(const SampleBatch &batch, double *squared) const

@@ -2,7 +2,10 @@
 // A cylinder (finite or infinite), box, sphere or capsule queried in closed form through the
 // segment distances of AnalyticDistance.hpp: the fast exact path for primitive obstacles.
 #include "crplan/collision/detail/ObstacleModel.hpp"
+#include "crplan/core/detail/SampleBatch.hpp"
 #include "crplan/scene/Scene.hpp"
+
+#include <cstdint>
 
 namespace crplan
 {
@@ -34,12 +37,21 @@ namespace crplan
         }
         /// Least squared distance from an infinite cylinder's axis to each lane's chain of `batch`.
         void chainAxisDistanceSquared(const SampleBatch &batch, double *squared) const;
+        /// One point of each lane of a SampleBatch in the obstacle's frame: [coordinate][lane].
+        using LocalPoints = double[3][SampleBatch::kMaxLanes];
+        /// Point j of each (padded) lane of `batch`, in the obstacle's frame.
+        void toLocal(const SampleBatch &batch, std::size_t j, LocalPoints &local) const;
+        /// Bit l set for each lane l whose capsule of `radius` from a[·][l] to b[·][l] (obstacle
+        /// frame) may clear the obstacle by less than best[l].
+        std::uint32_t gapMask(const LocalPoints &a, const LocalPoints &b, std::size_t paddedLanes, double radius,
+                              const double *best) const;
 
         Obstacle::Type type_;
         bool infinite_;
         Eigen::Isometry3d toLocal_; ///< world → the obstacle's frame
         Eigen::Matrix<double, 2, 4> across_; ///< toLocal_'s x and y rows
         Eigen::Vector3d center_, a_, b_, half_;
+        Eigen::Vector3d localHalf_; ///< the solid's box in its own frame, half extents
         double radius_, halfLength_;
         Eigen::AlignedBox3d bounds_;
         std::size_t sceneIndex_;
