@@ -69,6 +69,7 @@ namespace crplan
             std::size_t maxExpansions;
             MotionCheck motionValid; ///< empty: configurations only (thesis_compat)
             bool planar;
+            double goalReach; ///< Σ end-point distance (cm) within which the goal itself is tried
         };
 
         class LatticeSearch
@@ -159,9 +160,31 @@ namespace crplan
                 return true;
             }
 
+            /// Tries the move from `current` straight to the goal's end-points, when they are within
+            /// reach: the lattice is anchored at the start, so near the goal its points may all miss
+            /// a tolerance smaller than a cell (docs/planners.md §4). True when that reached the goal.
+            bool connectGoal(std::size_t current)
+            {
+                const Candidate &from = nodes_[current].config;
+                if (field_.goalDistance(from.xyz) > options_.goalReach)
+                    return false;
+                Node goal{nodes_[current].k, {}, current, 0.0, Node::MoveState::Valid};
+                goal.config.xyz = problem_.goal;
+                field_.evaluate(from.shape.data(), goal.config);
+                ++evaluations_;
+                if (!goal.config.valid || (options_.motionValid && !options_.motionValid(from, goal.config)))
+                    return false;
+                goal.length = nodes_[current].length +
+                              endpointDistanceSum(from.xyz.data(), goal.config.xyz.data(), problem_.goal.size());
+                push(std::move(goal));
+                return admit(nodes_.size() - 1) && reached_;
+            }
+
             void expand(std::size_t current)
             {
                 ++expansions_;
+                if (connectGoal(current))
+                    return;
                 const std::size_t n = problem_.goal.size();
                 for (const LatticePoint &move : moves_)
                 {
@@ -249,7 +272,7 @@ namespace crplan
             latticeFor(space_, settings_, planar ? Neighbourhood::PlanarYZ : Neighbourhood::Axis);
         LatticeSearch search(field, lattice, problem,
                              {settings_.potential.weights, heuristicWeight_, settings_.maxIterations, motionCheck(),
-                              planar});
+                              planar, problem.tolerance + 2.0 * settings_.step * double(problem.goal.size())});
         search.run(ptc);
         expansions_ = search.expansions();
         evaluations_ = search.evaluations();

@@ -191,3 +191,33 @@ TEST(BestFirst, RejectsABadHeuristicWeight)
     for (const char *bad : {"0", "-1", "nan", "inf"})
         EXPECT_THROW(setPlannerParameters(*planner, {{"heuristic_weight", bad}}), InputError) << bad;
 }
+
+TEST(BestFirst, SolvesTheRealMapAndTheRubbleWithoutWaypointsAtItsDefaults)
+{
+    // geb079 (a building's octomap) and the rubble (primitives and a mesh) with the planner's own
+    // defaults, as `crplan plan --planner best_first_potential --no-waypoints` runs them.
+    if (test::sanitized())
+        GTEST_SKIP() << "real maps skipped under the sanitizers; the pipe searches cover the code";
+    for (const std::string scene : {"octarm6_geb079.yaml", "octarm6_rubble.yaml"})
+    {
+        SCOPED_TRACE(scene);
+        const auto context = pipeContext(scene);
+        PlanRequest request;
+        request.planner = "best_first_potential";
+        request.waypoints = false;
+        request.timePerLeg = 120.0;
+        expectSolvedAndRevalidated(*context, planScene(context, request));
+    }
+}
+
+TEST(BestFirst, ReachesAToleranceFinerThanItsLatticeByMovingToTheGoalItself)
+{
+    // With a tolerance of 1e-3 cm no lattice point but the goal's own end-points can count as the
+    // goal: the search reaches it through the straight move to them.
+    Scene scene = loadScene(bundledFile("octarm6_pipe_planar.yaml"));
+    scene.goalTolerance = 1e-3;
+    const auto context = std::make_shared<const PlanningContext>(scene);
+    const PlanResult result = planScene(context, withoutWaypoint("best_first_potential"));
+    expectSolvedAndRevalidated(*context, result);
+    EXPECT_LT(result.goalDistance, 1e-9);
+}
