@@ -1,5 +1,5 @@
-# The laser-scanned building floor geb079 with OMPL's sampling planners.
-# Expected wall time: at most 260 s ≈ 4 min (planners × runs × time_limit; the
+# The laser-scanned building floor geb079: the potential planners beside OMPL's sampling planners.
+# Expected wall time: at most 280 s ≈ 5 min (planners × runs × time_limit; the
 # non-optimising planners usually stop well before their limit). Run with
 #   crplan benchmark benchmarks/ompl_geb079.yaml --out out/bench [--shard K/N]
 name: geb079
@@ -11,6 +11,8 @@ time_limit: 1.0      # seconds per run
 memory_limit: 4096   # MB per run
 seed: 1
 planners:
+  - {planner: greedy_potential}
+  - {planner: best_first_potential}
   - {planner: RRT}
   - {planner: RRTConnect}
   - {planner: RRTstar}

@@ -271,7 +271,7 @@ TEST(BenchmarkShards, ShardsMergeToTheCountsOfOneRun)
     EXPECT_EQ(runCounts(dir.file("merged.db")), "geometric_RRTConnect=2;geometric_greedy=2\n");
 }
 
-TEST(BenchmarkConfig, BundledConfigsLoadAndThePipeOneHasEveryPlanner)
+TEST(BenchmarkConfig, BundledConfigsLoadAndTheRealScenesHaveEveryPlanner)
 {
     const std::filesystem::path dir = std::filesystem::path(CRPLAN_SOURCE_DIR) / "benchmarks";
     std::set<std::string> scenes;
@@ -283,7 +283,9 @@ TEST(BenchmarkConfig, BundledConfigsLoadAndThePipeOneHasEveryPlanner)
         for (const auto &p : c.planners)
             planners.insert(p.planner);
         for (const auto &entry : plannerCatalogue())
-            if (std::string(name) == "ompl_pipe_all" || entry.name.find("potential") == std::string::npos)
+            // The potential planners on the pipe and the real scenes (geb079, rubble), beside OMPL's.
+            if (std::string(name) == "ompl_pipe_all" || std::string(name) == "ompl_rubble" ||
+                std::string(name) == "ompl_geb079" || entry.name.find("potential") == std::string::npos)
                 catalogue.insert(entry.name);
         EXPECT_EQ(planners, catalogue) << name;
     }
