@@ -1,4 +1,4 @@
-// `crplan render SCENE [--path PATH.json] [--view yz|xz|xy|iso] [--frames K] [--size WxH] -o OUT`:
+// `crplan render SCENE [--path PATH.json] [--view yz|xz|xy|iso] [--frame scene|reach|auto] [--frames K] [--size WxH] -o OUT`:
 // a picture of a scene and, optionally, a planned path.
 #include "Commands.hpp"
 #include "PathFile.hpp"
@@ -21,6 +21,7 @@ namespace crplan::cli
             std::string scene;
             std::string path;
             std::string view{"yz"};
+            std::string framing{"auto"};
             std::string frames{"8"};
             std::string size{"1200x900"};
             std::string output;
@@ -54,6 +55,7 @@ namespace crplan::cli
             imageFormatOf(o.output);
             RenderOptions options;
             options.view = parseView(o.view);
+            options.framing = parseFraming(o.framing, "--frame");
             std::tie(options.width, options.height) = parseSize(o.size);
             options.frames = parseFrames(o.frames);
             const Scene scene = loadScene(o.scene);
@@ -69,6 +71,9 @@ namespace crplan::cli
         cmd->add_option("scene", o->scene, "scene YAML")->required();
         cmd->add_option("--path", o->path, "path JSON (as `crplan plan --out` writes it)");
         cmd->add_option("--view", o->view, "yz, xz, xy (world axes, cm) or iso (default yz)");
+        cmd->add_option("--frame", o->framing,
+                        "fit the picture to the scene, the arm's reach or auto (the reach when the scene is over twice "
+                        "as wide; default)");
         cmd->add_option("--frames", o->frames, "configurations of the path shown, equidistant by index (default 8)");
         cmd->add_option("--size", o->size, "WxH pixels (PNG) or points (SVG, PDF), default 1200x900");
         cmd->add_option("-o,--output", o->output, "output picture: .png, .svg or .pdf")->required();

@@ -315,10 +315,26 @@ namespace crplan
         return out;
     }
 
+    Framing parseFraming(const std::string &text, const std::string &option)
+    {
+        if (text == "scene")
+            return Framing::Scene;
+        if (text == "reach")
+            return Framing::Reach;
+        if (text == "auto")
+            return Framing::Auto;
+        throw InputError(option + " '" + text + "': expected scene, reach or auto");
+    }
+
     SceneProjection sceneProjection(const Scene &scene, const std::vector<Shape> &path, const RenderOptions &options)
     {
         validatePath(scene.robot, path);
-        Eigen::AlignedBox3d region = scene.bounds();
+        const Eigen::Vector3d reach = Eigen::Vector3d::Constant(scene.robot.reach());
+        const Eigen::Vector3d base = scene.robot.base().translation();
+        const Eigen::AlignedBox3d around(base - reach, base + reach);
+        const bool wide = scene.bounds().sizes().maxCoeff() > 2.0 * around.sizes().maxCoeff();
+        const bool fitReach = options.framing == Framing::Reach || (options.framing == Framing::Auto && wide);
+        Eigen::AlignedBox3d region = fitReach ? around : scene.bounds();
         const BackboneSampler sampler;
         auto include = [&](const Shape &shape) {
             const Backbone b = sampler.sample(scene.robot, shape);

@@ -19,9 +19,18 @@ namespace crplan
     /// Colour of section `section` (0 = base) of the arm.
     inline drawing::Colour sectionColour(std::size_t section) { return drawing::categoryColour(section); }
 
+    /// What the picture is fitted to, besides every drawn configuration of the arm.
+    enum class Framing
+    {
+        Scene, ///< the scene's bounds
+        Reach, ///< the cube of the arm's reach around its base
+        Auto   ///< the reach when the scene is over twice as wide as it (a building's map), else the scene
+    };
+
     struct RenderOptions
     {
         View view{View::YZ};
+        Framing framing{Framing::Auto};
         int width{1200}, height{900}; ///< pixels (PNG) or points (SVG, PDF)
         std::size_t frames{8};        ///< configurations of the path shown, the last included
         std::string title;            ///< empty: the scene file's name, the view and the path length
@@ -31,8 +40,11 @@ namespace crplan
     /// included (every state when there are fewer; none for frames = 0).
     std::vector<std::size_t> frameIndices(std::size_t states, std::size_t frames);
 
+    /// "scene", "reach" or "auto"; InputError naming `option` otherwise.
+    Framing parseFraming(const std::string &text, const std::string &option);
+
     /// Where world points land on the picture `renderScene` draws: the view fitted to the
-    /// scene's bounds and every drawn configuration of the arm.
+    /// options' framing and every drawn configuration of the arm.
     SceneProjection sceneProjection(const Scene &scene, const std::vector<Shape> &path, const RenderOptions &options);
 
     /// Draws the scene and `path` (may be empty). InputError on a path state with the wrong

@@ -197,3 +197,20 @@ TEST(Render, BadPathsAndOutputsThrowAndWriteNothing)
     EXPECT_TRUE(nothingAt(dir.file("bad.bmp")));
     EXPECT_THROW(crplan::parseView("zy"), crplan::InputError);
 }
+
+TEST(Render, AutoFramingFitsABuildingsMapToTheArmsReachAndKeepsSmallScenesWhole)
+{
+    // The cm the 600-pixel-wide picture spans per pixel under each framing, in the yz view.
+    const auto cmPerPixel = [](const crplan::Scene &scene, crplan::Framing framing)
+    {
+        crplan::RenderOptions o = options(crplan::View::YZ);
+        o.framing = framing;
+        return 1.0 / crplan::sceneProjection(scene, {}, o).pixelsPerCm();
+    };
+    const crplan::Scene &building = crplan::test::bundledScene("octarm6_geb079.yaml");
+    EXPECT_GT(cmPerPixel(building, crplan::Framing::Scene), 4.0 * cmPerPixel(building, crplan::Framing::Reach));
+    EXPECT_EQ(cmPerPixel(building, crplan::Framing::Auto), cmPerPixel(building, crplan::Framing::Reach));
+    EXPECT_EQ(cmPerPixel(pipe(), crplan::Framing::Auto), cmPerPixel(pipe(), crplan::Framing::Scene));
+    EXPECT_THROW(crplan::parseFraming("building", "--frame"), crplan::InputError);
+    EXPECT_EQ(crplan::parseFraming("reach", "--frame"), crplan::Framing::Reach);
+}
