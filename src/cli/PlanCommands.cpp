@@ -72,12 +72,16 @@ namespace crplan::cli
         {
             nlohmann::ordered_json legs = nlohmann::ordered_json::array();
             for (const auto &leg : r.legs)
+            {
                 legs.push_back({{"target", leg.target},
                                 {"status", toString(leg.status)},
                                 {"states", leg.states},
                                 {"time_s", leg.time},
                                 {"goal_distance", leg.goalDistance},
                                 {"iterations", leg.iterations}});
+                if (!leg.stop.empty())
+                    legs.back()["stop"] = leg.stop;
+            }
             nlohmann::ordered_json out = {{"planner", r.planner},
                                           {"status", toString(r.status)},
                                           {"states", r.path.size()},
@@ -100,7 +104,8 @@ namespace crplan::cli
                 << (r.valid ? ", path re-validated" : ", INVALID: " + r.invalidReason) << "\n";
             for (const auto &leg : r.legs)
                 out << "  leg to " << leg.target << ": " << toString(leg.status) << ", " << leg.states << " states, "
-                    << leg.time << " s, distance " << leg.goalDistance << "\n";
+                    << leg.time << " s, distance " << leg.goalDistance
+                    << (leg.stop.empty() ? "" : ", stopped by " + leg.stop) << "\n";
             return out.str();
         }
 

@@ -3,6 +3,7 @@
 
 #include "crplan/base/EndpointGoal.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
+#include "crplan/planners/PotentialPlanner.hpp"
 #include "crplan/potential/Potentials.hpp"
 
 #include <ompl/base/PlannerData.h>
@@ -108,6 +109,8 @@ namespace crplan
             const ompl::base::PlannerStatus status = planner->solve(request.timePerLeg);
             leg.time = ompl::time::seconds(ompl::time::now() - legStart);
             leg.iterations = iterationsOf(*planner);
+            if (const auto *potential = dynamic_cast<const PotentialPlanner *>(planner.get()))
+                leg.stop = potential->stopReason();
             result.iterations += leg.iterations;
             const auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
             if (!status || !path || path->getStateCount() == 0)

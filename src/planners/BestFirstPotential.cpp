@@ -104,6 +104,15 @@ namespace crplan
             }
 
             bool reached() const { return reached_; }
+            /// The stop rule that ended run() (docs/planners.md §4).
+            const char *stop() const
+            {
+                if (reached_)
+                    return "goal reached";
+                if (open_.empty())
+                    return "queue empty";
+                return expansions_ >= options_.maxExpansions ? "expansion cap" : "terminated";
+            }
             std::size_t expansions() const { return expansions_; }
             std::size_t evaluations() const { return evaluations_; }
 
@@ -276,8 +285,9 @@ namespace crplan
         search.run(ptc);
         expansions_ = search.expansions();
         evaluations_ = search.evaluations();
-        OMPL_INFORM("%s: %zu expansions, %zu evaluations, %s", getName().c_str(), expansions_, evaluations_,
-                    search.reached() ? "goal reached" : "goal not reached");
+        stopReason_ = search.stop();
+        OMPL_INFORM("%s: %zu expansions, %zu evaluations, stopped by %s", getName().c_str(), expansions_, evaluations_,
+                    stopReason_.c_str());
         return report(search.path(), field, problem);
     }
 } // namespace crplan

@@ -30,6 +30,7 @@ namespace crplan
         options.motionValid = motionCheck();
         const GreedyResult walk = greedyWalk(field, lattice, problem.start, options, [&ptc] { return bool(ptc); });
         lastStop_ = walk.stop;
+        stopReason_ = toString(walk.stop);
         iterations_ = walk.path.size();
         evaluations_ = walk.evaluations;
         std::vector<const Candidate *> configurations;

@@ -34,6 +34,7 @@ namespace crplan
     {
         Planner::clear();
         freePath();
+        stopReason_.clear();
     }
 
     void PotentialPlanner::setup()

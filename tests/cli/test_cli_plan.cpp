@@ -31,6 +31,8 @@ TEST(CliPlan, SummaryAndPathFileHaveTheDocumentedShape)
     EXPECT_EQ(summary["status"], "exact");
     EXPECT_EQ(summary["valid"], true);
     EXPECT_LE(summary["goal_distance"].get<double>(), 15.0);
+    for (const auto &leg : summary["legs"])
+        EXPECT_FALSE(leg.contains("stop")) << leg; // a sampling planner has no stop rule to report
     const auto path = nlohmann::json::parse(readFile(out));
     ASSERT_EQ(path["states"].size(), summary["states"].get<std::size_t>());
     for (const auto &state : path["states"])
@@ -54,11 +56,16 @@ TEST(CliPlan, SameSeedSamePath)
 
 TEST(CliPlan, ApproximateResultsExitThreeAndSaySo)
 {
-    // Greedy without the waypoint stops outside the pipe (docs/experiment.md).
+    // Greedy without the waypoint stops outside the pipe (docs/experiment.md), at a local minimum
+    // of the potential: its leg says which stop rule fired.
     const auto r = runCrplan({"plan", crplan::bundledFile("octarm6_pipe_planar.yaml"), "--planner", "greedy_potential",
                               "--no-waypoints", "--json"});
     EXPECT_EQ(r.exitCode, 3) << r.describe();
-    EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "approximate");
+    const auto summary = nlohmann::json::parse(r.out);
+    EXPECT_EQ(summary["status"], "approximate");
+    ASSERT_EQ(summary["legs"].size(), 1u);
+    EXPECT_TRUE(summary["legs"][0]["stop"] == "no move" || summary["legs"][0]["stop"] == "repeated configuration")
+        << summary["legs"][0];
 }
 
 TEST(CliPlan, BadInputFailsCleanly)

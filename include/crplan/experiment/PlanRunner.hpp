@@ -36,6 +36,7 @@ namespace crplan
         double time{0.0};
         double goalDistance{0.0}; ///< to this leg's target
         std::size_t iterations{0};
+        std::string stop; ///< the potential planners' stop rule (PotentialPlanner::stopReason); empty for others
     };
 
     struct PlanResult

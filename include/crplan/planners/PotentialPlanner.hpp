@@ -23,6 +23,10 @@ namespace crplan
         /// The start and the found configurations as a chain.
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
+        /// Which stop rule ended the last solve() (docs/planners.md §2 and §4), e.g. "no move" or
+        /// "goal reached"; empty before the first.
+        const std::string &stopReason() const { return stopReason_; }
+
         PotentialPlannerSettings &settings() { return settings_; }
         const PotentialPlannerSettings &settings() const { return settings_; }
 
@@ -47,6 +51,7 @@ namespace crplan
 
         const ShapeStateSpace &space_;
         PotentialPlannerSettings settings_;
+        std::string stopReason_;
 
     private:
         void freePath();

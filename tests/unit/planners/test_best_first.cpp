@@ -210,6 +210,28 @@ TEST(BestFirst, SolvesTheRealMapAndTheRubbleWithoutWaypointsAtItsDefaults)
     }
 }
 
+TEST(BestFirst, GreedyOnTheRealMapStopsTruthfullyWhereBestFirstReachesTheGoal)
+{
+    // geb079's goal is behind the wall: the greedy walk ends in a local minimum in front of it
+    // and says so (approximate, its stop rule, a valid path); best-first reports "goal reached".
+    if (test::sanitized())
+        GTEST_SKIP() << "real maps skipped under the sanitizers; the pipe searches cover the code";
+    const auto context = pipeContext("octarm6_geb079.yaml");
+    PlanRequest request;
+    request.planner = "greedy_potential";
+    request.waypoints = false;
+    request.timePerLeg = 120.0;
+    const PlanResult greedy = planScene(context, request);
+    EXPECT_EQ(greedy.status, PlanStatus::Approximate);
+    EXPECT_GT(greedy.goalDistance, context->scene().goalTolerance);
+    EXPECT_TRUE(greedy.valid) << greedy.invalidReason;
+    ASSERT_EQ(greedy.legs.size(), 1u);
+    EXPECT_TRUE(greedy.legs[0].stop == "no move" || greedy.legs[0].stop == "repeated configuration")
+        << greedy.legs[0].stop;
+    request.planner = "best_first_potential";
+    EXPECT_EQ(planScene(context, request).legs.at(0).stop, "goal reached");
+}
+
 TEST(BestFirst, ReachesAToleranceFinerThanItsLatticeByMovingToTheGoalItself)
 {
     // With a tolerance of 1e-3 cm no lattice point but the goal's own end-points can count as the
