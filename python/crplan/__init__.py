@@ -8,6 +8,9 @@ message; other failures RuntimeError.
 """
 from ._crplan import (Leg, PlanResult, Robot, Scene, Section, actuator_lengths, fk, ik, kappa_max, plan,
                       planners, potentials, render, thesis_sweep, thesis_weights, within_limits)
+from ._benchmark import benchmark
+from ._scene_builder import SceneBuilder
 
-__all__ = ["Leg", "PlanResult", "Robot", "Scene", "Section", "actuator_lengths", "fk", "ik", "kappa_max",
-           "plan", "planners", "potentials", "render", "thesis_sweep", "thesis_weights", "within_limits"]
+__all__ = ["Leg", "PlanResult", "Robot", "Scene", "SceneBuilder", "Section", "actuator_lengths", "benchmark", "fk",
+           "ik", "kappa_max", "plan", "planners", "potentials", "render", "thesis_sweep", "thesis_weights",
+           "within_limits"]

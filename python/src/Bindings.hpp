@@ -12,5 +12,6 @@ namespace crplan::python
     void bindPlanning(py::module_ &module);   ///< plan, PlanResult, planners
     void bindPotentials(py::module_ &module); ///< potentials (the field's terms at configurations)
     void bindSweep(py::module_ &module);      ///< thesis_weights, thesis_sweep
+    void bindBenchmark(py::module_ &module);  ///< _benchmark (crplan.benchmark's compiled half)
     void bindRender(py::module_ &module);     ///< render (pictures of a scene and a path)
 } // namespace crplan::python

@@ -14,5 +14,6 @@ PYBIND11_MODULE(_crplan, module)
     crplan::python::bindPlanning(module);
     crplan::python::bindPotentials(module);
     crplan::python::bindSweep(module);
+    crplan::python::bindBenchmark(module);
     crplan::python::bindRender(module);
 }

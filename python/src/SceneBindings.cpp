@@ -5,22 +5,34 @@
 #include "SceneHandle.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
+#include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <optional>
 
 namespace crplan::python
 {
     namespace
     {
-        SceneHandle load(const std::string &path)
+        SceneHandle handleOf(Scene loaded)
         {
-            auto scene = std::make_shared<const Scene>(loadScene(path));
+            auto scene = std::make_shared<const Scene>(std::move(loaded));
             auto world = std::make_shared<const CollisionWorld>(*scene);
             return {std::move(scene), std::move(world)};
+        }
+
+        SceneHandle load(const std::string &path)
+        {
+            return handleOf(loadScene(path));
+        }
+
+        SceneHandle parse(const std::string &text, const std::string &name, const std::optional<std::string> &baseDir)
+        {
+            return handleOf(parseScene(text, name, baseDir.value_or(environmentsDir())));
         }
 
         py::dict check(const SceneHandle &h, const py::object &skp)
@@ -97,6 +109,11 @@ namespace crplan::python
             .def_static("load", &load, py::arg("path"),
                         "Reads and validates a scene file (environments/README.md); ValueError naming the file, "
                         "key and value on any problem.")
+            .def_static("parse", &parse, py::arg("text"), py::arg("name") = "<scene>", py::arg("base_dir") = py::none(),
+                        "A scene from its description as text (YAML, or JSON), validated as a file is: errors name "
+                        "`name` for the file. Relative robot, mesh and map files resolve against base_dir (default: "
+                        "the bundled environments/ directory, so robots/octarm6.yaml works). SceneBuilder writes "
+                        "such text.")
             .def_property_readonly("path", [](const SceneHandle &h) { return h.scene->path; }, "the scene file")
             .def_property_readonly("robot", [](const SceneHandle &h) { return h.scene->robot; }, "the robot on its base")
             .def_property_readonly("motion_mode",

@@ -80,3 +80,57 @@ def test_every_bundled_scene_loads_and_checks_as_the_command_line(path):
     expected = float("inf") if cli["clearance"] is None else cli["clearance"]
     assert ours["clearance"] == pytest.approx(expected, abs=1e-9)
     assert len(scene.obstacles) > 0
+
+
+def pipe_builder():
+    """The bundled pipe scene (environments/octarm6_pipe.yaml), built in code."""
+    return (crplan.SceneBuilder("robots/octarm6.yaml")
+            .add_cylinder([0, -30, 80], [1, 0, 0], 8.5, name="pipe")
+            .start(xyz=[[0, 0, 30], [0, 0, 66], [0, 0, 107]])
+            .waypoint(xyz=np.array([[0, 12, 30], [0, 15, 65], [0, -25, 65]], dtype=float))
+            .goal(xyz=[[0, -3, 35], [0, -29, 58], [0, -65, 81]], tolerance=15))
+
+
+def test_a_scene_built_in_code_is_the_scene_file(pipe):
+    built = pipe_builder().build()
+    assert built.path == "<scene built in code>"
+    assert built.obstacles == pipe.obstacles and built.goal_tolerance == pipe.goal_tolerance
+    for key in ("start", "goal", "waypoints", "start_xyz", "goal_xyz", "waypoints_xyz"):
+        np.testing.assert_array_equal(getattr(built, key), getattr(pipe, key), err_msg=key)
+    rng = np.random.default_rng(4)
+    skp = np.stack([pipe.start] * 200)
+    skp[:, :, 1] = rng.uniform(0, 0.03, (200, 3))
+    skp[:, :, 2] = rng.uniform(-np.pi, np.pi, (200, 3))
+    np.testing.assert_array_equal(built.clearance(skp), pipe.clearance(skp))
+
+
+def test_built_scenes_take_every_obstacle_type_and_bundled_files():
+    scene = (crplan.SceneBuilder(name="shelf")
+             .base(position=[0, 0, 0], rpy=[0, 0, 0])
+             .add_box([0, -62, 72], [70, 45, 3], rpy=[0.12, 0, 0.1])
+             .add_sphere([-32, -38, 18], 12)
+             .add_capsule([-40, 10, 50], [20, -25, 95], 2.5)
+             .add_cylinder([-28, 25, 40], [0.3, 1, 0.2], 6, length=40)
+             .add_mesh("meshes/rock.stl", position=[18, -52, 20], rpy=[0, 0, 0.7], scale=14)
+             .add_octomap("maps/octarm6_pipe.bt", position=[0, 0, 200])
+             .start(xyz=[[0, 0, 30], [0, 0, 66], [0, 0, 107]])
+             .goal(skp=[[30, 0, 0], [30, 0, 0], [35, 0, 0]]))
+    built = scene.build()
+    assert [o["type"] for o in built.obstacles] == ["box", "sphere", "capsule", "cylinder", "mesh", "octomap"]
+    again = crplan.Scene.parse(scene.description(), "again")  # the text round trip
+    for mine, theirs in zip(again.obstacles, built.obstacles):
+        assert mine.keys() == theirs.keys() and mine["name"] == theirs["name"]
+        np.testing.assert_array_equal(mine["bounds_min"], theirs["bounds_min"])
+
+
+def test_built_scenes_are_checked_as_files_are():
+    def bad(builder, match):
+        with pytest.raises(ValueError, match=match):
+            builder.build()
+    bad(pipe_builder().add_sphere([0, 0, float("nan")], 3), r"<scene built in code>: obstacles\[1\]\.center\[2\]")
+    bad(pipe_builder().add_box([0, 0, 0], [1, -1, 1]), r"obstacles\[1\]\.size")
+    bad(pipe_builder().add_mesh("no/such/file.stl"), "no/such/file.stl")
+    bad(crplan.SceneBuilder().goal(xyz=[[0, -3, 35], [0, -29, 58], [0, -65, 81]]), "start")
+    bad(pipe_builder().start(xyz=[[0, 0, 30], [0, 0, 66]]), "start")  # two rows for three sections
+    with pytest.raises(ValueError, match="exactly one of xyz"):
+        crplan.SceneBuilder().start()

@@ -244,54 +244,62 @@ namespace crplan
             }
             return c;
         }
+
+        Scene sceneFrom(const yaml::Field &root, const std::string &path, const fs::path &directory)
+        {
+            root.expectKeys({"robot", "base", "motion", "obstacles", "start", "waypoints", "goal"});
+
+            Robot robot = readRobot(root.child("robot"), directory);
+            if (root.has("base"))
+            {
+                const yaml::Field base = root.child("base");
+                base.expectKeys({"position", "rpy"});
+                robot.setBasePose(readPlacement(base));
+            }
+            const MotionMode motion = root.has("motion") ? readMotion(root.child("motion")) : MotionMode::Spatial;
+            std::vector<Obstacle> obstacles =
+                root.has("obstacles") ? readObstacles(root.child("obstacles"), directory) : std::vector<Obstacle>{};
+
+            const yaml::Field start = root.child("start");
+            start.expectKeys({"xyz", "skp"});
+            SceneConfiguration startConfiguration = readConfiguration(start, robot, motion);
+
+            std::vector<SceneConfiguration> waypoints;
+            if (root.has("waypoints"))
+            {
+                const yaml::Field list = root.child("waypoints");
+                for (std::size_t i = 0; i < list.size(); ++i)
+                {
+                    const yaml::Field waypoint = list.item(i);
+                    waypoint.expectKeys({"xyz", "skp"});
+                    waypoints.push_back(readConfiguration(waypoint, robot, motion));
+                }
+            }
+
+            const yaml::Field goal = root.child("goal");
+            goal.expectKeys({"xyz", "skp", "tolerance"});
+            SceneConfiguration goalConfiguration = readConfiguration(goal, robot, motion);
+            const double tolerance = goal.has("tolerance") ? goal.child("tolerance").toPositive() : 15.0;
+
+            return Scene{path,
+                         std::move(robot),
+                         motion,
+                         std::move(obstacles),
+                         std::move(startConfiguration),
+                         std::move(waypoints),
+                         std::move(goalConfiguration),
+                         tolerance};
+        }
     } // namespace
 
     Scene loadScene(const std::string &path)
     {
-        const yaml::Field root = yaml::loadFile(path);
-        root.expectKeys({"robot", "base", "motion", "obstacles", "start", "waypoints", "goal"});
-        const fs::path directory = fs::absolute(path).parent_path();
+        return sceneFrom(yaml::loadFile(path), path, fs::absolute(path).parent_path());
+    }
 
-        Robot robot = readRobot(root.child("robot"), directory);
-        if (root.has("base"))
-        {
-            const yaml::Field base = root.child("base");
-            base.expectKeys({"position", "rpy"});
-            robot.setBasePose(readPlacement(base));
-        }
-        const MotionMode motion = root.has("motion") ? readMotion(root.child("motion")) : MotionMode::Spatial;
-        std::vector<Obstacle> obstacles =
-            root.has("obstacles") ? readObstacles(root.child("obstacles"), directory) : std::vector<Obstacle>{};
-
-        const yaml::Field start = root.child("start");
-        start.expectKeys({"xyz", "skp"});
-        SceneConfiguration startConfiguration = readConfiguration(start, robot, motion);
-
-        std::vector<SceneConfiguration> waypoints;
-        if (root.has("waypoints"))
-        {
-            const yaml::Field list = root.child("waypoints");
-            for (std::size_t i = 0; i < list.size(); ++i)
-            {
-                const yaml::Field waypoint = list.item(i);
-                waypoint.expectKeys({"xyz", "skp"});
-                waypoints.push_back(readConfiguration(waypoint, robot, motion));
-            }
-        }
-
-        const yaml::Field goal = root.child("goal");
-        goal.expectKeys({"xyz", "skp", "tolerance"});
-        SceneConfiguration goalConfiguration = readConfiguration(goal, robot, motion);
-        const double tolerance = goal.has("tolerance") ? goal.child("tolerance").toPositive() : 15.0;
-
-        return Scene{path,
-                     std::move(robot),
-                     motion,
-                     std::move(obstacles),
-                     std::move(startConfiguration),
-                     std::move(waypoints),
-                     std::move(goalConfiguration),
-                     tolerance};
+    Scene parseScene(const std::string &text, const std::string &name, const std::string &directory)
+    {
+        return sceneFrom(yaml::loadText(text, name), name, fs::absolute(directory));
     }
 
     void requireCollisionFree(const Scene &scene, const CollisionTest &inCollision)

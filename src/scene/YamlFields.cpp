@@ -194,20 +194,35 @@ namespace crplan::yaml
         return std::filesystem::absolute(path).lexically_normal().string();
     }
 
+    namespace
+    {
+        /// parse() as a Field named `name`, YAML's exceptions as InputError naming it.
+        template <class Parse>
+        Field parsed(const Parse &parse, const std::string &name)
+        {
+            try
+            {
+                return {parse(), name, ""};
+            }
+            catch (const YAML::BadFile &)
+            {
+                throw InputError(name + ": cannot read file");
+            }
+            catch (const YAML::Exception &e)
+            {
+                throw InputError(name + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
+                                 ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+            }
+        }
+    } // namespace
+
     Field loadFile(const std::string &path)
     {
-        try
-        {
-            return {YAML::LoadFile(path), path, ""};
-        }
-        catch (const YAML::BadFile &)
-        {
-            throw InputError(path + ": cannot read file");
-        }
-        catch (const YAML::Exception &e)
-        {
-            throw InputError(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
-                             std::to_string(e.mark.column + 1) + ": " + e.msg);
-        }
+        return parsed([&] { return YAML::LoadFile(path); }, path);
+    }
+
+    Field loadText(const std::string &text, const std::string &name)
+    {
+        return parsed([&] { return YAML::Load(text); }, name);
     }
 }  // namespace crplan::yaml

@@ -15,6 +15,10 @@ namespace crplan
     /// key path and the value. Relative paths resolve against the scene file's directory.
     Scene loadScene(const std::string &path);
 
+    /// As loadScene, from a scene description in `text` (YAML, or JSON, which is YAML too): errors
+    /// name `name` where they would name the file, and relative paths resolve against `directory`.
+    Scene parseScene(const std::string &text, const std::string &name, const std::string &directory);
+
     /// True when the arm in `shape` touches an obstacle.
     using CollisionTest = std::function<bool(const Shape &shape)>;
 

@@ -47,4 +47,6 @@ namespace crplan::yaml
 
     /// Parses a file; throws InputError for unreadable files or YAML syntax errors.
     Field loadFile(const std::string &path);
+    /// Parses `text`, which errors call `name` as they would a file; InputError on a syntax error.
+    Field loadText(const std::string &text, const std::string &name);
 }  // namespace crplan::yaml

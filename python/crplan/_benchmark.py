@@ -1,0 +1,32 @@
+"""benchmark(): an OMPL benchmark file run as `crplan benchmark` runs it, its runs as rows."""
+import os
+import tempfile
+
+from ._crplan import _benchmark
+
+
+def benchmark(config, out, shard="1/1", resume=False, progress=None):
+    """Runs the benchmark file `config` (benchmarks/README.md, "OMPL benchmarks") without the GIL,
+    each run in a child process, and writes out/<stem>.journal (each run as it ends) and
+    out/<stem>.log (OMPL's log format, for ompl_benchmark_statistics and Planner Arena).
+
+    shard: "K/N" runs the K-th of N slices of the runs; resume: continue the runs recorded in the
+    journal; progress: called after each run with a dict (planner, run, done, total, solved,
+    killed, time, crashes, eta in s). Ctrl-C stops after the current run; the journal keeps the
+    finished runs for resume=True.
+
+    Returns a dict: name, journal and log (paths) and runs, one dict per run with "planner", "run"
+    and OMPL's properties by name without their type ("time", "solved", "status", "eta1", ...;
+    REAL as float, INTEGER and ENUM as int, BOOLEAN as bool). A crashed run has status 6 (CRASH).
+    ValueError on a bad config (file, key and value named)."""
+    result = _benchmark(config, out, shard, resume, progress)
+    log = os.path.join(out, result["stem"] + ".log")
+    handle, partial = tempfile.mkstemp(prefix=result["stem"] + ".", suffix=".partial", dir=out)
+    try:
+        with os.fdopen(handle, "w") as file:
+            file.write(result.pop("log_text"))
+        os.replace(partial, log)
+    except BaseException:
+        os.unlink(partial)
+        raise
+    return {"name": result["name"], "journal": result["journal"], "log": log, "runs": result["runs"]}

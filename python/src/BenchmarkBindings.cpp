@@ -1,0 +1,90 @@
+// OMPL benchmarks as `crplan benchmark` runs them (benchmarks/README.md, "OMPL benchmarks"): each
+// run in a child process and kept in a journal, the runs returned as rows.
+#include "Bindings.hpp"
+
+#include "crplan/experiment/BenchmarkRun.hpp"
+
+#include <pybind11/stl.h>
+
+#include <filesystem>
+
+namespace crplan::python
+{
+    namespace
+    {
+        /// An OMPL run property ("time REAL" = "0.5") as a Python value by its type suffix.
+        std::pair<std::string, py::object> property(const std::string &key, const std::string &value)
+        {
+            const auto space = key.rfind(' ');
+            const std::string name = key.substr(0, space), type = space == std::string::npos ? "" : key.substr(space + 1);
+            if (type == "REAL")
+                return {name, py::float_(std::stod(value))};
+            if (type == "INTEGER" || type == "ENUM")
+                return {name, py::int_(std::stoll(value))};
+            if (type == "BOOLEAN")
+                return {name, py::bool_(value != "0")};
+            return {key, py::str(value)};
+        }
+
+        py::list runRows(const ompl::tools::Benchmark::CompleteExperiment &experiment)
+        {
+            const std::string prefix = "geometric_";
+            py::list rows;
+            for (const auto &planner : experiment.planners)
+            {
+                const std::string name =
+                    planner.name.rfind(prefix, 0) == 0 ? planner.name.substr(prefix.size()) : planner.name;
+                for (std::size_t r = 0; r < planner.runs.size(); ++r)
+                {
+                    py::dict row(py::arg("planner") = name, py::arg("run") = r);
+                    for (const auto &[key, value] : planner.runs[r])
+                    {
+                        const auto [field, typed] = property(key, value);
+                        row[py::str(field)] = typed;
+                    }
+                    rows.append(row);
+                }
+            }
+            return rows;
+        }
+
+        py::dict benchmark(const std::string &configPath, const std::string &out, const std::string &shardText,
+                           bool resume, const py::object &progress)
+        {
+            const Shard shard = parseShard(shardText);
+            const BenchmarkConfig config = loadBenchmarkConfig(configPath);
+            const std::string stem = outputStem(config, shard);
+            const std::string journal = (std::filesystem::path(out) / (stem + ".journal")).string();
+            // After each run, with the GIL: the caller's progress callback, and Ctrl-C (Python's own
+            // SIGINT handler only sets a flag) stops the benchmark there, its runs kept for resume.
+            const ProgressReport report = [&progress](const RunReport &r)
+            {
+                py::gil_scoped_acquire gil;
+                if (!progress.is_none())
+                    progress(py::dict(py::arg("planner") = r.planner, py::arg("run") = r.run,
+                                      py::arg("done") = r.done, py::arg("total") = r.total,
+                                      py::arg("solved") = r.solved, py::arg("killed") = r.killed,
+                                      py::arg("time") = r.time, py::arg("crashes") = r.crashes,
+                                      py::arg("eta") = r.eta));
+                if (PyErr_CheckSignals() != 0)
+                    throw py::error_already_set();
+            };
+            BenchmarkResult result;
+            {
+                py::gil_scoped_release release;
+                result = runBenchmark(config, shard, journal, resume ? RunJournal::Mode::Resume : RunJournal::Mode::Create,
+                                      report);
+            }
+            return py::dict(py::arg("name") = config.name, py::arg("stem") = stem, py::arg("journal") = journal,
+                            py::arg("log_text") = result.log, py::arg("runs") = runRows(result.experiment));
+        }
+    } // namespace
+
+    void bindBenchmark(py::module_ &m)
+    {
+        m.def("_benchmark", &benchmark, py::arg("config"), py::arg("out"), py::arg("shard") = "1/1",
+              py::arg("resume") = false, py::arg("progress") = py::none(),
+              "The compiled half of crplan.benchmark(): runs the config into out/<stem>.journal and returns "
+              "name, stem, journal, log_text and runs.");
+    }
+} // namespace crplan::python

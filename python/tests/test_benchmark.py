@@ -1,0 +1,52 @@
+"""benchmark(): the runs of a benchmark file, as `crplan benchmark` makes them."""
+import pytest
+
+import crplan
+from conftest import ENVIRONMENTS
+
+
+def config(tmp_path, planners=("RRTConnect", "greedy_potential"), runs=2):
+    path = tmp_path / "small.yaml"
+    lines = [f"name: small", f"scene: {ENVIRONMENTS / 'octarm6_pipe_planar.yaml'}", "leg: goal", f"runs: {runs}",
+             "time_limit: 0.5", "memory_limit: 2048", "seed: 3", "planners:"]
+    lines += [f"  - {{planner: {p}}}" for p in planners]
+    path.write_text("\n".join(lines) + "\n")
+    return str(path)
+
+
+def test_runs_are_rows_with_typed_properties_and_the_log_is_written(tmp_path):
+    seen = []
+    result = crplan.benchmark(config(tmp_path), str(tmp_path), progress=seen.append)
+    assert result["name"] == "small"
+    assert [(r["planner"], r["run"]) for r in result["runs"]] == [
+        ("RRTConnect", 0), ("RRTConnect", 1), ("greedy_potential", 0), ("greedy_potential", 1)]
+    for run in result["runs"]:
+        assert isinstance(run["time"], float) and 0 < run["time"] < 5
+        assert isinstance(run["solved"], bool) and isinstance(run["collision checks"], int)
+    rrt = result["runs"][0]
+    assert rrt["solved"] and rrt["eta1"] > 0  # RRTConnect solves the planar pipe start -> goal
+    assert [s["done"] for s in seen] == [1, 2, 3, 4] and all(s["total"] == 4 for s in seen)
+    log = (tmp_path / "small.log").read_text()
+    assert log.startswith("OMPL version") and "RRTConnect" in log
+    assert (tmp_path / "small.journal").exists()
+    assert not list(tmp_path.glob("*.partial"))
+
+
+def test_resume_runs_nothing_twice_and_shards_split_the_runs(tmp_path):
+    path = config(tmp_path, planners=("RRTConnect",), runs=3)
+    first = crplan.benchmark(path, str(tmp_path))
+    seen = []
+    again = crplan.benchmark(path, str(tmp_path), resume=True, progress=seen.append)
+    assert seen == [] and again["runs"] == first["runs"]  # every run was in the journal
+    shard = crplan.benchmark(path, str(tmp_path / "shards"), shard="2/2")
+    assert [r["run"] for r in shard["runs"]] == [0]  # the 3 runs split 2 + 1, indexed within the shard's log
+    assert shard["journal"].endswith("small.shard2-of-2.journal")
+
+
+def test_bad_configs_raise_value_errors_naming_them(tmp_path):
+    with pytest.raises(ValueError, match="frobnicate"):
+        crplan.benchmark(config(tmp_path, planners=("frobnicate",)), str(tmp_path))
+    with pytest.raises(ValueError, match="shard"):
+        crplan.benchmark(config(tmp_path), str(tmp_path), shard="3/2")
+    with pytest.raises(ValueError):
+        crplan.benchmark(str(tmp_path / "missing.yaml"), str(tmp_path))
