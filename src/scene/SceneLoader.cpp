@@ -249,7 +249,7 @@ namespace crplan
     Scene loadScene(const std::string &path)
     {
         const yaml::Field root = yaml::loadFile(path);
-        root.expectKeys({"robot", "base", "motion", "obstacles", "start", "waypoints", "goal"});
+        root.expectKeys({"robot", "base", "motion", "obstacles", "safety_margin", "start", "waypoints", "goal"});
         const fs::path directory = fs::absolute(path).parent_path();
 
         Robot robot = readRobot(root.child("robot"), directory);
@@ -283,6 +283,7 @@ namespace crplan
         goal.expectKeys({"xyz", "skp", "tolerance"});
         SceneConfiguration goalConfiguration = readConfiguration(goal, robot, motion);
         const double tolerance = goal.has("tolerance") ? goal.child("tolerance").toPositive() : 15.0;
+        const double safetyMargin = root.has("safety_margin") ? root.child("safety_margin").toNonNegative() : 0.0;
 
         return Scene{path,
                      std::move(robot),
@@ -291,15 +292,21 @@ namespace crplan
                      std::move(startConfiguration),
                      std::move(waypoints),
                      std::move(goalConfiguration),
-                     tolerance};
+                     tolerance,
+                     safetyMargin};
     }
 
     void requireCollisionFree(const Scene &scene, const CollisionTest &inCollision)
     {
+        std::ostringstream margin;
+        margin << scene.safetyMargin;
+        const std::string problem =
+            "configuration is in collision with the obstacles" +
+            (scene.safetyMargin > 0.0 ? " or within the safety_margin " + margin.str() + " cm of them" : "");
         const auto check = [&](const SceneConfiguration &c, const std::string &key)
         {
             if (inCollision(c.shape))
-                throw InputError(scene.path + ": " + key + ": configuration is in collision with the obstacles");
+                throw InputError(scene.path + ": " + key + ": " + problem);
         };
         check(scene.start, "start");
         for (std::size_t i = 0; i < scene.waypoints.size(); ++i)

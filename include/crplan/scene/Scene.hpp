@@ -1,6 +1,6 @@
 #pragma once
 // A planning problem as read from a scene file (format: environments/README.md): robot on its base,
-// motion mode, obstacles, start, ordered waypoints and goal with its tolerance.
+// motion mode, obstacles, start, ordered waypoints and goal with its tolerance, and the safety margin.
 #include "crplan/core/Robot.hpp"
 #include "crplan/core/Kinematics.hpp"
 #include "crplan/core/MotionMode.hpp"
@@ -83,6 +83,9 @@ namespace crplan
         std::vector<SceneConfiguration> waypoints;
         SceneConfiguration goal;
         double goalTolerance{15.0};  ///< sum over sections of end-point distances (docs/planners.md)
+        /// cm: a configuration is valid only if its clearance exceeds it (docs/kinematics.md §3); 0 is
+        /// the thesis' own definition, where any clearance > 0 will do.
+        double safetyMargin{0.0};
 
         /// Axis-aligned box holding the robot's reach around its base (a cube of half-width
         /// Robot::reach()) and every finite obstacle's bounds(); consumers clip infinite

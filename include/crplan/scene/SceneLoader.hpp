@@ -15,10 +15,11 @@ namespace crplan
     /// key path and the value. Relative paths resolve against the scene file's directory.
     Scene loadScene(const std::string &path);
 
-    /// True when the arm in `shape` touches an obstacle.
+    /// True when the arm in `shape` touches an obstacle or comes within the scene's safety margin.
     using CollisionTest = std::function<bool(const Shape &shape)>;
 
     /// The collision half of scene validation: throws InputError naming the scene file and the
-    /// configuration ("start", "waypoints[i]" or "goal") for which `inCollision` holds.
+    /// configuration ("start", "waypoints[i]" or "goal") for which `inCollision` holds (and the
+    /// safety margin when it is > 0).
     void requireCollisionFree(const Scene &scene, const CollisionTest &inCollision);
 } // namespace crplan

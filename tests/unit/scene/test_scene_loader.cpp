@@ -311,6 +311,12 @@ namespace crplan
             {"waypoints_not_list", robotLine() + kStartLine + "waypoints: {xyz: [[0, 0, 30]]}\n" + kGoalLine,
              "waypoints", "expected a sequence"},
             {"missing_goal", robotLine() + kStartLine, "goal", "nothing"},
+            {"negative_margin", robotLine() + "safety_margin: -0.5\n" + kStartLine + kGoalLine, "safety_margin",
+             "-0.5"},
+            {"nan_margin", robotLine() + "safety_margin: .nan\n" + kStartLine + kGoalLine, "safety_margin", ".nan"},
+            {"infinite_margin", robotLine() + "safety_margin: .inf\n" + kStartLine + kGoalLine, "safety_margin",
+             ".inf"},
+            {"word_margin", robotLine() + "safety_margin: wide\n" + kStartLine + kGoalLine, "safety_margin", "'wide'"},
             {"not_a_mapping", "- just\n- a list\n", "expected a mapping", "[just, a list]"},
         };
         for (const Case &c : cases)
@@ -322,6 +328,15 @@ namespace crplan
         expectInputError([&] { loadScene((dir.path() / "absent.yaml").string()); }, {"absent.yaml", "cannot read"});
         dir.write("syntax.yaml", "robot: [unclosed\n");
         expectInputError([&] { loadScene((dir.path() / "syntax.yaml").string()); }, {"syntax.yaml", "line"});
+    }
+
+    TEST(SceneLoader, SafetyMarginIsReadAndDefaultsToZero)
+    {
+        EXPECT_EQ(loadScene(bundledFile("octarm6_pipe.yaml")).safetyMargin, 0.0);
+        const TempDir dir;
+        const std::string path =
+            dir.write("margin.yaml", robotLine() + "safety_margin: 0.5\n" + kStartLine + kGoalLine);
+        EXPECT_EQ(loadScene(path).safetyMargin, 0.5);
     }
 
     TEST(SceneLoader, RelativePathsResolveAgainstTheSceneFile)
@@ -460,5 +475,11 @@ namespace crplan
         { return bool(findBodyContact(blocked.robot, blocked.obstacles, shape, 0.0)); };
         expectInputError([&] { requireCollisionFree(blocked, blockedTouches); }, {"blocked.yaml", "goal", "collision"});
         expectInputError([&] { requireCollisionFree(pipe, [](const Shape &) { return true; }); }, {"start"});
+
+        // With a margin the message says that the configuration may merely be too close.
+        Scene careful = pipe;
+        careful.safetyMargin = 0.25;
+        expectInputError([&] { requireCollisionFree(careful, [](const Shape &) { return true; }); },
+                         {"start", "collision", "safety_margin 0.25 cm"});
     }
 } // namespace crplan
