@@ -45,7 +45,11 @@ namespace crplan
             : robot(scene.robot)
             , options(opts)
             , obstacles(scene.obstacles)
+            , safetyMargin(scene.safetyMargin)
         {
+            if (!std::isfinite(safetyMargin) || safetyMargin < 0.0)
+                throw InputError(scene.path + ": safety_margin must be a finite number >= 0 (got " +
+                                 std::to_string(safetyMargin) + ")");
             // The first working state, built now so that a bad option is reported here.
             pool.push_back(std::make_unique<BodyQuery>(robot, options.samplesPerSection));
             std::vector<std::unique_ptr<ObstacleModel>> voxels;
@@ -134,9 +138,28 @@ namespace crplan
             return best;
         }
 
+        /// The least of the models' (and, when enabled, the self) clearances, exact below `bound`;
+        /// a value ≥ `bound` when none is below it.
+        double clearance(BodyQuery &query, double bound) const
+        {
+            double best = bound;
+            for (const auto &model : models)
+                best = std::min(best, model->clearance(query, best));
+            return options.selfCollision ? selfClearance(query.body, best) : best;
+        }
+
+        bool touches(BodyQuery &query) const
+        {
+            for (const auto &model : models)
+                if (model->touches(query))
+                    return true;
+            return options.selfCollision && selfTouches(query.body);
+        }
+
         Robot robot;
         BodyOptions options;
         std::vector<Obstacle> obstacles;
+        double safetyMargin;
         std::vector<std::unique_ptr<ObstacleModel>> models;
         mutable std::mutex poolMutex;
         mutable std::once_flag fieldsBuilt;
@@ -168,26 +191,26 @@ namespace crplan
         return impl_->obstacles.size();
     }
 
+    double CollisionWorld::safetyMargin() const
+    {
+        return impl_->safetyMargin;
+    }
+
     bool CollisionWorld::inCollision(const SectionShape *shape) const
     {
         const Impl::Lease lease(*impl_, shape);
-        BodyQuery &query = *lease;
-        for (const auto &model : impl_->models)
-            if (model->touches(query))
-                return true;
-        return impl_->options.selfCollision && impl_->selfTouches(query.body);
+        const double margin = impl_->safetyMargin;
+        if (margin == 0.0)
+            return impl_->touches(*lease);
+        // Every clearance at or below the margin is exact under any bound above it; twice the
+        // margin leaves room for the models' unit conversions (an octomap's metres) to round.
+        return impl_->clearance(*lease, 2.0 * margin) <= margin;
     }
 
     double CollisionWorld::clearance(const SectionShape *shape) const
     {
         const Impl::Lease lease(*impl_, shape);
-        BodyQuery &query = *lease;
-        double best = infinity;
-        for (const auto &model : impl_->models)
-            best = std::min(best, model->clearance(query, best));
-        if (impl_->options.selfCollision)
-            best = impl_->selfClearance(query.body, best);
-        return best;
+        return impl_->clearance(*lease, infinity);
     }
 
     void CollisionWorld::obstacleClearances(const SectionShape *shape, double *out) const

@@ -25,7 +25,8 @@ namespace crplan
 
     /// All const queries are thread-safe (planners and benchmarks call them concurrently).
     /// Meshes are surfaces (FCL's BVH semantics): a body wholly inside a closed mesh does not touch
-    /// it. Contact is distance ≤ radius, so inCollision() ⇔ clearance() == 0.
+    /// it. Contact is distance ≤ radius + the scene's safety margin, so inCollision() ⇔
+    /// clearance() ≤ safetyMargin() (with margin 0: clearance() == 0).
     class CollisionWorld
     {
     public:
@@ -40,12 +41,15 @@ namespace crplan
         /// §4.2) can be had from the world alone (docs/planners.md §5).
         const std::vector<Obstacle> &obstacles() const;
         std::size_t obstacleCount() const;
+        /// The scene's safety_margin (cm, ≥ 0): the least clearance a valid configuration exceeds.
+        double safetyMargin() const;
 
-        /// The body touches an obstacle (or itself, when enabled).
+        /// The body touches an obstacle (or itself, when enabled) or comes within safetyMargin() of one.
         bool inCollision(const SectionShape *shape) const;
 
         /// Minimum distance from the body's surface to any obstacle (or, when enabled, between
-        /// non-adjacent sections' surfaces); 0 on contact; +inf when there is nothing to meet.
+        /// non-adjacent sections' surfaces); 0 on contact; +inf when there is nothing to meet. The
+        /// true distance, whatever the safety margin.
         double clearance(const SectionShape *shape) const;
 
         /// Per-obstacle clearance (`out` has obstacleCount() entries), for eq. 56's per-obstacle terms.

@@ -576,6 +576,87 @@ namespace crplan
         EXPECT_THROW((CollisionWorld(sceneWith({}), BodyOptions{0, false, true})), InputError);
     }
 
+    TEST(CollisionWorld, SafetyMarginMakesContactOfEveryClearanceUpToIt)
+    {
+        for (const auto &known : knownCases())
+            for (const BodyOptions &options : {BodyOptions{}, viaFcl})
+            {
+                if (known.clearance == 0.0)
+                    continue;
+                SCOPED_TRACE(std::string(known.what) + (options.analyticDistances ? " (analytic)" : " (FCL)"));
+                // Margins 0.01 either side of the clearance: well beyond FCL's accuracy.
+                for (const double margin : {known.clearance - 0.01, known.clearance + 0.01})
+                {
+                    Scene scene = sceneWith({known.obstacle});
+                    scene.safetyMargin = margin;
+                    const CollisionWorld world(scene, options);
+                    EXPECT_EQ(world.safetyMargin(), margin);
+                    EXPECT_EQ(world.inCollision(straight.data()), margin > known.clearance);
+                    // The clearance stays the true distance.
+                    EXPECT_NEAR(world.clearance(straight.data()), known.clearance,
+                                options.analyticDistances ? 1e-9 : 1e-4);
+                }
+            }
+    }
+
+    TEST(CollisionWorld, SafetyMarginAgreesWithClearanceOnRandomShapes)
+    {
+        Scene scene = sceneWith({pipe(), box({-35, 10, 70}, {20, 15, 10}, 0.4), cubeMesh({20, 30, 60}, 15),
+                                 octomapObstacle(voxelCube(), 100)});
+        scene.safetyMargin = 3.0;
+        const Robot robot = octArm();
+        ompl::RNG rng(11);
+        for (const BodyOptions &options : {BodyOptions{}, viaFcl})
+        {
+            const CollisionWorld world(scene, options);
+            unsigned withinMargin = 0, beyond = 0;
+            for (std::size_t i = 0; i < test::trials(600); ++i)
+            {
+                const Shape shape = sampleShape(robot, rng);
+                const double clearance = world.clearance(shape.data());
+                ASSERT_EQ(world.inCollision(shape.data()), clearance <= 3.0) << "shape " << i << ", " << clearance;
+                withinMargin += clearance > 0.0 && clearance <= 3.0;
+                beyond += clearance > 3.0;
+            }
+            // Shapes that touch nothing but come within the margin must be there for this to mean anything.
+            EXPECT_GT(withinMargin, 10u);
+            EXPECT_GT(beyond, 10u);
+        }
+    }
+
+    TEST(CollisionWorld, SafetyMarginAppliesToSelfCollision)
+    {
+        // The open U of SelfCollisionOfNonAdjacentSections: sections 1 and 3 are 2·30/π − 9 ≈ 10.1 apart.
+        const Shape open{{30, 0, 0}, {30, pi / 30, 0}, {35, 0, 0}};
+        const double gap = 2 * 30 / pi - 9;
+        for (const double margin : {gap - 0.1, gap + 0.1})
+        {
+            Scene scene = sceneWith({});
+            scene.safetyMargin = margin;
+            const CollisionWorld on(scene, BodyOptions{16, true, true}), off(scene);
+            EXPECT_EQ(on.inCollision(open.data()), margin > gap);
+            EXPECT_FALSE(off.inCollision(open.data())); // nothing to meet at all
+        }
+    }
+
+    TEST(CollisionWorld, RejectsABadSafetyMargin)
+    {
+        for (const double margin : {-0.5, std::nan(""), inf})
+        {
+            Scene scene = sceneWith({pipe()});
+            scene.safetyMargin = margin;
+            try
+            {
+                const CollisionWorld world(scene);
+                ADD_FAILURE() << "margin " << margin << " accepted";
+            }
+            catch (const InputError &e)
+            {
+                EXPECT_NE(std::string(e.what()).find("safety_margin"), std::string::npos) << e.what();
+            }
+        }
+    }
+
     TEST(CollisionFclGeometry, OctreeBoxFromContentAndInfiniteCylinderCoversTheClipBox)
     {
         const Eigen::AlignedBox3d clip(Eigen::Vector3d(-300, -200, -100), Eigen::Vector3d(300, 200, 400));
