@@ -61,7 +61,7 @@ namespace crplan
     bool ArmValidityChecker::isValid(const ompl::base::State *state, double &dist) const
     {
         dist = clearance(state);
-        return dist > 0.0;
+        return dist > world_->safetyMargin(); // 0 outside the limits: never above a margin ≥ 0
     }
 
     double ArmValidityChecker::clearance(const ompl::base::State *state) const

@@ -1,6 +1,7 @@
 #pragma once
 // OMPL state validity for the arm: a ShapeStateSpace state is valid when every section is within
-// its Jones limits (docs/jones-limits.md) and the body is clear of the scene (docs/kinematics.md §3, docs/potentials.md §4).
+// its Jones limits (docs/jones-limits.md) and the body's clearance exceeds the world's safety margin
+// (docs/kinematics.md §3, docs/potentials.md §4).
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/base/ShapeStateSpace.hpp"
 
@@ -21,7 +22,7 @@ namespace crplan
         ArmValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const CollisionWorld> world);
 
         bool isValid(const ompl::base::State *state) const override;
-        /// `dist` = clearance(state).
+        /// `dist` = clearance(state); valid ⇔ dist > the world's safety margin.
         bool isValid(const ompl::base::State *state, double &dist) const override;
         /// The body's clearance (CollisionWorld::clearance: exact, +inf with nothing to meet); 0 for
         /// a state outside the Jones limits.

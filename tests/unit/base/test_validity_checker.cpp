@@ -140,6 +140,25 @@ namespace crplan
         EXPECT_TRUE(checker.isValid(problem.state(overBent).get()));
     }
 
+    TEST(ValidityChecker, SafetyMarginRejectsStatesCloserThanIt)
+    {
+        // The straight start clears the pipe by 17 (docs/experiment.md): valid under a margin of
+        // 16.9, invalid under one of 17.1, with the same clearance reported.
+        for (const double margin : {16.9, 17.1})
+        {
+            Scene scene = pipeScene();
+            scene.safetyMargin = margin;
+            const PipeProblem problem(scene);
+            const auto &checker = *problem.si->getStateValidityChecker();
+            const bool expected = margin < 17.0;
+            double dist = -1.0;
+            EXPECT_EQ(checker.isValid(problem.state(start).get()), expected) << margin;
+            EXPECT_EQ(checker.isValid(problem.state(start).get(), dist), expected) << margin;
+            EXPECT_NEAR(dist, 17.0, 1e-12);
+            EXPECT_NEAR(checker.clearance(problem.state(start).get()), 17.0, 1e-12);
+        }
+    }
+
     TEST(ValidityChecker, AgreesWithLimitsAndWorldOnSampledStates)
     {
         // Limit-valid shapes, every other one with its curvatures redrawn over the whole bounds
@@ -259,6 +278,36 @@ namespace crplan
         std::pair<State *, double> back{nullptr, -1.0};
         EXPECT_FALSE(fine.checkMotion(b.get(), a.get(), back));
         EXPECT_NEAR(back.second, lastValid.second, 1.5 / n);
+    }
+
+    TEST(ValidityCheckerMotion, SafetyMarginRejectsAMotionThatComesWithinIt)
+    {
+        // A ball above the tip of the straight arm half-way (s = 35, 35, 43: the tip's end at z = 129):
+        // the bent ends keep farther from it than that straight arm, which touches nothing but comes
+        // within a margin between the two.
+        std::vector<Obstacle> obstacles{test::pipe(), test::sphere({0, 0, 140}, 4)};
+        const PipeProblem free(test::sceneWith(obstacles));
+        const auto a = free.state(bentAll(0.0)), b = free.state(bentAll(pi));
+        ScopedState<> middle(free.space);
+        free.space->interpolate(a.get(), b.get(), 0.5, middle.get());
+        const auto &checker = *free.si->getStateValidityChecker();
+        const double ends = std::min(checker.clearance(a.get()), checker.clearance(b.get()));
+        const double closest = checker.clearance(middle.get());
+        ASSERT_GT(closest, 0.0);
+        ASSERT_GT(ends, closest + 0.5);
+        EXPECT_TRUE(free.si->checkMotion(a.get(), b.get()));
+
+        Scene scene = test::sceneWith(obstacles);
+        scene.safetyMargin = (closest + ends) / 2;
+        const PipeProblem careful(scene);
+        EXPECT_TRUE(careful.si->isValid(a.get()));
+        EXPECT_TRUE(careful.si->isValid(b.get()));
+        EXPECT_FALSE(careful.si->isValid(middle.get()));
+        EXPECT_FALSE(careful.si->checkMotion(a.get(), b.get()));
+        std::pair<State *, double> lastValid{nullptr, -1.0};
+        EXPECT_FALSE(careful.si->getMotionValidator()->checkMotion(a.get(), b.get(), lastValid));
+        EXPECT_GT(lastValid.second, 0.0);
+        EXPECT_LT(lastValid.second, 0.5);
     }
 
     TEST(ValidityCheckerMotion, ConcurrentChecksMatchSerialResults)
