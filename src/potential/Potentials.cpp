@@ -31,7 +31,8 @@ namespace crplan
             return variant == ObstacleVariant::Obs2 ? heightSum / double(samples) : 0.0;
         }
 
-        /// eq. 56/57 over per-obstacle distances: Σ 1/d, +inf once one is within `contact`.
+        /// eq. 56/57 over per-obstacle distances: Σ 1/d, +inf once one is within `contact` (the
+        /// safety margin: docs/potentials.md §4).
         double inverseDistanceSum(const double *distances, std::size_t count, double contact)
         {
             double u = 0.0;
@@ -85,12 +86,12 @@ namespace crplan
                 lowerClearances(batch, radius, minima);
                 const std::size_t count = minimaCount();
                 for (std::size_t l = 0; l < batch.lanes(); ++l)
-                    clear[l] =
-                        std::all_of(minima + l * count, minima + (l + 1) * count, [](double c) { return c > 0.0; });
+                    clear[l] = std::all_of(minima + l * count, minima + (l + 1) * count,
+                                           [margin = world_.safetyMargin()](double c) { return c > margin; });
             }
             double fromMinima(const double *minima, double heightSum, std::size_t samples) const override
             {
-                const double u = inverseDistanceSum(minima, minimaCount(), 0.0);
+                const double u = inverseDistanceSum(minima, minimaCount(), world_.safetyMargin());
                 return std::isfinite(u) ? u + obs2Term(variant_, heightSum, samples) : u;
             }
             bool usesHeights() const override { return variant_ == ObstacleVariant::Obs2; }
@@ -172,7 +173,7 @@ namespace crplan
             bool usesHeights() const override { return variant_ == ObstacleVariant::Obs2; }
 
         private:
-            /// docs/planners.md: contact when min_j d_j − 1e-6 ≤ cylinder radius + arm radius.
+            /// docs/planners.md: contact when min_j d_j − 1e-6 ≤ cylinder radius + arm radius (+ safety margin).
             bool inContact(std::size_t a, double nearest) const { return nearest - 1e-6 <= axes_[a].contactDistance; }
 
             std::vector<Axis> axes_;
@@ -296,7 +297,7 @@ namespace crplan
         {
             if (o.type != Obstacle::Type::Cylinder)
                 throw InputError("thesis_compat supports cylinder obstacles only ('" + o.name + "' is not one)");
-            axes.push_back({o.center, o.axis.normalized(), o.radius + armRadius});
+            axes.push_back({o.center, o.axis.normalized(), o.radius + armRadius + world.safetyMargin()});
         }
         return std::make_unique<ThesisPotential>(std::move(axes), variant);
     }

@@ -77,13 +77,15 @@ namespace crplan
         virtual bool usesHeights() const;
     };
 
-    /// eq. 56/57 with d = clearance of the arm's capsule body: Σ_obstacles 1 / clearance_o;
-    /// with OBS2 the mean z of the body samples (base origin excluded) is added.
+    /// eq. 56/57 with d = clearance of the arm's capsule body: Σ_obstacles 1 / clearance_o, +inf
+    /// once a clearance is ≤ the world's safety margin; with OBS2 the mean z of the body samples
+    /// (base origin excluded) is added.
     std::unique_ptr<ObstaclePotential> makeClearancePotential(const CollisionWorld &world, ObstacleVariant variant);
 
     /// The thesis' own code (docs/planners.md §3 "thesis compatibility"): body = the sample points only,
     /// d_j = distance from sample j to each cylinder's axis, contact when min_j d_j − 1e-6 ≤
-    /// cylinder radius + arm radius, U_obs = Σ_cylinders 1 / min_j d_j (+ mean z for OBS2).
+    /// cylinder radius + arm radius + the world's safety margin, U_obs = Σ_cylinders 1 / min_j d_j
+    /// (+ mean z for OBS2).
     /// The cylinders and the arm radius are the world's obstacles() and robot(); the world's body
     /// options play no part. Throws InputError when the world has obstacles other than cylinders.
     std::unique_ptr<ObstaclePotential> makeThesisPotential(const CollisionWorld &world, ObstacleVariant variant);

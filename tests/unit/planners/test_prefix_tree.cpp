@@ -27,12 +27,18 @@ namespace
     /// A scene with its obstacle term and field for one variant.
     struct FieldSetup
     {
-        FieldSetup(const std::string &sceneFile, const Variant &v, const Points &goal)
-            : scene(loadScene(bundledFile(sceneFile)))
+        FieldSetup(const std::string &sceneFile, const Variant &v, const Points &goal, double safetyMargin = 0.0)
+            : scene(withMargin(loadScene(bundledFile(sceneFile)), safetyMargin))
             , world(scene)
             , obstacle(v.thesis ? makeThesisPotential(world, v.obstacle) : makeClearancePotential(world, v.obstacle))
             , field(scene.robot, goal, *obstacle, settings(v))
         {
+        }
+
+        static Scene withMargin(Scene scene, double safetyMargin)
+        {
+            scene.safetyMargin = safetyMargin;
+            return scene;
         }
 
         static PotentialSettings settings(const Variant &v)
@@ -135,6 +141,37 @@ TEST(PrefixTree, AgreesWithPerCandidateEvaluationPlanarAndAxis)
         const FieldSetup s("octarm6_pipe_planar.yaml", v, loadScene(bundledFile("octarm6_pipe_planar.yaml")).goal.xyz);
         expectAgreementAround(s, Neighbourhood::PlanarYZ);
         expectAgreementAround(s, Neighbourhood::Axis);
+    }
+}
+
+TEST(PrefixTree, AgreesUnderASafetyMarginThatDiscardsCloseCandidates)
+{
+    // Around the waypoint the tip is near the pipe: a 2 cm margin discards candidates that touch
+    // nothing, in both evaluations alike; those kept clear it (the capsule body in the default
+    // term; the thesis' term adds the margin to its axis distance, docs/potentials.md §4.2).
+    const std::string file = "octarm6_pipe_planar.yaml";
+    const Scene plain = loadScene(bundledFile(file));
+    const SceneConfiguration &waypoint = plain.waypoints.front();
+    const EndpointLattice lattice(3, 1.0, Neighbourhood::PlanarYZ);
+    const LatticePoint zero(3, Eigen::Vector3i::Zero());
+    for (const Variant &v : allVariants)
+    {
+        const FieldSetup free(file, v, plain.goal.xyz), careful(file, v, plain.goal.xyz, 2.0);
+        expectAgreementAround(careful, Neighbourhood::PlanarYZ);
+        std::vector<Candidate> withoutMargin, withMargin;
+        evaluateNeighbourhood(free.field, lattice, waypoint.xyz, zero, waypoint.shape, 1, withoutMargin,
+                              NeighbourhoodEvaluation::PerCandidate);
+        evaluateNeighbourhood(careful.field, lattice, waypoint.xyz, zero, waypoint.shape, 1, withMargin,
+                              NeighbourhoodEvaluation::PrefixTree);
+        std::size_t discarded = 0;
+        for (std::size_t c = 0; c < withMargin.size(); ++c)
+        {
+            EXPECT_FALSE(withMargin[c].valid && !withoutMargin[c].valid) << "candidate " << c;
+            discarded += withoutMargin[c].valid && !withMargin[c].valid;
+            if (withMargin[c].valid && !v.thesis)
+                EXPECT_GT(careful.world.clearance(withMargin[c].shape.data()), 2.0) << "candidate " << c;
+        }
+        EXPECT_GT(discarded, 0u);
     }
 }
 
