@@ -46,7 +46,7 @@ namespace crplan::python
                                          py::arg("report") = r.describe()));
             return py::dict(py::arg("valid") = within && !collision, py::arg("within_limits") = within,
                             py::arg("collision") = collision, py::arg("clearance") = clearance,
-                            py::arg("sections") = sections);
+                            py::arg("safety_margin") = h.world->safetyMargin(), py::arg("sections") = sections);
         }
 
         /// f(world, shape) for every configuration, as a float64 or bool array (a scalar for one).
@@ -105,6 +105,8 @@ namespace crplan::python
                                    "\"spatial\" or \"planar_yz\" (bending only in the base's YZ plane)")
             .def_property_readonly("goal_tolerance", [](const SceneHandle &h) { return h.scene->goalTolerance; },
                                    "largest sum over sections of end-point distances to the goal [cm]")
+            .def_property_readonly("safety_margin", [](const SceneHandle &h) { return h.scene->safetyMargin; },
+                                   "least clearance a valid configuration exceeds [cm] (the scene's safety_margin)")
             .def_property_readonly("obstacles", &obstacles,
                                    "one dict per obstacle: name, type and (when finite) world bounds_min/bounds_max")
             .def_property_readonly(
@@ -151,7 +153,8 @@ namespace crplan::python
                 "(min, max) corners of the box holding the robot's reach and the finite obstacles")
             .def("check", &check, py::arg("skp"),
                  "One configuration (n, 3) as `crplan check` reports it: dict of valid, within_limits, collision, "
-                 "clearance [cm] (inf without obstacles) and per-section within_limits, kappa_max, report.")
+                 "clearance [cm] (inf without obstacles), safety_margin [cm] and per-section within_limits, "
+                 "kappa_max, report.")
             .def(
                 "clearance",
                 [](const SceneHandle &h, const py::object &skp)
@@ -171,7 +174,8 @@ namespace crplan::python
                                                   { return w.inCollision(s.data()); });
                 },
                 py::arg("skp"),
-                (std::string("Whether the arm's body touches an obstacle.\n\n") + skpDoc +
+                (std::string("Whether the arm's body touches an obstacle or comes within the safety margin.\n\n") +
+                 skpDoc +
                  ".\nReturns a bool array (N,) or a bool.")
                     .c_str())
             .def("__repr__", [](const SceneHandle &h) { return "Scene('" + h.scene->path + "')"; });

@@ -10,6 +10,7 @@ def test_scene_contents(pipe, robot):
     assert pipe.motion_mode == "spatial"
     assert len(pipe.robot) == len(robot)
     assert pipe.goal_tolerance == 15.0
+    assert pipe.safety_margin == 0.0
     assert [o["type"] for o in pipe.obstacles] == ["cylinder"]
     assert pipe.obstacles[0]["name"] == "pipe"
     assert "bounds_min" not in pipe.obstacles[0]  # an infinite cylinder has no bounds
@@ -26,7 +27,7 @@ def test_check_matches_the_command_line(pipe, which):
     skp = getattr(pipe, which)
     cli = run_cli("check", str(PIPE), "--skp", rows(skp))
     ours = pipe.check(skp)
-    for key in ("valid", "within_limits", "collision"):
+    for key in ("valid", "within_limits", "collision", "safety_margin"):
         assert ours[key] == cli[key]
     assert ours["clearance"] == pytest.approx(cli["clearance"], abs=1e-9)
     for mine, theirs in zip(ours["sections"], cli["sections"]):
@@ -57,6 +58,19 @@ def test_obstacle_free_scene_has_infinite_clearance(tmp_path, pipe):
     scene = crplan.Scene.load(str(free))
     assert scene.check(scene.start)["clearance"] == float("inf")
     assert scene.waypoints.shape == (0, 3, 3)
+
+
+def test_safety_margin_turns_close_configurations_into_collisions(tmp_path, pipe):
+    # The straight start clears the pipe by 17 cm.
+    careful = tmp_path / "careful.yaml"
+    careful.write_text(PIPE.read_text().replace("robot: robots/", "robot: %s/robots/" % ENVIRONMENTS) +
+                       "safety_margin: 17.1\n")
+    scene = crplan.Scene.load(str(careful))
+    assert scene.safety_margin == 17.1
+    report = scene.check(scene.start)
+    assert not report["valid"] and report["collision"] and report["safety_margin"] == 17.1
+    assert report["clearance"] == pytest.approx(17.0, abs=1e-9)
+    assert scene.in_collision(scene.start) and not pipe.in_collision(pipe.start)
 
 
 def test_scene_errors_are_value_errors_with_crplan_message(tmp_path, pipe):

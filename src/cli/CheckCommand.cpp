@@ -1,5 +1,6 @@
 // `crplan check SCENE (--xyz | --skp)`: is one configuration valid in a scene — within the Jones
-// limits (docs/jones-limits.md) and clear of the obstacles (docs/kinematics.md §3, docs/potentials.md §4) — and by how much.
+// limits (docs/jones-limits.md) and clear of the obstacles by more than the scene's safety margin
+// (docs/kinematics.md §3, docs/potentials.md §4) — and by how much.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 
@@ -55,9 +56,10 @@ namespace crplan::cli
 
             nlohmann::ordered_json sections = nlohmann::ordered_json::array();
             std::ostringstream text;
+            // "collision" is CollisionWorld's: contact, or a clearance within the scene's safety margin.
             text << std::fixed << std::setprecision(4) << (within && !collision ? "valid" : "invalid")
                  << "\nwithin limits: " << (within ? "yes" : "no") << "\ncollision: " << (collision ? "yes" : "no")
-                 << "\nclearance: " << clearance << "\n";
+                 << "\nclearance: " << clearance << "\nsafety margin: " << world.safetyMargin() << "\n";
             for (std::size_t i = 0; i < limits.size(); ++i)
             {
                 sections.push_back({{"within_limits", limits[i].within}, {"kappa_max", limits[i].kappaMax}});
@@ -70,6 +72,7 @@ namespace crplan::cli
                 {"within_limits", within},
                 {"collision", collision},
                 {"clearance", std::isfinite(clearance) ? nlohmann::ordered_json(clearance) : nlohmann::ordered_json()},
+                {"safety_margin", world.safetyMargin()},
                 {"sections", sections}};
             emit(o.json, json, text.str());
         }

@@ -1,6 +1,7 @@
 // `crplan check` and `crplan perf --kind validity`, run as a subprocess on the bundled scenes:
 // the thesis' known clearance (docs/experiment.md), limit and collision verdicts, and clean failures.
 #include "CliRunner.hpp"
+#include "Files.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/scene/DataDirectories.hpp"
@@ -67,6 +68,44 @@ namespace crplan
         EXPECT_FALSE(shortBase.at("collision").get<bool>());
         EXPECT_FALSE(shortBase["sections"][0].at("within_limits").get<bool>());
         EXPECT_TRUE(shortBase["sections"][1].at("within_limits").get<bool>());
+    }
+
+    TEST(CliCheck, SafetyMarginMakesACloserConfigurationInvalid)
+    {
+        // The thesis' pipe scene with a margin above and below the straight start's clearance of 17.
+        const test::TempDir dir;
+        const auto sceneWithMargin = [&](const std::string &margin)
+        {
+            return dir.write("margin" + margin + ".yaml",
+                             "robot: " + bundledFile("robots/octarm6.yaml") +
+                                 "\nobstacles:\n  - {type: cylinder, center: [0, -30, 80], axis: [1, 0, 0], "
+                                 "radius: 8.5, length: .inf}\nsafety_margin: " +
+                                 margin +
+                                 "\nstart: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}\n"
+                                 "goal: {xyz: [[0, -3, 35], [0, -29, 58], [0, -65, 81]]}\n");
+        };
+        const std::vector<std::string> start{"--skp", "30 0 0; 30 0 0; 35 0 0"};
+        for (const std::string margin : {"16.9", "17.1"})
+        {
+            std::vector<std::string> arguments{sceneWithMargin(margin)};
+            arguments.insert(arguments.end(), start.begin(), start.end());
+            const json out = checkJson(arguments);
+            const bool clear = margin == "16.9";
+            EXPECT_EQ(out.at("valid").get<bool>(), clear) << margin;
+            EXPECT_EQ(out.at("collision").get<bool>(), !clear) << margin;
+            EXPECT_TRUE(out.at("within_limits").get<bool>());
+            EXPECT_NEAR(out.at("clearance").get<double>(), 17.0, 1e-9);
+            EXPECT_EQ(out.at("safety_margin").get<double>(), std::stod(margin));
+        }
+        const test::CliResult text = test::runCrplan({"check", sceneWithMargin("17.1"), start[0], start[1]});
+        EXPECT_EQ(text.exitCode, 0) << text.describe();
+        EXPECT_EQ(text.out.rfind("invalid\n", 0), 0u) << text.out;
+        EXPECT_NE(text.out.find("safety margin: 17.1000"), std::string::npos) << text.out;
+        // Planning from a start within the margin is bad input naming it.
+        const test::CliResult plan = test::runCrplan({"plan", sceneWithMargin("17.1"), "--planner", "RRTConnect"});
+        EXPECT_EQ(plan.exitCode, 2) << plan.describe();
+        EXPECT_NE(plan.err.find("start"), std::string::npos) << plan.err;
+        EXPECT_NE(plan.err.find("safety_margin 17.1 cm"), std::string::npos) << plan.err;
     }
 
     TEST(CliCheck, BadInputFailsCleanly)
