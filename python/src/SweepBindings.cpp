@@ -37,12 +37,14 @@ namespace crplan::python
                             py::arg("invalid_reason") = r.invalidReason,
                             py::arg("capsule_invalid_reason") = r.capsuleInvalidReason, py::arg("eta1") = m.eta1,
                             py::arg("eta2") = m.eta2, py::arg("eta3") = m.eta3, py::arg("eta4") = m.eta4,
-                            py::arg("eta5") = m.eta5, py::arg("eta6") = m.eta6, py::arg("time") = r.time);
+                            py::arg("eta5") = m.eta5, py::arg("eta6") = m.eta6,
+                            py::arg("min_clearance") = r.minClearance, py::arg("grazing") = r.grazing(),
+                            py::arg("time") = r.time);
         }
 
         py::list sweep(const std::string &experiment, const std::string &attractive, const std::string &obstacle,
                        double step, bool thesisCompat, bool waypoint, std::size_t maxIterations, unsigned threads,
-                       const std::optional<std::vector<std::size_t>> &weights)
+                       const std::optional<std::vector<std::size_t>> &weights, std::optional<double> safetyMargin)
         {
             SweepSettings settings;
             settings.experiment = parseThesisExperiment(experiment);
@@ -54,6 +56,7 @@ namespace crplan::python
             settings.maxIterations = maxIterations;
             settings.threads = threads;
             settings.weights = weights.value_or(std::vector<std::size_t>{});
+            settings.safetyMargin = safetyMargin;
             SweepResult result;
             {
                 py::gil_scoped_release release;
@@ -74,12 +77,14 @@ namespace crplan::python
         m.def("thesis_sweep", &sweep, py::arg("experiment") = "planar", py::arg("attractive") = "eq49",
               py::arg("obstacle") = "obs1", py::arg("step") = 1.0, py::arg("thesis_compat") = false,
               py::arg("waypoint") = true, py::arg("max_iterations") = 1000, py::arg("threads") = 0,
-              py::arg("weights") = py::none(),
+              py::arg("weights") = py::none(), py::arg("safety_margin") = py::none(),
               "The thesis experiment (as `crplan thesis-sweep`), without the GIL: the greedy potential planner on "
               "the pipe scene (experiment planar or spatial) for each weight vector (weights: indices into "
-              "thesis_weights(), default all 64), runs in parallel on `threads` (0: all cores).\n\n"
+              "thesis_weights(), default all 64), runs in parallel on `threads` (0: all cores); safety_margin "
+              "[cm] overrides the scene's (default: the scene's, 0).\n\n"
               "Returns one dict per run in index order: index, alpha, beta, lambda, states_leg1, states_leg2, "
               "goal_distance, reached_goal, revalidated, valid, invalid_reason, capsule_invalid_reason, "
-              "eta1..eta6 and time (s). ValueError on bad settings or indices.");
+              "eta1..eta6, min_clearance (cm, of the capsule body over the path), grazing (valid with "
+              "min_clearance < 1e-6) and time (s). ValueError on bad settings or indices.");
     }
 } // namespace crplan::python

@@ -30,8 +30,19 @@ def test_sweep_matches_the_command_line(tmp_path):
     for mine, row in zip(ours, theirs):
         assert mine["states_leg1"] == int(row["states_leg1"]) and mine["states_leg2"] == int(row["states_leg2"])
         assert mine["valid"] == (row["valid"] == "1")
-        for key in ("alpha", "beta", "lambda", "goal_distance", "eta1", "eta2", "eta3", "eta4", "eta5", "eta6"):
+        for key in ("alpha", "beta", "lambda", "goal_distance", "eta1", "eta2", "eta3", "eta4", "eta5", "eta6",
+                    "min_clearance"):
             assert mine[key] == pytest.approx(float(row[key]), rel=1e-10, abs=1e-12), key
+
+
+def test_safety_margin_ends_the_grazing():
+    # Planar weight 3 slides along the pipe without a margin (benchmarks/thesis/RESULTS.md).
+    (free,) = crplan.thesis_sweep("planar", weights=[3], threads=1)
+    (careful,) = crplan.thesis_sweep("planar", weights=[3], threads=1, safety_margin=0.5)
+    assert free["grazing"] and free["min_clearance"] < 1e-6
+    assert not careful["grazing"] and careful["min_clearance"] > 0.5
+    with pytest.raises(ValueError, match="safety margin"):
+        crplan.thesis_sweep(weights=[0], safety_margin=-1.0)
 
 
 def test_sweep_settings_are_checked():

@@ -16,7 +16,7 @@ namespace crplan::cli
         namespace fs = std::filesystem;
 
         const char *const csvHeader = "index,alpha,beta,lambda,states_leg1,states_leg2,goal_distance,valid,"
-                                      "eta1,eta2,eta3,eta4,eta5,eta6,time_s";
+                                      "eta1,eta2,eta3,eta4,eta5,eta6,min_clearance,time_s";
 
         std::string runsCsv(const SweepResult &result)
         {
@@ -29,7 +29,7 @@ namespace crplan::cli
                 csv << r.index << ',' << r.weights.alpha << ',' << r.weights.beta << ',' << r.weights.lambda << ','
                     << r.statesLeg1 << ',' << r.statesLeg2 << ',' << r.goalDistance << ',' << (r.valid() ? 1 : 0) << ','
                     << m.eta1 << ',' << m.eta2 << ',' << m.eta3 << ',' << m.eta4 << ',' << m.eta5 << ',' << m.eta6
-                    << ',' << r.time << '\n';
+                    << ',' << r.minClearance << ',' << r.time << '\n';
             }
             return csv.str();
         }
@@ -40,7 +40,8 @@ namespace crplan::cli
                                "re-validates: ") +
                    (thesisCompat ? "every configuration within the Jones limits and clear of the pipe by the thesis' "
                                    "point-sample body (capsule_check: the capsule body and motions)"
-                                 : "every state and motion against the capsule body");
+                                 : "every state and motion against the capsule body") +
+                   ", clear by more than safety_margin";
         }
 
         /// The summary's leading fields: what the sweep was run with.
@@ -53,6 +54,7 @@ namespace crplan::cli
                     {"thesis_compat", settings.thesisCompat},
                     {"waypoint", settings.waypoint},
                     {"max_iterations", settings.maxIterations},
+                    {"safety_margin", sweepSafetyMargin(settings)},
                     {"valid_definition", validDefinition(settings.thesisCompat)}};
         }
 
@@ -77,6 +79,7 @@ namespace crplan::cli
             nlohmann::ordered_json summary = settingsJson(settings);
             summary["runs_count"] = result.runs.size();
             summary["valid_count"] = result.validCount();
+            summary["grazing_count"] = result.grazingCount();
             summary["time_s"] = result.time;
             summary["runs"] = runs;
             return summary;
@@ -88,9 +91,11 @@ namespace crplan::cli
             std::vector<WeightOutcome> outcomes;
             for (const SweepRun &r : result.runs)
                 outcomes.push_back({r.weights.alpha, r.weights.beta, r.weights.lambda, r.valid()});
-            std::ostringstream title;
+            std::ostringstream title, margin;
+            if (const double m = sweepSafetyMargin(settings); m > 0.0)
+                margin << ", margin " << m << " cm";
             title << toString(settings.experiment) << ", " << settings.attractive << ", " << settings.obstacle
-                  << ", step " << settings.step << (settings.thesisCompat ? ", thesis-compat" : "")
+                  << ", step " << settings.step << (settings.thesisCompat ? ", thesis-compat" : "") << margin.str()
                   << (settings.waypoint ? "" : ", no waypoint") << ": " << result.validCount() << " of "
                   << result.runs.size() << " valid";
             drawWeightOctant(outcomes, title.str(), path);
@@ -129,14 +134,15 @@ namespace crplan::cli
             const std::vector<std::string> c = csvCells(line);
             try
             {
-                if (c.size() != 15 || std::stoul(c[0]) != run.index)
+                if (c.size() != 16 || std::stoul(c[0]) != run.index)
                     throw std::invalid_argument("columns");
                 run.statesLeg1 = std::stoul(c[4]);
                 run.statesLeg2 = std::stoul(c[5]);
                 run.goalDistance = std::stod(c[6]);
                 run.measures = {std::stod(c[8]),  std::stod(c[9]),  std::stod(c[10]),
                                 std::stod(c[11]), std::stod(c[12]), std::stod(c[13])};
-                run.time = std::stod(c[14]);
+                run.minClearance = std::stod(c[14]);
+                run.time = std::stod(c[15]);
             }
             catch (const std::logic_error &)
             {

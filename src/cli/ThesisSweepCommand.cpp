@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -29,6 +30,7 @@ namespace crplan::cli
             double step{1.0};
             bool thesisCompat{false};
             bool noWaypoint{false};
+            std::optional<double> safetyMargin;
             unsigned threads{0};
             std::string weights;
             std::string out;
@@ -62,6 +64,7 @@ namespace crplan::cli
             line.precision(4);
             line << "[" << done << "/" << total << "] weight " << r.index << " (" << r.weights.alpha << ", "
                  << r.weights.beta << ", " << r.weights.lambda << "): " << (r.valid() ? "valid" : "not valid")
+                 << (r.grazing() ? " (grazing)" : "")
                  << ", states " << r.statesLeg1 << " + " << r.statesLeg2 << ", goal distance " << r.goalDistance
                  << ", " << r.time << " s\n";
             std::cerr << line.str() << std::flush;
@@ -76,6 +79,7 @@ namespace crplan::cli
             settings.step = o.step;
             settings.thesisCompat = o.thesisCompat;
             settings.waypoint = !o.noWaypoint;
+            settings.safetyMargin = o.safetyMargin;
             settings.threads = o.threads;
             if (!o.weights.empty())
                 settings.weights = parseIndices(o.weights);
@@ -102,8 +106,8 @@ namespace crplan::cli
 
         void reportTotals(const SweepResult &result)
         {
-            std::cerr << result.validCount() << " of " << result.runs.size() << " runs valid, " << result.time
-                      << " s\n";
+            std::cerr << result.validCount() << " of " << result.runs.size() << " runs valid ("
+                      << result.grazingCount() << " grazing), " << result.time << " s\n";
         }
 
         /// One sweep, or with --shard K/N its K-th slice of the weights into DIR/shardK-of-N/.
@@ -188,6 +192,13 @@ namespace crplan::cli
                 work.command.push_back("--thesis-compat");
             if (o.noWaypoint)
                 work.command.push_back("--no-waypoint");
+            if (o.safetyMargin)
+            {
+                std::ostringstream margin;
+                margin.precision(17);
+                margin << *o.safetyMargin;
+                work.command.insert(work.command.end(), {"--safety-margin", margin.str()});
+            }
             if (o.threads > 0)
                 work.command.insert(work.command.end(), {"--threads", std::to_string(o.threads)});
             if (!o.weights.empty())
@@ -220,6 +231,8 @@ namespace crplan::cli
         cmd->add_option("--step", o->step, "lattice step δ in cm (default 1)");
         cmd->add_flag("--thesis-compat", o->thesisCompat, "the thesis' own body model and obstacle term");
         cmd->add_flag("--no-waypoint", o->noWaypoint, "plan straight from start to goal");
+        cmd->add_option("--safety-margin", o->safetyMargin,
+                        "least clearance (cm) a valid configuration exceeds, instead of the scene's safety_margin");
         cmd->add_option("--threads", o->threads, "runs in parallel (default: hardware concurrency)");
         cmd->add_option("--weights", o->weights, "only these weight indices, e.g. 0,7,63 (default all 64)");
         cmd->add_option("--out", o->out, "output directory (runs.csv, summary.json, weights.png)")->required();

@@ -12,8 +12,10 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/thread_pool.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -92,6 +94,14 @@ namespace crplan
             return {};
         }
 
+        double leastClearance(const CollisionWorld &world, const std::vector<Shape> &path)
+        {
+            double least = std::numeric_limits<double>::infinity();
+            for (const Shape &shape : path)
+                least = std::min(least, world.clearance(shape.data()));
+            return least;
+        }
+
         SweepRun runOne(const Scene &scene, const SweepSettings &settings, std::size_t index,
                         const PotentialWeights &weights)
         {
@@ -112,6 +122,7 @@ namespace crplan
                                                       : plan.invalidReason;
             run.revalidated = run.invalidReason.empty();
             run.measures = measurePath(scene.robot, plan.path, *obstacleTerm);
+            run.minClearance = leastClearance(context->world(), plan.path);
             run.time = secondsSince(started);
             return run;
         }
@@ -120,6 +131,15 @@ namespace crplan
         {
             return bundledFile(experiment == ThesisExperiment::Planar ? "octarm6_pipe_planar.yaml"
                                                                       : "octarm6_pipe.yaml");
+        }
+
+        /// The experiment's scene with the sweep's safety margin.
+        Scene sweepScene(const SweepSettings &settings)
+        {
+            Scene scene = loadScene(sceneFileOf(settings.experiment));
+            if (settings.safetyMargin)
+                scene.safetyMargin = *settings.safetyMargin;
+            return scene;
         }
     } // namespace
 
@@ -158,6 +178,16 @@ namespace crplan
         return count;
     }
 
+    bool SweepRun::grazing() const
+    {
+        return valid() && minClearance < kGrazingClearance;
+    }
+
+    std::size_t SweepResult::grazingCount() const
+    {
+        return std::size_t(std::count_if(runs.begin(), runs.end(), [](const SweepRun &run) { return run.grazing(); }));
+    }
+
     std::vector<std::size_t> sweepIndices(const SweepSettings &settings)
     {
         const std::size_t available = thesisWeights().size();
@@ -185,11 +215,19 @@ namespace crplan
     {
         if (!(settings.step > 0.0) || !std::isfinite(settings.step))
             throw InputError("step " + exact(settings.step) + " must be a finite number > 0");
+        if (settings.safetyMargin && (!std::isfinite(*settings.safetyMargin) || *settings.safetyMargin < 0.0))
+            throw InputError("safety margin " + exact(*settings.safetyMargin) + " must be a finite number >= 0");
         sweepIndices(settings);
-        // The planner's own parameter setters check the rest (potential variants).
-        const auto context = std::make_shared<const PlanningContext>(loadScene(sceneFileOf(settings.experiment)));
+        // The planner's own parameter setters check the rest (potential variants); the context
+        // checks that start, waypoint and goal keep the margin.
+        const auto context = std::make_shared<const PlanningContext>(sweepScene(settings));
         setPlannerParameters(*makePlanner("greedy_potential", context->spaceInformation()),
                              requestFor(settings, thesisWeights().front()).parameters);
+    }
+
+    double sweepSafetyMargin(const SweepSettings &settings)
+    {
+        return settings.safetyMargin ? *settings.safetyMargin : sweepScene(settings).safetyMargin;
     }
 
     SweepResult runThesisSweep(const SweepSettings &settings, const SweepProgress &progress)
@@ -197,7 +235,7 @@ namespace crplan
         checkSweepSettings(settings);
         const std::vector<PotentialWeights> weights = thesisWeights();
         const std::vector<std::size_t> indices = sweepIndices(settings);
-        const Scene scene = loadScene(sceneFileOf(settings.experiment));
+        const Scene scene = sweepScene(settings);
 
         const Clock::time_point started = Clock::now();
         SweepResult result;

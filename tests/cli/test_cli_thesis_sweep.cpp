@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -88,6 +89,35 @@ TEST(CliThesisSweep, SubsetWritesOneRowPerWeightAndCountsTheValidOnes)
     EXPECT_EQ(withoutTimes(rows), withoutTimes(readCsv(two.file("runs.csv"))));
 }
 
+TEST(CliThesisSweep, SafetyMarginOverridesTheSceneInEveryFile)
+{
+    // Default mode, planar weight 3: it grazes the pipe at margin 0 (benchmarks/thesis/RESULTS.md).
+    test::TempDir zero, margined;
+    for (const auto *dir : {&zero, &margined})
+    {
+        std::vector<std::string> args{"thesis-sweep", "--experiment", "planar", "--weights", "3", "--threads", "1",
+                                      "--out", dir->path().string()};
+        if (dir == &margined)
+            args.insert(args.end(), {"--safety-margin", "0.5"});
+        const auto r = runCrplan(args);
+        ASSERT_EQ(r.exitCode, 0) << r.describe();
+    }
+    const auto summaryAt0 = nlohmann::json::parse(readFile(zero.file("summary.json")));
+    const auto summaryAtHalf = nlohmann::json::parse(readFile(margined.file("summary.json")));
+    EXPECT_EQ(summaryAt0["safety_margin"].get<double>(), 0.0);
+    EXPECT_EQ(summaryAtHalf["safety_margin"].get<double>(), 0.5);
+    EXPECT_EQ(summaryAt0["grazing_count"].get<std::size_t>(), 1u);
+    EXPECT_EQ(summaryAtHalf["grazing_count"].get<std::size_t>(), 0u);
+    const auto rowsAt0 = readCsv(zero.file("runs.csv")), rowsAtHalf = readCsv(margined.file("runs.csv"));
+    ASSERT_EQ(rowsAt0.size(), 2u);
+    ASSERT_EQ(rowsAtHalf.size(), 2u);
+    const std::size_t column = std::size_t(
+        std::find(rowsAt0[0].begin(), rowsAt0[0].end(), "min_clearance") - rowsAt0[0].begin());
+    ASSERT_LT(column, rowsAt0[0].size());
+    EXPECT_LT(std::stod(rowsAt0[1][column]), 1e-6);
+    EXPECT_GT(std::stod(rowsAtHalf[1][column]), 0.5);
+}
+
 TEST(CliThesisSweep, BadInputExitsTwoAndWritesNothing)
 {
     test::TempDir dir;
@@ -104,6 +134,9 @@ TEST(CliThesisSweep, BadInputExitsTwoAndWritesNothing)
         {"--experiment", "planar", "--weights", "1,,2", "--out", out},
         {"--experiment", "planar", "--weights", "-1", "--out", out},
         {"--experiment", "planar", "--weights", "2,2", "--out", out},
+        {"--experiment", "planar", "--safety-margin", "-1", "--out", out},
+        {"--experiment", "planar", "--safety-margin", "nan", "--out", out},
+        {"--experiment", "planar", "--safety-margin", "20", "--out", out}, // the start clears the pipe by 17
         {"--experiment", "planar", "--weights", "0", "--out", blocker + "/sub"},
     };
     for (auto args : cases)
@@ -114,6 +147,11 @@ TEST(CliThesisSweep, BadInputExitsTwoAndWritesNothing)
         EXPECT_NE(r.err.find("error"), std::string::npos) << r.describe();
         EXPECT_FALSE(std::filesystem::exists(out)) << r.describe();
     }
+    // Not a number: CLI11's own usage error, naming the option.
+    const auto r = runCrplan({"thesis-sweep", "--experiment", "planar", "--safety-margin", "wide", "--out", out});
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("--safety-margin"), std::string::npos) << r.describe();
+    EXPECT_FALSE(std::filesystem::exists(out)) << r.describe();
 }
 
 TEST(CliThesisSweep, ShardsMergeIntoTheFilesOfOneSweep)

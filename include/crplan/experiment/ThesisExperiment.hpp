@@ -5,6 +5,7 @@
 #include "crplan/potential/PotentialField.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ namespace crplan
         bool thesisCompat{false};  ///< the thesis' own body and obstacle term (docs/planners.md)
         bool waypoint{true};       ///< plan through the scene's waypoint (the thesis did)
         std::size_t maxIterations{1000};
+        /// cm: overrides the scene's safety_margin (docs/kinematics.md §3); unset = the scene's own.
+        std::optional<double> safetyMargin;
         unsigned threads{0};               ///< runs in parallel; 0 = hardware concurrency
         std::vector<std::size_t> weights;  ///< indices into thesisWeights(), any order; empty = all 64
     };
@@ -53,17 +56,25 @@ namespace crplan
         std::string invalidReason;        ///< why it did not re-validate
         std::string capsuleInvalidReason; ///< crplan::revalidate's verdict (capsules, motions); empty if valid
         PathMeasures measures;     ///< η1…η6 of the whole path (start included)
+        /// Least capsule-body clearance (CollisionWorld::clearance) over the path's configurations.
+        double minClearance{0.0};
         double time{0.0};          ///< wall-clock seconds: planning, re-validation, measures
 
         /// Reaches the goal as docs/planners.md counts it (goal distance sum ≤ 15) and re-validates.
         bool valid() const { return reachedGoal && revalidated; }
+        /// A valid path that slides along an obstacle: its minClearance is below kGrazingClearance.
+        bool grazing() const;
     };
+
+    /// cm: a clearance this small is numerically zero (far below any arm's tolerance, far above rounding).
+    constexpr double kGrazingClearance = 1e-6;
 
     struct SweepResult
     {
         std::vector<SweepRun> runs; ///< in weight order (ascending index)
         double time{0.0};           ///< wall-clock seconds for the whole sweep
         std::size_t validCount() const;
+        std::size_t grazingCount() const; ///< valid runs that graze
     };
 
     /// Called after each run, serialised (never two at once): the run, how many are done, of how many.
@@ -73,9 +84,12 @@ namespace crplan
     /// InputError on an index ≥ 64 or a repeated index.
     std::vector<std::size_t> sweepIndices(const SweepSettings &settings);
 
-    /// InputError on an index ≥ 64, a repeated index, an unknown potential variant or a step that
-    /// is not a finite number > 0.
+    /// InputError on an index ≥ 64, a repeated index, an unknown potential variant, a step that
+    /// is not a finite number > 0 or a safety margin that is not a finite number ≥ 0.
     void checkSweepSettings(const SweepSettings &settings);
+
+    /// The safety margin the sweep's runs use: settings.safetyMargin when set, else the scene's.
+    double sweepSafetyMargin(const SweepSettings &settings);
 
     /// Runs the sweep (after checkSweepSettings, so bad settings fail before any run starts): each weight vector through crplan::planScene with the greedy potential
     /// planner (single-threaded, max_iterations as set), the runs in parallel on a thread pool.

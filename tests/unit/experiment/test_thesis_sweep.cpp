@@ -72,6 +72,48 @@ TEST(ThesisSweep, ReferenceWeightReachesTheGoalExactlyInThesisMode)
     EXPECT_LE(run.measures.eta6, 1.0 + 1e-9); // within the Jones limits
 }
 
+TEST(ThesisSweep, SafetyMarginOverridesTheSceneAndEndsTheGrazing)
+{
+    // Default mode, planar: weight 0 keeps away from the pipe, weight 3 slides along it at a
+    // numerically zero clearance (benchmarks/thesis/RESULTS.md, margin 0).
+    SweepSettings settings;
+    settings.weights = {0, 3};
+    settings.threads = 1;
+    EXPECT_EQ(sweepSafetyMargin(settings), 0.0);
+    const SweepResult unset = runThesisSweep(settings);
+    settings.safetyMargin = 0.0;
+    const SweepResult zero = runThesisSweep(settings);
+    ASSERT_EQ(unset.runs.size(), 2u);
+    ASSERT_EQ(zero.runs.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k)
+    {
+        // Margin 0 is the thesis' definition: the same runs as without the key.
+        EXPECT_EQ(zero.runs[k].statesLeg1, unset.runs[k].statesLeg1);
+        EXPECT_EQ(zero.runs[k].statesLeg2, unset.runs[k].statesLeg2);
+        EXPECT_EQ(zero.runs[k].measures.eta1, unset.runs[k].measures.eta1);
+        EXPECT_EQ(zero.runs[k].minClearance, unset.runs[k].minClearance);
+        EXPECT_TRUE(zero.runs[k].valid()) << zero.runs[k].invalidReason;
+    }
+    // RESULTS.md's default/planar-eq49-obs1 row of weight 0: 40 + 46 configurations.
+    EXPECT_EQ(zero.runs[0].statesLeg1, 40u);
+    EXPECT_EQ(zero.runs[0].statesLeg2, 46u);
+    EXPECT_FALSE(zero.runs[0].grazing());
+    EXPECT_TRUE(zero.runs[1].grazing()) << zero.runs[1].minClearance;
+    EXPECT_EQ(zero.grazingCount(), 1u);
+
+    settings.safetyMargin = 0.5;
+    EXPECT_EQ(sweepSafetyMargin(settings), 0.5);
+    const SweepResult margined = runThesisSweep(settings);
+    ASSERT_EQ(margined.runs.size(), 2u);
+    for (const SweepRun &run : margined.runs)
+    {
+        // Every state of every walk (valid or not) was checked against the margin, and re-validated.
+        EXPECT_GT(run.minClearance, 0.5) << "weight " << run.index;
+        EXPECT_TRUE(run.revalidated) << run.invalidReason;
+    }
+    EXPECT_EQ(margined.grazingCount(), 0u);
+}
+
 TEST(ThesisSweep, BadSettingsAreRejectedBeforeAnyRun)
 {
     const auto rejected = [](auto change, std::initializer_list<std::string> parts)
@@ -86,5 +128,9 @@ TEST(ThesisSweep, BadSettingsAreRejectedBeforeAnyRun)
     rejected([](SweepSettings &s) { s.step = std::nan(""); }, {"step"});
     rejected([](SweepSettings &s) { s.attractive = "eq51"; }, {"eq51"});
     rejected([](SweepSettings &s) { s.obstacle = "obs3"; }, {"obs3"});
+    rejected([](SweepSettings &s) { s.safetyMargin = -0.5; }, {"safety margin", "-0.5"});
+    rejected([](SweepSettings &s) { s.safetyMargin = std::nan(""); }, {"safety margin"});
+    // The straight start clears the pipe by 17 only.
+    rejected([](SweepSettings &s) { s.safetyMargin = 20.0; }, {"start", "safety_margin 20 cm"});
     EXPECT_THROW(parseThesisExperiment("planer"), InputError);
 }

@@ -1,6 +1,7 @@
 // Planners on scenes: potential planners' documented behaviour, OMPL planners' success rate,
 // re-validation of every reported path, determinism.
 #include "crplan/experiment/PlanRunner.hpp"
+#include "crplan/experiment/ThesisExperiment.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
 #include "crplan/planners/PotentialPlanner.hpp"
 #include "crplan/scene/DataDirectories.hpp"
@@ -11,8 +12,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
+#include <sstream>
 
 using namespace crplan;
 
@@ -39,6 +43,22 @@ namespace
     {
         EXPECT_TRUE(r.valid) << r.invalidReason;
         EXPECT_EQ(revalidate(context, r.path), "");
+    }
+
+    /// The bundled scene `file` with `margin` as its safety_margin.
+    PlanningContextPtr contextWithMargin(const std::string &file, double margin)
+    {
+        Scene scene = loadScene(bundledFile(file));
+        scene.safetyMargin = margin;
+        return std::make_shared<const PlanningContext>(scene);
+    }
+
+    double leastClearance(const PlanningContext &context, const std::vector<Shape> &path)
+    {
+        double least = std::numeric_limits<double>::infinity();
+        for (const Shape &shape : path)
+            least = std::min(least, context.world().clearance(shape.data()));
+        return least;
     }
 } // namespace
 
@@ -147,4 +167,41 @@ TEST(Planning, SamplingPlannerPathsRevalidate)
         if (result.path.size() > 1)
             expectRevalidates(*context, result);
     }
+}
+
+TEST(Planning, PathsOnASceneWithAMarginKeepItAtEveryState)
+{
+    // The thesis sweep's planar weight 3 (default mode) slides along the pipe at a numerically zero
+    // clearance without a margin (benchmarks/thesis/RESULTS.md); with one, neither it nor a sampling
+    // planner comes that close, and the margin-free path fails re-validation under the margin.
+    const PotentialWeights w = thesisWeights()[3];
+    const auto exact = [](double v)
+    {
+        std::ostringstream out;
+        out.precision(17);
+        out << v;
+        return out.str();
+    };
+    PlanRequest grazing = greedyRequest(true);
+    grazing.parameters = {
+        {"alpha", exact(w.alpha)}, {"beta", exact(w.beta)}, {"lambda", exact(w.lambda)}, {"neighbourhood", "planar_yz"}};
+    const auto free = contextWithMargin("octarm6_pipe_planar.yaml", 0.0);
+    const auto careful = contextWithMargin("octarm6_pipe_planar.yaml", 0.5);
+    const PlanResult slides = planScene(free, grazing);
+    expectRevalidates(*free, slides);
+    ASSERT_LT(leastClearance(*free, slides.path), 1e-6);
+    EXPECT_NE(revalidate(*careful, slides.path), "");
+
+    const PlanResult keeps = planScene(careful, grazing);
+    expectRevalidates(*careful, keeps);
+    EXPECT_GT(leastClearance(*careful, keeps.path), 0.5);
+
+    PlanRequest sampling;
+    sampling.planner = "RRTConnect";
+    sampling.waypoints = false;
+    sampling.timePerLeg = sanitized() ? 5.0 : 1.0;
+    const PlanResult sampled = planScene(careful, sampling);
+    ASSERT_GT(sampled.path.size(), 1u);
+    expectRevalidates(*careful, sampled);
+    EXPECT_GT(leastClearance(*careful, sampled.path), 0.5);
 }
