@@ -10,7 +10,8 @@
 # EXPERIMENTS (default "planar spatial"), STEPS (δ values of the sensitivity sweep, default
 # "0.5 2 4"; empty: none; δ = 1 is the main run), MODES (default "default thesis-compat": the
 # project's capsule body with motion checks, and the thesis' own point body and axis distance),
-# FORCE=1 re-runs finished experiments.
+# MARGINS (default "0": safety margins in cm, each through `--safety-margin`; a margin M > 0 writes
+# into RESULTS_DIR/MODE-marginM/ instead of RESULTS_DIR/MODE/), FORCE=1 re-runs finished experiments.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -20,8 +21,7 @@ threads=${THREADS:-$(nproc)}
 experiments=${EXPERIMENTS:-planar spatial}
 steps=${STEPS-0.5 2 4}
 modes=${MODES:-default thesis-compat}
-
-mkdir -p "$results"/{default,thesis-compat}
+margins=${MARGINS:-0}
 
 # sweep NAME ARGS…: one `crplan thesis-sweep` into $results/NAME.
 sweep() {
@@ -32,6 +32,7 @@ sweep() {
         return
     fi
     local started=$SECONDS
+    mkdir -p "$(dirname "$results/$name")"
     "$crplan" thesis-sweep "$@" --threads "$threads" --out "$results/$name" 2>"$results/$name.log"
     echo "$name: $(tail -n 1 "$results/$name.log") (script wall clock $((SECONDS - started)) s)"
 }
@@ -41,20 +42,25 @@ mode_flags() {
     [[ $1 == thesis-compat ]] && echo --thesis-compat || true
 }
 
-for mode in $modes; do
-    for experiment in $experiments; do
-        for attractive in eq49 eq50; do
-            for obstacle in obs1 obs2; do
-                # shellcheck disable=SC2046  # mode_flags is empty or one flag
-                sweep "$mode/$experiment-$attractive-$obstacle" --experiment "$experiment" \
-                    --attractive "$attractive" --obstacle "$obstacle" --step 1 $(mode_flags "$mode")
+for margin in $margins; do
+    for mode in $modes; do
+        dir=$mode
+        [[ $margin == 0 ]] || dir=$mode-margin$margin
+        for experiment in $experiments; do
+            for attractive in eq49 eq50; do
+                for obstacle in obs1 obs2; do
+                    # shellcheck disable=SC2046  # mode_flags is empty or one flag
+                    sweep "$dir/$experiment-$attractive-$obstacle" --experiment "$experiment" \
+                        --attractive "$attractive" --obstacle "$obstacle" --step 1 --safety-margin "$margin" \
+                        $(mode_flags "$mode")
+                done
             done
-        done
-        # δ is not stated in the thesis: its effect on the eq49/obs1 experiment.
-        for step in $steps; do
-            # shellcheck disable=SC2046
-            sweep "$mode/$experiment-eq49-obs1-step$step" --experiment "$experiment" \
-                --attractive eq49 --obstacle obs1 --step "$step" $(mode_flags "$mode")
+            # δ is not stated in the thesis: its effect on the eq49/obs1 experiment.
+            for step in $steps; do
+                # shellcheck disable=SC2046
+                sweep "$dir/$experiment-eq49-obs1-step$step" --experiment "$experiment" \
+                    --attractive eq49 --obstacle obs1 --step "$step" --safety-margin "$margin" $(mode_flags "$mode")
+            done
         done
     done
 done

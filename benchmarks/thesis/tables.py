@@ -4,8 +4,10 @@
     benchmarks/thesis/tables.py RESULTS_DIR [--eta EXPERIMENT …]
 
 Prints: valid counts per experiment (with the split by α > λ and by β, the thesis' qualitative
-findings of docs/experiment.md, and for thesis-compatible sweeps how many valid paths also pass the capsule
-body and motion check), the octant of valid weights as a 7 × 9 grid per experiment, and for each
+findings of docs/experiment.md, for thesis-compatible sweeps how many valid paths also pass the capsule
+body and motion check, the safety margin and how many valid paths graze an obstacle), the valid and
+grazing counts of each experiment side by side for every safety margin it was run with (mode
+directories MODE-marginM/ beside MODE/), the octant of valid weights as a 7 × 9 grid per experiment, and for each
 experiment named with --eta (e.g. thesis-compat/planar-eq49-obs1; default: every δ = 1 planar
 experiment) the η1…η6 of its valid paths, raw and normalised to [0, 1] across those paths
 (min → 0, max → 1; a measure equal on every path gives 0), like the thesis' Tables 4.3/4.4.
@@ -18,6 +20,7 @@ import statistics
 import sys
 
 ETAS = [f"eta{k}" for k in range(1, 7)]
+GRAZING = 1e-6  # cm: a clearance this small is numerically zero (crplan::kGrazingClearance)
 
 
 def load(directory):
@@ -49,21 +52,59 @@ def capsule_clean(summary):
     return f"{sum(r['capsule_check'] == 'valid' for r in runs)}/{len(runs)}"
 
 
+def margin(summary):
+    """The sweep's safety margin (cm); sweeps from before the key had none, i.e. 0."""
+    return summary.get("safety_margin", 0.0)
+
+
+def grazing(rows):
+    """Valid paths whose least capsule clearance is numerically zero; '–' for sweeps that did not record it."""
+    if not rows or "min_clearance" not in rows[0]:
+        return "–"
+    return str(sum(r["valid"] and r["min_clearance"] < GRAZING for r in rows))
+
+
 def counts_table(experiments):
     lines = [
-        "| experiment | δ | valid | α > λ | α ≤ λ | β ≤ α | β > α | valid, capsule-clean | sweep time (s) | median run (s) |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| experiment | δ | margin (cm) | valid | grazing | α > λ | α ≤ λ | β ≤ α | β > α | valid, capsule-clean | "
+        "sweep time (s) | median run (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for name, (summary, rows) in experiments.items():
         lines.append(
-            "| {} | {:g} | {}/{} | {} | {} | {} | {} | {} | {:.1f} | {:.2f} |".format(
-                name, summary["step"], summary["valid_count"], summary["runs_count"],
+            "| {} | {:g} | {:g} | {}/{} | {} | {} | {} | {} | {} | {} | {:.1f} | {:.2f} |".format(
+                name, summary["step"], margin(summary), summary["valid_count"], summary["runs_count"],
+                grazing(rows),
                 share([r for r in rows if r["alpha"] > r["lambda"]]),
                 share([r for r in rows if r["alpha"] <= r["lambda"]]),
                 share([r for r in rows if r["beta"] <= r["alpha"]]),
                 share([r for r in rows if r["beta"] > r["alpha"]]),
                 capsule_clean(summary),
                 summary["time_s"], statistics.median(r["time_s"] for r in rows)))
+    return "\n".join(lines)
+
+
+def margin_table(experiments):
+    """Valid and grazing counts per experiment and margin, side by side; None without a margin > 0."""
+    by_experiment = {}
+    for name, (summary, rows) in experiments.items():
+        mode, experiment = name.split("/", 1)
+        mode = mode.split("-margin")[0]
+        by_experiment.setdefault(f"{mode}/{experiment}", {})[margin(summary)] = (summary, rows)
+    margins = sorted({m for runs in by_experiment.values() for m in runs})
+    if margins == [0.0]:
+        return None
+    head = "| experiment | " + " | ".join(f"valid at {m:g} cm | grazing at {m:g} cm" for m in margins) + " |"
+    lines = [head, "|---|" + "---|---|" * len(margins)]
+    for name, runs in by_experiment.items():
+        if len(runs) < 2:
+            continue
+        cells = []
+        for m in margins:
+            summary, rows = runs.get(m, (None, None))
+            cells += ["–", "–"] if summary is None else \
+                [f"{summary['valid_count']}/{summary['runs_count']}", grazing(rows)]
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
@@ -132,6 +173,10 @@ def main(argv):
         [n for n, (s, _) in experiments.items() if s["experiment"] == "planar" and s["step"] == 1]
     print("## Valid paths per experiment\n")
     print(counts_table(experiments))
+    margins = margin_table(experiments)
+    if margins:
+        print("\n## Valid and grazing paths per safety margin\n")
+        print(margins)
     print("\n## Which weights gave valid paths\n")
     print("Rows a = 7π/16 (top, λ = sin a large) … π/16; columns b = 0 … 8π/16 (β/α = tan b grows to the")
     print("right); ● valid, · not; the last line is (0, 0, 1).\n")
