@@ -32,26 +32,39 @@ namespace crplan
             return false;
         }
 
-        double pairClearance(const CapsuleChain &body, std::size_t k, std::size_t l)
+        /// The signed gap between capsules k and l: negative where they overlap.
+        double pairGap(const CapsuleChain &body, std::size_t k, std::size_t l)
         {
             const double d = segmentSegmentDistance(body.start(k), body.end(k), body.start(l), body.end(l));
-            return std::max(0.0, d - body.radius(k) - body.radius(l));
+            return d - body.radius(k) - body.radius(l);
+        }
+
+        double pairClearance(const CapsuleChain &body, std::size_t k, std::size_t l)
+        {
+            return std::max(0.0, pairGap(body, k, l));
+        }
+
+        /// `robot` with every section's radius grown by `margin`.
+        Robot grownBy(const Robot &robot, double margin)
+        {
+            std::vector<SectionParams> sections = robot.sections();
+            for (SectionParams &section : sections)
+                section.radius += margin;
+            return Robot(robot.name(), sections, robot.basePose());
         }
     } // namespace
 
     struct CollisionWorld::Impl
     {
         Impl(const Scene &scene, BodyOptions opts)
-            : robot(scene.robot)
-            , options(opts)
+            : options(opts)
             , obstacles(scene.obstacles)
-            , safetyMargin(scene.safetyMargin)
+            , safetyMargin(checkedMargin(scene))
+            , exact{scene.robot, {}}
+            , grown{grownBy(scene.robot, safetyMargin), {}}
         {
-            if (!std::isfinite(safetyMargin) || safetyMargin < 0.0)
-                throw InputError(scene.path + ": safety_margin must be a finite number >= 0 (got " +
-                                 std::to_string(safetyMargin) + ")");
             // The first working state, built now so that a bad option is reported here.
-            pool.push_back(std::make_unique<BodyQuery>(robot, options.samplesPerSection));
+            exact.pool.push_back(std::make_unique<BodyQuery>(exact.robot, options.samplesPerSection));
             std::vector<std::unique_ptr<ObstacleModel>> voxels;
             std::vector<std::size_t> viaFcl;
             for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
@@ -70,57 +83,76 @@ namespace crplan
             if (!viaFcl.empty())
             {
                 const Eigen::AlignedBox3d bounds = scene.bounds();
-                const Eigen::Vector3d margin = Eigen::Vector3d::Constant(robot.reach());
+                const Eigen::Vector3d margin = Eigen::Vector3d::Constant(exact.robot.reach());
                 models.push_back(std::make_unique<FclObstacles>(
                     scene, viaFcl, Eigen::AlignedBox3d(bounds.min() - margin, bounds.max() + margin)));
             }
         }
 
-        /// A BodyQuery borrowed from the pool for one call, holding the body of `shape`.
+        static double checkedMargin(const Scene &scene)
+        {
+            if (!std::isfinite(scene.safetyMargin) || scene.safetyMargin < 0.0)
+                throw InputError(scene.path + ": safety_margin must be a finite number >= 0 (got " +
+                                 std::to_string(scene.safetyMargin) + ")");
+            return scene.safetyMargin;
+        }
+
+        /// The capsules a query builds, from `robot`'s radii, and the working states built for them.
+        struct BodyModel
+        {
+            Robot robot;
+            mutable std::vector<std::unique_ptr<BodyQuery>> pool; ///< one per thread that ever queried
+        };
+
+        /// A BodyQuery of `model` borrowed from its pool for one call, holding the body of `shape`.
         class Lease
         {
         public:
-            Lease(const Impl &impl, const SectionShape *shape)
+            Lease(const Impl &impl, const BodyModel &model, const SectionShape *shape)
                 : impl_(impl)
+                , model_(model)
             {
-                for (std::size_t i = 0; i < impl.robot.size(); ++i)
+                for (std::size_t i = 0; i < model.robot.size(); ++i)
                     if (!std::isfinite(shape[i].s) || !std::isfinite(shape[i].kappa) || !std::isfinite(shape[i].phi))
                         throw InputError("collision query: section " + std::to_string(i + 1) +
                                          " has a non-finite shape value");
                 {
                     const std::lock_guard<std::mutex> lock(impl.poolMutex);
-                    if (!impl.pool.empty())
+                    if (!model.pool.empty())
                     {
-                        query_ = std::move(impl.pool.back());
-                        impl.pool.pop_back();
+                        query_ = std::move(model.pool.back());
+                        model.pool.pop_back();
                     }
                 }
                 if (!query_)
-                    query_ = std::make_unique<BodyQuery>(impl.robot, impl.options.samplesPerSection);
-                query_->update(impl.robot, shape);
+                    query_ = std::make_unique<BodyQuery>(model.robot, impl.options.samplesPerSection);
+                query_->update(model.robot, shape);
             }
             Lease(const Lease &) = delete;
             Lease &operator=(const Lease &) = delete;
             ~Lease()
             {
                 const std::lock_guard<std::mutex> lock(impl_.poolMutex);
-                impl_.pool.push_back(std::move(query_));
+                model_.pool.push_back(std::move(query_));
             }
             BodyQuery &operator*() const { return *query_; }
 
         private:
             const Impl &impl_;
+            const BodyModel &model_;
             std::unique_ptr<BodyQuery> query_;
         };
 
         unsigned perSection() const { return options.samplesPerSection + 2; }
 
-        bool selfTouches(const CapsuleChain &body) const
+        /// Two non-adjacent capsules of `body`, whose radii are grown by `growth`, within `growth` of
+        /// each other (their true radii's gap at most `growth`).
+        bool selfTouches(const CapsuleChain &body, double growth) const
         {
             return forNonAdjacentPairs(body, perSection(),
                                        [&](std::size_t k, std::size_t l) {
                                            return body.box(k).intersects(body.box(l)) &&
-                                                  pairClearance(body, k, l) <= 0.0;
+                                                  pairGap(body, k, l) <= -growth;
                                        });
         }
 
@@ -138,33 +170,34 @@ namespace crplan
             return best;
         }
 
-        /// The least of the models' (and, when enabled, the self) clearances, exact below `bound`;
-        /// a value ≥ `bound` when none is below it.
-        double clearance(BodyQuery &query, double bound) const
+        /// The least of the models' (and, when enabled, the self) clearances.
+        double clearance(BodyQuery &query) const
         {
-            double best = bound;
+            double best = infinity;
             for (const auto &model : models)
                 best = std::min(best, model->clearance(query, best));
             return options.selfCollision ? selfClearance(query.body, best) : best;
         }
 
-        bool touches(BodyQuery &query) const
+        /// Contact of the grown body: every model's touch test on capsules grown by the margin is
+        /// the test "clearance ≤ margin", at the cost of the margin-free one.
+        bool touches(BodyQuery &grownQuery) const
         {
             for (const auto &model : models)
-                if (model->touches(query))
+                if (model->touches(grownQuery))
                     return true;
-            return options.selfCollision && selfTouches(query.body);
+            return options.selfCollision && selfTouches(grownQuery.body, safetyMargin);
         }
 
-        Robot robot;
         BodyOptions options;
         std::vector<Obstacle> obstacles;
         double safetyMargin;
+        BodyModel exact; ///< the robot's own capsules: clearances
+        BodyModel grown; ///< the capsules grown by the safety margin: contact
         std::vector<std::unique_ptr<ObstacleModel>> models;
         mutable std::mutex poolMutex;
         mutable std::once_flag fieldsBuilt;
         mutable std::shared_ptr<const FieldClearances> fields;
-        mutable std::vector<std::unique_ptr<BodyQuery>> pool; ///< one per thread that ever queried
     };
 
     CollisionWorld::CollisionWorld(const Scene &scene, BodyOptions options)
@@ -176,7 +209,7 @@ namespace crplan
 
     const Robot &CollisionWorld::robot() const
     {
-        return impl_->robot;
+        return impl_->exact.robot;
     }
     const BodyOptions &CollisionWorld::options() const
     {
@@ -198,24 +231,19 @@ namespace crplan
 
     bool CollisionWorld::inCollision(const SectionShape *shape) const
     {
-        const Impl::Lease lease(*impl_, shape);
-        const double margin = impl_->safetyMargin;
-        if (margin == 0.0)
-            return impl_->touches(*lease);
-        // Every clearance at or below the margin is exact under any bound above it; twice the
-        // margin leaves room for the models' unit conversions (an octomap's metres) to round.
-        return impl_->clearance(*lease, 2.0 * margin) <= margin;
+        const Impl::Lease lease(*impl_, impl_->grown, shape);
+        return impl_->touches(*lease);
     }
 
     double CollisionWorld::clearance(const SectionShape *shape) const
     {
-        const Impl::Lease lease(*impl_, shape);
-        return impl_->clearance(*lease, infinity);
+        const Impl::Lease lease(*impl_, impl_->exact, shape);
+        return impl_->clearance(*lease);
     }
 
     void CollisionWorld::obstacleClearances(const SectionShape *shape, double *out) const
     {
-        const Impl::Lease lease(*impl_, shape);
+        const Impl::Lease lease(*impl_, impl_->exact, shape);
         for (const auto &model : impl_->models)
             model->clearances(*lease, out);
     }
@@ -234,7 +262,7 @@ namespace crplan
 
     double CollisionWorld::selfClearance(const SectionShape *shape) const
     {
-        const Impl::Lease lease(*impl_, shape);
+        const Impl::Lease lease(*impl_, impl_->exact, shape);
         return impl_->selfClearance((*lease).body, infinity);
     }
 
