@@ -247,7 +247,7 @@ namespace crplan
 
         Scene sceneFrom(const yaml::Field &root, const std::string &path, const fs::path &directory)
         {
-            root.expectKeys({"robot", "base", "motion", "obstacles", "start", "waypoints", "goal"});
+            root.expectKeys({"robot", "base", "motion", "obstacles", "safety_margin", "start", "waypoints", "goal"});
 
             Robot robot = readRobot(root.child("robot"), directory);
             if (root.has("base"))
@@ -280,6 +280,8 @@ namespace crplan
             goal.expectKeys({"xyz", "skp", "tolerance"});
             SceneConfiguration goalConfiguration = readConfiguration(goal, robot, motion);
             const double tolerance = goal.has("tolerance") ? goal.child("tolerance").toPositive() : 15.0;
+            const double safetyMargin =
+                root.has("safety_margin") ? root.child("safety_margin").toNonNegative() : 0.0;
 
             return Scene{path,
                          std::move(robot),
@@ -288,7 +290,8 @@ namespace crplan
                          std::move(startConfiguration),
                          std::move(waypoints),
                          std::move(goalConfiguration),
-                         tolerance};
+                         tolerance,
+                         safetyMargin};
         }
     } // namespace
 
@@ -304,10 +307,15 @@ namespace crplan
 
     void requireCollisionFree(const Scene &scene, const CollisionTest &inCollision)
     {
+        std::ostringstream margin;
+        margin << scene.safetyMargin;
+        const std::string problem =
+            "configuration is in collision with the obstacles" +
+            (scene.safetyMargin > 0.0 ? " or within the safety_margin " + margin.str() + " cm of them" : "");
         const auto check = [&](const SceneConfiguration &c, const std::string &key)
         {
             if (inCollision(c.shape))
-                throw InputError(scene.path + ": " + key + ": configuration is in collision with the obstacles");
+                throw InputError(scene.path + ": " + key + ": " + problem);
         };
         check(scene.start, "start");
         for (std::size_t i = 0; i < scene.waypoints.size(); ++i)
