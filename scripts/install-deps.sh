@@ -16,6 +16,8 @@ packages=(
   libcli11-dev                    # command-line parsing
   nlohmann-json3-dev              # JSON output
   libcairo2-dev                   # pictures (PNG/SVG/PDF)
+  libjs-three                     # three.js r111, inlined into the 3-D viewer pages (crplan view)
+  chromium                        # the viewer tests open the pages in headless Chromium (tests/view/)
   libgtest-dev libgmock-dev       # unit tests
   libbenchmark-dev                # micro-benchmarks
   slurm-wlm munge                 # the --slurm tests' private single-node cluster (tests/slurm/)

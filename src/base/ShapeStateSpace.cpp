@@ -308,10 +308,7 @@ namespace crplan
         {
             // Section i of `state` depends only on section i of the inputs, so aliasing is safe.
             const SectionShape a = asShape(from)->section(i), b = asShape(to)->section(i);
-            const double s = a.s + (b.s - a.s) * t;
-            const Eigen::Vector2d ba = bending(a);
-            const Eigen::Vector2d bend = ba + (bending(b) - ba) * t; // docs/path-measures.md
-            asShape(state)->setSection(i, fromBendingVector(s, bend, motion_, a.phi));
+            asShape(state)->setSection(i, interpolateSection(a, b, t, motion_));
         }
     }
 

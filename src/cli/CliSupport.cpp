@@ -121,6 +121,13 @@ namespace crplan::cli
         std::filesystem::rename(temporary, path);
     }
 
+    void checkViewerOutput(const std::string &file, const std::string &option)
+    {
+        const std::string extension = std::filesystem::path(file).extension().string();
+        if (extension != ".html" && extension != ".htm")
+            throw InputError(option + " " + file + ": expected a .html file");
+    }
+
     std::string readWholeFile(const std::string &path)
     {
         std::ifstream in(path, std::ios::binary);

@@ -30,6 +30,10 @@ namespace crplan::cli
     /// half a file; throws InputError naming the path when it cannot be written.
     void writeAtomically(const std::string &path, const std::string &text);
 
+    /// InputError naming `option` and `file` unless it names a viewer page (.html or .htm), checked
+    /// before any work so that nothing is written for a wrong name.
+    void checkViewerOutput(const std::string &file, const std::string &option);
+
     /// Every byte of the file at `path`; empty when it is missing or unreadable.
     std::string readWholeFile(const std::string &path);
 

@@ -8,6 +8,7 @@
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/render/SceneRenderer.hpp"
 #include "crplan/render/ImageCanvas.hpp"
+#include "crplan/view/ViewerPage.hpp"
 
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -31,6 +32,7 @@ namespace crplan::cli
             bool noSimplify{false};
             std::string out;
             std::string render;
+            std::string view;
             bool json{false};
         };
 
@@ -119,6 +121,8 @@ namespace crplan::cli
                 throw InputError("--time must be a finite number of seconds > 0");
             if (!o.render.empty())
                 imageFormatOf(o.render); // a bad extension fails before planning
+            if (!o.view.empty())
+                checkViewerOutput(o.view, "--view");
             auto context = std::make_shared<const PlanningContext>(loadScene(o.scene));
             PlanRequest request;
             request.planner = o.planner;
@@ -137,6 +141,8 @@ namespace crplan::cli
                                 std::to_string(result.path.size()) + " states";
                 renderScene(context->scene(), result.path, picture, o.render);
             }
+            if (!o.view.empty() && !result.path.empty())
+                writeAtomically(o.view, viewerPage(context->scene(), {{result.planner, result.path}}));
             emit(o.json, summaryJson(result, seed), summaryText(result, seed));
             if (result.status != PlanStatus::Exact)
                 throw ExitCode{exitCodeOf(result.status)};
@@ -178,6 +184,7 @@ namespace crplan::cli
         plan->add_flag("--no-simplify", o->noSimplify, "keep sampling planners' raw paths");
         plan->add_option("--out", o->out, "write the path as JSON");
         plan->add_option("--render", o->render, "draw the scene and the path (.png, .svg or .pdf; yz view)");
+        plan->add_option("--view", o->view, "write the 3-D viewer page of the scene and the path (.html)");
         plan->add_flag("--json", o->json, "print the summary as JSON");
         plan->callback([o] { runPlan(*o); });
 

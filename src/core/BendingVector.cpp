@@ -30,4 +30,11 @@ namespace crplan
             return {s, 0.0, wrapAngle(phiIfStraight)};
         return {s, std::hypot(bending.x(), bending.y()), wrapAngle(std::atan2(bending.y(), bending.x()))};
     }
+
+    SectionShape interpolateSection(const SectionShape &from, const SectionShape &to, double t, MotionMode motion)
+    {
+        const Eigen::Vector2d a = bendingVector(from, motion);
+        const Eigen::Vector2d bend = a + (bendingVector(to, motion) - a) * t;
+        return fromBendingVector(from.s + (to.s - from.s) * t, bend, motion, from.phi);
+    }
 } // namespace crplan

@@ -18,4 +18,8 @@ namespace crplan
     /// Inverse of bendingVector: κ = |b|, φ = atan2(b_y, b_x) in [−π, π); planar: φ = ±π/2 by the sign of
     /// b_y. At b = 0 (straight) φ is `phiIfStraight` (wrapped; planar: +π/2 unless it is negative).
     SectionShape fromBendingVector(double s, const Eigen::Vector2d &bending, MotionMode motion, double phiIfStraight);
+
+    /// The shape a fraction t of the way from `from` to `to` (docs/path-measures.md): s and the bending
+    /// vector linear in t; where the interpolated bending vector is exactly zero, φ is from's.
+    SectionShape interpolateSection(const SectionShape &from, const SectionShape &to, double t, MotionMode motion);
 } // namespace crplan
