@@ -52,6 +52,15 @@ crplan_test(experiment unit/experiment LINK crplan_experiment crplan_cli_command
 crplan_test(render unit/render LINK crplan_render)
 crplan_test(cli cli LINK crplan_cli_commands CLI)
 
+# view/: the viewer pages opened in headless Chromium (Debian's chromium; software WebGL).
+find_program(CRPLAN_CHROMIUM chromium)
+if(CRPLAN_CHROMIUM)
+  crplan_test(view view LINK crplan_cli_commands CLI)
+  target_compile_definitions(crplan_test_view PRIVATE CRPLAN_CHROMIUM="${CRPLAN_CHROMIUM}")
+else()
+  message(WARNING "chromium not found (scripts/install-deps.sh installs it): no viewer browser tests")
+endif()
+
 # slurm/: `crplan … --slurm` against a real single-node Slurm cluster that the fixture starts before
 # these tests and stops after them (slurm/slurm-cluster.sh; needs root, Debian's slurm-wlm and munge).
 find_program(CRPLAN_SLURMCTLD slurmctld PATHS /usr/sbin)

@@ -1,7 +1,8 @@
 // The viewer page's script (docs/viewer.md): builds the scene from the page's JSON (every position already
 // computed by crplan, so no kinematics here), animates the paths and fills the state panel.
-// URL fragment options: #t=0.5 (time on the slider, 0…1), clearance=1 (colour by clearance),
-// bench=N (render N frames at load and report the mean frame time in #crplan-probe).
+// URL fragment options, e.g. #t=0.5&ghosts=0: t (time on the slider, 0…1), clearance=1 (colour by
+// clearance), ghosts=0 (hide start, waypoints and goal), size=WxH (a drawing of that size, whatever the
+// window's), bench=N (render N frames at load and report the mean frame time in #crplan-probe).
 (function () {
     'use strict';
 
@@ -19,10 +20,15 @@
     const pointAt = (flat, k) => new THREE.Vector3(flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]);
 
     // ---- renderer, camera, lights ----
+    // The drawing's size in CSS pixels: the window's, or fixed by #size=WxH (the same picture in every
+    // browser window, for screenshots and the tests).
+    const fixedSize = /^([0-9]+)x([0-9]+)$/.exec(options.get('size') || '');
+    const drawingSize = () => fixedSize ? [parseInt(fixedSize[1], 10), parseInt(fixedSize[2], 10)]
+                                        : [window.innerWidth, window.innerHeight];
     const container = document.getElementById('view');
     const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     renderer.setPixelRatio(window.devicePixelRatio);
-    renderer.setSize(window.innerWidth, window.innerHeight);
+    renderer.setSize(drawingSize()[0], drawingSize()[1]);
     renderer.localClippingEnabled = true;
     container.appendChild(renderer.domElement);
 
@@ -33,7 +39,7 @@
     sun.position.set(0.4, -0.6, 1.0);
     scene.add(sun);
 
-    const camera = new THREE.PerspectiveCamera(45, window.innerWidth / window.innerHeight, 0.1, 1e5);
+    const camera = new THREE.PerspectiveCamera(45, drawingSize()[0] / drawingSize()[1], 0.1, 1e5);
     camera.up.set(0, 0, 1); // world z is up (cm)
     const controls = new THREE.OrbitControls(camera, renderer.domElement);
 
@@ -296,8 +302,11 @@
     if (data.obstacles.some((o) => o.type === 'octomap'))
         clip.value = Math.round(1000 * (armBox.max.z + 20 - clipRange[0]) / (clipRange[1] - clipRange[0]));
 
-    element('ghosts').addEventListener('change', (e) => {
-        ghosts.visible = e.target.checked;
+    const showGhosts = element('ghosts');
+    showGhosts.checked = options.get('ghosts') !== '0';
+    ghosts.visible = showGhosts.checked;
+    showGhosts.addEventListener('change', () => {
+        ghosts.visible = showGhosts.checked;
         redraw();
     });
     const byClearance = element('by-clearance');
@@ -411,9 +420,10 @@
     }
     controls.addEventListener('change', redraw);
     window.addEventListener('resize', () => {
-        camera.aspect = window.innerWidth / window.innerHeight;
+        const [width, height] = drawingSize();
+        camera.aspect = width / height;
         camera.updateProjectionMatrix();
-        renderer.setSize(window.innerWidth, window.innerHeight);
+        renderer.setSize(width, height);
         redraw();
     });
 
@@ -436,6 +446,7 @@
         const start = performance.now();
         renderer.render(scene, camera);
         frameTimes.push(performance.now() - start);
+        probe();
         if (frameTimes.length > 60)
             frameTimes.shift();
         const mean = frameTimes.reduce((x, y) => x + y, 0) / frameTimes.length;
@@ -460,15 +471,16 @@
         return (performance.now() - start) / count;
     }
 
-    // What the browser tests read: the camera's view-projection matrix (world cm → clip space) and the
-    // drawing size in CSS pixels, and with #bench=N the measured frame time.
-    function probe(frameMs) {
+    // What the browser tests read, after every drawn frame: the camera's view-projection matrix (world
+    // cm → clip space) and the drawing size in CSS pixels, and with #bench=N the measured frame time.
+    let benchmarkMs = null;
+    function probe() {
         camera.updateMatrixWorld();
         const viewProjection = new THREE.Matrix4().multiplyMatrices(camera.projectionMatrix,
                                                                     camera.matrixWorldInverse);
         element('crplan-probe').textContent = JSON.stringify({
-            viewProjection: viewProjection.elements, width: window.innerWidth, height: window.innerHeight,
-            time: time, frameMs: frameMs, voxels: data.obstacles.reduce((n, o) => n + (o.voxels || [])
+            viewProjection: viewProjection.elements, width: drawingSize()[0], height: drawingSize()[1],
+            time: time, frameMs: benchmarkMs, voxels: data.obstacles.reduce((n, o) => n + (o.voxels || [])
                 .reduce((m, v) => m + v.centres.length / 3, 0), 0),
         });
     }
@@ -477,15 +489,14 @@
     setClip();
     const benchFrames = parseInt(options.get('bench') || '0', 10);
     if (benchFrames > 0) {
-        const frameMs = benchmark(benchFrames);
-        console.log('crplan view: ' + benchFrames + ' frames, ' + frameMs.toFixed(2) + ' ms per frame');
+        const startTime = time;
+        benchmarkMs = benchmark(benchFrames);
+        console.log('crplan view: ' + benchFrames + ' frames, ' + benchmarkMs.toFixed(2) + ' ms per frame');
         resetView();
-        time = Math.min(1, Math.max(0, parseFloat(options.get('t') || '0') || 0));
-        probe(frameMs);
-    } else {
-        probe(null);
+        time = startTime;
     }
     update();
     renderer.render(scene, camera);
+    probe();
     requestAnimationFrame(frame);
 })();

@@ -2,6 +2,7 @@
 // size, and bad path files and options exiting with 2 and writing nothing.
 #include "CliRunner.hpp"
 #include "Files.hpp"
+#include "PathFiles.hpp"
 #include "PngImage.hpp"
 #include "Scenes.hpp"
 
@@ -18,6 +19,7 @@
 #include <vector>
 
 using crplan::test::nothingAt;
+using crplan::test::pathJson;
 using crplan::test::PngImage;
 using crplan::test::runCrplan;
 
@@ -28,28 +30,6 @@ namespace
     const crplan::Scene &pipe()
     {
         return crplan::test::bundledScene("octarm6_pipe.yaml");
-    }
-
-    /// A path file as `crplan plan --out` writes it (skp rows only, or with xyz).
-    std::string pathJson(const std::vector<crplan::Shape> &states, const crplan::Robot *withXyzOf = nullptr)
-    {
-        nlohmann::json list = nlohmann::json::array();
-        for (const auto &shape : states)
-        {
-            nlohmann::json skp = nlohmann::json::array();
-            for (const auto &s : shape)
-                skp.push_back({s.s, s.kappa, s.phi});
-            nlohmann::json state = {{"skp", skp}};
-            if (withXyzOf)
-            {
-                nlohmann::json xyz = nlohmann::json::array();
-                for (const auto &p : crplan::forwardKinematics(*withXyzOf, shape))
-                    xyz.push_back({p.x(), p.y(), p.z()});
-                state["xyz"] = xyz;
-            }
-            list.push_back(state);
-        }
-        return nlohmann::json{{"states", list}}.dump();
     }
 } // namespace
 

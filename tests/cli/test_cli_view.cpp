@@ -1,0 +1,125 @@
+// `crplan view` and `crplan plan --view`, run as subprocesses: a self-contained page holding the
+// scene and the paths, and bad input exiting with 2 and writing nothing (the browser tests are in
+// tests/view/).
+#include "CliRunner.hpp"
+#include "Files.hpp"
+#include "PathFiles.hpp"
+#include "Scenes.hpp"
+
+#include "crplan/scene/DataDirectories.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+using crplan::test::nothingAt;
+using crplan::test::pathJson;
+using crplan::test::readFile;
+using crplan::test::runCrplan;
+
+namespace
+{
+    const std::string pipeScene = crplan::bundledFile("octarm6_pipe.yaml");
+
+    /// The JSON the page's script reads (src/view/viewer.html's crplan-data element).
+    nlohmann::json pageData(const std::string &page)
+    {
+        const std::string open = "<script type=\"application/json\" id=\"crplan-data\">";
+        const auto begin = page.find(open);
+        if (begin == std::string::npos)
+            return nullptr;
+        const auto end = page.find("</script>", begin);
+        return nlohmann::json::parse(page.substr(begin + open.size(), end - begin - open.size()));
+    }
+
+    /// No file is fetched when the page opens: every script is inline.
+    bool selfContained(const std::string &page)
+    {
+        return page.find(" src=\"") == std::string::npos && page.find("<link") == std::string::npos;
+    }
+} // namespace
+
+TEST(CliView, WritesOnePageWithTheSceneAndEveryPath)
+{
+    crplan::test::TempDir dir;
+    const auto &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
+    const std::string first = dir.write("first.json", pathJson({scene.start.shape, scene.goal.shape}, &scene.robot));
+    const std::string second = dir.write("second.json", pathJson({scene.goal.shape}));
+    const std::string out = dir.file("view.html");
+    const auto r = runCrplan({"view", pipeScene, "--path", first, "--path", second, "-o", out});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const std::string page = readFile(out);
+    EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+    EXPECT_TRUE(selfContained(page));
+    EXPECT_NE(page.find("REVISION=\"111\""), std::string::npos) << "three.js r111 is inlined";
+    const nlohmann::json data = pageData(page);
+    ASSERT_EQ(data["paths"].size(), 2u);
+    EXPECT_EQ(data["paths"][0]["label"], "first");
+    EXPECT_EQ(data["paths"][0]["stateFrames"].size(), 2u);
+    EXPECT_EQ(data["paths"][1]["label"], "second");
+    EXPECT_EQ(data["paths"][1]["frames"].size(), 1u);
+    EXPECT_EQ(data["obstacles"].size(), scene.obstacles.size());
+    EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
+}
+
+TEST(CliView, BadInputExitsWithTwoAndWritesNothing)
+{
+    crplan::test::TempDir dir;
+    const auto &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
+    const std::string out = dir.file("view.html");
+    const crplan::Robot otherRobot("other", {{20, 30, 2, 1, 3}, {20, 30, 2, 1, 3}, {20, 30, 2, 1, 3}});
+    const std::string good = dir.write("good.json", pathJson({scene.start.shape}));
+    const std::vector<std::pair<std::string, std::vector<std::string>>> cases{
+        {"a path for another robot",
+         {"--path", dir.write("other.json", pathJson({scene.start.shape}, &otherRobot))}},
+        {"NaN", {"--path", dir.write("nan.json", "{\"states\": [{\"skp\": [[NaN, 0, 0], [30, 0, 0], [35, 0, 0]]}]}")}},
+        {"null", {"--path", dir.write("null.json", "{\"states\": [{\"skp\": [[null, 0, 0], [30, 0, 0], [35, 0, 0]]}]}")}},
+        {"wrong section count", {"--path", dir.write("two.json", "{\"states\": [{\"skp\": [[30, 0, 0], [30, 0, 0]]}]}")}},
+        {"a missing path file", {"--path", dir.file("absent.json")}},
+        {"a good path, then a bad one", {"--path", good, "--path", dir.write("bad.json", "{\"states\": [")}}};
+    for (const auto &[what, extra] : cases)
+    {
+        std::vector<std::string> args{"view", pipeScene, "-o", out};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = runCrplan(args);
+        EXPECT_EQ(r.exitCode, 2) << what << "\n" << r.describe();
+        EXPECT_NE(r.err.find("--path"), std::string::npos) << what << "\n" << r.err;
+        EXPECT_TRUE(nothingAt(out)) << what;
+    }
+    const auto notHtml = runCrplan({"view", pipeScene, "-o", dir.file("view.png")});
+    EXPECT_EQ(notHtml.exitCode, 2) << notHtml.describe();
+    EXPECT_NE(notHtml.err.find(".html"), std::string::npos) << notHtml.err;
+    EXPECT_TRUE(nothingAt(dir.file("view.png")));
+    const auto noScene = runCrplan({"view", dir.file("absent.yaml"), "-o", out});
+    EXPECT_EQ(noScene.exitCode, 2) << noScene.describe();
+    EXPECT_TRUE(nothingAt(out));
+}
+
+TEST(CliView, PlanWritesTheViewerPageOfItsPath)
+{
+    crplan::test::TempDir dir;
+    const auto bad = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "5", "--view",
+                                dir.file("plan.svg")});
+    EXPECT_EQ(bad.exitCode, 2) << bad.describe();
+    EXPECT_TRUE(nothingAt(dir.file("plan.svg")));
+    const std::string out = dir.file("plan.html"), pathFile = dir.file("plan.json");
+    const auto r = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "5", "--view", out, "--out",
+                              pathFile});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const nlohmann::json data = pageData(readFile(out));
+    ASSERT_EQ(data["paths"].size(), 1u);
+    EXPECT_EQ(data["paths"][0]["label"], "RRTConnect");
+    const nlohmann::json planned = nlohmann::json::parse(readFile(pathFile));
+    const nlohmann::json &stateFrames = data["paths"][0]["stateFrames"];
+    ASSERT_EQ(stateFrames.size(), planned["states"].size());
+    for (std::size_t i = 0; i < stateFrames.size(); ++i)
+    {
+        const nlohmann::json &frame = data["paths"][0]["frames"][stateFrames[i].get<std::size_t>()];
+        for (std::size_t j = 0; j < 3; ++j)
+            for (std::size_t k = 0; k < 3; ++k)
+                EXPECT_NEAR(frame["skp"][j][k].get<double>(), planned["states"][i]["skp"][j][k].get<double>(), 1e-12);
+    }
+}
