@@ -50,13 +50,14 @@ crplan_test(potential unit/potential LINK crplan_potential)
 crplan_test(planners unit/planners LINK crplan_planners crplan_experiment)
 crplan_test(experiment unit/experiment LINK crplan_experiment crplan_cli_commands)
 crplan_test(render unit/render LINK crplan_render)
+crplan_test(view unit/view LINK crplan_view crplan_collision nlohmann_json::nlohmann_json)
 crplan_test(cli cli LINK crplan_cli_commands CLI)
 
-# view/: the viewer pages opened in headless Chromium (Debian's chromium; software WebGL).
+# browser/: the viewer pages opened in headless Chromium (Debian's chromium; software WebGL).
 find_program(CRPLAN_CHROMIUM chromium)
 if(CRPLAN_CHROMIUM)
-  crplan_test(view view LINK crplan_cli_commands CLI)
-  target_compile_definitions(crplan_test_view PRIVATE CRPLAN_CHROMIUM="${CRPLAN_CHROMIUM}")
+  crplan_test(browser browser LINK crplan_cli_commands CLI)
+  target_compile_definitions(crplan_test_browser PRIVATE CRPLAN_CHROMIUM="${CRPLAN_CHROMIUM}")
 else()
   message(WARNING "chromium not found (scripts/install-deps.sh installs it): no viewer browser tests")
 endif()

@@ -1,6 +1,6 @@
 // `crplan view` and `crplan plan --view`, run as subprocesses: a self-contained page holding the
 // scene and the paths, and bad input exiting with 2 and writing nothing (the browser tests are in
-// tests/view/).
+// tests/browser/).
 #include "CliRunner.hpp"
 #include "Files.hpp"
 #include "PathFiles.hpp"

@@ -1,0 +1,135 @@
+// The viewer page's data (view/detail/ViewerData): obstacles in world coordinates, every occupied
+// voxel, configurations as forward kinematics and the collision world give them, paths in the
+// planners' interpolation; and the page holding it safely inside its script element.
+#include "Scenes.hpp"
+
+#include "crplan/collision/CollisionWorld.hpp"
+#include "crplan/core/BendingVector.hpp"
+#include "crplan/view/ViewerPage.hpp"
+#include "crplan/view/detail/ViewerData.hpp"
+
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+
+using crplan::view::detail::viewerData;
+using nlohmann::json;
+
+namespace
+{
+    Eigen::Vector3d vec(const json &p) { return {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()}; }
+} // namespace
+
+TEST(ViewerData, HoldsEveryOccupiedVoxelWhereTheScenePutsIt)
+{
+    const crplan::Scene &scene = crplan::test::bundledScene("octarm6_pipe_octomap.yaml");
+    const crplan::Obstacle &map = scene.obstacles.at(0);
+    ASSERT_EQ(map.type, crplan::Obstacle::Type::Octomap);
+    std::size_t occupied = 0;
+    Eigen::AlignedBox3d expected;
+    for (auto leaf = map.octree->begin_leafs(); leaf != map.octree->end_leafs(); ++leaf)
+        if (map.octree->isNodeOccupied(*leaf))
+        {
+            ++occupied;
+            const octomap::point3d c = leaf.getCoordinate();
+            expected.extend(map.pose * (map.scale * Eigen::Vector3d(c.x(), c.y(), c.z())));
+        }
+    const json data = viewerData(scene, {});
+    std::size_t written = 0;
+    Eigen::AlignedBox3d box;
+    for (const json &group : data["obstacles"][0]["voxels"])
+    {
+        EXPECT_GT(group["size"].get<double>(), 0.0);
+        const json &centres = group["centres"];
+        written += centres.size() / 3;
+        for (std::size_t k = 0; k < centres.size(); k += 3)
+            box.extend(Eigen::Vector3d(centres[k], centres[k + 1], centres[k + 2]));
+    }
+    EXPECT_EQ(written, occupied);
+    EXPECT_LT((box.min() - expected.min()).norm(), 1e-3);
+    EXPECT_LT((box.max() - expected.max()).norm(), 1e-3);
+}
+
+TEST(ViewerData, ConfigurationsAreForwardKinematicsWithTheWorldsClearance)
+{
+    const crplan::Scene &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
+    const json data = viewerData(scene, {});
+    ASSERT_EQ(data["configurations"].size(), 2 + scene.waypoints.size());
+    const json &goal = data["configurations"].back();
+    EXPECT_EQ(goal["label"], "goal");
+    EXPECT_EQ(goal["tolerance"].get<double>(), scene.goalTolerance);
+    const crplan::Points ends = crplan::forwardKinematics(scene.robot, scene.goal.shape);
+    for (std::size_t i = 0; i < ends.size(); ++i)
+    {
+        EXPECT_LT((vec(goal["state"]["ends"][i]) - ends[i]).norm(), 1e-3);
+        // Each section's polyline: where it starts, its arc samples ending at the arc's end-point,
+        // then the dead length's middle and end.
+        const json &body = goal["state"]["body"][i];
+        const std::size_t arcEnd = body.size() - 9;
+        EXPECT_LT((vec(json{body[arcEnd], body[arcEnd + 1], body[arcEnd + 2]}) - ends[i]).norm(), 1e-3);
+    }
+    const crplan::CollisionWorld world(scene);
+    EXPECT_DOUBLE_EQ(goal["state"]["clearance"].get<double>(), world.clearance(scene.goal.shape.data()));
+    // The body's polylines join: each starts where the previous one ended.
+    const json &body = data["configurations"][0]["state"]["body"];
+    for (std::size_t i = 1; i < body.size(); ++i)
+    {
+        const json &before = body[i - 1];
+        const std::size_t n = before.size();
+        EXPECT_EQ(vec(json{before[n - 3], before[n - 2], before[n - 1]}), vec(json{body[i][0], body[i][1], body[i][2]}));
+    }
+}
+
+TEST(ViewerData, PathFramesAreThePlannersInterpolationBetweenTheStates)
+{
+    const crplan::Scene &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
+    const crplan::Shape &a = scene.start.shape, &b = scene.goal.shape;
+    const json path = viewerData(scene, {{"p", {a, b}}})["paths"][0];
+    const json &stateFrames = path["stateFrames"], &frames = path["frames"];
+    ASSERT_EQ(stateFrames.size(), 2u);
+    const std::size_t count = stateFrames[1].get<std::size_t>();
+    ASSERT_GT(count, 10u) << "start and goal are far apart";
+    ASSERT_EQ(frames.size(), count + 1);
+    for (std::size_t k = 0; k <= count; ++k)
+        for (std::size_t i = 0; i < a.size(); ++i)
+        {
+            const crplan::SectionShape q = crplan::interpolateSection(a[i], b[i], double(k) / double(count),
+                                                                      scene.motionMode);
+            const json &skp = frames[k]["skp"][i];
+            EXPECT_NEAR(skp[0].get<double>(), q.s, 1e-9) << k;
+            EXPECT_NEAR(skp[1].get<double>(), q.kappa, 1e-9) << k;
+        }
+}
+
+TEST(ViewerData, BadStatesAreInputErrorsNamingThePathAndState)
+{
+    const crplan::Scene &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
+    crplan::Shape nan = scene.start.shape;
+    nan[1].kappa = std::nan("");
+    const crplan::Shape short_(scene.start.shape.begin(), scene.start.shape.begin() + 2);
+    for (const crplan::Shape &bad : {nan, short_})
+    {
+        try
+        {
+            viewerData(scene, {{"mine", {scene.start.shape, bad}}});
+            ADD_FAILURE() << "no InputError";
+        }
+        catch (const crplan::InputError &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("path mine: states[1]"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_THROW(viewerData(scene, {{"empty", {}}}), crplan::InputError);
+}
+
+TEST(ViewerPage, KeepsAnyLabelInsideTheDataElement)
+{
+    const crplan::Scene &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
+    const std::string label = "</script><script>alert(1)</script> @CRPLAN_DATA@";
+    const std::string page = crplan::viewerPage(scene, {{label, {scene.start.shape}}});
+    const std::string open = "id=\"crplan-data\">";
+    const auto begin = page.find(open) + open.size();
+    const auto end = page.find("</script>", begin);
+    const json data = json::parse(page.substr(begin, end - begin));
+    EXPECT_EQ(data["paths"][0]["label"], label);
+    EXPECT_EQ(page.find("alert(1)</script>"), std::string::npos);
+}
