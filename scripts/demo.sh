@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs dependencies, builds, and plans the bundled default scene (the thesis'
 # OctArm VI and pipe, docs/experiment.md) with the greedy potential-field planner and with RRTConnect.
-# Paths, summaries and pictures go to out/ only (scripts/update-docs.sh refreshes the README's
-# pictures in docs/ from them).
+# Paths, summaries, pictures and the 3-D viewer page with both paths (out/pipe.html) go to out/ only
+# (scripts/update-docs.sh refreshes the README's pictures in docs/ from them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
@@ -25,3 +25,10 @@ for planner in greedy_potential RRTConnect; do
   echo "   path: $out/pipe_$planner.json, picture: $out/pipe_$planner.png"
   echo
 done
+paths=()
+for planner in greedy_potential RRTConnect; do
+  [ -f "$out/pipe_$planner.json" ] && paths+=(--path "$out/pipe_$planner.json")
+done
+echo "== 3-D viewer page of the scene and both paths (open it in a browser)"
+"$crplan" view "$scene" "${paths[@]}" -o "$out/pipe.html"
+echo "   $out/pipe.html"

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Refreshes the pictures the README shows (docs/pipe_<planner>.png) from a run of the main job.
+# Refreshes the pictures the README shows from a run of the main job (docs/pipe_<planner>.png) and,
+# for the viewer's picture (docs/geb079_view.png), plans the building scene with both planners and
+# takes headless Chromium's screenshot of its viewer page.
 # The main job itself writes only under out/, so a checkout stays clean until this is run.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -8,3 +10,19 @@ for planner in greedy_potential RRTConnect; do
   cp "$root/out/pipe_$planner.png" "$root/docs/pipe_$planner.png"
   echo "update-docs: docs/pipe_$planner.png"
 done
+crplan="$root/build/release/crplan"
+scene="$root/environments/octarm6_geb079.yaml"
+paths=()
+for planner in greedy_potential RRTConnect; do
+  status=0
+  "$crplan" plan "$scene" --planner "$planner" --seed 1 --out "$root/out/geb079_$planner.json" >/dev/null || status=$?
+  [ "$status" -eq 0 ] || [ "$status" -eq 3 ] || exit "$status"
+  paths+=(--path "$root/out/geb079_$planner.json")
+done
+"$crplan" view "$scene" "${paths[@]}" -o "$root/out/geb079.html"
+profile="$(mktemp -d)"
+trap 'rm -rf "$profile"' EXIT
+chromium --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader --window-size=1200,800 \
+  --force-device-scale-factor=1 --user-data-dir="$profile" --virtual-time-budget=3000 \
+  --screenshot="$root/docs/geb079_view.png" "file://$root/out/geb079.html#t=0.7&size=1200x800" 2>/dev/null
+echo "update-docs: docs/geb079_view.png"
