@@ -1,8 +1,9 @@
-// `crplan view SCENE [--path P.json]… -o VIEW.html`: the scene and its paths in the 3-D viewer page
+// `crplan view SCENE [--path P.json]… [--trajectory T.csv]… -o VIEW.html`: the scene and its paths in the 3-D viewer page
 // (docs/viewer.md).
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 #include "PathFile.hpp"
+#include "TrajectoryFile.hpp"
 
 #include "crplan/core/Error.hpp"
 #include "crplan/scene/SceneLoader.hpp"
@@ -19,6 +20,7 @@ namespace crplan::cli
         {
             std::string scene;
             std::vector<std::string> paths;
+            std::vector<std::string> trajectories;
             std::string output;
         };
 
@@ -29,6 +31,8 @@ namespace crplan::cli
             std::vector<ViewerPath> paths;
             for (const std::string &file : o.paths)
                 paths.push_back({std::filesystem::path(file).stem().string(), readPathFile(scene.robot, file)});
+            for (const std::string &file : o.trajectories)
+                paths.push_back({std::filesystem::path(file).stem().string(), readTrajectoryFile(scene.robot, file)});
             writeAtomically(o.output, viewerPage(scene, paths));
         }
     } // namespace
@@ -39,6 +43,8 @@ namespace crplan::cli
         CLI::App *cmd = app.add_subcommand("view", "write a 3-D viewer page (HTML) of a scene and paths");
         cmd->add_option("scene", o->scene, "scene YAML")->required();
         cmd->add_option("--path", o->paths, "path JSON (as `crplan plan --out` writes it; repeatable, overlaid)");
+        cmd->add_option("--trajectory", o->trajectories,
+                        "trajectory CSV (t, s1, kappa1, phi1, …; repeatable): its rows shown as a path");
         cmd->add_option("-o,--output", o->output, "output page (.html), self-contained")->required();
         cmd->callback([o] { run(*o); });
     }

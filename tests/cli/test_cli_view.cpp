@@ -6,6 +6,7 @@
 #include "PathFiles.hpp"
 #include "Scenes.hpp"
 
+#include "crplan/core/Kinematics.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 
 #include <gtest/gtest.h>
@@ -121,5 +122,60 @@ TEST(CliView, PlanWritesTheViewerPageOfItsPath)
         for (std::size_t j = 0; j < 3; ++j)
             for (std::size_t k = 0; k < 3; ++k)
                 EXPECT_NEAR(frame["skp"][j][k].get<double>(), planned["states"][i]["skp"][j][k].get<double>(), 1e-12);
+    }
+}
+
+namespace
+{
+    /// A trajectory CSV with the columns t, s{i}, kappa{i}, phi{i}, x{i}, y{i}, z{i} (sections from 1),
+    /// end-points on `robot`, and a status column.
+    std::string trajectoryCsv(const crplan::Robot &robot, const std::vector<crplan::Shape> &rows)
+    {
+        std::string csv = "t";
+        for (std::size_t i = 1; i <= robot.size(); ++i)
+            for (const char *q : {"s", "kappa", "phi", "x", "y", "z"})
+                csv += std::string(",") + q + std::to_string(i);
+        csv += ",status\n";
+        for (std::size_t k = 0; k < rows.size(); ++k)
+        {
+            csv += std::to_string(0.1 * double(k));
+            const crplan::Points ends = crplan::forwardKinematics(robot, rows[k]);
+            for (std::size_t i = 0; i < robot.size(); ++i)
+                for (const double v : {rows[k][i].s, rows[k][i].kappa, rows[k][i].phi, ends[i].x(), ends[i].y(), ends[i].z()})
+                    csv += "," + std::to_string(v);
+            csv += ",ok\n";
+        }
+        return csv;
+    }
+} // namespace
+
+TEST(CliView, ShowsATrajectoryAsAPathAndRejectsBadOnes)
+{
+    crplan::test::TempDir dir;
+    const auto &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
+    const std::vector<crplan::Shape> rows{scene.start.shape, scene.goal.shape};
+    const std::string good = dir.write("teleop.csv", trajectoryCsv(scene.robot, rows));
+    const std::string out = dir.file("view.html");
+    const auto r = runCrplan({"view", pipeScene, "--trajectory", good, "-o", out});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const nlohmann::json data = pageData(readFile(out));
+    ASSERT_EQ(data["paths"].size(), 1u);
+    EXPECT_EQ(data["paths"][0]["label"], "teleop");
+    EXPECT_EQ(data["paths"][0]["stateFrames"].size(), 2u);
+
+    const crplan::Robot otherRobot("other", {{20, 30, 2, 1, 3}, {20, 30, 2, 1, 3}, {20, 30, 2, 1, 3}});
+    std::string nan = trajectoryCsv(scene.robot, rows);
+    nan.replace(nan.find(",ok\n") + 4, nan.find(',', nan.find(",ok\n") + 4) - nan.find(",ok\n") - 4, "nan");
+    const std::vector<std::pair<std::string, std::string>> bad{
+        {"another robot", dir.write("other.csv", trajectoryCsv(otherRobot, rows))},
+        {"NaN", dir.write("nan.csv", nan)},
+        {"no kappa column", dir.write("cols.csv", "t,s1,phi1,s2,kappa2,phi2,s3,kappa3,phi3\n0,30,0,30,0,0,35,0,0\n")},
+        {"header only", dir.write("empty.csv", "t,s1,kappa1,phi1,s2,kappa2,phi2,s3,kappa3,phi3\n")}};
+    for (const auto &[what, file] : bad)
+    {
+        const auto rejected = runCrplan({"view", pipeScene, "--trajectory", file, "-o", out + ".bad.html"});
+        EXPECT_EQ(rejected.exitCode, 2) << what << "\n" << rejected.describe();
+        EXPECT_NE(rejected.err.find("--trajectory " + file), std::string::npos) << what << "\n" << rejected.err;
+        EXPECT_TRUE(nothingAt(out + ".bad.html")) << what;
     }
 }
