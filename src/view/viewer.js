@@ -61,8 +61,11 @@
 
     // ---- obstacles ----
     const clipPlane = new THREE.Plane(new THREE.Vector3(0, 0, -1), Infinity);
-    const obstacleMaterial = new THREE.MeshLambertMaterial({ color: obstacleColour, clippingPlanes: [clipPlane],
-                                                             side: THREE.DoubleSide });
+    // Closed solids show their front faces only (half the pixels of a voxel map); open surfaces (meshes,
+    // an infinite cylinder's open tube) both sides.
+    const obstacleMaterial = new THREE.MeshLambertMaterial({ color: obstacleColour, clippingPlanes: [clipPlane] });
+    const surfaceMaterial = new THREE.MeshLambertMaterial({ color: obstacleColour, clippingPlanes: [clipPlane],
+                                                            side: THREE.DoubleSide });
     const yAxis = new THREE.Vector3(0, 1, 0);
 
     // A mesh along the segment a→b, made from a geometry of height 1 along y centred at the origin.
@@ -89,7 +92,7 @@
         },
         cylinder: (o) => {
             const m = new THREE.Mesh(new THREE.CylinderBufferGeometry(o.radius, o.radius, 1, 48, 1, o.infinite),
-                                     obstacleMaterial);
+                                     o.infinite ? surfaceMaterial : obstacleMaterial);
             const half = vector(o.axis).multiplyScalar(o.length / 2);
             const centre = vector(o.center);
             placeAlong(m, centre.clone().sub(half), centre.clone().add(half));
@@ -114,7 +117,7 @@
             geometry.setAttribute('position', new THREE.Float32BufferAttribute(o.vertices, 3));
             geometry.setIndex(o.triangles);
             geometry.computeVertexNormals();
-            return new THREE.Mesh(geometry, obstacleMaterial);
+            return new THREE.Mesh(geometry, surfaceMaterial);
         },
         // One instanced box per occupied leaf, a draw call per leaf size: geb079's voxels stay interactive.
         octomap: (o) => {
