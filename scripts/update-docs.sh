@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Refreshes the pictures the README shows: docs/pipe_<planner>.png from a run of the main job, and
-# docs/geb079_best_first.png, best_first_potential through the doorway of the real building map.
+# Refreshes the pictures the README shows from a run of the main job (docs/pipe_<planner>.png) and
+# from plans of the building scene: best_first_potential through the doorway (docs/geb079_best_first.png)
+# and headless Chromium's screenshot of the viewer page of it and RRTConnect (docs/geb079_view.png).
 # The main job itself writes only under out/, so a checkout stays clean until this is run.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -10,8 +11,19 @@ for planner in greedy_potential RRTConnect; do
   echo "update-docs: docs/pipe_$planner.png"
 done
 crplan="$root/build/release/crplan"
-"$crplan" plan "$root/environments/octarm6_geb079.yaml" --planner best_first_potential --no-waypoints --seed 1 \
-  --out "$root/out/geb079_best_first.json" >/dev/null
-"$crplan" render "$root/environments/octarm6_geb079.yaml" --path "$root/out/geb079_best_first.json" --view xy \
-  --frames 10 --size 900x700 -o "$root/docs/geb079_best_first.png"
+scene="$root/environments/octarm6_geb079.yaml"
+paths=()
+for planner in best_first_potential RRTConnect; do
+  "$crplan" plan "$scene" --planner "$planner" --seed 1 --out "$root/out/geb079_$planner.json" >/dev/null
+  paths+=(--path "$root/out/geb079_$planner.json")
+done
+"$crplan" render "$scene" --path "$root/out/geb079_best_first_potential.json" --view xy --frames 10 --size 900x700 \
+  -o "$root/docs/geb079_best_first.png"
 echo "update-docs: docs/geb079_best_first.png"
+"$crplan" view "$scene" "${paths[@]}" -o "$root/out/geb079.html"
+profile="$(mktemp -d)"
+trap 'rm -rf "$profile"' EXIT
+chromium --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader --window-size=1200,800 \
+  --force-device-scale-factor=1 --user-data-dir="$profile" --virtual-time-budget=3000 \
+  --screenshot="$root/docs/geb079_view.png" "file://$root/out/geb079.html#t=0.7&size=1200x800" 2>/dev/null
+echo "update-docs: docs/geb079_view.png"
