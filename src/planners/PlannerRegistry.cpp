@@ -139,55 +139,35 @@ namespace crplan
         return registered(name).make(si);
     }
 
-    void setPlannerParameters(ompl::base::Planner &planner, const std::map<std::string, std::string> &values)
+    namespace
     {
-        auto &params = planner.params();
-        for (const auto &[key, value] : values)
+        /// Parameters do not depend on the problem, so a fresh planner on the smallest one will do.
+        template <typename Read> auto readFreshPlanner(const std::string &name, Read read)
         {
-            if (!params.hasParam(key))
-            {
-                std::vector<std::string> names;
-                params.getParamNames(names);
-                std::ostringstream known;
-                for (const auto &n : names)
-                    known << (known.tellp() > 0 ? ", " : "") << n;
-                throw InputError("planner " + planner.getName() + " has no parameter '" + key +
-                                 "' (known: " + known.str() + ")");
-            }
-            bool accepted = false;
-            std::string why;
-            // OMPL's boolean parameters read 0/1; accept the YAML/CLI spellings too.
-            const std::string text = value == "true" ? "1" : value == "false" ? "0" : value;
-            try
-            {
-                accepted = params.setParam(key, text);
-            }
-            catch (const std::exception &e)
-            {
-                why = std::string(": ") + e.what();
-            }
-            if (!accepted)
-                throw InputError("planner " + planner.getName() + ": parameter " + key + " = '" + value + "' rejected" +
-                                 why);
+            const Robot robot("probe", {{28.0, 42.0, 3.0, 6.0, 4.5}});
+            SceneConfiguration straight;
+            straight.shape = {{35.0, 0.0, 0.0}};
+            straight.xyz = forwardKinematics(robot, straight.shape);
+            const Scene probe{"probe", robot, MotionMode::Spatial, {}, straight, {}, straight, 15.0};
+            const PlanningContext context(probe);
+            return read(*makePlanner(name, context.spaceInformation()));
         }
-    }
-
-    std::map<std::string, std::string> plannerParameters(const ompl::base::Planner &planner)
-    {
-        std::map<std::string, std::string> out;
-        planner.params().getParams(out);
-        return out;
-    }
+    } // namespace
 
     std::map<std::string, std::string> plannerDefaults(const std::string &name)
     {
-        // Parameters do not depend on the problem, so the smallest one will do.
-        const Robot robot("probe", {{28.0, 42.0, 3.0, 6.0, 4.5}});
-        SceneConfiguration straight;
-        straight.shape = {{35.0, 0.0, 0.0}};
-        straight.xyz = forwardKinematics(robot, straight.shape);
-        const Scene probe{"probe", robot, MotionMode::Spatial, {}, straight, {}, straight, 15.0};
-        const PlanningContext context(probe);
-        return plannerParameters(*makePlanner(name, context.spaceInformation()));
+        return readFreshPlanner(name, plannerParameters);
+    }
+
+    std::map<std::string, ParameterDomain> plannerDomains(const std::string &name)
+    {
+        return readFreshPlanner(name,
+                                [](const ompl::base::Planner &planner)
+                                {
+                                    std::map<std::string, ParameterDomain> domains;
+                                    for (const auto &[key, value] : plannerParameters(planner))
+                                        domains[key] = parameterDomain(planner, key);
+                                    return domains;
+                                });
     }
 } // namespace crplan

@@ -1,6 +1,8 @@
 #pragma once
 // Every planner crplan offers, by name, behind OMPL's Planner interface: the potential planners
 // and OMPL 1.5.2's geometric sampling planners.
+#include "crplan/planners/PlannerParameters.hpp"
+
 #include <ompl/base/Planner.h>
 
 #include <map>
@@ -37,14 +39,11 @@ namespace crplan
     /// unknown name (listing the known ones).
     ompl::base::PlannerPtr makePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si);
 
-    /// Sets parameters by name; throws InputError naming an unknown parameter (with the planner's
-    /// known ones) or a value the parameter rejects.
-    void setPlannerParameters(ompl::base::Planner &planner, const std::map<std::string, std::string> &values);
-
-    /// Parameter name → current value (the defaults on a fresh planner).
-    std::map<std::string, std::string> plannerParameters(const ompl::base::Planner &planner);
-
     /// The parameters and defaults of the planner `name` (a fresh one on a one-section, obstacle-free
     /// problem); throws InputError for an unknown name. OMPL may warn while defaults are read.
     std::map<std::string, std::string> plannerDefaults(const std::string &name);
+
+    /// What each parameter of the planner `name` accepts (parameterDomain on the same fresh planner);
+    /// throws InputError for an unknown name.
+    std::map<std::string, ParameterDomain> plannerDomains(const std::string &name);
 } // namespace crplan

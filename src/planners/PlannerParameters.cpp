@@ -1,0 +1,322 @@
+#include "crplan/planners/PlannerParameters.hpp"
+
+#include "crplan/core/Error.hpp"
+
+#include <ompl/base/GenericParam.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <typeindex>
+
+namespace crplan
+{
+    namespace
+    {
+        namespace og = ompl::geometric;
+        using Kind = ParameterDomain::Kind;
+
+        /// Where crplan allows less than OMPL's range suggestion (docs/planners.md §9).
+        struct Narrowing
+        {
+            std::type_index planner;
+            const char *parameter;
+            double lower, upper;
+            bool lowerExcluded;
+            const char *reason;
+        };
+
+        const std::vector<Narrowing> &narrowings()
+        {
+            static const char *const throwsOutside = "OMPL throws outside (0, 1]";
+            static const char *const fmtRadius =
+                "a smaller radius leaves samples unconnected; BFMT then crashes, and FMT's guarantee needs > 1";
+            static const char *const fmtSamples =
+                "OMPL lists a graph's unconnected samples in quadratic time, so more samples outlast the time limit";
+            static const std::vector<Narrowing> table = {
+                {typeid(og::KPIECE1), "border_fraction", 0.0, 1.0, true, throwsOutside},
+                {typeid(og::KPIECE1), "failed_expansion_score_factor", 0.0, 1.0, true, throwsOutside},
+                {typeid(og::KPIECE1), "min_valid_path_fraction", 0.0, 1.0, true, throwsOutside},
+                {typeid(og::BKPIECE1), "border_fraction", 0.0, 1.0, true, throwsOutside},
+                {typeid(og::BKPIECE1), "failed_expansion_score_factor", 0.0, 1.0, true, throwsOutside},
+                {typeid(og::BKPIECE1), "min_valid_path_fraction", 0.0, 1.0, true, throwsOutside},
+                {typeid(og::LBKPIECE1), "border_fraction", 0.0, 1.0, true, throwsOutside},
+                {typeid(og::LBKPIECE1), "min_valid_path_fraction", 0.0, 1.0, true, throwsOutside},
+                {typeid(og::FMT), "radius_multiplier", 1.0, 50.0, false, fmtRadius},
+                {typeid(og::BFMT), "radius_multiplier", 1.0, 50.0, false, fmtRadius},
+                {typeid(og::FMT), "num_samples", 10.0, 10000.0, false, fmtSamples},
+                {typeid(og::BFMT), "num_samples", 10.0, 10000.0, false, fmtSamples},
+            };
+            return table;
+        }
+
+        /// A boolean parameter that is only safe with one of some others on (docs/planners.md §9).
+        struct Requirement
+        {
+            std::type_index planner;
+            const char *parameter;
+            std::vector<const char *> anyOf;
+            const char *reason;
+        };
+
+        const std::vector<Requirement> &requirements()
+        {
+            static const std::vector<Requirement> table = {
+                {typeid(og::RRTstar), "ordered_sampling", {"informed_sampling", "sample_rejection"},
+                 "OMPL crashes ordering samples it neither rejects nor draws from the informed set"},
+            };
+            return table;
+        }
+
+        template <typename T> bool declaredAs(const ompl::base::GenericParam &param)
+        {
+            return dynamic_cast<const ompl::base::SpecificParam<T> *>(&param) != nullptr;
+        }
+
+        template <typename T> bool integerAs(const ompl::base::GenericParam &param, ParameterDomain &domain)
+        {
+            if (!declaredAs<T>(param))
+                return false;
+            domain.kind = Kind::Integer;
+            domain.lower = double(std::numeric_limits<T>::min());
+            domain.upper = double(std::numeric_limits<T>::max());
+            return true;
+        }
+
+        /// The type's own range: every value the setter can receive.
+        ParameterDomain declaredDomain(const ompl::base::GenericParam &param)
+        {
+            ParameterDomain domain;
+            if (declaredAs<bool>(param))
+                domain.kind = Kind::Boolean;
+            else if (integerAs<int>(param, domain) || integerAs<unsigned>(param, domain) ||
+                     integerAs<long>(param, domain) || integerAs<unsigned long>(param, domain) ||
+                     integerAs<long long>(param, domain) || integerAs<unsigned long long>(param, domain))
+                ;
+            else if (declaredAs<double>(param) || declaredAs<float>(param) || declaredAs<long double>(param))
+            {
+                const double largest = declaredAs<float>(param) ? std::numeric_limits<float>::max()
+                                                                : std::numeric_limits<double>::max();
+                domain = {Kind::Real, -largest, largest, false, {}, {}};
+            }
+            return domain;
+        }
+
+        bool readNumber(const std::string &text, double &value)
+        {
+            const char *end = text.data() + text.size();
+            const auto [stop, error] = std::from_chars(text.data(), end, value);
+            return error == std::errc() && stop == end && !std::isnan(value);
+        }
+
+        std::vector<std::string> split(const std::string &text, char separator)
+        {
+            std::vector<std::string> parts;
+            std::string::size_type from = 0;
+            for (auto at = text.find(separator); at != std::string::npos; at = text.find(separator, from))
+            {
+                parts.push_back(text.substr(from, at - from));
+                from = at + 1;
+            }
+            parts.push_back(text.substr(from));
+            return parts;
+        }
+
+        /// OMPL's range suggestion (GenericParam::rangeSuggestion_): "first:last" or "first:step:last"
+        /// for numbers, "a,b,c" for a choice. A step is a hint for a GUI's slider, not a rule.
+        void applySuggestion(const std::string &suggestion, ParameterDomain &domain)
+        {
+            if (suggestion.empty())
+                return;
+            if (domain.kind == Kind::Text && suggestion.find(',') != std::string::npos)
+            {
+                domain.kind = Kind::Choice;
+                domain.choices = split(suggestion, ',');
+                return;
+            }
+            const std::vector<std::string> ends = split(suggestion, ':');
+            double first = 0.0, last = 0.0;
+            if ((domain.kind == Kind::Integer || domain.kind == Kind::Real) && ends.size() >= 2 &&
+                readNumber(ends.front(), first) && readNumber(ends.back(), last) && first <= last)
+            {
+                domain.lower = std::max(domain.lower, first);
+                domain.upper = std::min(domain.upper, last);
+            }
+        }
+
+        void applyNarrowing(const ompl::base::Planner &planner, const std::string &key, ParameterDomain &domain)
+        {
+            for (const Narrowing &n : narrowings())
+                if (n.planner == std::type_index(typeid(planner)) && key == n.parameter)
+                {
+                    domain.lower = n.lower;
+                    domain.upper = n.upper;
+                    domain.lowerExcluded = n.lowerExcluded;
+                    domain.reason = n.reason;
+                }
+        }
+
+        std::string number(double value)
+        {
+            std::ostringstream out;
+            out.precision(15);
+            out << value;
+            return out.str();
+        }
+
+        std::string joined(const std::vector<std::string> &items)
+        {
+            std::ostringstream out;
+            for (const auto &item : items)
+                out << (out.tellp() > 0 ? ", " : "") << item;
+            return out.str();
+        }
+
+        bool readInteger(const std::string &text, double &value)
+        {
+            long long integer = 0;
+            const char *end = text.data() + text.size();
+            const auto [stop, error] = std::from_chars(text.data(), end, integer);
+            value = double(integer);
+            return error == std::errc() && stop == end;
+        }
+
+        bool within(const ParameterDomain &domain, double value)
+        {
+            const bool aboveLower = domain.lowerExcluded ? value > domain.lower : value >= domain.lower;
+            return aboveLower && value <= domain.upper;
+        }
+
+        /// `text` as the planner reads it, if the domain allows it.
+        std::optional<std::string> accepted(const ParameterDomain &domain, const std::string &text)
+        {
+            double value = 0.0;
+            switch (domain.kind)
+            {
+            case Kind::Boolean:
+                if (text == "1" || text == "true")
+                    return "1";
+                if (text == "0" || text == "false")
+                    return "0";
+                return std::nullopt;
+            case Kind::Integer:
+                return readInteger(text, value) && within(domain, value) ? std::optional(text) : std::nullopt;
+            case Kind::Real:
+                return readNumber(text, value) && within(domain, value) ? std::optional(text) : std::nullopt;
+            case Kind::Choice:
+                for (const auto &choice : domain.choices)
+                    if (text == choice)
+                        return text;
+                return std::nullopt;
+            case Kind::Text:
+                return text;
+            }
+            return std::nullopt;
+        }
+
+        std::string knownParameters(const ompl::base::Planner &planner)
+        {
+            std::vector<std::string> names;
+            planner.params().getParamNames(names);
+            return joined(names);
+        }
+
+        void checkRequirements(const ompl::base::Planner &planner)
+        {
+            const auto &params = planner.params();
+            const auto on = [&params](const char *key)
+            {
+                std::string value;
+                return params.getParam(key, value) && value == "1";
+            };
+            for (const Requirement &r : requirements())
+            {
+                if (r.planner != std::type_index(typeid(planner)) || !on(r.parameter))
+                    continue;
+                bool met = false;
+                std::vector<std::string> others;
+                for (const char *other : r.anyOf)
+                {
+                    met = met || on(other);
+                    others.emplace_back(other);
+                }
+                if (!met)
+                    throw InputError("planner " + planner.getName() + ": parameter " + r.parameter +
+                                     " = 1 needs one of " + joined(others) + " = 1 (" + r.reason + ")");
+            }
+        }
+    } // namespace
+
+    std::string ParameterDomain::describe() const
+    {
+        switch (kind)
+        {
+        case Kind::Boolean:
+            return "0, 1, true or false";
+        case Kind::Integer:
+            return "an integer from " + number(lower) + " to " + number(upper);
+        case Kind::Real:
+            return std::string("a number in ") + (lowerExcluded ? "(" : "[") + number(lower) + ", " + number(upper) +
+                   "]";
+        case Kind::Choice:
+            return "one of " + joined(choices);
+        case Kind::Text:
+            return "any text";
+        }
+        return "";
+    }
+
+    ParameterDomain parameterDomain(const ompl::base::Planner &planner, const std::string &key)
+    {
+        const ompl::base::GenericParamPtr &param = planner.params().getParam(key);
+        if (!param)
+            throw InputError("planner " + planner.getName() + " has no parameter '" + key +
+                             "' (known: " + knownParameters(planner) + ")");
+        ParameterDomain domain = declaredDomain(*param);
+        applySuggestion(param->getRangeSuggestion(), domain);
+        applyNarrowing(planner, key, domain);
+        return domain;
+    }
+
+    void setPlannerParameters(ompl::base::Planner &planner, const std::map<std::string, std::string> &values)
+    {
+        for (const auto &[key, value] : values)
+        {
+            const ParameterDomain domain = parameterDomain(planner, key);
+            const std::optional<std::string> text = accepted(domain, value);
+            const std::string where = "planner " + planner.getName() + ": parameter " + key + " = '" + value + "'";
+            if (!text)
+                throw InputError(where + ": expected " + domain.describe() +
+                                 (domain.reason.empty() ? "" : " (" + domain.reason + ")"));
+            bool set = false;
+            std::string why;
+            try
+            {
+                set = planner.params().setParam(key, *text);
+            }
+            catch (const std::exception &e) // the planner's own setter refuses it
+            {
+                why = std::string(": ") + e.what();
+            }
+            if (!set)
+                throw InputError(where + " rejected" + why);
+        }
+        checkRequirements(planner);
+    }
+
+    std::map<std::string, std::string> plannerParameters(const ompl::base::Planner &planner)
+    {
+        std::map<std::string, std::string> out;
+        planner.params().getParams(out);
+        return out;
+    }
+} // namespace crplan
