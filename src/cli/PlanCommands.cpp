@@ -2,6 +2,7 @@
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 
+#include "crplan/base/TimeLimit.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/experiment/PlanRunner.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
@@ -42,7 +43,10 @@ namespace crplan::cli
                 const auto eq = item.find('=');
                 if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
                     throw InputError("--set '" + item + "': expected key=value");
-                out[item.substr(0, eq)] = item.substr(eq + 1);
+                const std::string key = item.substr(0, eq);
+                if (!out.emplace(key, item.substr(eq + 1)).second)
+                    throw InputError("--set " + key + " is given twice ('" + key + "=" + out[key] + "' and '" +
+                                     item + "'): give each parameter once");
             }
             return out;
         }
@@ -115,8 +119,7 @@ namespace crplan::cli
             const long seed = o.seed >= 0 ? o.seed : long(ompl::RNG::getSeed());
             if (o.seed >= 0)
                 ompl::RNG::setSeed(std::uint_fast32_t(o.seed));
-            if (!(o.time > 0.0) || !std::isfinite(o.time))
-                throw InputError("--time must be a finite number of seconds > 0");
+            checkTimeLimit(o.time, "--time");
             if (!o.render.empty())
                 imageFormatOf(o.render); // a bad extension fails before planning
             auto context = std::make_shared<const PlanningContext>(loadScene(o.scene));

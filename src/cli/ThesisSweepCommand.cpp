@@ -11,6 +11,7 @@
 #include "crplan/experiment/ThesisExperiment.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <iostream>
 #include <regex>
 #include <sstream>
@@ -30,30 +31,32 @@ namespace crplan::cli
             bool thesisCompat{false};
             bool noWaypoint{false};
             unsigned threads{0};
-            std::string weights;
+            std::optional<std::string> weights; ///< unset: all 64
             std::string out;
             std::string shard{"1/1"};
             unsigned merge{0};
             SlurmOptions slurm;
         };
 
-        /// "0,7,63" → {0, 7, 63}; the range and repeats are checked by runThesisSweep.
+        /// "0,7,63" → {0, 7, 63}; every item between commas must be an index (so "" and "1," are
+        /// errors); the range and repeats are checked by runThesisSweep.
         std::vector<std::size_t> parseIndices(const std::string &text)
         {
             std::vector<std::size_t> indices;
-            std::stringstream all(text);
-            std::string item;
-            while (std::getline(all, item, ','))
+            std::string::size_type from = 0;
+            for (;;)
             {
+                const auto comma = text.find(',', from);
+                const std::string item = text.substr(from, comma == std::string::npos ? comma : comma - from);
                 const bool digits = !item.empty() && item.find_first_not_of("0123456789") == std::string::npos;
                 if (!digits || item.size() > 9)
                     throw InputError("--weights '" + text + "': '" + item +
                                      "' is not a weight index (expected indices 0 … 63 separated by commas)");
                 indices.push_back(std::stoul(item));
+                if (comma == std::string::npos)
+                    return indices;
+                from = comma + 1;
             }
-            if (indices.empty())
-                throw InputError("--weights: no index given");
-            return indices;
         }
 
         void reportProgress(const SweepRun &r, std::size_t done, std::size_t total)
@@ -77,9 +80,12 @@ namespace crplan::cli
             settings.thesisCompat = o.thesisCompat;
             settings.waypoint = !o.noWaypoint;
             settings.threads = o.threads;
-            if (!o.weights.empty())
-                settings.weights = parseIndices(o.weights);
+            if (o.weights)
+                settings.weights = parseIndices(*o.weights);
             checkSweepSettings(settings);
+            if (o.threads > sweepThreads(settings))
+                std::cerr << "crplan: --threads " << o.threads << " capped at " << sweepThreads(settings)
+                          << ", one thread per run\n";
             return settings;
         }
 
@@ -190,8 +196,8 @@ namespace crplan::cli
                 work.command.push_back("--no-waypoint");
             if (o.threads > 0)
                 work.command.insert(work.command.end(), {"--threads", std::to_string(o.threads)});
-            if (!o.weights.empty())
-                work.command.insert(work.command.end(), {"--weights", o.weights});
+            if (o.weights)
+                work.command.insert(work.command.end(), {"--weights", *o.weights});
             work.command.insert(work.command.end(), {"--out", work.dir.string()});
             work.runs = runs;
             work.progress = [dir = work.dir](unsigned shard, unsigned)

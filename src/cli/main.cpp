@@ -6,6 +6,21 @@
 #include <ompl/util/Console.h>
 
 #include <iostream>
+#include <sstream>
+
+namespace
+{
+    /// CLI11 reports only "A subcommand is required" when the first word is none: name it.
+    void reportUnknownSubcommand(const CLI::App &app)
+    {
+        std::ostringstream known;
+        for (const CLI::App *command : app.get_subcommands({}))
+            known << (known.tellp() > 0 ? ", " : "") << command->get_name();
+        const std::string word = app.remaining().front();
+        std::cerr << "crplan: error: " << (word.rfind('-', 0) == 0 ? "unknown option '" : "unknown subcommand '")
+                  << word << "' (subcommands: " << known.str() << "; crplan --help lists them)\n";
+    }
+} // namespace
 
 int main(int argc, char **argv)
 {
@@ -32,6 +47,11 @@ int main(int argc, char **argv)
     catch (const CLI::ParseError &e)
     {
         // CLI11 prints the message (or the help); a usage error is bad input like any other: 2.
+        if (app.get_subcommands().empty() && !app.remaining().empty())
+        {
+            reportUnknownSubcommand(app);
+            return 2;
+        }
         return app.exit(e) == 0 ? 0 : 2;
     }
     catch (const crplan::InputError &e)

@@ -1,5 +1,6 @@
 #include "crplan/experiment/BenchmarkConfig.hpp"
 
+#include "crplan/base/TimeLimit.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/scene/detail/YamlFields.hpp"
 
@@ -103,7 +104,11 @@ namespace crplan
         if (root.has("runs"))
             config.runs = readAtLeastOne<unsigned>(root.child("runs"));
         if (root.has("time_limit"))
-            config.timeLimit = root.child("time_limit").toPositive();
+        {
+            const yaml::Field timeLimit = root.child("time_limit");
+            config.timeLimit = timeLimit.toPositive();
+            checkTimeLimit(config.timeLimit, timeLimit.path());
+        }
         if (root.has("memory_limit"))
             config.memoryLimit = root.child("memory_limit").toPositive();
         if (root.has("seed"))

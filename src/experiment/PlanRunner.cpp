@@ -2,6 +2,7 @@
 #include "crplan/core/ConfigurationDistances.hpp"
 
 #include "crplan/base/EndpointGoal.hpp"
+#include "crplan/base/TimeLimit.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
 #include "crplan/potential/Potentials.hpp"
 
@@ -82,6 +83,7 @@ namespace crplan
 
     PlanResult planScene(const PlanningContextPtr &context, const PlanRequest &request)
     {
+        checkTimeLimit(request.timePerLeg, "time per leg");
         const Scene &scene = context->scene();
         const auto &si = context->spaceInformation();
         const ompl::base::PlannerPtr planner = makePlanner(request.planner, si);

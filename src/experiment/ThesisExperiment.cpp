@@ -1,5 +1,6 @@
 #include "crplan/experiment/ThesisExperiment.hpp"
 
+#include "crplan/base/TimeLimit.hpp"
 #include "crplan/core/BackboneSampler.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/core/JonesLimits.hpp"
@@ -12,6 +13,7 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/thread_pool.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -44,7 +46,7 @@ namespace crplan
             PlanRequest request;
             request.planner = "greedy_potential";
             request.waypoints = s.waypoint;
-            request.timePerLeg = 1e9; // the iteration cap ends a leg, as in the thesis
+            request.timePerLeg = maxTimeLimit; // the iteration cap ends a leg, as in the thesis
             request.parameters = {
                 {"alpha", exact(w.alpha)},
                 {"beta", exact(w.beta)},
@@ -181,6 +183,12 @@ namespace crplan
         return {seen.begin(), seen.end()}; // weight order, however they were given
     }
 
+    unsigned sweepThreads(const SweepSettings &settings)
+    {
+        const unsigned wanted = settings.threads > 0 ? settings.threads : std::thread::hardware_concurrency();
+        return unsigned(std::clamp<std::size_t>(wanted, 1, sweepIndices(settings).size()));
+    }
+
     void checkSweepSettings(const SweepSettings &settings)
     {
         if (!(settings.step > 0.0) || !std::isfinite(settings.step))
@@ -206,9 +214,7 @@ namespace crplan
         std::mutex reporting;
         std::size_t done = 0;
         {
-            const unsigned threads = settings.threads > 0 ? settings.threads
-                                                          : std::max(1u, std::thread::hardware_concurrency());
-            boost::asio::thread_pool pool(threads);
+            boost::asio::thread_pool pool(sweepThreads(settings));
             for (std::size_t k = 0; k < indices.size(); ++k)
                 boost::asio::post(pool,
                                   [&, k]

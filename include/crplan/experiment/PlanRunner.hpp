@@ -22,7 +22,7 @@ namespace crplan
     {
         std::string planner;
         std::map<std::string, std::string> parameters;
-        double timePerLeg{5.0}; ///< seconds
+        double timePerLeg{5.0}; ///< seconds, at most maxTimeLimit (crplan/base/TimeLimit.hpp)
         bool waypoints{true};   ///< plan through the scene's waypoints
         bool simplify{true};    ///< shortcut sampling planners' paths (deterministic: simplifyMax)
         PathObjective objective{PathObjective::PathLength}; ///< what optimising planners minimise

@@ -34,7 +34,7 @@ namespace crplan
         bool thesisCompat{false};  ///< the thesis' own body and obstacle term (docs/planners.md)
         bool waypoint{true};       ///< plan through the scene's waypoint (the thesis did)
         std::size_t maxIterations{1000};
-        unsigned threads{0};               ///< runs in parallel; 0 = hardware concurrency
+        unsigned threads{0};               ///< runs in parallel; 0 = hardware concurrency (see sweepThreads)
         std::vector<std::size_t> weights;  ///< indices into thesisWeights(), any order; empty = all 64
     };
 
@@ -72,6 +72,10 @@ namespace crplan
     /// The weight indices the sweep runs, ascending: settings.weights, or all 64 when it is empty.
     /// InputError on an index ≥ 64 or a repeated index.
     std::vector<std::size_t> sweepIndices(const SweepSettings &settings);
+
+    /// How many runs the sweep makes at once: settings.threads (or the hardware's concurrency when
+    /// it is 0), capped at the number of runs, since each thread makes one run at a time.
+    unsigned sweepThreads(const SweepSettings &settings);
 
     /// InputError on an index ≥ 64, a repeated index, an unknown potential variant or a step that
     /// is not a finite number > 0.
