@@ -25,8 +25,9 @@ namespace crplan
         namespace og = ompl::geometric;
         using Kind = ParameterDomain::Kind;
 
-        /// Where crplan allows less than OMPL's range suggestion (docs/planners.md §9).
-        struct Narrowing
+        /// crplan's own range where OMPL's suggestion allows values OMPL rejects or crashes on
+        /// (docs/planners.md §9).
+        struct OwnRange
         {
             std::type_index planner;
             const char *parameter;
@@ -35,14 +36,14 @@ namespace crplan
             const char *reason;
         };
 
-        const std::vector<Narrowing> &narrowings()
+        const std::vector<OwnRange> &ownRanges()
         {
             static const char *const throwsOutside = "OMPL throws outside (0, 1]";
             static const char *const fmtRadius =
                 "a smaller radius leaves samples unconnected; BFMT then crashes, and FMT's guarantee needs > 1";
             static const char *const fmtSamples =
                 "OMPL lists a graph's unconnected samples in quadratic time, so more samples outlast the time limit";
-            static const std::vector<Narrowing> table = {
+            static const std::vector<OwnRange> table = {
                 {typeid(og::KPIECE1), "border_fraction", 0.0, 1.0, true, throwsOutside},
                 {typeid(og::KPIECE1), "failed_expansion_score_factor", 0.0, 1.0, true, throwsOutside},
                 {typeid(og::KPIECE1), "min_valid_path_fraction", 0.0, 1.0, true, throwsOutside},
@@ -153,9 +154,9 @@ namespace crplan
             }
         }
 
-        void applyNarrowing(const ompl::base::Planner &planner, const std::string &key, ParameterDomain &domain)
+        void applyOwnRange(const ompl::base::Planner &planner, const std::string &key, ParameterDomain &domain)
         {
-            for (const Narrowing &n : narrowings())
+            for (const OwnRange &n : ownRanges())
                 if (n.planner == std::type_index(typeid(planner)) && key == n.parameter)
                 {
                     domain.lower = n.lower;
@@ -283,7 +284,7 @@ namespace crplan
                              "' (known: " + knownParameters(planner) + ")");
         ParameterDomain domain = declaredDomain(*param);
         applySuggestion(param->getRangeSuggestion(), domain);
-        applyNarrowing(planner, key, domain);
+        applyOwnRange(planner, key, domain);
         return domain;
     }
 

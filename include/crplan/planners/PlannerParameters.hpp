@@ -10,9 +10,9 @@
 
 namespace crplan
 {
-    /// The values one parameter of one planner accepts: the type the planner declared it with, the
-    /// range of OMPL's range suggestion, narrowed by crplan's own table where OMPL asserts, throws or
-    /// overruns its time limit on values inside that suggestion.
+    /// The values one parameter of one planner accepts: the type the planner declared it with and
+    /// the range of OMPL's range suggestion, or crplan's own range where OMPL asserts, throws or
+    /// overruns its time limit inside that suggestion.
     struct ParameterDomain
     {
         enum class Kind
@@ -28,7 +28,7 @@ namespace crplan
         double upper{0.0};
         bool lowerExcluded{false};
         std::vector<std::string> choices;
-        std::string reason; ///< why crplan narrows OMPL's range; empty where it does not
+        std::string reason; ///< why crplan's range is not OMPL's; empty where it is
 
         /// In words: "0, 1, true or false", "an integer from 10 to 10000", "a number in (0, 1]", …
         std::string describe() const;
