@@ -86,6 +86,41 @@ TEST(CliPlan, BadInputFailsCleanly)
     }
 }
 
+// Issue #18 rows 1-4, 16 and 20: parameters OMPL crashes, throws or overruns on, booleans that are
+// none, deadlines that overflow, a parameter given twice: exit 2 naming what is wrong, before planning.
+TEST(CliPlan, BadParametersAndTimeLimitsExitTwoNamingThem)
+{
+    const std::string planar = crplan::bundledFile("octarm6_pipe_planar.yaml");
+    const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> cases = {
+        {{"RRTstar", "--set", "ordered_sampling=1"}, {"ordered_sampling", "informed_sampling"}},
+        {{"STRIDE", "--set", "degree=0"}, {"degree = '0'", "an integer from 2 to 20"}},
+        {{"STRIDE", "--set", "min_degree=0"}, {"min_degree = '0'", "an integer from 2 to 20"}},
+        {{"STRIDE", "--set", "degree=-1"}, {"degree = '-1'", "an integer from 2 to 20"}},
+        {{"BFMT", "--set", "radius_multiplier=0.5"}, {"radius_multiplier = '0.5'", "[1, 50]"}},
+        {{"SST", "--set", "range=-1"}, {"range = '-1'", "[0.1, 100]"}},
+        {{"FMT", "--set", "num_samples=100000000"}, {"num_samples", "an integer from 10 to 10000"}},
+        {{"FMT", "--set", "num_samples=-1"}, {"num_samples = '-1'", "an integer from 10 to 10000"}},
+        {{"KPIECE1", "--set", "min_valid_path_fraction=0"}, {"min_valid_path_fraction", "(0, 1]"}},
+        {{"BKPIECE1", "--set", "failed_expansion_score_factor=-1"}, {"failed_expansion_score_factor", "(0, 1]"}},
+        {{"BITstar", "--set", "samples_per_batch=-1"}, {"samples_per_batch = '-1'", "an integer from 1"}},
+        {{"RRT", "--set", "intermediate_states=banana"}, {"intermediate_states = 'banana'", "0, 1, true or false"}},
+        {{"RRTstar", "--set", "use_k_nearest=2"}, {"use_k_nearest = '2'", "0, 1, true or false"}},
+        {{"RRT", "--time", "9e9"}, {"--time", "a year at most"}},
+        {{"PRM", "--time", "1e10"}, {"--time", "a year at most"}},
+        {{"RRT", "--set", "range=abc", "--set", "range=1"}, {"--set range is given twice", "range=abc", "range=1"}},
+    };
+    for (const auto &[args, parts] : cases)
+    {
+        std::vector<std::string> command{"plan", planar, "--planner"};
+        command.insert(command.end(), args.begin(), args.end());
+        const auto r = runCrplan(command);
+        EXPECT_EQ(r.exitCode, 2) << r.describe();
+        EXPECT_EQ(r.out, "") << r.describe();
+        for (const auto &part : parts)
+            EXPECT_NE(r.err.find(part), std::string::npos) << "'" << part << "' missing: " << r.describe();
+    }
+}
+
 TEST(CliPlan, ACollidingStartIsRejectedNamingIt)
 {
     crplan::test::TempDir dir;

@@ -102,6 +102,9 @@ TEST(CliThesisSweep, BadInputExitsTwoAndWritesNothing)
         {"--experiment", "planar", "--weights", "64", "--out", out},
         {"--experiment", "planar", "--weights", "1,x", "--out", out},
         {"--experiment", "planar", "--weights", "1,,2", "--out", out},
+        {"--experiment", "planar", "--weights", "", "--out", out}, // issue #18 row 18: not all 64
+        {"--experiment", "planar", "--weights", "1,", "--out", out},
+        {"--experiment", "planar", "--weights", ",1", "--out", out},
         {"--experiment", "planar", "--weights", "-1", "--out", out},
         {"--experiment", "planar", "--weights", "2,2", "--out", out},
         {"--experiment", "planar", "--weights", "0", "--out", blocker + "/sub"},
@@ -114,6 +117,17 @@ TEST(CliThesisSweep, BadInputExitsTwoAndWritesNothing)
         EXPECT_NE(r.err.find("error"), std::string::npos) << r.describe();
         EXPECT_FALSE(std::filesystem::exists(out)) << r.describe();
     }
+}
+
+// Issue #18 row 17: more threads than runs would only be idle (100000 exhausted the process limit).
+TEST(CliThesisSweep, ThreadsAreCappedAtTheRunsAndSaySo)
+{
+    test::TempDir dir;
+    const auto r = runCrplan({"thesis-sweep", "--experiment", "planar", "--weights", "0,1", "--threads", "100000",
+                              "--out", dir.file("out")});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    EXPECT_NE(r.err.find("--threads 100000 capped at 2"), std::string::npos) << r.err;
+    EXPECT_EQ(readCsv(dir.file("out/runs.csv")).size(), 3u) << r.describe(); // header and two runs
 }
 
 TEST(CliThesisSweep, ShardsMergeIntoTheFilesOfOneSweep)

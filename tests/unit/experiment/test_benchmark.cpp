@@ -132,6 +132,7 @@ TEST(BenchmarkConfig, BadFilesNameTheKeyAndValue)
         {base + "runs: many\n", {"runs", "many"}},
         {base + "time_limit: .nan\n", {"time_limit", "NaN"}},
         {base + "time_limit: -1\n", {"time_limit", "-1"}},
+        {base + "time_limit: 1e10\n", {"time_limit", "a year at most"}}, // issue #18 row 16: OMPL's deadline overflows
         {base + "memory_limit: 0\n", {"memory_limit", "0"}},
         {base + "seed: 0\n", {"seed", "0"}},
         {base + "objective: fastest\n", {"objective", "'fastest'", "workspace_length"}},
@@ -175,6 +176,13 @@ TEST(BenchmarkConfig, UnknownPlannersParametersAndLegsFailBeforeAnyRun)
     test::expectInputError(
         [&] { runInto(dir, loadText(dir, head + "planners: [{planner: RRT, parameters: {rnage: 1}}]\n")); },
         {"bench.yaml: planners[0]", "'rnage'", "range"});
+    // Issue #18 rows 1 and 4: the parameter layer of `crplan plan --set` checks configs too.
+    test::expectInputError(
+        [&] { runInto(dir, loadText(dir, head + "planners: [{planner: RRT, parameters: {intermediate_states: banana}}]\n")); },
+        {"bench.yaml: planners[0]", "intermediate_states = 'banana'", "0, 1, true or false"});
+    test::expectInputError(
+        [&] { runInto(dir, loadText(dir, head + "planners: [{planner: SST, parameters: {range: -1}}]\n")); },
+        {"bench.yaml: planners[0]", "range = '-1'", "[0.1, 100]"});
     test::expectInputError(
         [&] { runInto(dir, loadText(dir, head + "leg: waypoints[5]\nplanners: [{planner: RRT}]\n")); },
         {"bench.yaml: leg", "waypoints[5]"});
