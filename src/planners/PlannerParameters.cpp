@@ -5,6 +5,8 @@
 #include <ompl/base/GenericParam.h>
 #include <ompl/geometric/planners/fmt/BFMT.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
@@ -43,6 +45,8 @@ namespace crplan
                 "a smaller radius leaves samples unconnected; BFMT then crashes, and FMT's guarantee needs > 1";
             static const char *const fmtSamples =
                 "OMPL lists a graph's unconnected samples in quadratic time, so more samples outlast the time limit";
+            static const char *const bitBatch =
+                "BIT* draws a whole batch without looking at the time limit; 100000 samples take seconds";
             static const std::vector<OwnRange> table = {
                 {typeid(og::KPIECE1), "border_fraction", 0.0, 1.0, true, throwsOutside},
                 {typeid(og::KPIECE1), "failed_expansion_score_factor", 0.0, 1.0, true, throwsOutside},
@@ -56,6 +60,8 @@ namespace crplan
                 {typeid(og::BFMT), "radius_multiplier", 1.0, 50.0, false, fmtRadius},
                 {typeid(og::FMT), "num_samples", 10.0, 10000.0, false, fmtSamples},
                 {typeid(og::BFMT), "num_samples", 10.0, 10000.0, false, fmtSamples},
+                {typeid(og::BITstar), "samples_per_batch", 1.0, 10000.0, false, bitBatch},
+                {typeid(og::ABITstar), "samples_per_batch", 1.0, 10000.0, false, bitBatch},
             };
             return table;
         }

@@ -102,7 +102,7 @@ TEST(CliPlan, BadParametersAndTimeLimitsExitTwoNamingThem)
         {{"FMT", "--set", "num_samples=-1"}, {"num_samples = '-1'", "an integer from 10 to 10000"}},
         {{"KPIECE1", "--set", "min_valid_path_fraction=0"}, {"min_valid_path_fraction", "(0, 1]"}},
         {{"BKPIECE1", "--set", "failed_expansion_score_factor=-1"}, {"failed_expansion_score_factor", "(0, 1]"}},
-        {{"BITstar", "--set", "samples_per_batch=-1"}, {"samples_per_batch = '-1'", "an integer from 1"}},
+        {{"BITstar", "--set", "samples_per_batch=-1"}, {"samples_per_batch = '-1'", "an integer from 1 to 10000"}},
         {{"RRT", "--set", "intermediate_states=banana"}, {"intermediate_states = 'banana'", "0, 1, true or false"}},
         {{"RRTstar", "--set", "use_k_nearest=2"}, {"use_k_nearest = '2'", "0, 1, true or false"}},
         {{"RRT", "--time", "9e9"}, {"--time", "a year at most"}},

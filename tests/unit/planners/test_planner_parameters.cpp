@@ -117,7 +117,8 @@ TEST(PlannerParameters, ValuesOmplAssertsThrowsOrOverrunsOnAreRejectedNamingTheR
     for (const char *kpiece : {"KPIECE1", "BKPIECE1"})
         expectRejected(kpiece, "failed_expansion_score_factor", "-1", "a number in (0, 1]");
     for (const char *bit : {"BITstar", "ABITstar"})
-        expectRejected(bit, "samples_per_batch", "-1", "an integer from 1 to 1000000");
+        for (const char *batch : {"-1", "1000000"})
+            expectRejected(bit, "samples_per_batch", batch, "an integer from 1 to 10000");
 }
 
 TEST(PlannerParameters, OrderedSamplingNeedsInformedOrRejectionSampling) // issue #18 row 1
