@@ -153,13 +153,18 @@ namespace crplan::cli
             for (const auto &entry : plannerCatalogue())
             {
                 const auto params = plannerDefaults(entry.name);
+                nlohmann::ordered_json allowed;
+                text << entry.name << " — " << entry.description << "\n";
+                for (const auto &[key, domain] : plannerDomains(entry.name))
+                {
+                    allowed[key] = domain.describe();
+                    text << "    " << key << " = " << params.at(key) << "  (" << domain.describe() << ")\n";
+                }
                 list.push_back({{"name", entry.name},
                                 {"kind", toString(entry.kind)},
                                 {"description", entry.description},
-                                {"parameters", params}});
-                text << entry.name << " — " << entry.description << "\n";
-                for (const auto &[key, value] : params)
-                    text << "    " << key << " = " << value << "\n";
+                                {"parameters", params},
+                                {"allowed", allowed}});
             }
             emit(json, {{"planners", list}}, text.str());
         }

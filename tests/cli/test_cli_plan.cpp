@@ -148,6 +148,11 @@ TEST(CliPlan, PlannersListsEveryPlannerWithItsParameters)
           "TRRT", "PRM", "LazyPRM", "KPIECE1", "BKPIECE1", "LBKPIECE1", "EST", "SBL", "BITstar"})
         EXPECT_TRUE(names.count(required)) << required;
     for (const auto &p : list)
+        EXPECT_EQ(p["allowed"].size(), p["parameters"].size()) << p["name"]; // what each parameter accepts
+    for (const auto &p : list)
+        if (p["name"] == "STRIDE")
+            EXPECT_EQ(p["allowed"]["degree"], "an integer from 2 to 20");
+    for (const auto &p : list)
         if (p["name"] == "greedy_potential")
             for (const char *param : {"alpha", "beta", "lambda", "step", "neighbourhood", "attractive", "obstacle", "k",
                                       "max_iterations", "thesis_compat"})
