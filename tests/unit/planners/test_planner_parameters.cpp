@@ -4,6 +4,7 @@
 #include "crplan/planners/PlannerRegistry.hpp"
 
 #include "InputErrors.hpp"
+#include "ParameterValues.hpp"
 #include "Planning.hpp"
 
 #include <gtest/gtest.h>
@@ -89,6 +90,20 @@ TEST(PlannerParameters, BooleansAreZeroOneTrueOrFalseOnly) // issue #18 row 4
         setPlannerParameters(*planner, {{"intermediate_states", given}});
         EXPECT_EQ(plannerParameters(*planner).at("intermediate_states"), read) << given;
     }
+}
+
+// The refused values of tests/cli/test_cli_parameter_sweep.cpp, all of them, in-process.
+TEST(PlannerParameters, EveryValuePastADomainsEndsIsRejectedNamingIt)
+{
+    std::size_t checked = 0;
+    for (const auto &entry : plannerCatalogue())
+        for (const auto &[key, domain] : plannerDomains(entry.name))
+            for (const std::string &value : test::refusedValues(domain))
+            {
+                expectRejected(entry.name, key, value, domain.describe());
+                ++checked;
+            }
+    EXPECT_GT(checked, 400u);
 }
 
 TEST(PlannerParameters, NumbersAreReadWhole)
