@@ -11,8 +11,8 @@
 #include "crplan/experiment/ThesisExperiment.hpp"
 
 #include <filesystem>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <regex>
 #include <sstream>
 

@@ -89,33 +89,29 @@ namespace crplan
             return dynamic_cast<const ompl::base::SpecificParam<T> *>(&param) != nullptr;
         }
 
-        template <typename T> bool integerAs(const ompl::base::GenericParam &param, ParameterDomain &domain)
+        /// The whole range of the number type T, if the parameter is declared with it.
+        template <typename T> std::optional<ParameterDomain> numberAs(const ompl::base::GenericParam &param, Kind kind)
         {
             if (!declaredAs<T>(param))
-                return false;
-            domain.kind = Kind::Integer;
-            domain.lower = double(std::numeric_limits<T>::min());
-            domain.upper = double(std::numeric_limits<T>::max());
-            return true;
+                return std::nullopt;
+            const double lowest = double(std::numeric_limits<T>::lowest());
+            const double largest = double(std::numeric_limits<T>::max());
+            return ParameterDomain{kind, lowest, largest, false, {}, {}};
         }
 
         /// The type's own range: every value the setter can receive.
         ParameterDomain declaredDomain(const ompl::base::GenericParam &param)
         {
-            ParameterDomain domain;
             if (declaredAs<bool>(param))
-                domain.kind = Kind::Boolean;
-            else if (integerAs<int>(param, domain) || integerAs<unsigned>(param, domain) ||
-                     integerAs<long>(param, domain) || integerAs<unsigned long>(param, domain) ||
-                     integerAs<long long>(param, domain) || integerAs<unsigned long long>(param, domain))
-                ;
-            else if (declaredAs<double>(param) || declaredAs<float>(param) || declaredAs<long double>(param))
-            {
-                const double largest = declaredAs<float>(param) ? std::numeric_limits<float>::max()
-                                                                : std::numeric_limits<double>::max();
-                domain = {Kind::Real, -largest, largest, false, {}, {}};
-            }
-            return domain;
+                return {Kind::Boolean, 0.0, 1.0, false, {}, {}};
+            for (const auto &number :
+                 {numberAs<int>(param, Kind::Integer), numberAs<unsigned>(param, Kind::Integer),
+                  numberAs<long>(param, Kind::Integer), numberAs<unsigned long>(param, Kind::Integer),
+                  numberAs<long long>(param, Kind::Integer), numberAs<unsigned long long>(param, Kind::Integer),
+                  numberAs<float>(param, Kind::Real), numberAs<double>(param, Kind::Real)})
+                if (number)
+                    return *number;
+            return {}; // text, or a type OMPL's lexical_cast reads itself
         }
 
         bool readNumber(const std::string &text, double &value)

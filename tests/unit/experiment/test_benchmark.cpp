@@ -178,7 +178,11 @@ TEST(BenchmarkConfig, UnknownPlannersParametersAndLegsFailBeforeAnyRun)
         {"bench.yaml: planners[0]", "'rnage'", "range"});
     // Issue #18 rows 1 and 4: the parameter layer of `crplan plan --set` checks configs too.
     test::expectInputError(
-        [&] { runInto(dir, loadText(dir, head + "planners: [{planner: RRT, parameters: {intermediate_states: banana}}]\n")); },
+        [&]
+        {
+            runInto(dir,
+                    loadText(dir, head + "planners: [{planner: RRT, parameters: {intermediate_states: banana}}]\n"));
+        },
         {"bench.yaml: planners[0]", "intermediate_states = 'banana'", "0, 1, true or false"});
     test::expectInputError(
         [&] { runInto(dir, loadText(dir, head + "planners: [{planner: SST, parameters: {range: -1}}]\n")); },
