@@ -47,7 +47,7 @@ namespace crplan
         declare<double>(
             params, "lambda", "0.:0.01:1.", [&w](double v) { w.lambda = v; }, [&w] { return w.lambda; });
         declare<double>(
-            params, "step", "0.5:0.5:20.",
+            params, "step", "0.1:0.5:50.",
             [&s](double v)
             {
                 if (!(v > 0.0) || !std::isfinite(v))
