@@ -183,8 +183,10 @@ TEST(Planning, PathsOnASceneWithAMarginKeepItAtEveryState)
         return out.str();
     };
     PlanRequest grazing = greedyRequest(true);
-    grazing.parameters = {
-        {"alpha", exact(w.alpha)}, {"beta", exact(w.beta)}, {"lambda", exact(w.lambda)}, {"neighbourhood", "planar_yz"}};
+    grazing.parameters = {{"alpha", exact(w.alpha)},
+                          {"beta", exact(w.beta)},
+                          {"lambda", exact(w.lambda)},
+                          {"neighbourhood", "planar_yz"}};
     const auto free = contextWithMargin("octarm6_pipe_planar.yaml", 0.0);
     const auto careful = contextWithMargin("octarm6_pipe_planar.yaml", 0.5);
     const PlanResult slides = planScene(free, grazing);
