@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -92,24 +93,46 @@ namespace
     }
 } // namespace
 
-TEST(ViewBrowser, EveryBundledSceneOpensWithoutErrors)
+namespace
+{
+    /// Every bundled scene file (environments/*.yaml), by name.
+    std::vector<std::string> bundledScenes()
+    {
+        std::vector<std::string> names;
+        for (const auto &entry : std::filesystem::directory_iterator(std::string(CRPLAN_SOURCE_DIR) + "/environments"))
+            if (entry.path().extension() == ".yaml")
+                names.push_back(entry.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+
+    /// One test per scene, so that ctest runs them side by side and each has its own time limit.
+    class ViewBrowserScene : public ::testing::TestWithParam<std::string>
+    {
+    };
+} // namespace
+
+TEST_P(ViewBrowserScene, OpensWithoutErrors)
 {
     const crplan::test::TempDir dir;
-    for (const auto &entry : std::filesystem::directory_iterator(std::string(CRPLAN_SOURCE_DIR) + "/environments"))
-    {
-        if (entry.path().extension() != ".yaml")
-            continue;
-        const std::string page = dir.file(entry.path().stem().string() + ".html");
-        const auto r = runCrplan({"view", entry.path().string(), "-o", page});
-        ASSERT_EQ(r.exitCode, 0) << r.describe();
-        const auto run = openInBrowser("file://" + page, 800, 600);
-        expectNoPageErrors(run, entry.path().filename().string());
-        const crplan::Scene scene = crplan::loadScene(entry.path().string());
-        const bool octomap = std::any_of(scene.obstacles.begin(), scene.obstacles.end(),
-                                         [](const crplan::Obstacle &o) { return o.type == crplan::Obstacle::Type::Octomap; });
-        EXPECT_EQ(probeOf(run)["voxels"].get<int>() > 0, octomap) << entry.path();
-    }
+    const std::string scenePath = crplan::bundledFile(GetParam());
+    const std::string page = dir.file("view.html");
+    const auto r = runCrplan({"view", scenePath, "-o", page});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const auto run = openInBrowser("file://" + page, 800, 600);
+    expectNoPageErrors(run, GetParam());
+    const crplan::Scene scene = crplan::loadScene(scenePath);
+    const bool octomap = std::any_of(scene.obstacles.begin(), scene.obstacles.end(),
+                                     [](const crplan::Obstacle &o) { return o.type == crplan::Obstacle::Type::Octomap; });
+    EXPECT_EQ(probeOf(run)["voxels"].get<int>() > 0, octomap);
 }
+
+INSTANTIATE_TEST_SUITE_P(Bundled, ViewBrowserScene, ::testing::ValuesIn(bundledScenes()),
+                         [](const ::testing::TestParamInfo<std::string> &info) {
+                             std::string name = std::filesystem::path(info.param).stem().string();
+                             std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+                             return name;
+                         });
 
 TEST(ViewBrowser, ShowsEachSectionWhereForwardKinematicsPutsItAtTheTimeAsked)
 {
