@@ -60,5 +60,22 @@ namespace crplan
             EXPECT_EQ(fromBendingVector(30.0, {0.0, 0.0}, MotionMode::PlanarYZ, -M_PI / 2.0).phi, -M_PI / 2.0);
             EXPECT_EQ(fromBendingVector(30.0, {0.0, 0.0}, MotionMode::PlanarYZ, 0.0).phi, M_PI / 2.0);
         }
+
+        TEST(BendingVectorInterpolateSection, IsLinearInSAndTheBendingVector)
+        {
+            const SectionShape from{30.0, 0.04, 0.0}, to{40.0, 0.04, M_PI / 2.0};
+            const SectionShape half = interpolateSection(from, to, 0.5, MotionMode::Spatial);
+            EXPECT_DOUBLE_EQ(half.s, 35.0);
+            // b goes from (0.04, 0) to (0, 0.04): halfway is (0.02, 0.02).
+            EXPECT_NEAR(half.kappa, 0.02 * std::sqrt(2.0), 1e-15);
+            EXPECT_NEAR(half.phi, M_PI / 4.0, 1e-15);
+            const SectionShape end = interpolateSection(from, to, 1.0, MotionMode::Spatial);
+            EXPECT_DOUBLE_EQ(end.s, 40.0);
+            EXPECT_NEAR(end.phi, M_PI / 2.0, 1e-15);
+            // Opposite bends pass through straight.
+            const SectionShape straight = interpolateSection({30.0, 0.02, 0.3}, {30.0, 0.02, 0.3 + M_PI}, 0.5,
+                                                             MotionMode::Spatial);
+            EXPECT_NEAR(straight.kappa, 0.0, 1e-17);
+        }
     } // namespace
 } // namespace crplan
