@@ -32,7 +32,8 @@ namespace crplan::cli
         class Columns
         {
         public:
-            Columns(const std::vector<std::string> &header, std::string where) : where_(std::move(where))
+            Columns(const std::vector<std::string> &header, std::string where)
+                : where_(std::move(where))
             {
                 for (std::size_t c = 0; c < header.size(); ++c)
                     index_[header[c]] = c;
@@ -82,9 +83,8 @@ namespace crplan::cli
             throw InputError(file + ": cannot read");
         const Columns columns(cells(line), file);
         const int first = columns.has("s0") ? 0 : 1;
-        const auto name = [first](const char *quantity, std::size_t section) {
-            return quantity + std::to_string(section + std::size_t(first));
-        };
+        const auto name = [first](const char *quantity, std::size_t section)
+        { return quantity + std::to_string(section + std::size_t(first)); };
         const bool withXyz = columns.has(name("x", 0));
         std::vector<Shape> states;
         std::optional<double> lastTime;
@@ -101,9 +101,8 @@ namespace crplan::cli
             Shape shape;
             for (std::size_t i = 0; i < robot.size(); ++i)
             {
-                const auto read = [&](const char *quantity) {
-                    return number(row, columns.at(name(quantity, i)), name(quantity, i), where);
-                };
+                const auto read = [&](const char *quantity)
+                { return number(row, columns.at(name(quantity, i)), name(quantity, i), where); };
                 const SectionShape q{read("s"), read("kappa"), read("phi")};
                 if (!(q.s > 0.0) || q.kappa < 0.0)
                     throw InputError(where + ", section " + name("", i) + ": need s > 0 and kappa >= 0");
@@ -114,9 +113,8 @@ namespace crplan::cli
                 const Points ends = forwardKinematics(robot, shape);
                 for (std::size_t i = 0; i < robot.size(); ++i)
                 {
-                    const auto read = [&](const char *quantity) {
-                        return number(row, columns.at(name(quantity, i)), name(quantity, i), where);
-                    };
+                    const auto read = [&](const char *quantity)
+                    { return number(row, columns.at(name(quantity, i)), name(quantity, i), where); };
                     if ((Eigen::Vector3d(read("x"), read("y"), read("z")) - ends[i]).norm() > endpointTolerance)
                         throw InputError(where + ", " + name("x", i) + " … " + name("z", i) +
                                          ": not where forward kinematics of the row's shape puts it on " +

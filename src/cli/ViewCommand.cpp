@@ -1,5 +1,5 @@
-// `crplan view SCENE [--path P.json]… [--trajectory T.csv]… -o VIEW.html`: the scene and its paths in the 3-D viewer page
-// (docs/viewer.md).
+// `crplan view SCENE [--path P.json]… [--trajectory T.csv]… -o VIEW.html`: the scene and its paths in the 3-D viewer
+// page (docs/viewer.md).
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 #include "PathFile.hpp"

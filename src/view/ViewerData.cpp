@@ -20,9 +20,15 @@ namespace crplan::view::detail
 
         /// Coordinates are written to 1 µm (1e-4 cm), far below anything a screen shows, which keeps
         /// the numbers short (an octomap's voxels are most of a page).
-        double rounded(double value) { return std::round(value * 1e4) / 1e4; }
+        double rounded(double value)
+        {
+            return std::round(value * 1e4) / 1e4;
+        }
 
-        json point(const Eigen::Vector3d &p) { return {rounded(p.x()), rounded(p.y()), rounded(p.z())}; }
+        json point(const Eigen::Vector3d &p)
+        {
+            return {rounded(p.x()), rounded(p.y()), rounded(p.z())};
+        }
 
         void appendPoint(json &flat, const Eigen::Vector3d &p)
         {
@@ -37,7 +43,10 @@ namespace crplan::view::detail
             return {q.x(), q.y(), q.z(), q.w()};
         }
 
-        json boxOf(const Eigen::AlignedBox3d &box) { return {{"min", point(box.min())}, {"max", point(box.max())}}; }
+        json boxOf(const Eigen::AlignedBox3d &box)
+        {
+            return {{"min", point(box.min())}, {"max", point(box.max())}};
+        }
 
         /// An infinite cylinder is drawn across the scene's bounds: twice their diagonal long,
         /// centred where its axis passes closest to their centre.
@@ -50,7 +59,10 @@ namespace crplan::view::detail
                 center = o.center + o.axis * o.axis.dot(sceneBounds.center() - o.center);
                 length = 2.0 * sceneBounds.diagonal().norm();
             }
-            return {{"center", point(center)}, {"axis", point(o.axis)}, {"radius", o.radius}, {"length", length},
+            return {{"center", point(center)},
+                    {"axis", point(o.axis)},
+                    {"radius", o.radius},
+                    {"length", length},
                     {"infinite", o.isInfinite()}};
         }
 
@@ -92,7 +104,8 @@ namespace crplan::view::detail
                 data = cylinderData(o, sceneBounds);
                 break;
             case Obstacle::Type::Box:
-                data = {{"center", point(o.pose.translation())}, {"size", point(o.size)},
+                data = {{"center", point(o.pose.translation())},
+                        {"size", point(o.size)},
                         {"rotation", quaternion(o.pose.linear())}};
                 break;
             case Obstacle::Type::Sphere:
@@ -121,8 +134,9 @@ namespace crplan::view::detail
                 const SectionShape &q = shape[i];
                 if (!std::isfinite(q.s) || !std::isfinite(q.kappa) || !std::isfinite(q.phi) || !(q.s > 0.0) ||
                     q.kappa < 0.0)
-                    throw InputError(where + ": section " + std::to_string(i) + " needs finite s > 0, kappa >= 0 "
-                                                                                "and phi");
+                    throw InputError(where + ": section " + std::to_string(i) +
+                                     " needs finite s > 0, kappa >= 0 "
+                                     "and phi");
             }
         }
 
@@ -157,7 +171,11 @@ namespace crplan::view::detail
         class StateWriter
         {
         public:
-            StateWriter(const Scene &scene) : robot_(scene.robot), world_(scene) {}
+            StateWriter(const Scene &scene)
+                : robot_(scene.robot)
+                , world_(scene)
+            {
+            }
 
             json operator()(const Shape &shape, const std::string &where) const
             {
@@ -205,8 +223,8 @@ namespace crplan::view::detail
             double longest = 0.0;
             for (std::size_t i = 0; i < from.size(); ++i)
                 longest = std::max(longest, (to[i] - from[i]).norm());
-            const std::size_t count = std::clamp<std::size_t>(std::size_t(std::ceil(longest / frameStep)), 1,
-                                                              maxFramesPerEdge);
+            const std::size_t count =
+                std::clamp<std::size_t>(std::size_t(std::ceil(longest / frameStep)), 1, maxFramesPerEdge);
             std::vector<Shape> frames(count, a);
             for (std::size_t k = 1; k < count; ++k)
                 for (std::size_t i = 0; i < a.size(); ++i)
@@ -220,9 +238,8 @@ namespace crplan::view::detail
         {
             if (path.states.empty())
                 throw InputError("path " + path.label + ": no states");
-            const auto where = [&path](std::size_t i) {
-                return "path " + path.label + ": states[" + std::to_string(i) + "]";
-            };
+            const auto where = [&path](std::size_t i)
+            { return "path " + path.label + ": states[" + std::to_string(i) + "]"; };
             for (std::size_t i = 0; i < path.states.size(); ++i)
                 checkShape(scene.robot, path.states[i], where(i));
             json frames = json::array(), stateFrames = json::array();
@@ -244,9 +261,15 @@ namespace crplan::view::detail
         {
             json sections = json::array();
             for (const SectionParams &p : robot.sections())
-                sections.push_back({{"lMin", p.lMin}, {"lMax", p.lMax}, {"d", p.d}, {"deadLength", p.deadLength},
-                                    {"radius", p.radius}, {"kappaBound", JonesLimits(p).kappaBound()}});
-            return {{"name", robot.name()}, {"base", point(robot.base().translation())}, {"reach", robot.reach()},
+                sections.push_back({{"lMin", p.lMin},
+                                    {"lMax", p.lMax},
+                                    {"d", p.d},
+                                    {"deadLength", p.deadLength},
+                                    {"radius", p.radius},
+                                    {"kappaBound", JonesLimits(p).kappaBound()}});
+            return {{"name", robot.name()},
+                    {"base", point(robot.base().translation())},
+                    {"reach", robot.reach()},
                     {"sections", sections}};
         }
 
@@ -255,7 +278,8 @@ namespace crplan::view::detail
         json armBox(const json &configurations, const json &paths, double radius)
         {
             Eigen::AlignedBox3d box;
-            const auto extend = [&box](const json &state) {
+            const auto extend = [&box](const json &state)
+            {
                 for (const json &polyline : state["body"])
                     for (std::size_t k = 0; k + 2 < polyline.size(); k += 3)
                         box.extend(Eigen::Vector3d(polyline[k], polyline[k + 1], polyline[k + 2]));
@@ -294,12 +318,8 @@ namespace crplan::view::detail
         double radius = 0.0;
         for (const SectionParams &p : scene.robot.sections())
             radius = std::max(radius, p.radius);
-        json data = {{"scene", scene.path},
-                     {"robot", robotData(scene.robot)},
-                     {"bounds", boxOf(bounds)},
-                     {"obstacles", obstacles},
-                     {"configurations", configurations},
-                     {"paths", pathData}};
+        json data = {{"scene", scene.path},    {"robot", robotData(scene.robot)},  {"bounds", boxOf(bounds)},
+                     {"obstacles", obstacles}, {"configurations", configurations}, {"paths", pathData}};
         data["armBox"] = armBox(data["configurations"], data["paths"], radius);
         return data;
     }

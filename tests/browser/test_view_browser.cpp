@@ -48,7 +48,8 @@ namespace
                 viewProjection(r, c) = probe["viewProjection"][std::size_t(4 * c + r)].get<double>();
         const Eigen::Vector4d clip = viewProjection * p.homogeneous();
         const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
-        return {(ndc.x() + 1.0) / 2.0 * probe["width"].get<double>(), (1.0 - ndc.y()) / 2.0 * probe["height"].get<double>()};
+        return {(ndc.x() + 1.0) / 2.0 * probe["width"].get<double>(),
+                (1.0 - ndc.y()) / 2.0 * probe["height"].get<double>()};
     }
 
     /// `channel` (0 red, 1 green, 2 blue) exceeds both others by at least `margin` (of 255): the
@@ -87,7 +88,8 @@ namespace
     {
         EXPECT_EQ(run.result.exitCode, 0) << what << "\n" << run.result.describe();
         EXPECT_EQ(run.elementText("crplan-errors"), "") << what;
-        EXPECT_FALSE(probeOf(run).is_null()) << what << ": the page's script did not finish\n" << run.dom.substr(0, 2000);
+        EXPECT_FALSE(probeOf(run).is_null()) << what << ": the page's script did not finish\n"
+                                             << run.dom.substr(0, 2000);
         for (const std::string &message : run.console())
             ADD_FAILURE() << what << ": console message " << message;
     }
@@ -122,27 +124,31 @@ TEST_P(ViewBrowserScene, OpensWithoutErrors)
     const auto run = openInBrowser("file://" + page, 800, 600);
     expectNoPageErrors(run, GetParam());
     const crplan::Scene scene = crplan::loadScene(scenePath);
-    const bool octomap = std::any_of(scene.obstacles.begin(), scene.obstacles.end(),
-                                     [](const crplan::Obstacle &o) { return o.type == crplan::Obstacle::Type::Octomap; });
+    const bool octomap =
+        std::any_of(scene.obstacles.begin(), scene.obstacles.end(),
+                    [](const crplan::Obstacle &o) { return o.type == crplan::Obstacle::Type::Octomap; });
     EXPECT_EQ(probeOf(run)["voxels"].get<int>() > 0, octomap);
 }
 
 INSTANTIATE_TEST_SUITE_P(Bundled, ViewBrowserScene, ::testing::ValuesIn(bundledScenes()),
-                         [](const ::testing::TestParamInfo<std::string> &info) {
+                         [](const ::testing::TestParamInfo<std::string> &info)
+                         {
                              std::string name = std::filesystem::path(info.param).stem().string();
-                             std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+                             std::replace_if(
+                                 name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
                              return name;
                          });
 
 TEST(ViewBrowser, ShowsEachSectionWhereForwardKinematicsPutsItAtTheTimeAsked)
 {
     const crplan::test::TempDir dir;
-    const std::string scenePath = dir.write("scene.yaml", "robot: " + std::string(CRPLAN_SOURCE_DIR) +
-                                                              "/environments/robots/octarm6.yaml\n"
-                                                              "obstacles:\n"
-                                                              "  - {type: sphere, center: [60, -40, 40], radius: 15}\n"
-                                                              "start: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}\n"
-                                                              "goal: {skp: [[35, 0.02, 0], [35, 0.02, 0], [40, 0.02, 0]]}\n");
+    const std::string scenePath =
+        dir.write("scene.yaml", "robot: " + std::string(CRPLAN_SOURCE_DIR) +
+                                    "/environments/robots/octarm6.yaml\n"
+                                    "obstacles:\n"
+                                    "  - {type: sphere, center: [60, -40, 40], radius: 15}\n"
+                                    "start: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}\n"
+                                    "goal: {skp: [[35, 0.02, 0], [35, 0.02, 0], [40, 0.02, 0]]}\n");
     const crplan::Scene scene = crplan::loadScene(scenePath);
     // Bent towards −x, then towards +y: away from the ball, and apart in the picture.
     const crplan::Shape first{{35, 0.03, M_PI}, {35, 0.03, M_PI}, {40, 0.03, M_PI}};
@@ -180,6 +186,8 @@ TEST(ViewBrowser, ShowsEachSectionWhereForwardKinematicsPutsItAtTheTimeAsked)
     EXPECT_FALSE(dominated(image1.at(tip0.x(), tip0.y()), 2)) << describe(image1.at(tip0.x(), tip0.y()));
 
     const Eigen::Vector2d ball = project(probe, scene.obstacles[0].center);
-    EXPECT_TRUE(sand(image0.at(ball.x(), ball.y()))) << ball.transpose() << ": " << describe(image0.at(ball.x(), ball.y()));
-    EXPECT_TRUE(sand(image1.at(ball.x(), ball.y()))) << ball.transpose() << ": " << describe(image1.at(ball.x(), ball.y()));
+    EXPECT_TRUE(sand(image0.at(ball.x(), ball.y())))
+        << ball.transpose() << ": " << describe(image0.at(ball.x(), ball.y()));
+    EXPECT_TRUE(sand(image1.at(ball.x(), ball.y())))
+        << ball.transpose() << ": " << describe(image1.at(ball.x(), ball.y()));
 }

@@ -74,11 +74,12 @@ TEST(CliView, BadInputExitsWithTwoAndWritesNothing)
     const crplan::Robot otherRobot("other", {{20, 30, 2, 1, 3}, {20, 30, 2, 1, 3}, {20, 30, 2, 1, 3}});
     const std::string good = dir.write("good.json", pathJson({scene.start.shape}));
     const std::vector<std::pair<std::string, std::vector<std::string>>> cases{
-        {"a path for another robot",
-         {"--path", dir.write("other.json", pathJson({scene.start.shape}, &otherRobot))}},
+        {"a path for another robot", {"--path", dir.write("other.json", pathJson({scene.start.shape}, &otherRobot))}},
         {"NaN", {"--path", dir.write("nan.json", "{\"states\": [{\"skp\": [[NaN, 0, 0], [30, 0, 0], [35, 0, 0]]}]}")}},
-        {"null", {"--path", dir.write("null.json", "{\"states\": [{\"skp\": [[null, 0, 0], [30, 0, 0], [35, 0, 0]]}]}")}},
-        {"wrong section count", {"--path", dir.write("two.json", "{\"states\": [{\"skp\": [[30, 0, 0], [30, 0, 0]]}]}")}},
+        {"null",
+         {"--path", dir.write("null.json", "{\"states\": [{\"skp\": [[null, 0, 0], [30, 0, 0], [35, 0, 0]]}]}")}},
+        {"wrong section count",
+         {"--path", dir.write("two.json", "{\"states\": [{\"skp\": [[30, 0, 0], [30, 0, 0]]}]}")}},
         {"a missing path file", {"--path", dir.file("absent.json")}},
         {"a good path, then a bad one", {"--path", good, "--path", dir.write("bad.json", "{\"states\": [")}}};
     for (const auto &[what, extra] : cases)
@@ -102,13 +103,13 @@ TEST(CliView, BadInputExitsWithTwoAndWritesNothing)
 TEST(CliView, PlanWritesTheViewerPageOfItsPath)
 {
     crplan::test::TempDir dir;
-    const auto bad = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "5", "--view",
-                                dir.file("plan.svg")});
+    const auto bad =
+        runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "5", "--view", dir.file("plan.svg")});
     EXPECT_EQ(bad.exitCode, 2) << bad.describe();
     EXPECT_TRUE(nothingAt(dir.file("plan.svg")));
     const std::string out = dir.file("plan.html"), pathFile = dir.file("plan.json");
-    const auto r = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "5", "--view", out, "--out",
-                              pathFile});
+    const auto r =
+        runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "5", "--view", out, "--out", pathFile});
     ASSERT_EQ(r.exitCode, 0) << r.describe();
     const nlohmann::json data = pageData(readFile(out));
     ASSERT_EQ(data["paths"].size(), 1u);
@@ -141,7 +142,8 @@ namespace
             csv += std::to_string(0.1 * double(k));
             const crplan::Points ends = crplan::forwardKinematics(robot, rows[k]);
             for (std::size_t i = 0; i < robot.size(); ++i)
-                for (const double v : {rows[k][i].s, rows[k][i].kappa, rows[k][i].phi, ends[i].x(), ends[i].y(), ends[i].z()})
+                for (const double v :
+                     {rows[k][i].s, rows[k][i].kappa, rows[k][i].phi, ends[i].x(), ends[i].y(), ends[i].z()})
                     csv += "," + std::to_string(v);
             csv += ",ok\n";
         }

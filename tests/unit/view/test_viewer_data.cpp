@@ -16,7 +16,10 @@ using nlohmann::json;
 
 namespace
 {
-    Eigen::Vector3d vec(const json &p) { return {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()}; }
+    Eigen::Vector3d vec(const json &p)
+    {
+        return {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+    }
 } // namespace
 
 TEST(ViewerData, HoldsEveryOccupiedVoxelWhereTheScenePutsIt)
@@ -75,7 +78,8 @@ TEST(ViewerData, ConfigurationsAreForwardKinematicsWithTheWorldsClearance)
     {
         const json &before = body[i - 1];
         const std::size_t n = before.size();
-        EXPECT_EQ(vec(json{before[n - 3], before[n - 2], before[n - 1]}), vec(json{body[i][0], body[i][1], body[i][2]}));
+        EXPECT_EQ(vec(json{before[n - 3], before[n - 2], before[n - 1]}),
+                  vec(json{body[i][0], body[i][1], body[i][2]}));
     }
 }
 
@@ -92,8 +96,8 @@ TEST(ViewerData, PathFramesAreThePlannersInterpolationBetweenTheStates)
     for (std::size_t k = 0; k <= count; ++k)
         for (std::size_t i = 0; i < a.size(); ++i)
         {
-            const crplan::SectionShape q = crplan::interpolateSection(a[i], b[i], double(k) / double(count),
-                                                                      scene.motionMode);
+            const crplan::SectionShape q =
+                crplan::interpolateSection(a[i], b[i], double(k) / double(count), scene.motionMode);
             const json &skp = frames[k]["skp"][i];
             EXPECT_NEAR(skp[0].get<double>(), q.s, 1e-9) << k;
             EXPECT_NEAR(skp[1].get<double>(), q.kappa, 1e-9) << k;
