@@ -10,7 +10,8 @@ from ._crplan import (Leg, PlanResult, Robot, Scene, Section, actuator_lengths, 
                       planners, potentials, render, thesis_sweep, thesis_weights, within_limits)
 from ._benchmark import benchmark
 from ._scene_builder import SceneBuilder
+from ._view import view
 
 __all__ = ["Leg", "PlanResult", "Robot", "Scene", "SceneBuilder", "Section", "actuator_lengths", "benchmark", "fk",
            "ik", "kappa_max", "plan", "planners", "potentials", "render", "thesis_sweep", "thesis_weights",
-           "within_limits"]
+           "view", "within_limits"]

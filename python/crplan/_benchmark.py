@@ -1,8 +1,8 @@
 """benchmark(): an OMPL benchmark file run as `crplan benchmark` runs it, its runs as rows."""
 import os
-import tempfile
 
 from ._crplan import _benchmark
+from ._files import write_atomically
 
 
 def benchmark(config, out, shard="1/1", resume=False, progress=None):
@@ -21,12 +21,5 @@ def benchmark(config, out, shard="1/1", resume=False, progress=None):
     ValueError on a bad config (file, key and value named)."""
     result = _benchmark(config, out, shard, resume, progress)
     log = os.path.join(out, result["stem"] + ".log")
-    handle, partial = tempfile.mkstemp(prefix=result["stem"] + ".", suffix=".partial", dir=out)
-    try:
-        with os.fdopen(handle, "w") as file:
-            file.write(result.pop("log_text"))
-        os.replace(partial, log)
-    except BaseException:
-        os.unlink(partial)
-        raise
+    write_atomically(log, result["log_text"])
     return {"name": result["name"], "journal": result["journal"], "log": log, "runs": result["runs"]}

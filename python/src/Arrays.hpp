@@ -69,6 +69,14 @@ namespace crplan::python
         }
     }
 
+    /// Every configuration of `in` as shapes (a path's states), read without the GIL.
+    inline std::vector<Shape> shapesOf(const ConfigurationArray &in)
+    {
+        std::vector<Shape> shapes(in.count());
+        forEachShape(in, [&](std::size_t i, const Shape &shape) { shapes[i] = shape; });
+        return shapes;
+    }
+
     /// Calls f(i, points) for every configuration of `in`, in order, without the GIL.
     template <class PerConfiguration>
     void forEachPoints(const ConfigurationArray &in, PerConfiguration f)

@@ -14,4 +14,5 @@ namespace crplan::python
     void bindSweep(py::module_ &module);      ///< thesis_weights, thesis_sweep
     void bindBenchmark(py::module_ &module);  ///< _benchmark (crplan.benchmark's compiled half)
     void bindRender(py::module_ &module);     ///< render (pictures of a scene and a path)
+    void bindView(py::module_ &module);       ///< _view_page (crplan.view's compiled half)
 } // namespace crplan::python

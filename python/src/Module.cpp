@@ -16,4 +16,5 @@ PYBIND11_MODULE(_crplan, module)
     crplan::python::bindSweep(module);
     crplan::python::bindBenchmark(module);
     crplan::python::bindRender(module);
+    crplan::python::bindView(module);
 }

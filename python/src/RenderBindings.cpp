@@ -18,13 +18,9 @@ namespace crplan::python
             options.width = width;
             options.height = height;
             options.title = title;
-            std::vector<Shape> shapes;
-            if (!path.is_none())
-            {
-                const ConfigurationArray states(path, h.scene->robot.size(), "path");
-                shapes.resize(states.count());
-                forEachShape(states, [&](std::size_t i, const Shape &shape) { shapes[i] = shape; });
-            }
+            const std::vector<Shape> shapes =
+                path.is_none() ? std::vector<Shape>{}
+                               : shapesOf(ConfigurationArray(path, h.scene->robot.size(), "path"));
             py::gil_scoped_release release;
             renderScene(*h.scene, shapes, options, out);
         }
