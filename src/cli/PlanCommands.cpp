@@ -153,7 +153,7 @@ namespace crplan::cli
             for (const auto &entry : plannerCatalogue())
             {
                 const auto params = plannerDefaults(entry.name);
-                nlohmann::ordered_json allowed;
+                nlohmann::ordered_json allowed = nlohmann::ordered_json::object();
                 text << entry.name << " — " << entry.description << "\n";
                 for (const auto &[key, domain] : plannerDomains(entry.name))
                 {

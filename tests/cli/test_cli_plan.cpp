@@ -148,7 +148,10 @@ TEST(CliPlan, PlannersListsEveryPlannerWithItsParameters)
           "TRRT", "PRM", "LazyPRM", "KPIECE1", "BKPIECE1", "LBKPIECE1", "EST", "SBL", "BITstar"})
         EXPECT_TRUE(names.count(required)) << required;
     for (const auto &p : list)
-        EXPECT_EQ(p["allowed"].size(), p["parameters"].size()) << p["name"]; // what each parameter accepts
+    {
+        EXPECT_TRUE(p["allowed"].is_object()) << p["name"]; // what each parameter accepts
+        EXPECT_EQ(p["allowed"].size(), p["parameters"].size()) << p["name"];
+    }
     for (const auto &p : list)
         if (p["name"] == "STRIDE")
             EXPECT_EQ(p["allowed"]["degree"], "an integer from 2 to 20");
