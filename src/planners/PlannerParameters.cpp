@@ -44,7 +44,7 @@ namespace crplan
             static const char *const fmtRadius =
                 "a smaller radius leaves samples unconnected; BFMT then crashes, and FMT's guarantee needs > 1";
             static const char *const fmtSamples =
-                "OMPL lists a graph's unconnected samples in quadratic time, so more samples outlast the time limit";
+                "OMPL lists FMT's unconnected samples in quadratic time, so more samples outlast the time limit";
             static const char *const bitBatch =
                 "BIT* draws a whole batch without looking at the time limit; 100000 samples take seconds";
             static const std::vector<OwnRange> table = {
@@ -59,7 +59,6 @@ namespace crplan
                 {typeid(og::FMT), "radius_multiplier", 1.0, 50.0, false, fmtRadius},
                 {typeid(og::BFMT), "radius_multiplier", 1.0, 50.0, false, fmtRadius},
                 {typeid(og::FMT), "num_samples", 10.0, 10000.0, false, fmtSamples},
-                {typeid(og::BFMT), "num_samples", 10.0, 10000.0, false, fmtSamples},
                 {typeid(og::BITstar), "samples_per_batch", 1.0, 10000.0, false, bitBatch},
                 {typeid(og::ABITstar), "samples_per_batch", 1.0, 10000.0, false, bitBatch},
             };
