@@ -42,7 +42,7 @@ namespace crplan
         {
             static const char *const throwsOutside = "OMPL throws outside (0, 1]";
             static const char *const fmtRadius =
-                "a smaller radius leaves samples unconnected; BFMT then crashes, and FMT's guarantee needs > 1";
+                "a smaller radius leaves samples unconnected and OMPL crashes; FMT's guarantee needs > 1";
             static const char *const fmtSamples =
                 "OMPL lists FMT's unconnected samples in quadratic time, so more samples outlast the time limit";
             static const char *const bitBatch =
