@@ -9,12 +9,13 @@ add_subdirectory(potential)
 add_subdirectory(planners)
 add_subdirectory(experiment)
 add_subdirectory(render)
+add_subdirectory(teleop)
 
 # The umbrella target: every module.
 add_library(crplan INTERFACE)
 add_library(crplan::crplan ALIAS crplan)
 target_link_libraries(crplan INTERFACE crplan_core crplan_scene crplan_collision crplan_base crplan_potential
-  crplan_planners crplan_experiment crplan_render)
+  crplan_planners crplan_experiment crplan_render crplan_teleop)
 install(TARGETS crplan EXPORT crplanTargets)
 
 add_subdirectory(cli)
