@@ -1,0 +1,22 @@
+#pragma once
+// Shapes from actuator lengths, and interpolation between two shapes that moves every actuator
+// linearly (docs/trajectories.md §2): within the Jones limits whenever both ends are.
+#include "crplan/core/JonesLimits.hpp"
+
+#include <array>
+
+namespace crplan
+{
+    /// The shape whose actuators have lengths `lengths` (the inverse of JonesLimits::actuatorLengths):
+    /// s is their mean and the bending vector follows from their offsets. A straight result takes
+    /// φ = `phiIfStraight`.
+    SectionShape shapeFromActuatorLengths(const SectionParams &params, const std::array<double, 3> &lengths,
+                                          double phiIfStraight);
+
+    /// The shape at fraction t of the way from `from` to `to` with every actuator length moving
+    /// linearly. The actuator lengths within [l_min, l_max] form a box, so when both ends are within
+    /// the limits every intermediate shape is too; s and κ are capped onto the limits to remove the
+    /// rounding of the inverse. t = 0 and t = 1 give the ends themselves.
+    SectionShape interpolateActuatorLengths(const SectionParams &params, const SectionShape &from,
+                                            const SectionShape &to, double t);
+} // namespace crplan
