@@ -50,7 +50,7 @@ crplan_test(potential unit/potential LINK crplan_potential)
 crplan_test(planners unit/planners LINK crplan_planners crplan_experiment)
 crplan_test(experiment unit/experiment LINK crplan_experiment crplan_cli_commands)
 crplan_test(render unit/render LINK crplan_render)
-crplan_test(teleop unit/teleop LINK crplan_teleop crplan_scene crplan_test_ompl)
+crplan_test(teleop unit/teleop LINK crplan_teleop crplan_scene crplan_base)
 crplan_test(cli cli LINK crplan_cli_commands CLI)
 
 # slurm/: `crplan … --slurm` against a real single-node Slurm cluster that the fixture starts before

@@ -1,0 +1,45 @@
+#pragma once
+// A path of shapes turned into samples at a fixed rate that a driver can send to the actuators
+// (docs/trajectories.md): densified, and timed so that no actuator moves too fast.
+#include "crplan/core/Kinematics.hpp"
+#include "crplan/core/MotionMode.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace crplan
+{
+    /// How a segment between two path states is filled in (docs/trajectories.md §2).
+    enum class PathInterpolation
+    {
+        ActuatorLengths, ///< every actuator length moves linearly: within the limits between valid ends
+        BendingVector    ///< s and (κ cos φ, κ sin φ) move linearly, as the state spaces interpolate
+    };
+
+    const char *toString(PathInterpolation interpolation);
+    /// "actuator" or "bending"; InputError naming `where` otherwise.
+    PathInterpolation parsePathInterpolation(const std::string &name, const std::string &where);
+
+    struct TrajectoryLimits
+    {
+        double rate{100.0};                 ///< samples per second
+        double maxSpeed{1.0};               ///< cm/s, every actuator
+        std::optional<double> maxAccel;     ///< cm/s², every actuator; none: speed limit only
+    };
+
+    struct TimedShape
+    {
+        double t{0.0};
+        Shape shape;
+        std::size_t segment{0}; ///< the path segment (states segment → segment + 1) it lies on
+    };
+
+    /// Samples 1/rate apart from the path's first state to its last, both included, every path
+    /// state itself a sample. Each segment starts and ends at rest and lasts a whole number of
+    /// sample periods; in between its parameter follows a trapezoidal profile (a constant speed
+    /// without an acceleration limit). Between consecutive samples no actuator's length changes by
+    /// more than maxSpeed/rate, and its second difference stays within maxAccel/rate². InputError
+    /// for limits that are not positive and finite, an empty path or one with the wrong section count.
+    std::vector<TimedShape> timeParameterise(const Robot &robot, MotionMode motion, const std::vector<Shape> &path,
+                                             PathInterpolation interpolation, const TrajectoryLimits &limits);
+} // namespace crplan
