@@ -14,6 +14,8 @@ namespace crplan::cli
     void addBenchmarkCommand(CLI::App &app);    // benchmark
     void addRenderCommand(CLI::App &app);       // render
     void addThesisSweepCommand(CLI::App &app);  // thesis-sweep
+    void addTrajectoryCommand(CLI::App &app);   // trajectory
+    void addTeleopCommand(CLI::App &app);       // teleop
 
     /// Thrown after a command has written its output, to end with a status other than 0 (e.g. a
     /// plan that did not reach its goal).

@@ -20,6 +20,8 @@ int main(int argc, char **argv)
     crplan::cli::addBenchmarkCommand(app);
     crplan::cli::addRenderCommand(app);
     crplan::cli::addThesisSweepCommand(app);
+    crplan::cli::addTrajectoryCommand(app);
+    crplan::cli::addTeleopCommand(app);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {

@@ -1,0 +1,59 @@
+#include "TrajectoryCsv.hpp"
+
+#include "crplan/core/JonesLimits.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace crplan::cli
+{
+    namespace
+    {
+        /// Ten significant digits: below a micrometre on the arm's lengths, and deterministic.
+        void append(std::string &out, double value)
+        {
+            char text[32];
+            std::snprintf(text, sizeof text, std::isinf(value) ? "%.0f" : "%.10g", value);
+            out += ',';
+            out += text;
+        }
+    } // namespace
+
+    std::string TrajectoryCsv::header() const
+    {
+        std::string out = "t";
+        for (std::size_t i = 1; i <= robot_.size(); ++i)
+        {
+            const std::string n = std::to_string(i);
+            for (const char *column : {"s", "kappa", "phi", "x", "y", "z"})
+                out += "," + std::string(column) + n;
+            for (int j = 1; j <= 3; ++j)
+                out += ",l" + n + "_" + std::to_string(j);
+        }
+        return out + ",within_limits,clearance,mode,active,clamped,refused\n";
+    }
+
+    std::string TrajectoryCsv::row(double t, const Shape &shape, const SampleStatus &status) const
+    {
+        char time[32];
+        std::snprintf(time, sizeof time, "%.6f", t);
+        std::string out = time;
+        const Points ends = forwardKinematics(robot_, shape);
+        for (std::size_t i = 0; i < robot_.size(); ++i)
+        {
+            for (const double value : {shape[i].s, shape[i].kappa, shape[i].phi, ends[i].x(), ends[i].y(), ends[i].z()})
+                append(out, value);
+            for (const double length : JonesLimits(robot_.section(i)).actuatorLengths(shape[i]))
+                append(out, length);
+        }
+        out += withinLimits(robot_, shape.data()) ? ",1" : ",0";
+        append(out, status.clearance);
+        out += "," + status.mode + "," + status.active + (status.clamped ? ",1" : ",0") + (status.refused ? ",1" : ",0");
+        return out + "\n";
+    }
+
+    std::string sectionRange(std::size_t first, std::size_t count)
+    {
+        return std::to_string(first + 1) + "-" + std::to_string(first + count);
+    }
+} // namespace crplan::cli
