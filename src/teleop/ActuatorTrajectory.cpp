@@ -98,11 +98,11 @@ namespace crplan
                 const std::optional<double> a =
                     limits_.maxAccel ? std::optional<double>(*limits_.maxAccel / travel) : std::nullopt;
                 // The bending-vector interpolation moves actuators faster than its chord in places:
-                // lengthen the segment until the samples keep the limits.
-                double duration = shortestDuration(v, a);
-                for (int attempt = 0; attempt < 200; ++attempt, duration *= 1.05)
+                // slow the segment down (speed by k, acceleration by k²) until the samples keep the limits.
+                for (double k = 1.0; k < 1e4; k *= 1.05)
                 {
-                    const std::vector<Shape> out = sampled(from, to, duration, a);
+                    const std::optional<double> slowed = a ? std::optional<double>(*a / (k * k)) : std::nullopt;
+                    const std::vector<Shape> out = sampled(from, to, shortestDuration(v / k, slowed), slowed);
                     if (interpolation_ == PathInterpolation::ActuatorLengths || keepsLimits(from, out))
                         return out;
                 }
