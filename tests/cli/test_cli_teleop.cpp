@@ -1,0 +1,118 @@
+// `crplan teleop`, run as a subprocess: the bundled recorded session replayed in simulated time,
+// byte-identical twice, within the limits throughout and through every mode and section run;
+// bad input files and options exit with 2.
+#include "CliRunner.hpp"
+#include "Files.hpp"
+
+#include "crplan/scene/DataDirectories.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using crplan::test::nothingAt;
+using crplan::test::readFile;
+using crplan::test::runCrplan;
+
+namespace
+{
+    const std::string pipeScene = crplan::bundledFile("octarm6_pipe.yaml");
+    const std::string session = std::string(CRPLAN_SOURCE_DIR) + "/examples/teleop_session.csv";
+    const std::string mapping = std::string(CRPLAN_SOURCE_DIR) + "/examples/teleop_mapping.yaml";
+
+    std::vector<std::vector<std::string>> rows(const std::string &csv)
+    {
+        std::vector<std::vector<std::string>> out;
+        std::stringstream in(csv);
+        std::string line;
+        while (std::getline(in, line))
+        {
+            std::vector<std::string> fields;
+            std::stringstream row(line);
+            std::string field;
+            while (std::getline(row, field, ','))
+                fields.push_back(field);
+            out.push_back(fields);
+        }
+        return out;
+    }
+
+    std::size_t column(const std::vector<std::string> &header, const std::string &name)
+    {
+        for (std::size_t c = 0; c < header.size(); ++c)
+            if (header[c] == name)
+                return c;
+        ADD_FAILURE() << "no column " << name;
+        return 0;
+    }
+
+    crplan::test::CliResult replay(const std::string &out, std::vector<std::string> extra = {})
+    {
+        std::vector<std::string> args{"teleop", pipeScene, "--input", session, "--mapping", mapping, "--headless",
+                                      "--out", out};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return runCrplan(args);
+    }
+} // namespace
+
+TEST(CliTeleop, RecordedSessionReplaysByteIdenticallyWithinTheLimits)
+{
+    crplan::test::TempDir dir;
+    const auto first = replay(dir.file("a.csv"));
+    ASSERT_EQ(first.exitCode, 0) << first.describe();
+    const auto second = replay(dir.file("b.csv"));
+    ASSERT_EQ(second.exitCode, 0) << second.describe();
+    const std::string text = readFile(dir.file("a.csv"));
+    EXPECT_EQ(text, readFile(dir.file("b.csv")));
+
+    const auto table = rows(text);
+    ASSERT_EQ(table.size(), 1u + 1u + 6000u); // header, the start, one row per tick
+    const auto &header = table.front();
+    EXPECT_EQ(table.back()[column(header, "t")], "60.000000");
+    std::set<std::string> modes, runs;
+    double largestBend = 0.0;
+    for (std::size_t r = 1; r < table.size(); ++r)
+    {
+        ASSERT_EQ(table[r][column(header, "within_limits")], "1") << "row " << r;
+        modes.insert(table[r][column(header, "mode")]);
+        runs.insert(table[r][column(header, "active")]);
+        for (const char *kappa : {"kappa1", "kappa2", "kappa3"})
+            largestBend = std::max(largestBend, std::stod(table[r][column(header, kappa)]));
+    }
+    EXPECT_EQ(modes, (std::set<std::string>{"coupled", "independent", "position"}));
+    EXPECT_EQ(runs, (std::set<std::string>{"1-1", "1-2", "2-3", "2-2", "3-3", "1-3"}));
+    EXPECT_GT(largestBend, 0.01);
+}
+
+TEST(CliTeleop, RateIsSimulatedTime)
+{
+    crplan::test::TempDir dir;
+    const auto r = replay(dir.file("slow.csv"), {"--rate", "50"});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    EXPECT_EQ(rows(readFile(dir.file("slow.csv"))).back().front(), "120.000000");
+}
+
+TEST(CliTeleop, BadInputFilesAndOptionsExitWithTwo)
+{
+    crplan::test::TempDir dir;
+    const std::string shortLine = dir.write("short.csv", "axis0,axis1,axis2,button0,button1,button2,button3,button4,hat\n"
+                                                         "0,0,0,0,0,0,0,0,0\n0,0,0,0\n");
+    const std::string out = dir.file("out.csv");
+    auto r = runCrplan({"teleop", pipeScene, "--input", shortLine, "--mapping", mapping, "--headless", "--out", out});
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("short.csv:3"), std::string::npos) << r.err;
+    EXPECT_TRUE(nothingAt(out));
+
+    const std::string badMapping = dir.write("mapping.yaml", "buttons: {fire: 1}\n");
+    r = runCrplan({"teleop", pipeScene, "--input", session, "--mapping", badMapping, "--headless", "--out", out});
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("fire"), std::string::npos) << r.err;
+
+    r = runCrplan({"teleop", pipeScene, "--input", session, "--mode", "turbo", "--headless"});
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("turbo"), std::string::npos) << r.err;
+    EXPECT_TRUE(nothingAt(out));
+}

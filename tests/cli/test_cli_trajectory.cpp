@@ -1,0 +1,167 @@
+// `crplan trajectory`, run as a subprocess: a planned path turned into a timed CSV that starts and
+// ends at the path's ends and keeps the speed, acceleration and Jones limits; a path that leaves
+// the limits or touches an obstacle is reported by segment, with nothing written.
+#include "CliRunner.hpp"
+#include "Files.hpp"
+
+#include "crplan/scene/DataDirectories.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using crplan::test::nothingAt;
+using crplan::test::runCrplan;
+
+namespace
+{
+    const std::string pipeScene = crplan::bundledFile("octarm6_pipe.yaml");
+
+    struct Csv
+    {
+        std::vector<std::string> header;
+        std::vector<std::vector<std::string>> rows;
+
+        std::size_t column(const std::string &name) const
+        {
+            for (std::size_t c = 0; c < header.size(); ++c)
+                if (header[c] == name)
+                    return c;
+            ADD_FAILURE() << "no column " << name;
+            return 0;
+        }
+
+        double number(std::size_t row, const std::string &name) const { return std::stod(rows[row][column(name)]); }
+    };
+
+    std::vector<std::string> fields(const std::string &line)
+    {
+        std::vector<std::string> out;
+        std::stringstream in(line);
+        std::string field;
+        while (std::getline(in, field, ','))
+            out.push_back(field);
+        return out;
+    }
+
+    Csv readCsv(const std::string &path)
+    {
+        std::stringstream in(crplan::test::readFile(path));
+        std::string line;
+        Csv csv;
+        std::getline(in, line);
+        csv.header = fields(line);
+        while (std::getline(in, line))
+            csv.rows.push_back(fields(line));
+        return csv;
+    }
+
+    /// The largest first and second differences of any actuator column, at rest before and after.
+    std::pair<double, double> actuatorDifferences(const Csv &csv)
+    {
+        double first = 0.0, second = 0.0;
+        for (int i = 1; i <= 3; ++i)
+            for (int j = 1; j <= 3; ++j)
+            {
+                const std::string name = "l" + std::to_string(i) + "_" + std::to_string(j);
+                std::vector<double> l{csv.number(0, name)};
+                for (std::size_t r = 0; r < csv.rows.size(); ++r)
+                    l.push_back(csv.number(r, name));
+                l.push_back(l.back());
+                for (std::size_t k = 1; k < l.size(); ++k)
+                    first = std::max(first, std::abs(l[k] - l[k - 1]));
+                for (std::size_t k = 1; k + 1 < l.size(); ++k)
+                    second = std::max(second, std::abs(l[k + 1] - 2.0 * l[k] + l[k - 1]));
+            }
+        return {first, second};
+    }
+
+    std::string pathFile(const crplan::test::TempDir &dir, const std::string &states)
+    {
+        return dir.write("path.json", "{\"states\": [" + states + "]}");
+    }
+
+    const std::string straight = R"({"skp": [[30, 0, 0], [30, 0, 0], [35, 0, 0]]})";
+} // namespace
+
+TEST(CliTrajectory, PlannedPathBecomesATimedCsvWithinEveryLimit)
+{
+    crplan::test::TempDir dir;
+    const std::string path = dir.file("path.json");
+    const auto plan = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "1", "--out", path});
+    ASSERT_EQ(plan.exitCode, 0) << plan.describe();
+    for (const std::string interpolation : {"actuator", "bending"})
+    {
+        const std::string out = dir.file("traj_" + interpolation + ".csv");
+        const auto r = runCrplan({"trajectory", path, "--scene", pipeScene, "--interpolation", interpolation, "--rate",
+                                  "50", "--max-actuator-speed", "2", "--max-actuator-accel", "5", "-o", out});
+        ASSERT_EQ(r.exitCode, 0) << r.describe();
+        const Csv csv = readCsv(out);
+        ASSERT_GT(csv.rows.size(), 10u);
+        EXPECT_EQ(csv.header.front(), "t");
+        EXPECT_EQ(csv.header.back(), "refused");
+        EXPECT_EQ(csv.header.size(), 1u + 3u * 9u + 6u);
+        // Starts at the scene's start (the plan's first state): straight, s = 30, 30, 35.
+        EXPECT_EQ(csv.number(0, "t"), 0.0);
+        EXPECT_NEAR(csv.number(0, "z3"), 107.0, 1e-6);
+        for (std::size_t k = 1; k < csv.rows.size(); ++k)
+            ASSERT_NEAR(csv.number(k, "t") - csv.number(k - 1, "t"), 0.02, 1e-6);
+        for (std::size_t k = 0; k < csv.rows.size(); ++k)
+        {
+            ASSERT_EQ(csv.rows[k][csv.column("within_limits")], "1") << k;
+            ASSERT_GT(csv.number(k, "clearance"), 0.0) << k;
+        }
+        const auto [first, second] = actuatorDifferences(csv);
+        EXPECT_LE(first, 2.0 / 50.0 + 1e-8) << interpolation;
+        EXPECT_LE(second, 5.0 / 2500.0 + 1e-8) << interpolation;
+    }
+}
+
+TEST(CliTrajectory, StateOutsideTheLimitsIsReportedByItsSegmentAndNothingIsWritten)
+{
+    crplan::test::TempDir dir;
+    const std::string path = pathFile(dir, straight + "," + straight + R"(, {"skp": [[30, 0.5, 0], [30, 0, 0], [35, 0, 0]]})");
+    const std::string out = dir.file("traj.csv");
+    const auto r = runCrplan({"trajectory", path, "--scene", pipeScene, "--interpolation", "bending", "--rate", "20",
+                              "--max-actuator-speed", "5", "-o", out});
+    EXPECT_EQ(r.exitCode, 1) << r.describe();
+    EXPECT_NE(r.err.find("segment 1 (path states 1 to 2)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("kappa_max"), std::string::npos) << r.err;
+    EXPECT_TRUE(nothingAt(out));
+}
+
+TEST(CliTrajectory, CollidingSegmentIsReportedAndNothingIsWritten)
+{
+    // Bending the middle section towards the pipe (φ = −π/2) touches it near κ = 0.02.
+    crplan::test::TempDir dir;
+    const std::string path = pathFile(dir, straight + R"(, {"skp": [[30, 0, 0], [30, 0.03, -1.5708], [35, 0, 0]]})");
+    const std::string out = dir.file("traj.csv");
+    const auto r = runCrplan({"trajectory", path, "--scene", pipeScene, "--rate", "20", "--max-actuator-speed", "5",
+                              "-o", out});
+    EXPECT_EQ(r.exitCode, 1) << r.describe();
+    EXPECT_NE(r.err.find("segment 0"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("obstacle"), std::string::npos) << r.err;
+    EXPECT_TRUE(nothingAt(out));
+}
+
+TEST(CliTrajectory, BadOptionsExitWithTwo)
+{
+    crplan::test::TempDir dir;
+    const std::string path = pathFile(dir, straight);
+    const std::string out = dir.file("traj.csv");
+    for (const std::vector<std::string> &bad :
+         {std::vector<std::string>{"--rate", "0", "--max-actuator-speed", "1"},
+          {"--rate", "10", "--max-actuator-speed", "-1"},
+          {"--rate", "10", "--max-actuator-speed", "1", "--max-actuator-accel", "0"},
+          {"--rate", "10", "--max-actuator-speed", "1", "--interpolation", "spline"}})
+    {
+        std::vector<std::string> args{"trajectory", path, "--scene", pipeScene, "-o", out};
+        args.insert(args.end(), bad.begin(), bad.end());
+        const auto r = runCrplan(args);
+        EXPECT_EQ(r.exitCode, 2) << r.describe();
+        EXPECT_TRUE(nothingAt(out));
+    }
+}
