@@ -16,6 +16,7 @@ packages=(
   libcli11-dev                    # command-line parsing
   nlohmann-json3-dev              # JSON output
   libcairo2-dev                   # pictures (PNG/SVG/PDF)
+  libsdl2-dev                     # live joysticks for crplan teleop
   libgtest-dev libgmock-dev       # unit tests
   libbenchmark-dev                # micro-benchmarks
   slurm-wlm munge                 # the --slurm tests' private single-node cluster (tests/slurm/)
