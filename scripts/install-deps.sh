@@ -16,7 +16,8 @@ packages=(
   libcli11-dev                    # command-line parsing
   nlohmann-json3-dev              # JSON output
   libcairo2-dev                   # pictures (PNG/SVG/PDF)
-  libsdl2-dev                     # live joysticks for crplan teleop
+  libsdl2-dev                     # live joysticks and the live window of crplan teleop
+  xvfb                            # the live window's test runs under a virtual X server (xvfb-run)
   libgtest-dev libgmock-dev       # unit tests
   libbenchmark-dev                # micro-benchmarks
   slurm-wlm munge                 # the --slurm tests' private single-node cluster (tests/slurm/)

@@ -1,12 +1,12 @@
 # The `crplan` command: its commands as a library (the tests use its helpers), and main().
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-# Live joysticks for `crplan teleop --input joystick` (SDL2, Debian's libsdl2-dev); without it the
-# command replays recorded input only.
+# Live joysticks and the live window of `crplan teleop` (SDL2, Debian's libsdl2-dev); without it the
+# command replays recorded input headless only.
 find_package(SDL2 CONFIG QUIET)
 if(NOT SDL2_FOUND)
   message(WARNING "SDL2 not found (scripts/install-deps.sh installs libsdl2-dev): crplan teleop without live joysticks")
-  list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/SdlJoystick.cpp)
+  list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/SdlJoystick.cpp ${CMAKE_CURRENT_SOURCE_DIR}/TeleopWindow.cpp)
 endif()
 add_library(crplan_cli_commands STATIC ${sources})
 target_include_directories(crplan_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 // `crplan teleop SCENE --input joystick[:N]|FILE [--mapping M.yaml] [--rate HZ] [--mode M] [--duration S]
-// [--record IN.csv] [--out TRAJ.csv] [--headless]`: the teleoperation control loop
+// [--record IN.csv] [--out TRAJ.csv] [--headless | --screenshot PNG]`: the teleoperation control loop
 // (docs/teleoperation.md). Recorded input runs in simulated time (tick n is at t = n / rate, whatever
 // the wall clock says); a live joystick is read once per tick, paced by the wall clock.
 #include "CliSupport.hpp"
@@ -14,6 +14,7 @@
 #include "crplan/teleop/TeleopController.hpp"
 #ifdef CRPLAN_HAVE_SDL2
 #include "SdlJoystick.hpp"
+#include "TeleopWindow.hpp"
 #endif
 
 #include <chrono>
@@ -36,6 +37,7 @@ namespace crplan::cli
             std::string mode;
             std::string output;
             std::string record;
+            std::string screenshot;
             double duration{0.0}; ///< live input: stop after this many seconds; 0: when asked to
             bool headless{false};
         };
@@ -77,9 +79,12 @@ namespace crplan::cli
             return std::stoi(digits);
         }
 
+        /// Called after every tick with the controller, the tick's result and its number (from 1).
+        using TickObserver = std::function<void(const TeleopController &, const TickResult &, std::size_t)>;
+
         /// Runs the control loop on `next` until it ends; returns the trajectory CSV.
         std::string controlLoop(const TeleopOptions &o, const Scene &scene, const TeleopMapping &mapping,
-                                const TickSource &next)
+                                const TickSource &next, const TickObserver &observe)
         {
             const CollisionWorld world(scene);
             const CollisionGuard guard(world);
@@ -109,6 +114,8 @@ namespace crplan::cli
                           sectionRange(controller.active().first, controller.active().count),
                           world.clearance(result.shape.data()), result.clamped, result.refused};
                 text += csv.row(double(ticks) / o.rate, result.shape, status);
+                if (observe)
+                    observe(controller, result, ticks);
             }
             std::cout << ticks << " ticks (" << double(ticks) / o.rate << " s), " << refused << " refused, "
                       << clamped << " clamped onto the limits" << (o.output.empty() ? "" : ", written to " + o.output)
@@ -116,53 +123,50 @@ namespace crplan::cli
             return text;
         }
 
-        /// Recorded ticks one after the other, as fast as they can be computed.
-        std::string replay(const TeleopOptions &o, const Scene &scene, const TeleopMapping &mapping)
+        /// Waits until tick n's time on the wall clock (live input, and replays shown in the window).
+        class WallClock
         {
-            const std::vector<RawTick> ticks = recordedTicks(o.input);
-            std::size_t n = 0;
-            return controlLoop(o, scene, mapping,
-                               [&]() -> std::optional<RawTick>
-                               {
-                                   if (n == ticks.size())
-                                       return std::nullopt;
-                                   return ticks[n++];
-                               });
+        public:
+            explicit WallClock(double rate) : period_(1.0 / rate), start_(std::chrono::steady_clock::now()) {}
+            void waitForTick(std::size_t n) const
+            {
+                std::this_thread::sleep_until(
+                    start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period_ * double(n)));
+            }
+
+        private:
+            std::chrono::duration<double> period_;
+            std::chrono::steady_clock::time_point start_;
+        };
+
+        /// Recorded ticks one after the other; paced by `clock` when there is one.
+        TickSource recordedSource(const std::vector<RawTick> &ticks, const WallClock *clock)
+        {
+            auto n = std::make_shared<std::size_t>(0);
+            return [&ticks, clock, n]() -> std::optional<RawTick>
+            {
+                if (*n == ticks.size())
+                    return std::nullopt;
+                if (clock)
+                    clock->waitForTick(*n);
+                return ticks[(*n)++];
+            };
         }
 
-        /// A live joystick read once per tick at the wall clock's rate, until --duration or Ctrl-C;
-        /// --record keeps every raw tick.
-        std::string drive(const TeleopOptions &o, const Scene &scene, const TeleopMapping &mapping, int index)
-        {
 #ifdef CRPLAN_HAVE_SDL2
-            SdlJoystick joystick(index);
-            std::cerr << "crplan: teleop: " << joystick.name() << " (" << joystick.axisCount() << " axes, "
-                      << joystick.buttonCount() << " buttons); Ctrl-C stops\n";
-            std::string recording = recordedInputHeader(joystick.axisCount(), joystick.buttonCount());
-            const auto period = std::chrono::duration<double>(1.0 / o.rate);
-            const auto start = std::chrono::steady_clock::now();
-            std::size_t n = 0;
-            const std::string text =
-                controlLoop(o, scene, mapping,
-                            [&]() -> std::optional<RawTick>
-                            {
-                                if ((o.duration > 0.0 && double(n) >= o.duration * o.rate) || joystick.stopRequested())
-                                    return std::nullopt;
-                                std::this_thread::sleep_until(
-                                    start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period * n));
-                                ++n;
-                                RawTick tick = joystick.read();
-                                recording += recordedInputLine(tick);
-                                return tick;
-                            });
-            if (!o.record.empty())
-                writeAtomically(o.record, recording);
+        /// The overlay: a warning line when there is one, then the mode, the active sections and the time.
+        std::string overlayText(const TeleopController &controller, const TickResult &result, double t)
+        {
+            const ActiveSections active = controller.active();
+            const std::string text = std::string("mode: ") + toString(controller.mode()) + "\nsections " +
+                                     sectionRange(active.first, active.count) + "\nt = " + std::to_string(int(t)) + " s";
+            if (result.refused)
+                return "REFUSED: obstacle\n" + text;
+            if (result.clamped)
+                return "AT THE LIMITS\n" + text;
             return text;
-#else
-            (void)o, (void)scene, (void)mapping, (void)index;
-            throw InputError("--input joystick: this build has no SDL2 (scripts/install-deps.sh installs libsdl2-dev)");
-#endif
         }
+#endif
 
         void run(const TeleopOptions &o)
         {
@@ -170,16 +174,69 @@ namespace crplan::cli
                 throw InputError("--rate: must be a positive number of ticks per second");
             if (!(o.duration >= 0.0 && std::isfinite(o.duration)))
                 throw InputError("--duration: must be a number of seconds >= 0");
-            if (!o.headless)
-                throw InputError("teleop: this build has no live window; run with --headless");
             const std::optional<int> joystick = joystickIndex(o.input);
             if (!joystick && !o.record.empty())
                 throw InputError("--record: only live joystick input is recorded");
+            if (o.headless && !o.screenshot.empty())
+                throw InputError("--screenshot: needs the window (drop --headless)");
             const Scene scene = loadScene(o.scene);
             TeleopMapping mapping = o.mapping.empty() ? TeleopMapping{} : loadTeleopMapping(o.mapping);
             if (!o.mode.empty())
                 mapping.settings.mode = parseTeleopMode(o.mode, "--mode");
-            const std::string text = joystick ? drive(o, scene, mapping, *joystick) : replay(o, scene, mapping);
+            const std::vector<RawTick> recorded = joystick ? std::vector<RawTick>{} : recordedTicks(o.input);
+#ifdef CRPLAN_HAVE_SDL2
+            std::unique_ptr<TeleopWindow> window;
+            if (!o.headless)
+                window = std::make_unique<TeleopWindow>(scene, 1200, 500);
+            std::unique_ptr<SdlJoystick> device;
+            if (joystick)
+            {
+                device = std::make_unique<SdlJoystick>(*joystick);
+                std::cerr << "crplan: teleop: " << device->name() << " (" << device->axisCount() << " axes, "
+                          << device->buttonCount() << " buttons); Ctrl-C stops\n";
+            }
+            const WallClock clock(o.rate);
+            // About 30 frames per second, whatever the control rate; every refused step is shown.
+            const auto frameEvery = std::size_t(std::max(1.0, std::round(o.rate / 30.0)));
+            TickObserver observe;
+            if (window)
+            {
+                window->show(scene.start.shape, "start", false);
+                observe = [&](const TeleopController &controller, const TickResult &result, std::size_t n)
+                {
+                    if (n % frameEvery == 0 || n == recorded.size() || result.refused)
+                        window->show(result.shape, overlayText(controller, result, double(n) / o.rate),
+                                     result.refused || result.clamped);
+                };
+            }
+            std::string recording;
+            TickSource source = recordedSource(recorded, window ? &clock : nullptr);
+            if (device)
+            {
+                recording = recordedInputHeader(device->axisCount(), device->buttonCount());
+                auto n = std::make_shared<std::size_t>(0);
+                source = [&, n]() -> std::optional<RawTick>
+                {
+                    if ((o.duration > 0.0 && double(*n) >= o.duration * o.rate) || device->stopRequested() ||
+                        (window && window->closeRequested()))
+                        return std::nullopt;
+                    clock.waitForTick((*n)++);
+                    RawTick tick = device->read();
+                    recording += recordedInputLine(tick);
+                    return tick;
+                };
+            }
+            const std::string text = controlLoop(o, scene, mapping, source, observe);
+            if (!o.record.empty())
+                writeAtomically(o.record, recording);
+            if (!o.screenshot.empty())
+                window->saveScreenshot(o.screenshot);
+#else
+            if (!o.headless || joystick)
+                throw InputError("teleop: this build has no SDL2 (scripts/install-deps.sh installs libsdl2-dev): "
+                                 "only recorded input, with --headless");
+            const std::string text = controlLoop(o, scene, mapping, recordedSource(recorded, nullptr), {});
+#endif
             if (!o.output.empty())
                 writeAtomically(o.output, text);
         }
@@ -200,6 +257,7 @@ namespace crplan::cli
         cmd->add_option("--record", o->record, "live joystick: write its raw input as a recorded input CSV");
         cmd->add_option("--duration", o->duration, "live joystick: stop after this many seconds (default: Ctrl-C)");
         cmd->add_flag("--headless", o->headless, "no window");
+        cmd->add_option("--screenshot", o->screenshot, "window: write its last frame as a PNG at the end");
         cmd->callback([o] { run(*o); });
     }
 } // namespace crplan::cli

@@ -341,9 +341,15 @@ namespace crplan
     {
         const SceneProjection projection = sceneProjection(scene, path, options);
         ImageCanvas canvas(outPath, options.width, options.height);
-        cairo_t *cr = canvas.context();
+        drawScene(canvas.context(), scene, path, options, projection);
+        canvas.save();
+    }
+
+    void drawScene(cairo_t *cr, const Scene &scene, const std::vector<Shape> &path, const RenderOptions &options,
+                   const SceneProjection &projection)
+    {
         const double f = fontSizeFor(options);
-        drawPage(cr, canvas.width(), options.title.empty() ? defaultTitle(scene, path, options) : options.title,
+        drawPage(cr, options.width, options.title.empty() ? defaultTitle(scene, path, options) : options.title,
                  1.2 * f);
 
         cairo_save(cr);
@@ -372,6 +378,5 @@ namespace crplan
 
         drawAxes(cr, projection, f);
         drawSceneLegend(cr, scene, path, frames, projection, f);
-        canvas.save();
     }
 } // namespace crplan

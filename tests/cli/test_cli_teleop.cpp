@@ -1,8 +1,9 @@
 // `crplan teleop`, run as a subprocess: the bundled recorded session replayed in simulated time,
 // byte-identical twice, within the limits throughout and through every mode and section run;
-// bad input files and options exit with 2.
+// bad input files and options exit with 2; the live window under Xvfb, read back as a screenshot.
 #include "CliRunner.hpp"
 #include "Files.hpp"
+#include "PngImage.hpp"
 
 #include "crplan/scene/DataDirectories.hpp"
 
@@ -115,4 +116,55 @@ TEST(CliTeleop, BadInputFilesAndOptionsExitWithTwo)
     EXPECT_EQ(r.exitCode, 2) << r.describe();
     EXPECT_NE(r.err.find("turbo"), std::string::npos) << r.err;
     EXPECT_TRUE(nothingAt(out));
+}
+
+namespace
+{
+    /// One second at 60 ticks per second of the mapping's stick held at (x, y), raw.
+    std::string heldStick(int x, int y)
+    {
+        std::string text = "axis0,axis1,axis2,button0,button1,button2,button3,button4,hat\n";
+        for (int n = 0; n < 60; ++n)
+            text += std::to_string(x) + "," + std::to_string(y) + ",0,0,0,0,0,0,0\n";
+        return text;
+    }
+
+    /// How many pixels of two same-sized pictures differ.
+    int differingPixels(const crplan::test::PngImage &a, const crplan::test::PngImage &b)
+    {
+        int count = 0;
+        for (int row = 0; row < a.height(); ++row)
+            for (int col = 0; col < a.width(); ++col)
+            {
+                const auto p = a.at(col, row), q = b.at(col, row);
+                count += p.r != q.r || p.g != q.g || p.b != q.b;
+            }
+        return count;
+    }
+} // namespace
+
+TEST(CliTeleop, LiveWindowUnderXvfbShowsTheArmMoving)
+{
+#ifndef CRPLAN_HAVE_SDL2
+    GTEST_SKIP() << "built without SDL2";
+#endif
+    if (crplan::cli::findOnPath("xvfb-run").empty())
+        GTEST_SKIP() << "xvfb-run not found (Debian's xvfb)";
+    crplan::test::TempDir dir;
+    const auto shoot = [&](const std::string &name, int x, int y) {
+        const std::string shot = dir.file(name + ".png");
+        const auto r = crplan::test::runCommand({"xvfb-run", "-a", CRPLAN_CLI, "teleop", pipeScene, "--input",
+                                                 dir.write(name + ".csv", heldStick(x, y)), "--mapping", mapping,
+                                                 "--rate", "60", "--screenshot", shot});
+        EXPECT_EQ(r.exitCode, 0) << r.describe();
+        return shot;
+    };
+    const crplan::test::PngImage centred(shoot("centred", 0, 0));
+    const crplan::test::PngImage pushed(shoot("pushed", 32767, 0));
+    const crplan::test::PngImage again(shoot("again", 32767, 0));
+    EXPECT_EQ(centred.width(), 1200);
+    EXPECT_EQ(centred.height(), 500);
+    // The bent arm is drawn elsewhere than the straight one, and the same input draws the same window.
+    EXPECT_GT(differingPixels(centred, pushed), 500);
+    EXPECT_EQ(differingPixels(pushed, again), 0);
 }

@@ -39,4 +39,10 @@ namespace crplan
     /// section count or non-finite values, a bad size or extension, an unwritable file.
     void renderScene(const Scene &scene, const std::vector<Shape> &path, const RenderOptions &options,
                      const std::string &outPath);
+
+    /// The same picture drawn on `cr` (options.width × options.height from its origin) with a
+    /// projection made by sceneProjection, e.g. one kept fixed while the arm moves in a live view.
+    /// The path is validated by sceneProjection.
+    void drawScene(cairo_t *cr, const Scene &scene, const std::vector<Shape> &path, const RenderOptions &options,
+                   const SceneProjection &projection);
 } // namespace crplan
