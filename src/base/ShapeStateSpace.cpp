@@ -308,6 +308,13 @@ namespace crplan
         {
             // Section i of `state` depends only on section i of the inputs, so aliasing is safe.
             const SectionShape a = asShape(from)->section(i), b = asShape(to)->section(i);
+            if (interpolation_ == ShapeInterpolation::ActuatorLengths)
+            {
+                const SectionShape shape = interpolateActuatorLengths(robot_.section(i), a, b, t);
+                asShape(state)->setSection(
+                    i, motion_ == MotionMode::Spatial ? shape : fromBendingVector(shape.s, bending(shape), motion_, a.phi));
+                continue;
+            }
             const double s = a.s + (b.s - a.s) * t;
             const Eigen::Vector2d ba = bending(a);
             const Eigen::Vector2d bend = ba + (bending(b) - ba) * t; // docs/path-measures.md

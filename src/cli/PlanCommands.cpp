@@ -27,6 +27,7 @@ namespace crplan::cli
             double time{5.0};
             long seed{-1};
             std::string objective{"path_length"};
+            std::string interpolation{"bending"};
             bool noWaypoints{false};
             bool noSimplify{false};
             std::string out;
@@ -119,7 +120,9 @@ namespace crplan::cli
                 throw InputError("--time must be a finite number of seconds > 0");
             if (!o.render.empty())
                 imageFormatOf(o.render); // a bad extension fails before planning
+            const ShapeInterpolation interpolation = parseShapeInterpolation(o.interpolation, "--interpolation");
             auto context = std::make_shared<const PlanningContext>(loadScene(o.scene));
+            context->space()->setInterpolation(interpolation);
             PlanRequest request;
             request.planner = o.planner;
             request.parameters = parseSettings(o.set);
@@ -174,6 +177,8 @@ namespace crplan::cli
         plan->add_option("--objective", o->objective,
                          "what optimising planners minimise: path_length (default), workspace_length, "
                          "actuator_change, clearance");
+        plan->add_option("--interpolation", o->interpolation,
+                         "how the state space interpolates edges: bending (default) or actuator (limit-safe)");
         plan->add_flag("--no-waypoints", o->noWaypoints, "plan straight from start to goal");
         plan->add_flag("--no-simplify", o->noSimplify, "keep sampling planners' raw paths");
         plan->add_option("--out", o->out, "write the path as JSON");

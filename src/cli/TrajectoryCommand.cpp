@@ -46,7 +46,7 @@ namespace crplan::cli
         {
             const Scene scene = loadScene(o.scene);
             const std::vector<Shape> path = readPathFile(scene.robot, o.path);
-            const PathInterpolation interpolation = parsePathInterpolation(o.interpolation, "--interpolation");
+            const ShapeInterpolation interpolation = parseShapeInterpolation(o.interpolation, "--interpolation");
             const std::optional<double> accel = accelGiven ? std::optional<double>(o.maxAccel) : std::nullopt;
             const auto samples = timeParameterise(scene.robot, scene.motionMode, path, interpolation,
                                                   {o.rate, o.maxSpeed, accel});

@@ -1,12 +1,26 @@
 #include "crplan/core/ActuatorInterpolation.hpp"
 
 #include "crplan/core/BendingVector.hpp"
+#include "crplan/core/Error.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace crplan
 {
+    const char *toString(ShapeInterpolation interpolation)
+    {
+        return interpolation == ShapeInterpolation::ActuatorLengths ? "actuator" : "bending";
+    }
+
+    ShapeInterpolation parseShapeInterpolation(const std::string &name, const std::string &where)
+    {
+        for (const ShapeInterpolation interpolation : {ShapeInterpolation::BendingVector, ShapeInterpolation::ActuatorLengths})
+            if (name == toString(interpolation))
+                return interpolation;
+        throw InputError(where + ": unknown interpolation \"" + name + "\" (expected actuator or bending)");
+    }
+
     SectionShape shapeFromActuatorLengths(const SectionParams &params, const std::array<double, 3> &lengths,
                                           double phiIfStraight)
     {

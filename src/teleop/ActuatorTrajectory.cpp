@@ -11,19 +11,6 @@
 
 namespace crplan
 {
-    const char *toString(PathInterpolation interpolation)
-    {
-        return interpolation == PathInterpolation::ActuatorLengths ? "actuator" : "bending";
-    }
-
-    PathInterpolation parsePathInterpolation(const std::string &name, const std::string &where)
-    {
-        for (const PathInterpolation interpolation : {PathInterpolation::ActuatorLengths, PathInterpolation::BendingVector})
-            if (name == toString(interpolation))
-                return interpolation;
-        throw InputError(where + ": unknown interpolation \"" + name + "\" (expected actuator or bending)");
-    }
-
     namespace
     {
         void checkPositive(double value, const char *what)
@@ -82,7 +69,7 @@ namespace crplan
         class SegmentTiming
         {
         public:
-            SegmentTiming(const Robot &robot, MotionMode motion, PathInterpolation interpolation,
+            SegmentTiming(const Robot &robot, MotionMode motion, ShapeInterpolation interpolation,
                           const TrajectoryLimits &limits)
                 : robot_(robot), motion_(motion), interpolation_(interpolation), limits_(limits)
             {
@@ -103,7 +90,7 @@ namespace crplan
                 {
                     const std::optional<double> slowed = a ? std::optional<double>(*a / (k * k)) : std::nullopt;
                     const std::vector<Shape> out = sampled(from, to, shortestDuration(v / k, slowed), slowed);
-                    if (interpolation_ == PathInterpolation::ActuatorLengths || keepsLimits(from, out))
+                    if (interpolation_ == ShapeInterpolation::ActuatorLengths || keepsLimits(from, out))
                         return out;
                 }
                 throw InputError("trajectory: no timing keeps the actuator limits on a segment");
@@ -129,7 +116,7 @@ namespace crplan
                 Shape out(from.size());
                 for (std::size_t i = 0; i < from.size(); ++i)
                 {
-                    if (interpolation_ == PathInterpolation::ActuatorLengths)
+                    if (interpolation_ == ShapeInterpolation::ActuatorLengths)
                     {
                         out[i] = interpolateActuatorLengths(robot_.section(i), from[i], to[i], u);
                         continue;
@@ -192,13 +179,13 @@ namespace crplan
 
             const Robot &robot_;
             MotionMode motion_;
-            PathInterpolation interpolation_;
+            ShapeInterpolation interpolation_;
             TrajectoryLimits limits_;
         };
     } // namespace
 
     std::vector<TimedShape> timeParameterise(const Robot &robot, MotionMode motion, const std::vector<Shape> &path,
-                                             PathInterpolation interpolation, const TrajectoryLimits &limits)
+                                             ShapeInterpolation interpolation, const TrajectoryLimits &limits)
     {
         checkPositive(limits.rate, "rate");
         checkPositive(limits.maxSpeed, "maximum actuator speed");

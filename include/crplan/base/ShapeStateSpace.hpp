@@ -11,6 +11,7 @@
 // the Euclidean norm over sections (the same formula in both modes). It is a true metric on shapes:
 // states at κ = 0 that differ only in φ are the same straight shape, at distance 0, and equalStates()
 // calls them equal.
+#include "crplan/core/ActuatorInterpolation.hpp"
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/core/Kinematics.hpp"
 #include "crplan/core/Robot.hpp"
@@ -48,6 +49,10 @@ namespace crplan
         const Robot &robot() const { return robot_; }
         MotionMode motionMode() const { return motion_; }
 
+        /// How interpolate() moves between states; BendingVector unless set. Set it before planning.
+        void setInterpolation(ShapeInterpolation interpolation) { interpolation_ = interpolation; }
+        ShapeInterpolation interpolation() const { return interpolation_; }
+
         /// State ↔ shapes (robot().size() entries). Plain copies: no bounds or limits are applied.
         void toShape(const ompl::base::State *state, SectionShape *out) const;
         Shape toShape(const ompl::base::State *state) const;
@@ -73,10 +78,13 @@ namespace crplan
         double distance(const ompl::base::State *state1, const ompl::base::State *state2) const override;
         /// s and (κ cos φ, κ sin φ) equal within 2ε per coordinate, as RealVectorStateSpace compares.
         bool equalStates(const ompl::base::State *state1, const ompl::base::State *state2) const override;
-        /// docs/path-measures.md: s and (κ cos φ, κ sin φ) linear in t. Where the interpolated bending vector is
-        /// exactly zero, φ is taken from `from`. `state` may alias `from` or `to`.
+        /// By default docs/path-measures.md: s and (κ cos φ, κ sin φ) linear in t. Where the interpolated
+        /// bending vector is exactly zero, φ is taken from `from`. `state` may alias `from` or `to`.
         /// Within the limits only while s is constant: actuator lengths (eq. 51-53) follow
         /// l_j(t) = lerp(l_j) − t(1−t)·Δs·Δ(l_j/s), so long edges that change s can overshoot a limit.
+        /// With ShapeInterpolation::ActuatorLengths every actuator length moves linearly instead
+        /// (docs/trajectories.md §2): every edge between limit-valid states stays within the limits
+        /// (planar: projected onto the plane). The distance is unchanged.
         void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                          ompl::base::State *state) const override;
         unsigned int getSerializationLength() const override;
@@ -111,6 +119,7 @@ namespace crplan
         Robot robot_;
         MotionMode motion_;
         std::vector<SectionData> sections_;
+        ShapeInterpolation interpolation_{ShapeInterpolation::BendingVector};
     };
 
     /// `space` as a ShapeStateSpace; throws InputError naming `user` when it is another space.

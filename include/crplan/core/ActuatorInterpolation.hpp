@@ -4,9 +4,22 @@
 #include "crplan/core/JonesLimits.hpp"
 
 #include <array>
+#include <string>
 
 namespace crplan
 {
+    /// How a shape moves between two others (docs/trajectories.md §2).
+    enum class ShapeInterpolation
+    {
+        BendingVector,  ///< s and (κ cos φ, κ sin φ) linear (docs/path-measures.md)
+        ActuatorLengths ///< every actuator length linear: within the limits between valid ends
+    };
+
+    /// "bending" or "actuator".
+    const char *toString(ShapeInterpolation interpolation);
+    /// The inverse of toString; InputError naming `where` and the value otherwise.
+    ShapeInterpolation parseShapeInterpolation(const std::string &name, const std::string &where);
+
     /// The shape whose actuators have lengths `lengths` (the inverse of JonesLimits::actuatorLengths):
     /// s is their mean and the bending vector follows from their offsets. A straight result takes
     /// φ = `phiIfStraight`.

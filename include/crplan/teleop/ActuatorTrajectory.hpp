@@ -1,6 +1,7 @@
 #pragma once
 // A path of shapes turned into samples at a fixed rate that a driver can send to the actuators
 // (docs/trajectories.md): densified, and timed so that no actuator moves too fast.
+#include "crplan/core/ActuatorInterpolation.hpp"
 #include "crplan/core/Kinematics.hpp"
 #include "crplan/core/MotionMode.hpp"
 
@@ -9,17 +10,6 @@
 
 namespace crplan
 {
-    /// How a segment between two path states is filled in (docs/trajectories.md §2).
-    enum class PathInterpolation
-    {
-        ActuatorLengths, ///< every actuator length moves linearly: within the limits between valid ends
-        BendingVector    ///< s and (κ cos φ, κ sin φ) move linearly, as the state spaces interpolate
-    };
-
-    const char *toString(PathInterpolation interpolation);
-    /// "actuator" or "bending"; InputError naming `where` otherwise.
-    PathInterpolation parsePathInterpolation(const std::string &name, const std::string &where);
-
     struct TrajectoryLimits
     {
         double rate{100.0};                 ///< samples per second
@@ -41,5 +31,5 @@ namespace crplan
     /// more than maxSpeed/rate, and its second difference stays within maxAccel/rate². InputError
     /// for limits that are not positive and finite, an empty path or one with the wrong section count.
     std::vector<TimedShape> timeParameterise(const Robot &robot, MotionMode motion, const std::vector<Shape> &path,
-                                             PathInterpolation interpolation, const TrajectoryLimits &limits);
+                                             ShapeInterpolation interpolation, const TrajectoryLimits &limits);
 } // namespace crplan

@@ -231,6 +231,43 @@ namespace crplan
             }
         }
 
+        TEST_P(StateSpaces, ActuatorInterpolationKeepsEveryEdgeWithinTheLimits)
+        {
+            // docs/trajectories.md §2: the actuator lengths move linearly, so every interpolated
+            // state between limit-valid ends (here on the limit surface, where bending-vector edges
+            // leave it most) is within the limits; the ends are returned exactly.
+            shapes_->setInterpolation(ShapeInterpolation::ActuatorLengths);
+            ScopedState<ShapeStateSpace> from(shapes_), to(shapes_), between(shapes_);
+            for (int k = 0; k < scaled(200); ++k)
+            {
+                Shape a = validShape(), b = validShape();
+                for (std::size_t i = 0; i < sections(); ++i)
+                {
+                    a[i].kappa = shapes_->limits(i).kappaMax(a[i].s, a[i].phi);
+                    b[i].kappa = shapes_->limits(i).kappaMax(b[i].s, b[i].phi);
+                }
+                shapes_->fromShape(a, from.get());
+                shapes_->fromShape(b, to.get());
+                for (const double t : {0.0, 0.1, 0.25, 0.5, 0.7, 0.95, 1.0})
+                {
+                    shapes_->interpolate(from.get(), to.get(), t, between.get());
+                    const Shape m = shapes_->toShape(between.get());
+                    ASSERT_TRUE(withinLimits(robot_, m.data())) << "t = " << t;
+                    for (std::size_t i = 0; i < sections(); ++i)
+                    {
+                        const auto la = shapes_->limits(i).actuatorLengths(a[i]);
+                        const auto lb = shapes_->limits(i).actuatorLengths(b[i]);
+                        const auto lm = shapes_->limits(i).actuatorLengths(m[i]);
+                        if (!planar())
+                            for (int j = 0; j < 3; ++j)
+                                EXPECT_NEAR(lm[j], (1.0 - t) * la[j] + t * lb[j], 1e-9);
+                    }
+                }
+                shapes_->interpolate(from.get(), to.get(), 1.0, between.get());
+                EXPECT_TRUE(shapes_->equalStates(between.get(), to.get()));
+            }
+        }
+
         TEST_P(StateSpaces, DistanceIsAMetric)
         {
             ScopedState<ShapeStateSpace> a(shapes_), b(shapes_), c(shapes_);

@@ -47,7 +47,7 @@ namespace crplan
             const Robot robot = test::oneSection();
             const std::vector<Shape> path{{{30.0, 0.0, 0.0}}, {{31.0, 0.0, 0.0}}};
             const auto samples =
-                timeParameterise(robot, MotionMode::Spatial, path, PathInterpolation::ActuatorLengths, {10.0, 1.0, {}});
+                timeParameterise(robot, MotionMode::Spatial, path, ShapeInterpolation::ActuatorLengths, {10.0, 1.0, {}});
             ASSERT_EQ(samples.size(), 11u);
             EXPECT_EQ(samples.front().t, 0.0);
             EXPECT_EQ(samples.back().t, 1.0);
@@ -60,7 +60,7 @@ namespace crplan
             // 1 cm at 1 cm/s and 1 cm/s²: a triangle of 2 s, at half way after 1 s.
             const Robot robot = test::oneSection();
             const std::vector<Shape> path{{{30.0, 0.0, 0.0}}, {{31.0, 0.0, 0.0}}};
-            const auto samples = timeParameterise(robot, MotionMode::Spatial, path, PathInterpolation::ActuatorLengths,
+            const auto samples = timeParameterise(robot, MotionMode::Spatial, path, ShapeInterpolation::ActuatorLengths,
                                                   {10.0, 1.0, 1.0});
             ASSERT_EQ(samples.size(), 21u);
             EXPECT_NEAR(samples[5].shape[0].s, 30.125, 1e-12);
@@ -72,8 +72,8 @@ namespace crplan
         {
             const Robot robot = octArm();
             ompl::RNG rng(3);
-            for (const PathInterpolation interpolation :
-                 {PathInterpolation::ActuatorLengths, PathInterpolation::BendingVector})
+            for (const ShapeInterpolation interpolation :
+                 {ShapeInterpolation::ActuatorLengths, ShapeInterpolation::BendingVector})
                 for (int n = 0; n < 10; ++n)
                 {
                     std::vector<Shape> path(4);
@@ -90,7 +90,7 @@ namespace crplan
                     EXPECT_LE(first, 5.0 / 20.0 * (1.0 + 1e-9));
                     if (limits.maxAccel)
                         EXPECT_LE(second, 4.0 / 400.0 * (1.0 + 1e-9));
-                    if (interpolation == PathInterpolation::ActuatorLengths)
+                    if (interpolation == ShapeInterpolation::ActuatorLengths)
                         for (const TimedShape &sample : samples)
                             ASSERT_TRUE(withinLimits(robot, sample.shape.data())) << sample.t;
                 }
@@ -100,7 +100,7 @@ namespace crplan
         {
             const Robot robot = test::oneSection();
             const auto samples = timeParameterise(robot, MotionMode::Spatial, {{{30.0, 0.01, 0.0}}, {{30.0, 0.01, 0.0}}},
-                                                  PathInterpolation::BendingVector, {});
+                                                  ShapeInterpolation::BendingVector, {});
             EXPECT_EQ(samples.size(), 1u);
         }
 
@@ -109,14 +109,14 @@ namespace crplan
             const Robot robot = test::oneSection();
             const std::vector<Shape> path{{{30.0, 0.0, 0.0}}};
             const auto timed = [&](TrajectoryLimits limits) {
-                return [=] { timeParameterise(robot, MotionMode::Spatial, path, PathInterpolation::ActuatorLengths, limits); };
+                return [=] { timeParameterise(robot, MotionMode::Spatial, path, ShapeInterpolation::ActuatorLengths, limits); };
             };
             test::expectInputError(timed({0.0, 1.0, {}}), {"rate"});
             test::expectInputError(timed({10.0, -1.0, {}}), {"speed"});
             test::expectInputError(timed({10.0, 1.0, 0.0}), {"acceleration"});
-            test::expectInputError([&] { timeParameterise(robot, MotionMode::Spatial, {}, PathInterpolation::ActuatorLengths, {}); },
+            test::expectInputError([&] { timeParameterise(robot, MotionMode::Spatial, {}, ShapeInterpolation::ActuatorLengths, {}); },
                                    {"no states"});
-            test::expectInputError([] { parsePathInterpolation("spline", "--interpolation"); }, {"spline"});
+            test::expectInputError([] { parseShapeInterpolation("spline", "--interpolation"); }, {"spline"});
         }
     } // namespace
 } // namespace crplan
