@@ -29,7 +29,10 @@ namespace
     class ContactGuard : public StepGuard
     {
     public:
-        explicit ContactGuard(const CollisionWorld &world) : world_(world) {}
+        explicit ContactGuard(const CollisionWorld &world)
+            : world_(world)
+        {
+        }
         bool accepts(const Shape &shape) const override { return !world_.inCollision(shape.data()); }
 
     private:

@@ -311,8 +311,8 @@ namespace crplan
             if (interpolation_ == ShapeInterpolation::ActuatorLengths)
             {
                 const SectionShape shape = interpolateActuatorLengths(robot_.section(i), a, b, t);
-                asShape(state)->setSection(
-                    i, motion_ == MotionMode::Spatial ? shape : fromBendingVector(shape.s, bending(shape), motion_, a.phi));
+                const bool planar = motion_ == MotionMode::PlanarYZ;
+                asShape(state)->setSection(i, planar ? fromBendingVector(shape.s, bending(shape), motion_, a.phi) : shape);
                 continue;
             }
             const double s = a.s + (b.s - a.s) * t;

@@ -50,7 +50,10 @@ namespace crplan::cli
         class CollisionGuard : public StepGuard
         {
         public:
-            explicit CollisionGuard(const CollisionWorld &world) : world_(world) {}
+            explicit CollisionGuard(const CollisionWorld &world)
+                : world_(world)
+            {
+            }
             bool accepts(const Shape &shape) const override { return !world_.inCollision(shape.data()); }
 
         private:
@@ -117,9 +120,8 @@ namespace crplan::cli
                 if (observe)
                     observe(controller, result, ticks);
             }
-            std::cout << ticks << " ticks (" << double(ticks) / o.rate << " s), " << refused << " refused, "
-                      << clamped << " clamped onto the limits" << (o.output.empty() ? "" : ", written to " + o.output)
-                      << "\n";
+            std::cout << ticks << " ticks (" << double(ticks) / o.rate << " s), " << refused << " refused, " << clamped
+                      << " clamped onto the limits" << (o.output.empty() ? "" : ", written to " + o.output) << "\n";
             return text;
         }
 
@@ -127,7 +129,11 @@ namespace crplan::cli
         class WallClock
         {
         public:
-            explicit WallClock(double rate) : period_(1.0 / rate), start_(std::chrono::steady_clock::now()) {}
+            explicit WallClock(double rate)
+                : period_(1.0 / rate)
+                , start_(std::chrono::steady_clock::now())
+            {
+            }
             void waitForTick(std::size_t n) const
             {
                 std::this_thread::sleep_until(
@@ -159,7 +165,8 @@ namespace crplan::cli
         {
             const ActiveSections active = controller.active();
             const std::string text = std::string("mode: ") + toString(controller.mode()) + "\nsections " +
-                                     sectionRange(active.first, active.count) + "\nt = " + std::to_string(int(t)) + " s";
+                                     sectionRange(active.first, active.count) + "\nt = " + std::to_string(int(t)) +
+                                     " s";
             if (result.refused)
                 return "REFUSED: obstacle\n" + text;
             if (result.clamped)
@@ -246,7 +253,9 @@ namespace crplan::cli
     {
         auto o = std::make_shared<TeleopOptions>();
         CLI::App *cmd = app.add_subcommand("teleop", "drive the arm from recorded joystick input (trajectory CSV)");
-        cmd->add_option("scene", o->scene, "scene file (robot, obstacles, start shape)")->required()->check(CLI::ExistingFile);
+        cmd->add_option("scene", o->scene, "scene file (robot, obstacles, start shape)")
+            ->required()
+            ->check(CLI::ExistingFile);
         cmd->add_option("--input", o->input, "joystick[:N] (SDL device N, default 0) or a recorded input CSV")
             ->required();
         cmd->add_option("--mapping", o->mapping, "mapping YAML (axes, buttons, calibration, modes, steps)")

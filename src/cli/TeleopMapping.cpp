@@ -82,7 +82,8 @@ namespace crplan::cli
 
         void readHatModes(const yaml::Field &field, TeleopSettings &settings)
         {
-            const char *directions[] = {"up", "up_right", "right", "down_right", "down", "down_left", "left", "up_left"};
+            const char *directions[] = {"up",   "up_right",  "right", "down_right",
+                                        "down", "down_left", "left",  "up_left"};
             field.expectKeys({"up", "up_right", "right", "down_right", "down", "down_left", "left", "up_left"});
             settings.hatModes.fill(std::nullopt);
             for (std::size_t d = 0; d < 8; ++d)
@@ -96,7 +97,8 @@ namespace crplan::cli
         void readSteps(const yaml::Field &field, TeleopSettings &settings)
         {
             field.expectKeys({"delta", "delta_kappa", "delta_phi", "length", "pull_gain"});
-            const auto nonNegative = [&](const char *key, double &value) {
+            const auto nonNegative = [&](const char *key, double &value)
+            {
                 if (field.has(key))
                     value = field.child(key).toNonNegative();
             };

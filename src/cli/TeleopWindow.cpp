@@ -57,7 +57,10 @@ namespace crplan::cli
         SDL_Texture *texture{nullptr};
         cairo_surface_t *surface{nullptr};
 
-        Impl(const Scene &s, int w, int h) : scene(s), width(w), height(h)
+        Impl(const Scene &s, int w, int h)
+            : scene(s)
+            , width(w)
+            , height(h)
         {
             // Each view keeps the projection fitted to the scene and the arm's reach, so the
             // picture does not jump as the arm moves.
@@ -84,13 +87,13 @@ namespace crplan::cli
             throw InputError(std::string("teleop window: SDL cannot start its video subsystem (") + SDL_GetError() +
                              "); run with --headless");
         auto impl = std::make_unique<Impl>(scene, width, height);
-        impl->window = SDL_CreateWindow("crplan teleop", SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, width,
-                                        height, 0);
+        impl->window =
+            SDL_CreateWindow("crplan teleop", SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, width, height, 0);
         if (impl->window)
             impl->renderer = SDL_CreateRenderer(impl->window, -1, SDL_RENDERER_SOFTWARE);
         if (impl->renderer)
-            impl->texture = SDL_CreateTexture(impl->renderer, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_STREAMING,
-                                              width, height);
+            impl->texture =
+                SDL_CreateTexture(impl->renderer, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_STREAMING, width, height);
         if (!impl->texture)
         {
             const std::string error = SDL_GetError();

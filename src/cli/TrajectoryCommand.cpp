@@ -48,8 +48,8 @@ namespace crplan::cli
             const std::vector<Shape> path = readPathFile(scene.robot, o.path);
             const ShapeInterpolation interpolation = parseShapeInterpolation(o.interpolation, "--interpolation");
             const std::optional<double> accel = accelGiven ? std::optional<double>(o.maxAccel) : std::nullopt;
-            const auto samples = timeParameterise(scene.robot, scene.motionMode, path, interpolation,
-                                                  {o.rate, o.maxSpeed, accel});
+            const auto samples =
+                timeParameterise(scene.robot, scene.motionMode, path, interpolation, {o.rate, o.maxSpeed, accel});
             const CollisionWorld world(scene);
             const TrajectoryCsv csv(scene.robot);
             std::string text = csv.header();

@@ -48,7 +48,8 @@ namespace crplan::cli
         }
         out += withinLimits(robot_, shape.data()) ? ",1" : ",0";
         append(out, status.clearance);
-        out += "," + status.mode + "," + status.active + (status.clamped ? ",1" : ",0") + (status.refused ? ",1" : ",0");
+        out +=
+            "," + status.mode + "," + status.active + (status.clamped ? ",1" : ",0") + (status.refused ? ",1" : ",0");
         return out + "\n";
     }
 

@@ -20,7 +20,10 @@ namespace crplan::cli
     class TrajectoryCsv
     {
     public:
-        explicit TrajectoryCsv(const Robot &robot) : robot_(robot) {}
+        explicit TrajectoryCsv(const Robot &robot)
+            : robot_(robot)
+        {
+        }
 
         /// t, then per section i: s{i} kappa{i} phi{i} x{i} y{i} z{i} l{i}_1 l{i}_2 l{i}_3, then
         /// within_limits clearance mode active clamped refused.

@@ -15,7 +15,8 @@ namespace crplan
 
     ShapeInterpolation parseShapeInterpolation(const std::string &name, const std::string &where)
     {
-        for (const ShapeInterpolation interpolation : {ShapeInterpolation::BendingVector, ShapeInterpolation::ActuatorLengths})
+        for (const ShapeInterpolation interpolation :
+             {ShapeInterpolation::BendingVector, ShapeInterpolation::ActuatorLengths})
             if (name == toString(interpolation))
                 return interpolation;
         throw InputError(where + ": unknown interpolation \"" + name + "\" (expected actuator or bending)");

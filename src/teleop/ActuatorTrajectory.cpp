@@ -26,7 +26,9 @@ namespace crplan
         class SegmentProfile
         {
         public:
-            SegmentProfile(double duration, std::optional<double> accel) : duration_(duration), accel_(accel)
+            SegmentProfile(double duration, std::optional<double> accel)
+                : duration_(duration)
+                , accel_(accel)
             {
                 if (accel_)
                 {
@@ -71,7 +73,10 @@ namespace crplan
         public:
             SegmentTiming(const Robot &robot, MotionMode motion, ShapeInterpolation interpolation,
                           const TrajectoryLimits &limits)
-                : robot_(robot), motion_(motion), interpolation_(interpolation), limits_(limits)
+                : robot_(robot)
+                , motion_(motion)
+                , interpolation_(interpolation)
+                , limits_(limits)
             {
             }
 

@@ -9,8 +9,8 @@ namespace crplan
 {
     const char *toString(HatDirection direction)
     {
-        static const char *const names[] = {"centred", "up",   "up-right", "right",  "down-right",
-                                            "down",    "down-left", "left", "up-left"};
+        static const char *const names[] = {"centred", "up",        "up-right", "right",  "down-right",
+                                            "down",    "down-left", "left",     "up-left"};
         return names[static_cast<int>(direction)];
     }
 
@@ -19,10 +19,9 @@ namespace crplan
         const int vertical = ((bits & 1) ? 1 : 0) - ((bits & 4) ? 1 : 0);
         const int horizontal = ((bits & 2) ? 1 : 0) - ((bits & 8) ? 1 : 0);
         // Indexed by (vertical + 1, horizontal + 1).
-        static const HatDirection table[3][3] = {
-            {HatDirection::DownLeft, HatDirection::Down, HatDirection::DownRight},
-            {HatDirection::Left, HatDirection::Centred, HatDirection::Right},
-            {HatDirection::UpLeft, HatDirection::Up, HatDirection::UpRight}};
+        static const HatDirection table[3][3] = {{HatDirection::DownLeft, HatDirection::Down, HatDirection::DownRight},
+                                                 {HatDirection::Left, HatDirection::Centred, HatDirection::Right},
+                                                 {HatDirection::UpLeft, HatDirection::Up, HatDirection::UpRight}};
         return table[vertical + 1][horizontal + 1];
     }
 
@@ -67,6 +66,7 @@ namespace crplan
 
     std::size_t InputMapping::buttonsNeeded() const
     {
-        return std::size_t(std::max(modeButton, *std::max_element(selectionButtons.begin(), selectionButtons.end())) + 1);
+        return std::size_t(std::max(modeButton, *std::max_element(selectionButtons.begin(), selectionButtons.end())) +
+                           1);
     }
 } // namespace crplan

@@ -12,25 +12,25 @@ namespace crplan
             throw InputError("section selection: the arm has no sections");
         switch (button)
         {
-            case SelectionButton::BaseUp:
-                if (current.first + 1 < sectionCount)
-                {
-                    ++current.first;
-                    current.count = std::min(current.count, sectionCount - current.first);
-                }
-                break;
-            case SelectionButton::BaseDown:
-                if (current.first > 0)
-                    --current.first;
-                break;
-            case SelectionButton::Grow:
-                if (current.first + current.count < sectionCount)
-                    ++current.count;
-                break;
-            case SelectionButton::Shrink:
-                if (current.count > 1)
-                    --current.count;
-                break;
+        case SelectionButton::BaseUp:
+            if (current.first + 1 < sectionCount)
+            {
+                ++current.first;
+                current.count = std::min(current.count, sectionCount - current.first);
+            }
+            break;
+        case SelectionButton::BaseDown:
+            if (current.first > 0)
+                --current.first;
+            break;
+        case SelectionButton::Grow:
+            if (current.first + current.count < sectionCount)
+                ++current.count;
+            break;
+        case SelectionButton::Shrink:
+            if (current.count > 1)
+                --current.count;
+            break;
         }
         return current;
     }

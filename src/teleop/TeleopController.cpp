@@ -32,8 +32,12 @@ namespace crplan
 
     TeleopController::TeleopController(Robot robot, MotionMode motion, Shape start, TeleopSettings settings,
                                        const StepGuard *guard)
-        : robot_(std::move(robot)), motion_(motion), settings_(settings), guard_(guard), shape_(std::move(start)),
-          mode_(settings.mode)
+        : robot_(std::move(robot))
+        , motion_(motion)
+        , settings_(settings)
+        , guard_(guard)
+        , shape_(std::move(start))
+        , mode_(settings.mode)
     {
         robot_.expectOnePerSection(shape_.size(), "teleop: start shape");
         checkSettings(settings_);
@@ -42,8 +46,7 @@ namespace crplan
             limits_.emplace_back(robot_.section(i));
             const SectionLimitReport report = limits_.back().report(shape_[i]);
             if (!report.within)
-                throw InputError("teleop: start shape of section " + std::to_string(i + 1) + ": " +
-                                 report.describe());
+                throw InputError("teleop: start shape of section " + std::to_string(i + 1) + ": " + report.describe());
         }
         candidate_ = shape_;
     }
@@ -66,8 +69,8 @@ namespace crplan
             if (input.throttle)
             {
                 const SectionParams &p = robot_.section(i);
-                candidate[i].s = approach(shape_[i].s, p.lMin + *input.throttle * (p.lMax - p.lMin),
-                                          settings_.lengthStep);
+                candidate[i].s =
+                    approach(shape_[i].s, p.lMin + *input.throttle * (p.lMax - p.lMin), settings_.lengthStep);
             }
 
         // The velocity modes act only while the stick is deflected (§6 step 4); position mode
@@ -79,7 +82,8 @@ namespace crplan
             for (std::size_t i = first; i < first + count; ++i)
                 mean += bendingVector(shape_[i], motion_);
             mean /= double(count);
-            const auto meanKappaMax = [&](double phi) {
+            const auto meanKappaMax = [&](double phi)
+            {
                 double sum = 0.0;
                 for (std::size_t i = first; i < first + count; ++i)
                     sum += limits_[i].kappaMax(candidate[i].s, phi);

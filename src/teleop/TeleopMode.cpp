@@ -12,12 +12,12 @@ namespace crplan
     {
         switch (mode)
         {
-            case TeleopMode::Position:
-                return "position";
-            case TeleopMode::IndependentVelocity:
-                return "independent";
-            case TeleopMode::CoupledVelocity:
-                return "coupled";
+        case TeleopMode::Position:
+            return "position";
+        case TeleopMode::IndependentVelocity:
+            return "independent";
+        case TeleopMode::CoupledVelocity:
+            return "coupled";
         }
         return "unknown";
     }
@@ -72,12 +72,12 @@ namespace crplan
     {
         switch (mode)
         {
-            case TeleopMode::Position:
-                return positionMode(stick, current.phi, kappaMaxAt);
-            case TeleopMode::IndependentVelocity:
-                return independentVelocity(current, stick, steps);
-            case TeleopMode::CoupledVelocity:
-                return Bend::fromVector(current.vector() + steps.delta * stick, current.phi);
+        case TeleopMode::Position:
+            return positionMode(stick, current.phi, kappaMaxAt);
+        case TeleopMode::IndependentVelocity:
+            return independentVelocity(current, stick, steps);
+        case TeleopMode::CoupledVelocity:
+            return Bend::fromVector(current.vector() + steps.delta * stick, current.phi);
         }
         return current;
     }

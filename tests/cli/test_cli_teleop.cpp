@@ -52,8 +52,8 @@ namespace
 
     crplan::test::CliResult replay(const std::string &out, std::vector<std::string> extra = {})
     {
-        std::vector<std::string> args{"teleop", pipeScene, "--input", session, "--mapping", mapping, "--headless",
-                                      "--out", out};
+        std::vector<std::string> args{"teleop", pipeScene,    "--input", session, "--mapping",
+                                      mapping,  "--headless", "--out",   out};
         args.insert(args.end(), extra.begin(), extra.end());
         return runCrplan(args);
     }
@@ -99,8 +99,9 @@ TEST(CliTeleop, RateIsSimulatedTime)
 TEST(CliTeleop, BadInputFilesAndOptionsExitWithTwo)
 {
     crplan::test::TempDir dir;
-    const std::string shortLine = dir.write("short.csv", "axis0,axis1,axis2,button0,button1,button2,button3,button4,hat\n"
-                                                         "0,0,0,0,0,0,0,0,0\n0,0,0,0\n");
+    const std::string shortLine =
+        dir.write("short.csv", "axis0,axis1,axis2,button0,button1,button2,button3,button4,hat\n"
+                               "0,0,0,0,0,0,0,0,0\n0,0,0,0\n");
     const std::string out = dir.file("out.csv");
     auto r = runCrplan({"teleop", pipeScene, "--input", shortLine, "--mapping", mapping, "--headless", "--out", out});
     EXPECT_EQ(r.exitCode, 2) << r.describe();
@@ -151,7 +152,8 @@ TEST(CliTeleop, LiveWindowUnderXvfbShowsTheArmMoving)
     if (crplan::cli::findOnPath("xvfb-run").empty())
         GTEST_SKIP() << "xvfb-run not found (Debian's xvfb)";
     crplan::test::TempDir dir;
-    const auto shoot = [&](const std::string &name, int x, int y) {
+    const auto shoot = [&](const std::string &name, int x, int y)
+    {
         const std::string shot = dir.file(name + ".png");
         const auto r = crplan::test::runCommand({"xvfb-run", "-a", CRPLAN_CLI, "teleop", pipeScene, "--input",
                                                  dir.write(name + ".csv", heldStick(x, y)), "--mapping", mapping,

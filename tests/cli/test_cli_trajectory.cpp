@@ -123,7 +123,8 @@ TEST(CliTrajectory, PlannedPathBecomesATimedCsvWithinEveryLimit)
 TEST(CliTrajectory, StateOutsideTheLimitsIsReportedByItsSegmentAndNothingIsWritten)
 {
     crplan::test::TempDir dir;
-    const std::string path = pathFile(dir, straight + "," + straight + R"(, {"skp": [[30, 0.5, 0], [30, 0, 0], [35, 0, 0]]})");
+    const std::string path =
+        pathFile(dir, straight + "," + straight + R"(, {"skp": [[30, 0.5, 0], [30, 0, 0], [35, 0, 0]]})");
     const std::string out = dir.file("traj.csv");
     const auto r = runCrplan({"trajectory", path, "--scene", pipeScene, "--interpolation", "bending", "--rate", "20",
                               "--max-actuator-speed", "5", "-o", out});
@@ -139,8 +140,8 @@ TEST(CliTrajectory, CollidingSegmentIsReportedAndNothingIsWritten)
     crplan::test::TempDir dir;
     const std::string path = pathFile(dir, straight + R"(, {"skp": [[30, 0, 0], [30, 0.03, -1.5708], [35, 0, 0]]})");
     const std::string out = dir.file("traj.csv");
-    const auto r = runCrplan({"trajectory", path, "--scene", pipeScene, "--rate", "20", "--max-actuator-speed", "5",
-                              "-o", out});
+    const auto r =
+        runCrplan({"trajectory", path, "--scene", pipeScene, "--rate", "20", "--max-actuator-speed", "5", "-o", out});
     EXPECT_EQ(r.exitCode, 1) << r.describe();
     EXPECT_NE(r.err.find("segment 0"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("obstacle"), std::string::npos) << r.err;
@@ -164,4 +165,23 @@ TEST(CliTrajectory, BadOptionsExitWithTwo)
         EXPECT_EQ(r.exitCode, 2) << r.describe();
         EXPECT_TRUE(nothingAt(out));
     }
+}
+
+TEST(CliTrajectory, PlanningWithActuatorInterpolationGivesPathsWithinTheLimits)
+{
+    crplan::test::TempDir dir;
+    const std::string path = dir.file("path.json");
+    const auto plan = runCrplan(
+        {"plan", pipeScene, "--planner", "RRTConnect", "--seed", "2", "--interpolation", "actuator", "--out", path});
+    ASSERT_EQ(plan.exitCode, 0) << plan.describe();
+    const auto r = runCrplan({"trajectory", path, "--scene", pipeScene, "--rate", "20", "--max-actuator-speed", "5",
+                              "-o", dir.file("traj.csv")});
+    // The planner's edges were checked at the motion validator's resolution, the trajectory's
+    // samples are denser: they may find a contact it stepped over, but never a limit.
+    EXPECT_TRUE(r.exitCode == 0 || r.err.find("obstacle") != std::string::npos) << r.describe();
+    EXPECT_EQ(r.err.find("kappa_max"), std::string::npos) << r.describe();
+
+    const auto bad = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--interpolation", "spline"});
+    EXPECT_EQ(bad.exitCode, 2) << bad.describe();
+    EXPECT_NE(bad.err.find("spline"), std::string::npos) << bad.err;
 }

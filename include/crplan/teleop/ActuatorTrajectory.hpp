@@ -12,9 +12,9 @@ namespace crplan
 {
     struct TrajectoryLimits
     {
-        double rate{100.0};                 ///< samples per second
-        double maxSpeed{1.0};               ///< cm/s, every actuator
-        std::optional<double> maxAccel;     ///< cm/s², every actuator; none: speed limit only
+        double rate{100.0};             ///< samples per second
+        double maxSpeed{1.0};           ///< cm/s, every actuator
+        std::optional<double> maxAccel; ///< cm/s², every actuator; none: speed limit only
     };
 
     struct TimedShape

@@ -33,7 +33,7 @@ namespace crplan
         double kappa{0.0};
         double phi{0.0};
 
-        Eigen::Vector2d vector() const;                     ///< (κ cos φ, κ sin φ)
+        Eigen::Vector2d vector() const; ///< (κ cos φ, κ sin φ)
         static Bend fromVector(const Eigen::Vector2d &b, double phiIfStraight);
     };
 

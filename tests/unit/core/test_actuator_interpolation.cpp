@@ -17,8 +17,8 @@ namespace crplan
         TEST(ActuatorInterpolation, LengthsRoundTripToTheShape)
         {
             const SectionParams p = test::oneSection().section(0);
-            for (const SectionShape shape : {SectionShape{35.0, 0.05, 0.7}, SectionShape{30.0, 0.02, -2.9},
-                                             SectionShape{40.0, 0.01, M_PI / 2.0}})
+            for (const SectionShape shape :
+                 {SectionShape{35.0, 0.05, 0.7}, SectionShape{30.0, 0.02, -2.9}, SectionShape{40.0, 0.01, M_PI / 2.0}})
             {
                 const SectionShape back = shapeFromActuatorLengths(p, JonesLimits(p).actuatorLengths(shape), 0.0);
                 EXPECT_NEAR(back.s, shape.s, 1e-12);

@@ -46,8 +46,8 @@ namespace crplan
         {
             const Robot robot = test::oneSection();
             const std::vector<Shape> path{{{30.0, 0.0, 0.0}}, {{31.0, 0.0, 0.0}}};
-            const auto samples =
-                timeParameterise(robot, MotionMode::Spatial, path, ShapeInterpolation::ActuatorLengths, {10.0, 1.0, {}});
+            const auto samples = timeParameterise(robot, MotionMode::Spatial, path, ShapeInterpolation::ActuatorLengths,
+                                                  {10.0, 1.0, {}});
             ASSERT_EQ(samples.size(), 11u);
             EXPECT_EQ(samples.front().t, 0.0);
             EXPECT_EQ(samples.back().t, 1.0);
@@ -99,8 +99,9 @@ namespace crplan
         TEST(ActuatorTrajectory, ASingleStateIsOneSample)
         {
             const Robot robot = test::oneSection();
-            const auto samples = timeParameterise(robot, MotionMode::Spatial, {{{30.0, 0.01, 0.0}}, {{30.0, 0.01, 0.0}}},
-                                                  ShapeInterpolation::BendingVector, {});
+            const auto samples =
+                timeParameterise(robot, MotionMode::Spatial, {{{30.0, 0.01, 0.0}}, {{30.0, 0.01, 0.0}}},
+                                 ShapeInterpolation::BendingVector, {});
             EXPECT_EQ(samples.size(), 1u);
         }
 
@@ -109,13 +110,15 @@ namespace crplan
             const Robot robot = test::oneSection();
             const std::vector<Shape> path{{{30.0, 0.0, 0.0}}};
             const auto timed = [&](TrajectoryLimits limits) {
-                return [=] { timeParameterise(robot, MotionMode::Spatial, path, ShapeInterpolation::ActuatorLengths, limits); };
+                return [=]
+                { timeParameterise(robot, MotionMode::Spatial, path, ShapeInterpolation::ActuatorLengths, limits); };
             };
             test::expectInputError(timed({0.0, 1.0, {}}), {"rate"});
             test::expectInputError(timed({10.0, -1.0, {}}), {"speed"});
             test::expectInputError(timed({10.0, 1.0, 0.0}), {"acceleration"});
-            test::expectInputError([&] { timeParameterise(robot, MotionMode::Spatial, {}, ShapeInterpolation::ActuatorLengths, {}); },
-                                   {"no states"});
+            test::expectInputError(
+                [&] { timeParameterise(robot, MotionMode::Spatial, {}, ShapeInterpolation::ActuatorLengths, {}); },
+                {"no states"});
             test::expectInputError([] { parseShapeInterpolation("spline", "--interpolation"); }, {"spline"});
         }
     } // namespace

@@ -19,7 +19,8 @@ namespace crplan
 
         TEST(RecordedInput, ReadsTicksAndSkipsComments)
         {
-            const auto ticks = read("# a comment\naxis0,axis1,button0,button1,hat\n-120,32767,0,1,3\n\n0.5,-4,1,0,0\r\n");
+            const auto ticks =
+                read("# a comment\naxis0,axis1,button0,button1,hat\n-120,32767,0,1,3\n\n0.5,-4,1,0,0\r\n");
             ASSERT_EQ(ticks.size(), 2u);
             EXPECT_EQ(ticks[0].axes, (std::vector<double>{-120.0, 32767.0}));
             EXPECT_EQ(ticks[0].buttons, (std::vector<bool>{false, true}));

@@ -105,8 +105,11 @@ namespace crplan
             EXPECT_EQ(input.selection, (std::array<bool, 4>{false, true, false, false}));
             EXPECT_TRUE(input.modeHeld);
             EXPECT_EQ(input.hat, HatDirection::Up);
-            test::expectInputError([&] { mapping.map({{0.0, 0.0}, {false, false, false, false, false}, 0}); },
-                                   {"axis 2"});
+            test::expectInputError(
+                [&] {
+                    mapping.map({{0.0, 0.0}, {false, false, false, false, false}, 0});
+                },
+                {"axis 2"});
             test::expectInputError([&] { mapping.map({{0.0, 0.0, 0.0}, {false}, 0}); }, {"button"});
         }
     } // namespace

@@ -56,7 +56,8 @@ namespace crplan
             double largest = 0.0;
             for (std::size_t i = 1; i < robot.size(); ++i)
                 largest = std::max(largest, (bendingVector(shape[i], MotionMode::Spatial) -
-                                             bendingVector(shape[0], MotionMode::Spatial)).norm());
+                                             bendingVector(shape[0], MotionMode::Spatial))
+                                                .norm());
             return largest;
         }
 
@@ -65,7 +66,8 @@ namespace crplan
             TeleopController controller(octArm(), MotionMode::Spatial, bentStart());
             const Shape before = controller.shape();
             const Shape &after = controller.step(stick(0.0, 1.0)).shape;
-            const Eigen::Vector2d expected = bendingVector(before[0], MotionMode::Spatial) + Eigen::Vector2d(0.0, 0.0005);
+            const Eigen::Vector2d expected =
+                bendingVector(before[0], MotionMode::Spatial) + Eigen::Vector2d(0.0, 0.0005);
             EXPECT_NEAR(bendingVector(after[0], MotionMode::Spatial).x(), expected.x(), 1e-16);
             EXPECT_NEAR(bendingVector(after[0], MotionMode::Spatial).y(), expected.y(), 1e-16);
             EXPECT_EQ(after[0].s, before[0].s);
@@ -243,7 +245,10 @@ namespace crplan
         class CurvatureFence : public StepGuard
         {
         public:
-            explicit CurvatureFence(double kappa) : kappa_(kappa) {}
+            explicit CurvatureFence(double kappa)
+                : kappa_(kappa)
+            {
+            }
             bool accepts(const Shape &shape) const override { return shape[0].kappa <= kappa_; }
 
         private:
@@ -266,11 +271,15 @@ namespace crplan
 
         TEST(TeleopController, BadStartsAreInputErrors)
         {
-            test::expectInputError([] { TeleopController(octArm(), MotionMode::Spatial, {{35.0, 0.0, 0.0}}); },
-                                   {"start shape"});
             test::expectInputError(
                 [] {
-                    TeleopController(octArm(), MotionMode::Spatial, {{35.0, 0.5, 0.0}, {33.0, 0.0, 0.0}, {40.0, 0.0, 0.0}});
+                    TeleopController(octArm(), MotionMode::Spatial, {{35.0, 0.0, 0.0}});
+                },
+                {"start shape"});
+            test::expectInputError(
+                [] {
+                    TeleopController(octArm(), MotionMode::Spatial,
+                                     {{35.0, 0.5, 0.0}, {33.0, 0.0, 0.0}, {40.0, 0.0, 0.0}});
                 },
                 {"section 1", "kappa_max"});
             TeleopSettings settings;

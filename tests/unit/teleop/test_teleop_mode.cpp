@@ -48,7 +48,8 @@ namespace crplan
 
         TEST(TeleopModeIndependent, XChangesCurvatureYChangesAngle)
         {
-            const Bend next = applyMode(TeleopMode::IndependentVelocity, {0.05, 0.2}, {0.5, -1.0}, thesisSteps, boundAt);
+            const Bend next =
+                applyMode(TeleopMode::IndependentVelocity, {0.05, 0.2}, {0.5, -1.0}, thesisSteps, boundAt);
             EXPECT_NEAR(next.kappa, 0.05 + 0.5 * 0.0001, 1e-17);
             EXPECT_NEAR(next.phi, 0.2 - 0.001, 1e-15);
 
@@ -78,8 +79,8 @@ namespace crplan
             EXPECT_NEAR(through.kappa, 0.0002, 1e-17);
             EXPECT_EQ(through.phi, -M_PI);
 
-            const Bend scaled = applyMode(TeleopMode::CoupledVelocity, {0.02, M_PI / 2.0}, {0.4, -0.2},
-                                          thesisSteps, boundAt);
+            const Bend scaled =
+                applyMode(TeleopMode::CoupledVelocity, {0.02, M_PI / 2.0}, {0.4, -0.2}, thesisSteps, boundAt);
             EXPECT_NEAR(scaled.vector().x(), 0.4 * 0.0005, 1e-17);
             EXPECT_NEAR(scaled.vector().y(), 0.02 - 0.2 * 0.0005, 1e-17);
         }
