@@ -155,9 +155,11 @@ TEST(CliTeleop, LiveWindowUnderXvfbShowsTheArmMoving)
     const auto shoot = [&](const std::string &name, int x, int y)
     {
         const std::string shot = dir.file(name + ".png");
-        const auto r = crplan::test::runCommand({"xvfb-run", "-a", CRPLAN_CLI, "teleop", pipeScene, "--input",
-                                                 dir.write(name + ".csv", heldStick(x, y)), "--mapping", mapping,
-                                                 "--rate", "60", "--screenshot", shot});
+        // Leak checking is off for the window: SDL's X11 driver, loaded and unloaded with dlopen,
+        // and D-Bus keep allocations that LeakSanitizer reports without a module to suppress.
+        const auto r = crplan::test::runCommand(
+            {"xvfb-run", "-a", "env", "ASAN_OPTIONS=detect_leaks=0", CRPLAN_CLI, "teleop", pipeScene, "--input",
+             dir.write(name + ".csv", heldStick(x, y)), "--mapping", mapping, "--rate", "60", "--screenshot", shot});
         EXPECT_EQ(r.exitCode, 0) << r.describe();
         return shot;
     };
