@@ -18,6 +18,8 @@ packages=(
   libcairo2-dev                   # pictures (PNG/SVG/PDF)
   libjs-three                     # three.js r111, inlined into the 3-D viewer pages (crplan view)
   chromium                        # the viewer tests open the pages in headless Chromium (tests/view/)
+  libsdl2-dev                     # live joysticks and the live window of crplan teleop
+  xvfb                            # the live window's test runs under a virtual X server (xvfb-run)
   libgtest-dev libgmock-dev       # unit tests
   libbenchmark-dev                # micro-benchmarks
   slurm-wlm munge                 # the --slurm tests' private single-node cluster (tests/slurm/)

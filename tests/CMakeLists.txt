@@ -51,6 +51,7 @@ crplan_test(planners unit/planners LINK crplan_planners crplan_experiment)
 crplan_test(experiment unit/experiment LINK crplan_experiment crplan_cli_commands)
 crplan_test(render unit/render LINK crplan_render)
 crplan_test(view unit/view LINK crplan_view crplan_collision nlohmann_json::nlohmann_json)
+crplan_test(teleop unit/teleop LINK crplan_teleop crplan_scene crplan_base)
 crplan_test(cli cli LINK crplan_cli_commands CLI)
 
 # browser/: the viewer pages opened in headless Chromium (Debian's chromium; software WebGL).

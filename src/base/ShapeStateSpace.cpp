@@ -308,6 +308,13 @@ namespace crplan
         {
             // Section i of `state` depends only on section i of the inputs, so aliasing is safe.
             const SectionShape a = asShape(from)->section(i), b = asShape(to)->section(i);
+            if (interpolation_ == ShapeInterpolation::ActuatorLengths)
+            {
+                const SectionShape shape = interpolateActuatorLengths(robot_.section(i), a, b, t);
+                const bool planar = motion_ == MotionMode::PlanarYZ;
+                asShape(state)->setSection(i, planar ? fromBendingVector(shape.s, bending(shape), motion_, a.phi) : shape);
+                continue;
+            }
             asShape(state)->setSection(i, interpolateSection(a, b, t, motion_));
         }
     }

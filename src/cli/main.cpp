@@ -36,6 +36,8 @@ int main(int argc, char **argv)
     crplan::cli::addRenderCommand(app);
     crplan::cli::addThesisSweepCommand(app);
     crplan::cli::addViewCommand(app);
+    crplan::cli::addTrajectoryCommand(app);
+    crplan::cli::addTeleopCommand(app);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {
