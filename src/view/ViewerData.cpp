@@ -5,6 +5,7 @@
 #include "crplan/core/BendingVector.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/core/JonesLimits.hpp"
+#include "crplan/view/detail/ExposedFaces.hpp"
 
 #include <octomap/OcTree.h>
 
@@ -77,21 +78,24 @@ namespace crplan::view::detail
             return {{"vertices", vertices}, {"triangles", triangles}};
         }
 
-        /// Occupied leaves grouped by edge length (pruned leaves are larger), centres in the world.
+        /// The occupied leaves that show a face, grouped by edge length (pruned leaves are larger):
+        /// centres in the world and each one's exposed-face bits (docs/viewer.md "Octomap voxels").
         json octomapData(const Obstacle &o)
         {
-            std::map<double, json> centresBySize;
-            for (auto leaf = o.octree->begin_leafs(), end = o.octree->end_leafs(); leaf != end; ++leaf)
+            std::map<double, std::pair<json, json>> bySize; // size → (centres, face bits)
+            for (const ExposedLeaf &leaf : exposedLeaves(*o.octree))
             {
-                if (!o.octree->isNodeOccupied(*leaf))
-                    continue;
-                const octomap::point3d c = leaf.getCoordinate();
-                json &centres = centresBySize.try_emplace(o.scale * leaf.getSize(), json::array()).first->second;
+                auto &[centres, faces] =
+                    bySize.try_emplace(o.scale * leaf.size, json::array(), json::array()).first->second;
+                const octomap::point3d &c = leaf.centre;
                 appendPoint(centres, o.pose * (o.scale * Eigen::Vector3d(c.x(), c.y(), c.z())));
+                faces.push_back(leaf.faces);
             }
             json groups = json::array();
-            for (auto &[size, centres] : centresBySize)
-                groups.push_back({{"size", rounded(size)}, {"centres", std::move(centres)}});
+            for (auto &[size, leaves] : bySize)
+                groups.push_back({{"size", rounded(size)},
+                                  {"centres", std::move(leaves.first)},
+                                  {"faces", std::move(leaves.second)}});
             return {{"rotation", quaternion(o.pose.linear())}, {"voxels", groups}};
         }
 

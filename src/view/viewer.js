@@ -78,6 +78,65 @@
         object.scale.set(1, Math.max(length, 1e-6), 1);
     }
 
+    // An octomap's exposed voxel faces (crplan wrote each leaf's face bits: -x, +x, -y, +y, -z, +z) as one
+    // indexed mesh: one draw call, and no triangle that lies between two occupied cells (docs/viewer.md).
+    function exposedFaceGeometry(o) {
+        const rotation = new THREE.Quaternion().fromArray(o.rotation);
+        let faceCount = 0;
+        for (const voxels of o.voxels)
+            for (const bits of voxels.faces)
+                faceCount += faceBitCounts[bits];
+        const positions = new Float32Array(12 * faceCount), normals = new Float32Array(12 * faceCount);
+        const indices = new Uint32Array(6 * faceCount);
+        const corner = new THREE.Vector3();
+        let face = 0;
+        for (const voxels of o.voxels) {
+            const corners = faceCorners(voxels.size, rotation);
+            voxels.faces.forEach((bits, i) => {
+                const centre = pointAt(voxels.centres, i);
+                for (let k = 0; k < 6; ++k) {
+                    if (!(bits & (1 << k)))
+                        continue;
+                    corners[k].offsets.forEach((offset, c) => {
+                        corner.addVectors(centre, offset).toArray(positions, 12 * face + 3 * c);
+                        corners[k].normal.toArray(normals, 12 * face + 3 * c);
+                    });
+                    quadTriangles.forEach((c, j) => { indices[6 * face + j] = 4 * face + c; });
+                    ++face;
+                }
+            });
+        }
+        const geometry = new THREE.BufferGeometry();
+        geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+        geometry.setAttribute('normal', new THREE.BufferAttribute(normals, 3));
+        geometry.setIndex(new THREE.BufferAttribute(indices, 1));
+        return geometry;
+    }
+
+    const faceDirections = [0, 1, 2, 3, 4, 5];
+    const quadTriangles = [0, 1, 2, 0, 2, 3];
+    const faceBitCounts = Array.from({ length: 64 }, (_, bits) => faceDirections.filter((k) => bits & (1 << k)).length);
+
+    // For each face of a cube of edge `size` (rotated as the map): its outward normal and its four corners
+    // from the centre, counter-clockwise seen from outside (three.js' front side).
+    function faceCorners(size, rotation) {
+        const half = size / 2;
+        return faceDirections.map((k) => {
+            const axis = k >> 1, sign = k & 1 ? 1 : -1;
+            const u = (axis + 1) % 3, v = (axis + 2) % 3;
+            const square = sign > 0 ? [[-1, -1], [1, -1], [1, 1], [-1, 1]] : [[-1, -1], [-1, 1], [1, 1], [1, -1]];
+            const offsets = square.map(([a, b]) => {
+                const offset = new THREE.Vector3();
+                offset.setComponent(axis, sign * half);
+                offset.setComponent(u, a * half);
+                offset.setComponent(v, b * half);
+                return offset.applyQuaternion(rotation);
+            });
+            const normal = new THREE.Vector3().setComponent(axis, sign).applyQuaternion(rotation);
+            return { normal: normal, offsets: offsets };
+        });
+    }
+
     const obstacleBuilders = {
         sphere: (o) => {
             const m = new THREE.Mesh(new THREE.SphereBufferGeometry(o.radius, 48, 24), obstacleMaterial);
@@ -119,24 +178,7 @@
             geometry.computeVertexNormals();
             return new THREE.Mesh(geometry, surfaceMaterial);
         },
-        // One instanced box per occupied leaf, a draw call per leaf size: geb079's voxels stay interactive.
-        octomap: (o) => {
-            const group = new THREE.Group();
-            const rotation = new THREE.Quaternion().fromArray(o.rotation);
-            const matrix = new THREE.Matrix4();
-            const unit = new THREE.Vector3(1, 1, 1);
-            for (const voxels of o.voxels) {
-                const count = voxels.centres.length / 3;
-                const box = new THREE.BoxBufferGeometry(voxels.size, voxels.size, voxels.size);
-                const instances = new THREE.InstancedMesh(box, obstacleMaterial, count);
-                for (let i = 0; i < count; ++i)
-                    instances.setMatrixAt(i, matrix.compose(pointAt(voxels.centres, i), rotation, unit));
-                instances.instanceMatrix.needsUpdate = true;
-                instances.frustumCulled = false; // three.js r111 culls by the one box's bounds, not the instances'
-                group.add(instances);
-            }
-            return group;
-        },
+        octomap: (o) => new THREE.Mesh(exposedFaceGeometry(o), obstacleMaterial),
     };
     for (const o of data.obstacles)
         scene.add(obstacleBuilders[o.type](o));
@@ -483,8 +525,8 @@
                                                                     camera.matrixWorldInverse);
         element('crplan-probe').textContent = JSON.stringify({
             viewProjection: viewProjection.elements, width: drawingSize()[0], height: drawingSize()[1],
-            time: time, frameMs: benchmarkMs, voxels: data.obstacles.reduce((n, o) => n + (o.voxels || [])
-                .reduce((m, v) => m + v.centres.length / 3, 0), 0),
+            time: time, frameMs: benchmarkMs, voxelFaces: data.obstacles.reduce((n, o) => n + (o.voxels || [])
+                .reduce((m, v) => m + v.faces.reduce((f, bits) => f + faceBitCounts[bits], 0), 0), 0),
         });
     }
 

@@ -127,7 +127,7 @@ TEST_P(ViewBrowserScene, OpensWithoutErrors)
     const bool octomap =
         std::any_of(scene.obstacles.begin(), scene.obstacles.end(),
                     [](const crplan::Obstacle &o) { return o.type == crplan::Obstacle::Type::Octomap; });
-    EXPECT_EQ(probeOf(run)["voxels"].get<int>() > 0, octomap);
+    EXPECT_EQ(probeOf(run)["voxelFaces"].get<int>() > 0, octomap);
 }
 
 INSTANTIATE_TEST_SUITE_P(Bundled, ViewBrowserScene, ::testing::ValuesIn(bundledScenes()),

@@ -6,10 +6,13 @@
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/core/BendingVector.hpp"
 #include "crplan/view/ViewerPage.hpp"
+#include "crplan/view/detail/ExposedFaces.hpp"
 #include "crplan/view/detail/ViewerData.hpp"
 
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
+
+#include <bitset>
 
 using crplan::view::detail::viewerData;
 using nlohmann::json;
@@ -22,32 +25,40 @@ namespace
     }
 } // namespace
 
-TEST(ViewerData, HoldsEveryOccupiedVoxelWhereTheScenePutsIt)
+TEST(ViewerData, HoldsEveryVoxelWithAnExposedFaceWhereTheScenePutsIt)
 {
     const crplan::Scene &scene = crplan::test::bundledScene("octarm6_pipe_octomap.yaml");
     const crplan::Obstacle &map = scene.obstacles.at(0);
     ASSERT_EQ(map.type, crplan::Obstacle::Type::Octomap);
-    std::size_t occupied = 0;
+    // The outermost occupied leaves always show a face, so the written centres span the same box.
     Eigen::AlignedBox3d expected;
     for (auto leaf = map.octree->begin_leafs(); leaf != map.octree->end_leafs(); ++leaf)
         if (map.octree->isNodeOccupied(*leaf))
         {
-            ++occupied;
             const octomap::point3d c = leaf.getCoordinate();
             expected.extend(map.pose * (map.scale * Eigen::Vector3d(c.x(), c.y(), c.z())));
         }
+    const auto exposed = crplan::view::detail::exposedLeaves(*map.octree);
     const json data = viewerData(scene, {});
-    std::size_t written = 0;
+    std::size_t written = 0, faces = 0;
     Eigen::AlignedBox3d box;
     for (const json &group : data["obstacles"][0]["voxels"])
     {
         EXPECT_GT(group["size"].get<double>(), 0.0);
         const json &centres = group["centres"];
+        ASSERT_EQ(group["faces"].size(), centres.size() / 3);
         written += centres.size() / 3;
+        for (const json &bits : group["faces"])
+        {
+            EXPECT_GT(bits.get<int>(), 0);
+            EXPECT_LT(bits.get<int>(), 64);
+            faces += std::bitset<6>(bits.get<unsigned>()).count();
+        }
         for (std::size_t k = 0; k < centres.size(); k += 3)
             box.extend(Eigen::Vector3d(centres[k], centres[k + 1], centres[k + 2]));
     }
-    EXPECT_EQ(written, occupied);
+    EXPECT_EQ(written, exposed.size());
+    EXPECT_EQ(faces, crplan::view::detail::faceCount(exposed));
     EXPECT_LT((box.min() - expected.min()).norm(), 1e-3);
     EXPECT_LT((box.max() - expected.max()).norm(), 1e-3);
 }
