@@ -10,6 +10,7 @@
 
 #include "crplan/experiment/BenchmarkRun.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/view/BenchmarkReport.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -162,8 +163,11 @@ namespace crplan::cli
                           << stem << ".db\n";
 
             const std::vector<PlannerOutcome> outcomes = plannerOutcomes(result.experiment);
+            const std::string title = stem + ": " + fs::path(config.scene).filename().string();
             written.push_back((dir / (stem + ".png")).string());
-            drawPlannerComparison(outcomes, stem + ": " + fs::path(config.scene).filename().string(), written.back());
+            drawPlannerComparison(outcomes, title, written.back());
+            written.push_back((dir / (stem + ".html")).string());
+            writeAtomically(written.back(), benchmarkReport(outcomes, title));
             std::ostringstream text;
             text << outcomeSummary(outcomes);
             for (const std::string &file : written)

@@ -72,8 +72,8 @@ TEST(CliBenchmark, WritesTheLogWithoutTheToolAndRejectsBadInput)
     for (const auto &entry : std::filesystem::directory_iterator(dir.file("out")))
         written.push_back(entry.path().filename().string());
     std::sort(written.begin(), written.end());
-    // the journal of the runs, the log and the comparison chart
-    EXPECT_EQ(written, (std::vector<std::string>{"cli.journal", "cli.log", "cli.png"}));
+    // the journal of the runs, the log, the comparison chart and its page
+    EXPECT_EQ(written, (std::vector<std::string>{"cli.html", "cli.journal", "cli.log", "cli.png"}));
     EXPECT_NE(ok.err.find("[1/1] RRTConnect run 0: solved in "), std::string::npos) << ok.err; // progress
     EXPECT_NE(ok.err.find(" · 0 crashed so far · ETA 0s"), std::string::npos) << ok.err;
     EXPECT_NE(ok.err.find("ompl_benchmark_statistics is not on PATH"), std::string::npos) << ok.err;

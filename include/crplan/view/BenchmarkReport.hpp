@@ -1,0 +1,14 @@
+#pragma once
+// A benchmark's outcomes as one self-contained HTML page (docs/viewer.md "Benchmark report"): per
+// planner the runs solved, failed and crashed, each solved run's time and the path measures'
+// spread, drawn in the browser with Chart.js (inlined).
+#include "crplan/render/Charts.hpp"
+
+#include <string>
+#include <vector>
+
+namespace crplan
+{
+    /// The page, titled "<title>: <planners> planners, <runs> runs" (what the browser tests read).
+    std::string benchmarkReport(const std::vector<PlannerOutcome> &outcomes, const std::string &title);
+} // namespace crplan
