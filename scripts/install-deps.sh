@@ -17,6 +17,7 @@ packages=(
   nlohmann-json3-dev              # JSON output
   libcairo2-dev                   # pictures (PNG/SVG/PDF)
   libjs-three                     # three.js r111, inlined into the 3-D viewer pages (crplan view)
+  libjs-chart.js                  # Chart.js 3.9, inlined into the benchmark report pages (crplan benchmark)
   chromium                        # the viewer tests open the pages in headless Chromium (tests/view/)
   libgtest-dev libgmock-dev       # unit tests
   libbenchmark-dev                # micro-benchmarks
