@@ -11,9 +11,11 @@
 #include "crplan/core/Kinematics.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
+#include "crplan/view/detail/ExposedFaces.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <octomap/OcTree.h>
 
 #include <algorithm>
 #include <cctype>
@@ -190,4 +192,44 @@ TEST(ViewBrowser, ShowsEachSectionWhereForwardKinematicsPutsItAtTheTimeAsked)
         << ball.transpose() << ": " << describe(image0.at(ball.x(), ball.y()));
     EXPECT_TRUE(sand(image1.at(ball.x(), ball.y())))
         << ball.transpose() << ": " << describe(image1.at(ball.x(), ball.y()));
+}
+
+// An octomap's voxels, drawn as the mesh of their exposed faces (docs/viewer.md "Octomap voxels"), show
+// the obstacle colour where the block is, turned as the scene turns the map.
+TEST(ViewBrowser, ShowsTheObstacleColourWhereTheVoxelsAre)
+{
+    const crplan::test::TempDir dir;
+    octomap::OcTree tree(2.0);
+    for (float x = -9; x < 10; x += 2)
+        for (float y = -9; y < 10; y += 2)
+            for (float z = -9; z < 10; z += 2)
+                tree.updateNode(octomap::point3d(x, y, z), true);
+    ASSERT_TRUE(tree.writeBinary(dir.file("block.bt")));
+    const Eigen::Vector3d centre(60, -40, 40);
+    const std::string scenePath =
+        dir.write("scene.yaml", "robot: " + std::string(CRPLAN_SOURCE_DIR) +
+                                    "/environments/robots/octarm6.yaml\n"
+                                    "obstacles:\n"
+                                    "  - {type: octomap, file: block.bt, position: [60, -40, 40], rpy: [0, 0, 0.4]}\n"
+                                    "start: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}\n"
+                                    "goal: {skp: [[35, 0.02, 0], [35, 0.02, 0], [40, 0.02, 0]]}\n");
+    const std::string page = dir.file("view.html");
+    const auto r = runCrplan({"view", scenePath, "-o", page});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const std::string png = dir.file("view.png");
+    const std::string sizeOption = "size=" + std::to_string(width) + "x" + std::to_string(height);
+    const auto run = openInBrowser("file://" + page + "#ghosts=0&" + sizeOption, width, height, png);
+    expectNoPageErrors(run, "voxel block");
+    const nlohmann::json probe = probeOf(run);
+    ASSERT_FALSE(probe.is_null());
+    // The page builds a face for every exposed-face bit crplan wrote.
+    EXPECT_EQ(probe["voxelFaces"].get<std::size_t>(),
+              crplan::view::detail::faceCount(crplan::view::detail::exposedLeaves(tree)));
+    const PngImage image(png);
+    const Eigen::Vector2d at = project(probe, centre);
+    EXPECT_TRUE(sand(image.at(at.x(), at.y()))) << at.transpose() << ": " << describe(image.at(at.x(), at.y()));
+    // Above the block (30 cm higher, where nothing is), no obstacle colour.
+    const Eigen::Vector2d beside = project(probe, centre + Eigen::Vector3d(0, 0, 30));
+    EXPECT_FALSE(sand(image.at(beside.x(), beside.y())))
+        << beside.transpose() << ": " << describe(image.at(beside.x(), beside.y()));
 }
