@@ -1,11 +1,11 @@
 #include "PathFile.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputFile.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <fstream>
 
 namespace crplan::cli
 {
@@ -72,13 +72,11 @@ namespace crplan::cli
 
     std::vector<Shape> readPathFile(const Robot &robot, const std::string &path)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw InputError("--path " + path + ": cannot read");
+        const std::string text = readInputFile(path, "--path " + path);
         nlohmann::json root;
         try
         {
-            root = nlohmann::json::parse(in);
+            root = nlohmann::json::parse(text);
         }
         catch (const nlohmann::json::exception &e)
         {

@@ -1,9 +1,9 @@
 #include "TrajectoryFile.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputFile.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -76,10 +76,10 @@ namespace crplan::cli
     std::vector<Shape> readTrajectoryFile(const Robot &robot, const std::string &path)
     {
         const std::string file = "--trajectory " + path;
-        std::ifstream in(path);
+        std::istringstream in(readInputFile(path, file));
         std::string line;
-        if (!in || !std::getline(in, line))
-            throw InputError(file + ": cannot read");
+        if (!std::getline(in, line))
+            throw InputError(file + ": is empty (expected a header line)");
         const Columns columns(cells(line), file);
         const int first = columns.has("s0") ? 0 : 1;
         const auto name = [first](const char *quantity, std::size_t section) {

@@ -1,6 +1,7 @@
 #include "crplan/scene/detail/YamlFields.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputFile.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -200,25 +201,24 @@ namespace crplan::yaml
         template <class Parse>
         Field parsed(const Parse &parse, const std::string &name)
         {
+            YAML::Node root;
             try
             {
-                return {parse(), name, ""};
-            }
-            catch (const YAML::BadFile &)
-            {
-                throw InputError(name + ": cannot read file");
+                root = parse();
             }
             catch (const YAML::Exception &e)
             {
                 throw InputError(name + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
                                  ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
             }
+            return {root, name, ""};
         }
     } // namespace
 
     Field loadFile(const std::string &path)
     {
-        return parsed([&] { return YAML::LoadFile(path); }, path);
+        const std::string text = readInputFile(path, path);
+        return parsed([&] { return YAML::Load(text); }, path);
     }
 
     Field loadText(const std::string &text, const std::string &name)

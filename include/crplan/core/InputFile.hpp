@@ -1,0 +1,11 @@
+#pragma once
+// Reading an input file whole (scenes, robots, maps, path files, benchmark configs), so that a
+// directory, a missing file or a failed read is an InputError naming the file, never a stream error.
+#include <string>
+
+namespace crplan
+{
+    /// The bytes of the regular file `path`; throws InputError starting with `name` (e.g. "--path p.json")
+    /// when it is missing, not a regular file (a directory, a device) or cannot be read to its end.
+    std::string readInputFile(const std::string &path, const std::string &name);
+}  // namespace crplan

@@ -1,0 +1,32 @@
+#include "crplan/core/InputFile.hpp"
+
+#include "crplan/core/Error.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace crplan
+{
+    std::string readInputFile(const std::string &path, const std::string &name)
+    {
+        std::error_code error;
+        const std::filesystem::file_status status = std::filesystem::status(path, error);
+        if (!std::filesystem::exists(status))
+            throw InputError(name + ": cannot read (no such file)");
+        // A directory opens as a stream whose first read fails deep inside the parser.
+        if (std::filesystem::is_directory(status))
+            throw InputError(name + ": cannot read (a directory, expected a file)");
+        if (!std::filesystem::is_regular_file(status))
+            throw InputError(name + ": cannot read (not a regular file)");
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream bytes;
+        // The stream inserter swallows read errors (and fails on an empty file): the size tells.
+        if (in)
+            bytes << in.rdbuf();
+        const std::string text = bytes.str();
+        if (!in || text.size() != std::filesystem::file_size(path, error))
+            throw InputError(name + ": cannot read");
+        return text;
+    }
+}  // namespace crplan

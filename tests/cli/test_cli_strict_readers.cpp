@@ -1,0 +1,41 @@
+// Input files at the command line (docs/environments/README.md): maps load silently, and a directory or a
+// key given twice exits with 2 naming the file, creating nothing.
+#include "CliRunner.hpp"
+#include "Files.hpp"
+
+#include "crplan/scene/DataDirectories.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+using crplan::test::runCrplan;
+using crplan::test::TempDir;
+
+namespace
+{
+    const std::string skp = "30 0 0; 30 0 0; 35 0 0";
+
+    void expectRejectedNaming(const crplan::test::CliResult &r, const std::string &file, const std::string &why)
+    {
+        EXPECT_EQ(r.exitCode, 2) << r.describe();
+        EXPECT_NE(r.err.find(file), std::string::npos) << r.describe();
+        EXPECT_NE(r.err.find(why), std::string::npos) << r.describe();
+    }
+} // namespace
+
+TEST(CliStrictReaders, ADirectoryGivenAsAnInputFileExitsWithTwoNamingIt)
+{
+    const TempDir dir;
+    const std::string folder = dir.file("input.json");
+    std::filesystem::create_directory(folder);
+    expectRejectedNaming(runCrplan({"render", crplan::bundledFile("octarm6_pipe.yaml"), "--path", folder, "-o",
+                                    dir.file("out.png")}),
+                         folder, "directory");
+    expectRejectedNaming(runCrplan({"benchmark", folder, "--out", dir.file("out")}), folder, "directory");
+    expectRejectedNaming(runCrplan({"check", folder, "--skp", skp}), folder, "directory");
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out.png")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+}
+
