@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 namespace crplan::yaml
@@ -197,6 +198,38 @@ namespace crplan::yaml
 
     namespace
     {
+        std::string lineOf(const YAML::Node &node)
+        {
+            return "line " + std::to_string(node.Mark().line + 1);
+        }
+
+        /// yaml-cpp keeps every entry of a mapping but looks keys up by the first, so a key given twice
+        /// would silently lose its second value: every mapping of the document is checked here.
+        void expectUniqueKeys(const YAML::Node &node, const std::string &file, const std::string &key)
+        {
+            const std::string where = key.empty() ? file : file + ": " + key;
+            if (node.IsSequence())
+            {
+                for (std::size_t i = 0; i < node.size(); ++i)
+                    expectUniqueKeys(node[i], file, key + "[" + std::to_string(i) + "]");
+                return;
+            }
+            if (!node.IsMap())
+                return;
+            std::map<std::string, YAML::Node> seen;
+            for (const auto &entry : node)
+            {
+                if (!entry.first.IsScalar())
+                    continue;  // expectKeys rejects such keys where the reader looks at them
+                const std::string name = entry.first.Scalar();
+                const auto [first, inserted] = seen.emplace(name, entry.first);
+                if (!inserted)
+                    throw InputError(where + ": key '" + name + "' given twice (" + lineOf(first->second) +
+                                     " and " + lineOf(entry.first) + ")");
+                expectUniqueKeys(entry.second, file, key.empty() ? name : key + "." + name);
+            }
+        }
+
         /// parse() as a Field named `name`, YAML's exceptions as InputError naming it.
         template <class Parse>
         Field parsed(const Parse &parse, const std::string &name)
@@ -211,6 +244,7 @@ namespace crplan::yaml
                 throw InputError(name + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
                                  ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
             }
+            expectUniqueKeys(root, name, "");
             return {root, name, ""};
         }
     } // namespace

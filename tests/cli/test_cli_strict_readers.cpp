@@ -39,3 +39,11 @@ TEST(CliStrictReaders, ADirectoryGivenAsAnInputFileExitsWithTwoNamingIt)
     EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
 }
 
+TEST(CliStrictReaders, AKeyGivenTwiceExitsWithTwoNamingBoth)
+{
+    const TempDir dir;
+    const std::string config = dir.write("twice.yaml", "name: twice\nruns: 5\nruns: 50\n");
+    expectRejectedNaming(runCrplan({"benchmark", config, "--out", dir.file("out")}), "twice.yaml",
+                         "'runs' given twice (line 2 and line 3)");
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+}
