@@ -25,6 +25,13 @@ namespace
     }
 } // namespace
 
+TEST(CliStrictReaders, LoadingAMapPrintsNothingOnStderr)
+{
+    const auto r = runCrplan({"check", crplan::bundledFile("octarm6_pipe_octomap.yaml"), "--skp", skp});
+    EXPECT_EQ(r.exitCode, 0) << r.describe();
+    EXPECT_EQ(r.err, "") << r.describe();
+}
+
 TEST(CliStrictReaders, ADirectoryGivenAsAnInputFileExitsWithTwoNamingIt)
 {
     const TempDir dir;

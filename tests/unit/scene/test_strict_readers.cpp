@@ -58,4 +58,41 @@ namespace crplan
         expectInputError([&] { loadScene(folder); }, {folder, "a directory"});
         expectInputError([&] { yaml::loadFile(folder); }, {folder, "a directory"});
     }
+
+    TEST(StrictReaders, CompleteMapsLoad)
+    {
+        const TempDir dir;
+        for (const char *file : {"map.bt", "map.ot"})
+        {
+            writtenMap(dir, file);
+            EXPECT_EQ(occupiedLeafCount(*loadOctomap(dir.file(file))), 10u) << file;
+        }
+    }
+
+    TEST(StrictReaders, MapsCutShortOrLongOrMiscountedAreRejectedNamingThem)
+    {
+        const TempDir dir;
+        const std::string bt = writtenMap(dir, "map.bt");
+        const std::string ot = writtenMap(dir, "map.ot");
+        struct Case
+        {
+            std::string file, bytes, why;
+        };
+        const Case cases[] = {
+            {"no_last_byte.bt", bt.substr(0, bt.size() - 1), "truncated"},
+            {"half.bt", bt.substr(0, bt.size() / 2), "no 'data' line"},
+            {"extra_byte.bt", bt + "x", "1 bytes after the end"},
+            {"half.ot", ot.substr(0, ot.size() / 2), "truncated"},
+            {"no_last_byte.ot", ot.substr(0, ot.size() - 1), "truncated"},
+            {"huge.ot", withSizeLine(ot, "4000000000"), "claims 4000000000 nodes"},
+            {"huge.bt", withSizeLine(bt, "4000000000"), "claims 4000000000 nodes"},
+            {"no_size.ot", withSizeLine(ot, "many"), "'size' needs one number"},
+            {"header_only.bt", bt.substr(0, bt.find("data\n") + 5), "truncated"},
+        };
+        for (const Case &c : cases)
+        {
+            const std::string path = dir.write(c.file, c.bytes);
+            expectInputError([&] { loadOctomap(path); }, {path, c.why});
+        }
+    }
 } // namespace crplan
