@@ -1,10 +1,15 @@
 #include "crplan/scene/detail/MeshLoader.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputFile.hpp"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
 
 namespace crplan
 {
@@ -36,10 +41,39 @@ namespace crplan
                                            offset + int(face.mIndices[2]));
             }
         }
+
+        /// Binary STL: an 80-byte header, a facet count, 50 bytes per facet; its header may begin with
+        /// "solid" too, so the length decides (as in Assimp's own test).
+        bool isBinaryStl(const std::string &bytes)
+        {
+            constexpr std::size_t header = 80, facet = 50;
+            if (bytes.size() < header + sizeof(std::uint32_t))
+                return false;
+            std::uint32_t facets = 0;
+            std::memcpy(&facets, bytes.data() + header, sizeof facets);
+            return bytes.size() == header + sizeof facets + facet * std::size_t(facets);
+        }
+
+        /// Assimp reads an ASCII STL cut short without complaint, keeping the facets before the cut.
+        void expectCompleteStl(const std::string &path)
+        {
+            const std::string bytes = readInputFile(path, "mesh '" + path + "'");
+            if (bytes.compare(0, 5, "solid") != 0 || isBinaryStl(bytes))
+                return;
+            const std::size_t lastCharacter = bytes.find_last_not_of(" \t\r\n");
+            const std::size_t lineBreak = bytes.find_last_of('\n', lastCharacter);
+            const std::size_t lineStart = lineBreak == std::string::npos ? 0 : lineBreak + 1;
+            const std::size_t lastLine = bytes.find_first_not_of(" \t", lineStart);
+            if (bytes.compare(lastLine, 8, "endsolid") != 0)
+                reject(path, "ASCII STL without its closing 'endsolid' line (truncated?)");
+        }
     } // namespace
 
     TriangleMesh loadMesh(const std::string &path)
     {
+        const std::string extension = std::filesystem::path(path).extension().string();
+        if (extension == ".stl" || extension == ".STL")
+            expectCompleteStl(path);
         Assimp::Importer importer;
         const aiScene *scene =
             importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |

@@ -49,6 +49,17 @@ namespace crplan
         }
     } // namespace
 
+    TEST(StrictReaders, KeysGivenTwiceAreRejectedNamingBothLines)
+    {
+        expectInputError([] { yaml::loadText("goal: 1\nstart: 2\ngoal: 3\n", "twice.yaml"); },
+                         {"twice.yaml", "'goal' given twice", "line 1 and line 3"});
+        expectInputError(
+            [] { yaml::loadText("obstacles:\n  - {type: sphere,\n     radius: 1, radius: 2}\n", "radius.yaml"); },
+            {"radius.yaml: obstacles[0]", "'radius' given twice", "line 3 and line 3"});
+        expectInputError([] { yaml::loadText("a:\n  b:\n    runs: 1\n    runs: 1\n", "nested.yaml"); },
+                         {"nested.yaml: a.b", "'runs' given twice", "line 3 and line 4"});
+        EXPECT_NO_THROW(yaml::loadText("a: {runs: 1}\nb: {runs: 1}\n", "distinct.yaml"));
+    }
 
     TEST(StrictReaders, ADirectoryIsRejectedNamingIt)
     {
@@ -94,5 +105,16 @@ namespace crplan
             const std::string path = dir.write(c.file, c.bytes);
             expectInputError([&] { loadOctomap(path); }, {path, c.why});
         }
+    }
+
+    TEST(StrictReaders, AnAsciiStlCutShortIsRejectedNamingIt)
+    {
+        const TempDir dir;
+        const std::string facet = "facet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n"
+                                  " endloop\nendfacet\n";
+        const std::string whole = "solid t\n" + facet + facet + "endsolid t\n";
+        EXPECT_EQ(loadMesh(dir.write("whole.stl", whole)).triangles.size(), 2u);
+        const std::string half = dir.write("half.stl", whole.substr(0, whole.size() / 2));
+        expectInputError([&] { loadMesh(half); }, {half, "endsolid"});
     }
 } // namespace crplan
