@@ -1,7 +1,7 @@
 #include "PathFile.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/core/InputFile.hpp"
+#include "crplan/scene/detail/InputFile.hpp"
 
 #include <nlohmann/json.hpp>
 

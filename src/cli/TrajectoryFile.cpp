@@ -1,7 +1,7 @@
 #include "TrajectoryFile.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/core/InputFile.hpp"
+#include "crplan/scene/detail/InputFile.hpp"
 
 #include <cmath>
 #include <map>

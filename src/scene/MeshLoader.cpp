@@ -1,7 +1,7 @@
 #include "crplan/scene/detail/MeshLoader.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/core/InputFile.hpp"
+#include "crplan/scene/detail/InputFile.hpp"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>

@@ -1,7 +1,7 @@
 #include "crplan/scene/detail/OctomapLoader.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/core/InputFile.hpp"
+#include "crplan/scene/detail/InputFile.hpp"
 
 #include <octomap/OcTree.h>
 
@@ -19,7 +19,7 @@ namespace crplan
             throw InputError("octomap '" + path + "': " + why);
         }
 
-        /// The two encodings of docs/environments.md: .bt stores occupancy bits only, .ot a value per node.
+        /// The two encodings (environments/README.md): .bt stores occupancy bits only, .ot a value per node.
         enum class Encoding
         {
             Binary,

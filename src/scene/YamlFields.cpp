@@ -1,7 +1,7 @@
 #include "crplan/scene/detail/YamlFields.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/core/InputFile.hpp"
+#include "crplan/scene/detail/InputFile.hpp"
 
 #include <cmath>
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Input files at the command line (docs/environments/README.md): maps load silently, and a directory or a
+// Input files at the command line (environments/README.md): maps load silently, and a directory or a
 // key given twice exits with 2 naming the file, creating nothing.
 #include "CliRunner.hpp"
 #include "Files.hpp"

@@ -1,4 +1,4 @@
-// Input files read whole and checked against their own structure (docs/environments/README.md): a directory,
+// Input files read whole and checked against their own structure (environments/README.md): a directory,
 // a key given twice, or a map or mesh cut short is an InputError naming the file, never a silent partial load.
 #include "crplan/scene/detail/MeshLoader.hpp"
 #include "crplan/scene/detail/OctomapLoader.hpp"

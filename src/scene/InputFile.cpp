@@ -1,4 +1,4 @@
-#include "crplan/core/InputFile.hpp"
+#include "crplan/scene/detail/InputFile.hpp"
 
 #include "crplan/core/Error.hpp"
 
