@@ -54,10 +54,15 @@ namespace crplan::cli
                     throw InputError(entry + ": need s > 0 and kappa >= 0");
                 shape.push_back({v[0], v[1], v[2]});
             }
+            // Finite s and kappa can still bend by an overflowing angle s·kappa (kappa = 1e308).
+            const Points ends = forwardKinematics(robot, shape);
+            for (std::size_t j = 0; j < ends.size(); ++j)
+                if (!ends[j].allFinite())
+                    throw InputError(where + ".skp[" + std::to_string(j) +
+                                     "]: the section's end-point is not finite (s times kappa overflows)");
             if (state.contains("xyz"))
             {
                 const auto &xyz = rows(state, "xyz", robot, where + ".xyz");
-                const Points ends = forwardKinematics(robot, shape);
                 for (std::size_t j = 0; j < xyz.size(); ++j)
                 {
                     const std::string entry = where + ".xyz[" + std::to_string(j) + "]";

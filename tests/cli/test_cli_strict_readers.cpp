@@ -54,3 +54,14 @@ TEST(CliStrictReaders, AKeyGivenTwiceExitsWithTwoNamingBoth)
                          "'runs' given twice (line 2 and line 3)");
     EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
 }
+
+TEST(CliStrictReaders, APathWhoseBendOverflowsExitsWithTwoNamingTheRow)
+{
+    const TempDir dir;
+    const std::string path =
+        dir.write("bend.json", "{\"states\": [{\"skp\": [[30, 0, 0], [30, 1e308, 0], [35, 0, 0]]}]}");
+    const std::string out = dir.file("out.png");
+    expectRejectedNaming(runCrplan({"render", crplan::bundledFile("octarm6_pipe.yaml"), "--path", path, "-o", out}),
+                         "--path " + path + ": states[0].skp[1]", "not finite");
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
