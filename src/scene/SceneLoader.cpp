@@ -3,6 +3,7 @@
 #include "crplan/core/BendingVector.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/core/JonesLimits.hpp"
+#include "crplan/scene/ObstacleGeometry.hpp"
 #include "crplan/scene/detail/MeshLoader.hpp"
 #include "crplan/scene/detail/OctomapLoader.hpp"
 #include "crplan/scene/RobotLoader.hpp"
@@ -145,6 +146,17 @@ namespace crplan
             }
         }
 
+        /// Finite sizes can still overflow once squared (distances, the renderer's camera): rejected here,
+        /// where the obstacle's file and key are known.
+        void requireRepresentableExtent(const yaml::Field &field, const Obstacle &o)
+        {
+            const bool infinite = o.type == Obstacle::Type::Cylinder && !std::isfinite(o.length);
+            const Eigen::Vector3d extent =
+                infinite ? Eigen::Vector3d::Constant(2.0 * o.radius) : Eigen::Vector3d(obstacleBounds(o).sizes());
+            if (!std::isfinite(extent.squaredNorm()))
+                field.fail("the obstacle's extent overflows (sizes up to about 1e150 cm are representable)");
+        }
+
         std::vector<Obstacle> readObstacles(const yaml::Field &list, const fs::path &directory)
         {
             std::vector<Obstacle> obstacles;
@@ -159,6 +171,7 @@ namespace crplan
                 if (!names.insert(o.name).second)
                     field.child("name").fail("duplicate obstacle name");
                 readGeometry(field, directory, o);
+                requireRepresentableExtent(field, o);
                 obstacles.push_back(std::move(o));
             }
             return obstacles;

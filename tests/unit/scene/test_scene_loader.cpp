@@ -237,6 +237,13 @@ namespace crplan
         const std::string planarGoal = "goal: {xyz: [[2, -4, 33], [6, -26, 58], [10, -62, 46]]}\n";
         const Case cases[] = {
             {"unknown_root_key", robotLine() + kStartLine + kGoalLine + "colour: red\n", "unknown key", "colour"},
+            {"overflowing_sphere", withObstacle("{type: sphere, center: [0, 50, 50], radius: 1e308}"), "obstacles[0]",
+             "extent overflows"},
+            {"overflowing_box", withObstacle("{type: box, center: [0, 50, 50], size: [1, 1e200, 1]}"), "obstacles[0]",
+             "extent overflows"},
+            {"overflowing_infinite_cylinder",
+             withObstacle("{type: cylinder, center: [0, 50, 50], axis: [0, 0, 1], radius: 1e160, length: .inf}"),
+             "obstacles[0]", "extent overflows"},
             {"unknown_obstacle_key", withObstacle("{type: sphere, center: [0, 50, 50], radius: 3, radus: 3}"),
              "obstacles[0]", "radus"},
             {"wrong_type", withObstacle("{type: sphere, center: [0, 50, 50], radius: big}"), "obstacles[0].radius",
