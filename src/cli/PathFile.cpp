@@ -1,11 +1,11 @@
 #include "PathFile.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/scene/detail/InputFile.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <fstream>
 
 namespace crplan::cli
 {
@@ -54,10 +54,15 @@ namespace crplan::cli
                     throw InputError(entry + ": need s > 0 and kappa >= 0");
                 shape.push_back({v[0], v[1], v[2]});
             }
+            // Finite s and kappa can still bend by an overflowing angle s·kappa (kappa = 1e308).
+            const Points ends = forwardKinematics(robot, shape);
+            for (std::size_t j = 0; j < ends.size(); ++j)
+                if (!ends[j].allFinite())
+                    throw InputError(where + ".skp[" + std::to_string(j) +
+                                     "]: the section's end-point is not finite (s times kappa overflows)");
             if (state.contains("xyz"))
             {
                 const auto &xyz = rows(state, "xyz", robot, where + ".xyz");
-                const Points ends = forwardKinematics(robot, shape);
                 for (std::size_t j = 0; j < xyz.size(); ++j)
                 {
                     const std::string entry = where + ".xyz[" + std::to_string(j) + "]";
@@ -72,13 +77,11 @@ namespace crplan::cli
 
     std::vector<Shape> readPathFile(const Robot &robot, const std::string &path)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw InputError("--path " + path + ": cannot read");
+        const std::string text = readInputFile(path, "--path " + path);
         nlohmann::json root;
         try
         {
-            root = nlohmann::json::parse(in);
+            root = nlohmann::json::parse(text);
         }
         catch (const nlohmann::json::exception &e)
         {
