@@ -1,4 +1,6 @@
 """view(): the viewer page of `crplan view`, from Python."""
+import re
+
 import numpy as np
 import pytest
 
@@ -12,7 +14,7 @@ def test_the_page_holds_every_path_and_is_self_contained(pipe, tmp_path):
     page = out.read_text()
     assert page.startswith("<!DOCTYPE html>") or page.lstrip().lower().startswith("<!doctype html>")
     assert '"RRTConnect"' in page and '"straight"' in page
-    assert "http://" not in page.replace("http://www.w3.org", "")  # nothing fetched from the network
+    assert not re.search(r"""(src|href)\s*=\s*["']?(https?:)?//""", page)  # nothing fetched from the network
     crplan.view(pipe, str(tmp_path / "listed.html"), paths=[result.path])
     assert '"path 1"' in (tmp_path / "listed.html").read_text()
 
