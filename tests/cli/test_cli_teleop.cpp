@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -86,6 +87,36 @@ TEST(CliTeleop, RecordedSessionReplaysByteIdenticallyWithinTheLimits)
     EXPECT_EQ(modes, (std::set<std::string>{"coupled", "independent", "position"}));
     EXPECT_EQ(runs, (std::set<std::string>{"1-1", "1-2", "2-3", "2-2", "3-3", "1-3"}));
     EXPECT_GT(largestBend, 0.01);
+}
+
+TEST(CliTeleop, TheScenesSafetyMarginIsKeptAsContactIs)
+{
+    // The pipe scene with a 14 cm margin (the start clears the pipe by 17 cm, the unguarded session
+    // comes within 12.1 cm): the guard refuses every step that would come within it, so every
+    // commanded shape keeps more than the margin, and steps are refused that were not without it.
+    crplan::test::TempDir dir;
+    const std::string scene = dir.file("pipe_margin.yaml");
+    std::ofstream(scene) << "robot: " << crplan::bundledFile("robots/octarm6.yaml") << "\n"
+                         << "obstacles: [{type: cylinder, center: [0, -30, 80], axis: [1, 0, 0], radius: 8.5, length: .inf}]\n"
+                         << "start: {xyz: [[0, 0, 30], [0, 0, 66], [0, 0, 107]]}\n"
+                         << "goal: {xyz: [[0, -3, 35], [0, -29, 58], [0, -65, 81]]}\n"
+                         << "safety_margin: 14\n";
+    const auto refusals = [&](const std::string &sceneFile, double margin)
+    {
+        const std::string out = dir.file("margin.csv");
+        const auto r = runCrplan({"teleop", sceneFile, "--input", session, "--mapping", mapping, "--headless",
+                                  "--out", out});
+        EXPECT_EQ(r.exitCode, 0) << r.describe();
+        const auto table = rows(readFile(out));
+        std::size_t refused = 0;
+        for (std::size_t row = 1; row < table.size(); ++row)
+        {
+            EXPECT_GT(std::stod(table[row][column(table.front(), "clearance")]), margin) << "row " << row;
+            refused += table[row][column(table.front(), "refused")] == "1";
+        }
+        return refused;
+    };
+    EXPECT_GT(refusals(scene, 14.0), refusals(pipeScene, 0.0));
 }
 
 TEST(CliTeleop, RateIsSimulatedTime)
