@@ -51,8 +51,8 @@ namespace crplan
         Eigen::Isometry3d toLocal_; ///< world → the obstacle's frame
         Eigen::Matrix<double, 2, 4> across_; ///< toLocal_'s x and y rows
         Eigen::Vector3d center_, a_, b_, half_;
-        Eigen::Vector3d localHalf_; ///< the solid's box in its own frame, half extents
         double radius_, halfLength_;
+        Eigen::Vector3d localHalf_; ///< the solid's box in its own frame, half extents
         Eigen::AlignedBox3d bounds_;
         std::size_t sceneIndex_;
     };
