@@ -1,5 +1,5 @@
 // `crplan teleop SCENE --input joystick[:N]|FILE [--mapping M.yaml] [--rate HZ] [--mode M] [--duration S]
-// [--record IN.csv] [--out TRAJ.csv] [--headless | --screenshot PNG]`: the teleoperation control loop
+// [--record IN.csv] [--out TRAJ.csv] [--json-lines] [--headless | --screenshot PNG]`: the teleoperation control loop
 // (docs/teleoperation.md). Recorded input runs in simulated time (tick n is at t = n / rate, whatever
 // the wall clock says); a live joystick is read once per tick, paced by the wall clock.
 #include "CliSupport.hpp"
@@ -40,6 +40,7 @@ namespace crplan::cli
             std::string screenshot;
             double duration{0.0}; ///< live input: stop after this many seconds; 0: when asked to
             bool headless{false};
+            bool jsonLines{false}; ///< each tick's sample as a JSON line on stdout, for a robot driver
         };
 
         /// The next tick's raw input, or none when the input has ended.
@@ -97,6 +98,12 @@ namespace crplan::cli
             SampleStatus status{toString(controller.mode()), sectionRange(0, 1),
                                 world.clearance(scene.start.shape.data())};
             text += csv.row(0.0, controller.shape(), status);
+            const auto emitLine = [&](double t, const Shape &shape)
+            {
+                if (o.jsonLines)
+                    std::cout << csv.jsonLine(t, shape, status) << std::flush;
+            };
+            emitLine(0.0, controller.shape());
             std::size_t ticks = 0, refused = 0, clamped = 0;
             while (const std::optional<RawTick> tick = next())
             {
@@ -117,10 +124,11 @@ namespace crplan::cli
                           sectionRange(controller.active().first, controller.active().count),
                           world.clearance(result.shape.data()), result.clamped, result.refused};
                 text += csv.row(double(ticks) / o.rate, result.shape, status);
+                emitLine(double(ticks) / o.rate, result.shape);
                 if (observe)
                     observe(controller, result, ticks);
             }
-            std::cout << ticks << " ticks (" << double(ticks) / o.rate << " s), " << refused << " refused, " << clamped
+            (o.jsonLines ? std::cerr : std::cout) << ticks << " ticks (" << double(ticks) / o.rate << " s), " << refused << " refused, " << clamped
                       << " clamped onto the limits" << (o.output.empty() ? "" : ", written to " + o.output) << "\n";
             return text;
         }
@@ -266,6 +274,8 @@ namespace crplan::cli
         cmd->add_option("--record", o->record, "live joystick: write its raw input as a recorded input CSV");
         cmd->add_option("--duration", o->duration, "live joystick: stop after this many seconds (default: Ctrl-C)");
         cmd->add_flag("--headless", o->headless, "no window");
+        cmd->add_flag("--json-lines", o->jsonLines,
+                      "print each tick's sample (the trajectory CSV's columns) as a JSON line on stdout");
         cmd->add_option("--screenshot", o->screenshot, "window: write its last frame as a PNG at the end");
         cmd->callback([o] { run(*o); });
     }

@@ -2,13 +2,26 @@
 
 #include "crplan/core/JonesLimits.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdio>
+#include <sstream>
+#include <vector>
 
 namespace crplan::cli
 {
     namespace
     {
+        std::vector<std::string> fields(const std::string &line)
+        {
+            std::vector<std::string> out;
+            std::stringstream in(line.substr(0, line.find('\n')));
+            for (std::string field; std::getline(in, field, ',');)
+                out.push_back(field);
+            return out;
+        }
+
         /// Ten significant digits: below a micrometre on the arm's lengths, and deterministic.
         void append(std::string &out, double value)
         {
@@ -51,6 +64,20 @@ namespace crplan::cli
         out +=
             "," + status.mode + "," + status.active + (status.clamped ? ",1" : ",0") + (status.refused ? ",1" : ",0");
         return out + "\n";
+    }
+
+    std::string TrajectoryCsv::jsonLine(double t, const Shape &shape, const SampleStatus &status) const
+    {
+        const std::vector<std::string> names = fields(header()), values = fields(row(t, shape, status));
+        nlohmann::ordered_json line;
+        for (std::size_t c = 0; c < names.size(); ++c)
+        {
+            if (names[c] == "mode" || names[c] == "active")
+                line[names[c]] = values[c];
+            else
+                line[names[c]] = std::stod(values[c]); // a clearance of inf (no obstacle) is null: JSON has none
+        }
+        return line.dump() + "\n";
     }
 
     std::string sectionRange(std::size_t first, std::size_t count)

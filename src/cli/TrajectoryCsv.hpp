@@ -30,6 +30,9 @@ namespace crplan::cli
         std::string header() const;
         /// One row, numbers in a fixed format (the same sample always gives the same bytes).
         std::string row(double t, const Shape &shape, const SampleStatus &status) const;
+        /// The same sample as one line of JSON, the header's names as keys (numbers as numbers,
+        /// mode and active as strings): what a robot driver reads from `teleop --json-lines`.
+        std::string jsonLine(double t, const Shape &shape, const SampleStatus &status) const;
 
     private:
         const Robot &robot_;

@@ -8,6 +8,7 @@
 #include "crplan/scene/DataDirectories.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <set>
@@ -117,6 +118,29 @@ TEST(CliTeleop, TheScenesSafetyMarginIsKeptAsContactIs)
         return refused;
     };
     EXPECT_GT(refusals(scene, 14.0), refusals(pipeScene, 0.0));
+}
+
+TEST(CliTeleop, JsonLinesOnStdoutCarryTheTrajectoryRows)
+{
+    // For a robot driver: one JSON object per sample on stdout, the CSV's columns as keys, the
+    // same values; the summary moves to stderr.
+    crplan::test::TempDir dir;
+    const auto r = replay(dir.file("traj.csv"), {"--json-lines"});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const auto table = rows(readFile(dir.file("traj.csv")));
+    std::stringstream out(r.out);
+    std::size_t row = 1;
+    for (std::string line; std::getline(out, line); ++row)
+    {
+        ASSERT_LT(row, table.size());
+        const auto sample = nlohmann::json::parse(line);
+        ASSERT_EQ(sample.size(), table.front().size());
+        for (const char *key : {"t", "s1", "kappa3", "x2", "l1_3", "clearance"})
+            EXPECT_DOUBLE_EQ(sample[key].get<double>(), std::stod(table[row][column(table.front(), key)])) << key;
+        EXPECT_EQ(sample["mode"], table[row][column(table.front(), "mode")]);
+    }
+    EXPECT_EQ(row, table.size());
+    EXPECT_NE(r.err.find("ticks"), std::string::npos);
 }
 
 TEST(CliTeleop, RateIsSimulatedTime)
