@@ -18,6 +18,7 @@ namespace crplan
     {
         // The loader checked the limits; a start, waypoint or goal inside an obstacle is bad input too.
         requireCollisionFree(scene_, [this](const Shape &shape) { return world_->inCollision(shape.data()); });
+        space_->setInterpolation(scene_.interpolation);
         si_->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si_, world_));
         si_->setMotionValidator(
             std::make_shared<ArmMotionValidator>(si_, MotionResolution::fractionOfExtent(options.motionResolution)));

@@ -15,6 +15,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace crplan::cli
@@ -29,7 +30,7 @@ namespace crplan::cli
             double time{5.0};
             long seed{-1};
             std::string objective{"path_length"};
-            std::string interpolation{"bending"};
+            std::string interpolation; ///< empty: the scene's
             bool noWaypoints{false};
             bool noSimplify{false};
             std::string out;
@@ -132,9 +133,12 @@ namespace crplan::cli
                 imageFormatOf(o.render); // a bad extension fails before planning
             if (!o.view.empty())
                 checkViewerOutput(o.view, "--view");
-            const ShapeInterpolation interpolation = parseShapeInterpolation(o.interpolation, "--interpolation");
+            const std::optional<ShapeInterpolation> interpolation =
+                o.interpolation.empty() ? std::nullopt
+                                        : std::optional(parseShapeInterpolation(o.interpolation, "--interpolation"));
             auto context = std::make_shared<const PlanningContext>(loadScene(o.scene));
-            context->space()->setInterpolation(interpolation);
+            if (interpolation)
+                context->space()->setInterpolation(*interpolation);
             PlanRequest request;
             request.planner = o.planner;
             request.parameters = parseSettings(o.set);
@@ -197,7 +201,8 @@ namespace crplan::cli
                          "what optimising planners minimise: path_length (default), workspace_length, "
                          "actuator_change, clearance");
         plan->add_option("--interpolation", o->interpolation,
-                         "how the state space interpolates edges: bending (default) or actuator (limit-safe)");
+                         "how the state space interpolates edges: bending or actuator (limit-safe); default: the scene's "
+                         "interpolation key, else bending");
         plan->add_flag("--no-waypoints", o->noWaypoints, "plan straight from start to goal");
         plan->add_flag("--no-simplify", o->noSimplify, "keep sampling planners' raw paths");
         plan->add_option("--out", o->out, "write the path as JSON");

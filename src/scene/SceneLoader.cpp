@@ -57,6 +57,18 @@ namespace crplan
             field.fail("unknown motion (expected spatial or planar_yz)");
         }
 
+        ShapeInterpolation readInterpolation(const yaml::Field &field)
+        {
+            try
+            {
+                return parseShapeInterpolation(field.toString(), "interpolation");
+            }
+            catch (const InputError &)
+            {
+                field.fail("unknown interpolation (expected bending or actuator)");
+            }
+        }
+
         Obstacle::Type readType(const yaml::Field &field)
         {
             const std::string name = field.toString();
@@ -260,7 +272,8 @@ namespace crplan
 
         Scene sceneFrom(const yaml::Field &root, const std::string &path, const fs::path &directory)
         {
-            root.expectKeys({"robot", "base", "motion", "obstacles", "safety_margin", "start", "waypoints", "goal"});
+            root.expectKeys({"robot", "base", "motion", "obstacles", "safety_margin", "interpolation", "start",
+                             "waypoints", "goal"});
 
             Robot robot = readRobot(root.child("robot"), directory);
             if (root.has("base"))
@@ -304,7 +317,9 @@ namespace crplan
                          std::move(waypoints),
                          std::move(goalConfiguration),
                          tolerance,
-                         safetyMargin};
+                         safetyMargin,
+                         root.has("interpolation") ? readInterpolation(root.child("interpolation"))
+                                                   : ShapeInterpolation::BendingVector};
         }
     } // namespace
 

@@ -1,6 +1,7 @@
 #pragma once
 // A planning problem as read from a scene file (format: environments/README.md): robot on its base,
 // motion mode, obstacles, start, ordered waypoints and goal with its tolerance, and the safety margin.
+#include "crplan/core/ActuatorInterpolation.hpp"
 #include "crplan/core/Robot.hpp"
 #include "crplan/core/Kinematics.hpp"
 #include "crplan/core/MotionMode.hpp"
@@ -86,6 +87,9 @@ namespace crplan
         /// cm: a configuration is valid only if its clearance exceeds it (docs/kinematics.md §3); 0 is
         /// the thesis' own definition, where any clearance > 0 will do.
         double safetyMargin{0.0};
+        /// How planners' edges between two shapes run (docs/trajectories.md §5): the bending vector
+        /// linear (the default) or every actuator length linear, which keeps the Jones limits.
+        ShapeInterpolation interpolation{ShapeInterpolation::BendingVector};
 
         /// Axis-aligned box holding the robot's reach around its base (a cube of half-width
         /// Robot::reach()) and every finite obstacle's bounds(); consumers clip infinite

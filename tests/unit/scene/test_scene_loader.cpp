@@ -324,6 +324,8 @@ namespace crplan
             {"infinite_margin", robotLine() + "safety_margin: .inf\n" + kStartLine + kGoalLine, "safety_margin",
              ".inf"},
             {"word_margin", robotLine() + "safety_margin: wide\n" + kStartLine + kGoalLine, "safety_margin", "'wide'"},
+            {"unknown_interpolation", robotLine() + "interpolation: spline\n" + kStartLine + kGoalLine,
+             "interpolation", "'spline'"},
             {"not_a_mapping", "- just\n- a list\n", "expected a mapping", "[just, a list]"},
         };
         for (const Case &c : cases)
@@ -344,6 +346,15 @@ namespace crplan
         const std::string path =
             dir.write("margin.yaml", robotLine() + "safety_margin: 0.5\n" + kStartLine + kGoalLine);
         EXPECT_EQ(loadScene(path).safetyMargin, 0.5);
+    }
+
+    TEST(SceneLoader, InterpolationIsReadAndDefaultsToTheBendingVector)
+    {
+        EXPECT_EQ(loadScene(bundledFile("octarm6_pipe.yaml")).interpolation, ShapeInterpolation::BendingVector);
+        const TempDir dir;
+        const std::string path =
+            dir.write("actuator.yaml", robotLine() + "interpolation: actuator\n" + kStartLine + kGoalLine);
+        EXPECT_EQ(loadScene(path).interpolation, ShapeInterpolation::ActuatorLengths);
     }
 
     TEST(SceneLoader, RelativePathsResolveAgainstTheSceneFile)
