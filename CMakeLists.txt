@@ -55,8 +55,8 @@ if(Python3_FOUND)
   find_package(pybind11 CONFIG)
 endif()
 set(crplan_python_default OFF)
-# Under the sanitizers too: the tests preload ASan and UBSan into the (uninstrumented) interpreter.
-if(Python3_FOUND AND pybind11_FOUND)
+# Not under the sanitizers: the interpreter is not instrumented, so ASan would have to be preloaded into it.
+if(Python3_FOUND AND pybind11_FOUND AND NOT CRPLAN_SANITIZE)
   set(crplan_python_default ON)
 endif()
 option(CRPLAN_BUILD_PYTHON "Build the crplan Python module (needs Python 3, NumPy and pybind11)"

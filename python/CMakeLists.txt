@@ -30,19 +30,6 @@ install(FILES ${package_files} DESTINATION ${CRPLAN_PYTHON_INSTALL_DIR}/crplan)
 if(CRPLAN_BUILD_TESTS)
   add_test(NAME python_tests
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set(python_test_environment
-    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};CRPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR};CRPLAN_EXE=$<TARGET_FILE:crplan_cli>")
-  if(CRPLAN_SANITIZE)
-    # The interpreter is not instrumented: the runtimes are preloaded so that they come first, and
-    # leaks are not checked (CPython keeps much of its memory until exit by design).
-    foreach(runtime libasan.so libubsan.so)
-      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${runtime}
-        OUTPUT_VARIABLE path OUTPUT_STRIP_TRAILING_WHITESPACE)
-      list(APPEND preload ${path})
-    endforeach()
-    list(JOIN preload ":" preload)
-    list(APPEND python_test_environment "LD_PRELOAD=${preload}" "ASAN_OPTIONS=detect_leaks=0"
-      "CRPLAN_SANITIZED=1")
-  endif()
-  set_tests_properties(python_tests PROPERTIES TIMEOUT 900 ENVIRONMENT "${python_test_environment}")
+  set_tests_properties(python_tests PROPERTIES TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};CRPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR};CRPLAN_EXE=$<TARGET_FILE:crplan_cli>")
 endif()
