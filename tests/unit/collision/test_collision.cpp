@@ -610,7 +610,9 @@ namespace crplan
         {
             const CollisionWorld world(scene, options);
             unsigned withinMargin = 0, beyond = 0;
-            for (std::size_t i = 0; i < test::trials(600); ++i)
+            // 600 under the sanitizers too (about a second there): fewer would leave too few shapes
+            // within the margin.
+            for (std::size_t i = 0; i < 600; ++i)
             {
                 const Shape shape = sampleShape(robot, rng);
                 const double clearance = world.clearance(shape.data());
