@@ -108,6 +108,17 @@ namespace crplan
                 reject(o, "octree not loaded (file '" + o.file + "')");
             break;
         }
+        if (!hasRepresentableExtent(o))
+            reject(o, "its extent overflows (coordinates and sizes up to about 1e150 cm are representable)");
+    }
+
+    bool hasRepresentableExtent(const Obstacle &o)
+    {
+        const auto squares = [](const Eigen::Vector3d &v) { return std::isfinite(v.squaredNorm()); };
+        if (o.type == Obstacle::Type::Cylinder && !std::isfinite(o.length))
+            return squares(o.center) && squares(Eigen::Vector3d::Constant(2.0 * o.radius));
+        const Eigen::AlignedBox3d box = obstacleBounds(o);
+        return box.isEmpty() || (squares(box.min()) && squares(box.max()) && squares(box.sizes()));
     }
 
     Eigen::Isometry3d obstacleFrame(const Obstacle &o)

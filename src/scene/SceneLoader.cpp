@@ -88,6 +88,8 @@ namespace crplan
         Eigen::Vector3d readUnitAxis(const yaml::Field &field)
         {
             const Eigen::Vector3d axis = field.toVector3();
+            if (!std::isfinite(axis.squaredNorm()))
+                field.fail("axis's length overflows (give a direction of moderate size, e.g. [1, 0, 0])");
             if (!(axis.norm() > 1e-12))
                 field.fail("axis must be non-zero");
             return axis.normalized();
@@ -158,15 +160,15 @@ namespace crplan
             }
         }
 
-        /// Finite sizes can still overflow once squared (distances, the renderer's camera): rejected here,
-        /// where the obstacle's file and key are known.
+        /// Finite values can still overflow once squared (distances, the renderer's camera): rejected
+        /// here, where the file and key are known. A placed file's extent is its scale's doing.
         void requireRepresentableExtent(const yaml::Field &field, const Obstacle &o)
         {
-            const bool infinite = o.type == Obstacle::Type::Cylinder && !std::isfinite(o.length);
-            const Eigen::Vector3d extent =
-                infinite ? Eigen::Vector3d::Constant(2.0 * o.radius) : Eigen::Vector3d(obstacleBounds(o).sizes());
-            if (!std::isfinite(extent.squaredNorm()))
-                field.fail("the obstacle's extent overflows (sizes up to about 1e150 cm are representable)");
+            if (hasRepresentableExtent(o))
+                return;
+            const bool scaled = field.has("scale") && o.scale > 1.0;
+            (scaled ? field.child("scale") : field)
+                .fail("the obstacle's extent overflows (coordinates and sizes up to about 1e150 cm are representable)");
         }
 
         std::vector<Obstacle> readObstacles(const yaml::Field &list, const fs::path &directory)

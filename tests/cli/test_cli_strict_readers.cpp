@@ -65,3 +65,30 @@ TEST(CliStrictReaders, APathWhoseBendOverflowsExitsWithTwoNamingTheRow)
                          "--path " + path + ": states[0].skp[1]", "not finite");
     EXPECT_FALSE(std::filesystem::exists(out));
 }
+
+TEST(CliStrictReaders, GeometryThatOverflowsIsRejectedByEveryCommandNamingFileAndKey)
+{
+    const TempDir dir;
+    const std::string robot = crplan::bundledFile("robots/octarm6.yaml");
+    const std::string start = "start: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}\n";
+    const std::string goal = "goal: {skp: [[30, 0.01, 0], [30, 0, 0], [35, 0, 0]], tolerance: 5}\n";
+    const auto sceneWith = [&](const std::string &name, const std::string &obstacle) {
+        return dir.write(name, "robot: " + robot + "\nobstacles:\n  - " + obstacle + "\n" + start + goal);
+    };
+    const std::string axis =
+        sceneWith("axis.yaml", "{type: cylinder, center: [0, 50, 50], axis: [1e300, 1e300, 1e300], radius: 1, length: 2}");
+    const std::string scale = sceneWith("scale.yaml", "{type: mesh, file: " +
+                                                          crplan::bundledFile("meshes/rock.stl") + ", scale: 1e308}");
+    for (const auto &[scene, key] : {std::pair{axis, std::string("obstacles[0].axis")}, {scale, "obstacles[0].scale"}})
+    {
+        const std::string out = dir.file("out");
+        expectRejectedNaming(runCrplan({"check", scene, "--skp", skp}), scene + ": " + key, "overflows");
+        expectRejectedNaming(runCrplan({"plan", scene, "--planner", "RRTConnect", "--time", "1"}), scene + ": " + key,
+                             "overflows");
+        expectRejectedNaming(runCrplan({"render", scene, "-o", out + ".png"}), scene + ": " + key, "overflows");
+        expectRejectedNaming(runCrplan({"voxelize", scene, "-o", out + ".bt"}), scene + ": " + key, "overflows");
+        expectRejectedNaming(runCrplan({"view", scene, "-o", out + ".html"}), scene + ": " + key, "overflows");
+        for (const char *extension : {".png", ".bt", ".html"})
+            EXPECT_FALSE(std::filesystem::exists(out + extension)) << extension;
+    }
+}

@@ -12,8 +12,14 @@
 namespace crplan
 {
     /// Throws InputError naming the obstacle when a field is non-finite, out of range or missing
-    /// (non-positive sizes, zero axis, absent or empty mesh, index out of range, absent octree).
+    /// (non-positive sizes, zero axis, absent or empty mesh, index out of range, absent octree,
+    /// an extent that hasRepresentableExtent refuses).
     void validateObstacle(const Obstacle &obstacle);
+
+    /// True when the obstacle's world bounds (corners and sizes) can be squared without overflow,
+    /// as every distance and the renderer's camera need: coordinates and sizes up to about 1e150 cm.
+    /// An infinite cylinder is judged by its centre and diameter.
+    bool hasRepresentableExtent(const Obstacle &obstacle);
 
     /// The obstacle's local frame (see the conventions above); for meshes and octomaps `pose`,
     /// the scale being applied before it.

@@ -219,6 +219,7 @@ namespace crplan
         const TempDir dir;
         dir.write("garbage.stl", "this is not an STL file at all, not even close");
         dir.write("nofacets.stl", "solid empty\nendsolid empty\n");
+        dir.write("cube.stl", test::asciiStl(test::unitCube()));
         dir.write("garbage.bt", "# Octomap OcTree binary file\nnonsense\n");
         dir.write("map.xyz", "1 2 3\n");
         {
@@ -244,6 +245,15 @@ namespace crplan
             {"overflowing_infinite_cylinder",
              withObstacle("{type: cylinder, center: [0, 50, 50], axis: [0, 0, 1], radius: 1e160, length: .inf}"),
              "obstacles[0]", "extent overflows"},
+            {"overflowing_mesh_scale", withObstacle("{type: mesh, file: cube.stl, scale: 1e308}"),
+             "obstacles[0].scale", "extent overflows"},
+            {"far_mesh", withObstacle("{type: mesh, file: cube.stl, position: [1e300, 0, 0]}"), "obstacles[0]",
+             "extent overflows"},
+            {"far_sphere", withObstacle("{type: sphere, center: [1e200, 50, 50], radius: 3}"), "obstacles[0]",
+             "extent overflows"},
+            {"overflowing_axis",
+             withObstacle("{type: cylinder, center: [0, 50, 50], axis: [1e300, 1e300, 1e300], radius: 1, length: 2}"),
+             "obstacles[0].axis", "length overflows"},
             {"unknown_obstacle_key", withObstacle("{type: sphere, center: [0, 50, 50], radius: 3, radus: 3}"),
              "obstacles[0]", "radus"},
             {"wrong_type", withObstacle("{type: sphere, center: [0, 50, 50], radius: big}"), "obstacles[0].radius",
