@@ -23,12 +23,8 @@ namespace crplan
             nlohmann::json measures = nlohmann::json::object();
             for (const auto &[name, values] : o.measures)
                 measures[name] = values;
-            return {{"planner", o.planner},
-                    {"runs", o.runs},
-                    {"solved", o.solved},
-                    {"crashed", o.crashed},
-                    {"solveTimes", o.solveTimes},
-                    {"measures", measures}};
+            return {{"planner", o.planner},       {"runs", o.runs},      {"solved", o.solved}, {"crashed", o.crashed},
+                    {"solveTimes", o.solveTimes}, {"measures", measures}};
         }
     } // namespace
 
@@ -44,10 +40,10 @@ namespace crplan
         }
         const std::string heading =
             title + ": " + std::to_string(outcomes.size()) + " planners, " + std::to_string(runs) + " runs";
-        const std::string data = page::scriptSafe(nlohmann::json{{"title", heading}, {"planners", planners}}.dump());
+        const std::string data = page::pageData(nlohmann::json{{"title", heading}, {"planners", planners}}.dump());
         return page::assemble(page::reportHtml, {{"@CRPLAN_TITLE@", page::htmlEscaped(heading)},
                                                  {"@CRPLAN_CHART_JS@", page::chartJs},
                                                  {"@CRPLAN_REPORT_JS@", page::reportJs},
-                                                 {"@CRPLAN_DATA@", data}});
+                                                 {"@CRPLAN_PAGE_DATA@", data}});
     }
 } // namespace crplan

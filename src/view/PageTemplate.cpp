@@ -36,6 +36,18 @@ namespace crplan::view::detail
         return out;
     }
 
+    std::string pageData(const std::string &json)
+    {
+        // The error collector comes first, before anything else runs.
+        return "<script>\n"
+               "  window.addEventListener('error', function (e) {\n"
+               "    document.getElementById('crplan-errors').textContent += 'error: ' + e.message + '\\n';\n"
+               "  });\n"
+               "</script>\n"
+               "<script type=\"application/json\" id=\"crplan-data\">" +
+               scriptSafe(json) + "</script>";
+    }
+
     std::string htmlEscaped(const std::string &text)
     {
         std::string out;

@@ -19,12 +19,12 @@ namespace crplan
     std::string viewerPage(const Scene &scene, const std::vector<ViewerPath> &paths)
     {
         namespace page = view::detail;
-        const std::string data = page::scriptSafe(page::viewerData(scene, paths).dump());
+        const std::string data = page::pageData(page::viewerData(scene, paths).dump());
         const std::string title = page::htmlEscaped("crplan view: " + scene.path);
         return page::assemble(page::viewerHtml, {{"@CRPLAN_TITLE@", title},
                                                  {"@CRPLAN_THREE_JS@", page::threeJs},
                                                  {"@CRPLAN_ORBIT_CONTROLS_JS@", page::orbitControlsJs},
                                                  {"@CRPLAN_VIEWER_JS@", page::viewerJs},
-                                                 {"@CRPLAN_DATA@", data}});
+                                                 {"@CRPLAN_PAGE_DATA@", data}});
     }
 } // namespace crplan

@@ -141,6 +141,24 @@ INSTANTIATE_TEST_SUITE_P(Bundled, ViewBrowserScene, ::testing::ValuesIn(bundledS
                              return name;
                          });
 
+TEST(ViewBrowser, AScriptErrorShowsOnThePageAndInTheConsole)
+{
+    // What makes the empty error element and console of the tests above mean something.
+    const crplan::test::TempDir dir;
+    const std::string page = dir.file("view.html");
+    ASSERT_EQ(runCrplan({"view", crplan::bundledFile("octarm6_pipe.yaml"), "-o", page}).exitCode, 0);
+    std::string html = crplan::test::readFile(page);
+    html.insert(html.rfind("</body>"), "<script>crplanNoSuchFunction();</script>\n");
+    dir.write("broken.html", html);
+    const auto run = openInBrowser("file://" + dir.file("broken.html"), 800, 600, "", 500);
+    EXPECT_NE(run.elementText("crplan-errors").find("crplanNoSuchFunction"), std::string::npos)
+        << run.dom.substr(0, 2000);
+    const auto console = run.console();
+    EXPECT_TRUE(std::any_of(console.begin(), console.end(),
+                            [](const std::string &message)
+                            { return message.find("crplanNoSuchFunction") != std::string::npos; }));
+}
+
 TEST(ViewBrowser, ShowsEachSectionWhereForwardKinematicsPutsItAtTheTimeAsked)
 {
     const crplan::test::TempDir dir;

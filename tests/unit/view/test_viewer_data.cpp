@@ -139,7 +139,7 @@ TEST(ViewerData, BadStatesAreInputErrorsNamingThePathAndState)
 TEST(ViewerPage, KeepsAnyLabelInsideTheDataElement)
 {
     const crplan::Scene &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
-    const std::string label = "</script><script>alert(1)</script> @CRPLAN_DATA@";
+    const std::string label = "</script><script>alert(1)</script> @CRPLAN_PAGE_DATA@";
     const std::string page = crplan::viewerPage(scene, {{label, {scene.start.shape}}});
     const std::string open = "id=\"crplan-data\">";
     const auto begin = page.find(open) + open.size();

@@ -20,5 +20,10 @@ namespace crplan::view::detail
     /// can never close the element.
     std::string scriptSafe(const std::string &json);
 
+    /// What fills a page's @CRPLAN_PAGE_DATA@: a script collecting every script error into the
+    /// element #crplan-errors (so that the tests and a user see them), then `json` as the
+    /// application/json element #crplan-data.
+    std::string pageData(const std::string &json);
+
     std::string htmlEscaped(const std::string &text);
 } // namespace crplan::view::detail
