@@ -4,6 +4,7 @@
 // runs the shards and their merge as Slurm jobs (BenchmarkOnSlurm.hpp).
 #include "BenchmarkOnSlurm.hpp"
 #include "CliSupport.hpp"
+#include "Duration.hpp"
 #include "Commands.hpp"
 #include "PlannerOutcomes.hpp"
 #include "Subprocess.hpp"
@@ -13,9 +14,7 @@
 #include "crplan/view/BenchmarkReport.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -39,19 +38,6 @@ namespace crplan::cli
 
         constexpr const char *statisticsTool = "ompl_benchmark_statistics";
 
-        std::string duration(double seconds)
-        {
-            const long whole = std::lround(seconds);
-            std::ostringstream text;
-            if (whole >= 3600)
-                text << whole / 3600 << "h" << std::setw(2) << std::setfill('0') << whole % 3600 / 60 << "m";
-            else if (whole >= 60)
-                text << whole / 60 << "m" << std::setw(2) << std::setfill('0') << whole % 60 << "s";
-            else
-                text << whole << "s";
-            return text.str();
-        }
-
         /// "[12/260] FMT run 3: solved in 0.21 s · 1 crashed so far · ETA 3m12s"
         void reportRun(const RunReport &r)
         {
@@ -66,7 +52,7 @@ namespace crplan::cli
                 line << (r.solved ? "solved" : "not solved") << " in " << r.time << " s";
             line << " · " << r.crashes << " crashed so far";
             if (r.eta >= 0.0)
-                line << " · ETA " << duration(r.eta);
+                line << " · ETA " << compactDuration(r.eta);
             std::cerr << line.str() << "\n" << std::flush;
         }
 

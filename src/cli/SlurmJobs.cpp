@@ -1,6 +1,7 @@
 #include "SlurmJobs.hpp"
 
 #include "CliSupport.hpp"
+#include "Duration.hpp"
 #include "Commands.hpp"
 #include "Subprocess.hpp"
 
@@ -166,19 +167,6 @@ namespace crplan::cli
                    state != "REQUEUED" && state != "RESIZING" && state != "SUSPENDED";
         }
 
-        std::string duration(double seconds)
-        {
-            const long s = long(seconds + 0.5);
-            std::ostringstream text;
-            if (s >= 3600)
-                text << s / 3600 << " h " << s % 3600 / 60 << " min";
-            else if (s >= 60)
-                text << s / 60 << " min " << s % 60 << " s";
-            else
-                text << s << " s";
-            return text.str();
-        }
-
         ShardProgress totalProgress(const SlurmWork &work, unsigned shards)
         {
             ShardProgress total;
@@ -196,8 +184,8 @@ namespace crplan::cli
         {
             std::cerr << "[Slurm] " << p.done << "/" << work.runs << " runs done, " << p.crashes << " crashed";
             if (p.done > 0 && p.done < work.runs)
-                std::cerr << ", ETA " << duration(elapsed * double(work.runs - p.done) / double(p.done));
-            std::cerr << " (" << duration(elapsed) << " so far)\n";
+                std::cerr << ", ETA " << compactDuration(elapsed * double(work.runs - p.done) / double(p.done));
+            std::cerr << " (" << compactDuration(elapsed) << " so far)\n";
         }
 
         /// Why the merge failed: its state, the shards that did not complete, the merge's messages.
