@@ -198,9 +198,15 @@ namespace crplan::yaml
 
     namespace
     {
-        std::string lineOf(const YAML::Node &node)
+        /// "line 1 and line 3"; with columns when both are on one line (a flow mapping).
+        std::string placesOf(const YAML::Mark &a, const YAML::Mark &b)
         {
-            return "line " + std::to_string(node.Mark().line + 1);
+            const auto place = [&](const YAML::Mark &m)
+            {
+                return "line " + std::to_string(m.line + 1) +
+                       (a.line == b.line ? ", column " + std::to_string(m.column + 1) : "");
+            };
+            return place(a) + " and " + place(b);
         }
 
         /// yaml-cpp keeps every entry of a mapping but looks keys up by the first, so a key given twice
@@ -224,8 +230,8 @@ namespace crplan::yaml
                 const std::string name = entry.first.Scalar();
                 const auto [first, inserted] = seen.emplace(name, entry.first);
                 if (!inserted)
-                    throw InputError(where + ": key '" + name + "' given twice (" + lineOf(first->second) +
-                                     " and " + lineOf(entry.first) + ")");
+                    throw InputError(where + ": key '" + name + "' given twice (" +
+                                     placesOf(first->second.Mark(), entry.first.Mark()) + ")");
                 expectUniqueKeys(entry.second, file, key.empty() ? name : key + "." + name);
             }
         }

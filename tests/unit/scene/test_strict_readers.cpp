@@ -55,7 +55,7 @@ namespace crplan
                          {"twice.yaml", "'goal' given twice", "line 1 and line 3"});
         expectInputError(
             [] { yaml::loadText("obstacles:\n  - {type: sphere,\n     radius: 1, radius: 2}\n", "radius.yaml"); },
-            {"radius.yaml: obstacles[0]", "'radius' given twice", "line 3 and line 3"});
+            {"radius.yaml: obstacles[0]", "'radius' given twice", "line 3, column 6 and line 3, column 17"});
         expectInputError([] { yaml::loadText("a:\n  b:\n    runs: 1\n    runs: 1\n", "nested.yaml"); },
                          {"nested.yaml: a.b", "'runs' given twice", "line 3 and line 4"});
         EXPECT_NO_THROW(yaml::loadText("a: {runs: 1}\nb: {runs: 1}\n", "distinct.yaml"));
