@@ -2,6 +2,7 @@
 include(CrplanModule)
 
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(scene)
 add_subdirectory(collision)
 add_subdirectory(base)
@@ -15,7 +16,7 @@ add_subdirectory(teleop)
 # The umbrella target: every module.
 add_library(crplan INTERFACE)
 add_library(crplan::crplan ALIAS crplan)
-target_link_libraries(crplan INTERFACE crplan_core crplan_scene crplan_collision crplan_base crplan_potential
+target_link_libraries(crplan INTERFACE crplan_core crplan_io crplan_scene crplan_collision crplan_base crplan_potential
   crplan_planners crplan_experiment crplan_render crplan_view crplan_teleop)
 install(TARGETS crplan EXPORT crplanTargets)
 

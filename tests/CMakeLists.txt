@@ -43,6 +43,7 @@ target_link_libraries(crplan_test_ompl INTERFACE ${OMPL_LIBRARIES})
 # bounds, path measures for objectives, FCL for the analytic distances), planners run through
 # PlanRunner (experiment), and for the experiment tests the CLI's subprocess runner and chart data.
 crplan_test(core unit/core LINK crplan_core crplan_scene crplan_base)
+crplan_test(io unit/io LINK crplan_io)
 crplan_test(scene unit/scene LINK crplan_scene crplan_collision crplan_test_ompl)
 crplan_test(collision unit/collision LINK crplan_collision crplan_base fcl)
 crplan_test(base unit/base LINK crplan_base crplan_potential crplan_planners crplan_experiment)

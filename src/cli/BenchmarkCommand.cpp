@@ -10,6 +10,9 @@
 
 #include "crplan/experiment/BenchmarkRun.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputSet.hpp"
+#include "crplan/io/OutputTarget.hpp"
+#include "crplan/io/ScratchDirectory.hpp"
 #include "crplan/view/BenchmarkReport.hpp"
 
 #include <algorithm>
@@ -79,13 +82,16 @@ namespace crplan::cli
             return {status, std::move(output)};
         }
 
-        /// Builds DIR/<stem>.db from the log, and DIR/<stem>.pdf (the tool's plots) when the tool can
-        /// plot (it offers --plot only with matplotlib), through temporary names; returns what it wrote.
-        std::vector<std::string> writeDatabase(const std::string &tool, const fs::path &dir, const std::string &stem)
+        /// Adds DIR/<stem>.db, which the tool builds from the log, to `files`, and DIR/<stem>.pdf (the
+        /// tool's plots) when the tool can plot (it offers --plot only with matplotlib); returns their
+        /// names. The tool writes into a scratch folder, so nothing of it stays if it fails.
+        std::vector<std::string> addDatabase(const std::string &tool, io::OutputFile &log, io::OutputSet &files,
+                                             const fs::path &dir, const std::string &stem)
         {
-            const fs::path partial = dir / (stem + ".partial.db"), messages = dir / (stem + ".partial.txt");
-            const fs::path db = dir / (stem + ".db"), pdf = dir / (stem + ".pdf");
-            const std::vector<std::string> argv{tool, "-d", partial.string(), (dir / (stem + ".log")).string()};
+            log.finish(); // the tool reads it by name
+            const io::ScratchDirectory scratch(dir);
+            const fs::path db = scratch.path() / (stem + ".db"), messages = scratch.path() / "messages.txt";
+            const std::vector<std::string> argv{tool, "-d", db.string(), log.temporary().string()};
             std::vector<std::string> withPlots = argv;
             withPlots.push_back("--plot");
             auto [status, output] = runTool(withPlots, messages);
@@ -93,20 +99,21 @@ namespace crplan::cli
             if (!plotted && output.find("unrecognized arguments: --plot") != std::string::npos)
             {
                 std::cerr << "crplan: " << statisticsTool << " cannot plot (python3-matplotlib missing): no "
-                          << pdf.filename().string() << "\n";
+                          << stem << ".pdf\n";
                 std::tie(status, output) = runTool(argv, messages);
             }
             if (status != 0)
+                throw InputError(std::string(statisticsTool) + " failed (exit status " + std::to_string(status) +
+                                 "), so nothing was written (the runs stay in the journal; --resume writes the "
+                                 "outputs without running them again):\n" + output);
+            std::vector<std::string> written{(dir / (stem + ".db")).string()};
+            files.add(written.back(), "--out").adopt(db);
+            if (plotted)
             {
-                fs::remove(partial);
-                throw std::runtime_error(std::string(statisticsTool) + " failed (exit status " + std::to_string(status) +
-                                 "):\n" + output);
+                written.push_back((dir / (stem + ".pdf")).string());
+                files.add(written.back(), "--out").adopt(fs::path(db).replace_extension(".pdf"));
             }
-            fs::rename(partial, db);
-            if (!plotted)
-                return {db.string()};
-            fs::rename(fs::path(partial).replace_extension(".pdf"), pdf);
-            return {db.string(), pdf.string()};
+            return written;
         }
 
         fs::path journalPath(const fs::path &dir, const BenchmarkConfig &config, Shard shard)
@@ -144,18 +151,21 @@ namespace crplan::cli
             if (o.merge > 0 && shard.count != 1)
                 throw InputError("--merge and --shard: a merge combines all shards; give --merge N alone");
             const BenchmarkConfig config = loadBenchmarkConfig(o.config);
-            if (o.merge > 0)
-                prepareOutputDirectory(o.out);
-            // Otherwise the journal makes DIR once the scene, leg, planners and parameters are checked.
             const fs::path dir = o.out;
-
             const std::string stem = outputStem(config, shard);
+            // Every output is checked before the first run; the journal makes DIR once the scene, leg,
+            // planners and parameters are checked too.
+            for (const char *extension : {".log", ".db", ".pdf", ".png", ".html"})
+                io::checkOutputTarget(dir / (stem + extension), "--out", true);
+
             const BenchmarkResult result = runOrMerge(o, config, shard);
+            io::OutputSet files; // all of them or none
             std::vector<std::string> written{(dir / (stem + ".log")).string()};
-            writeAtomically(written.back(), result.log);
+            io::OutputFile &log = files.add(written.back(), "--out");
+            log.write(result.log);
             if (const std::string tool = findOnPath(statisticsTool); !tool.empty())
             {
-                const auto more = writeDatabase(tool, dir, stem);
+                const auto more = addDatabase(tool, log, files, dir, stem);
                 written.insert(written.end(), more.begin(), more.end());
             }
             else
@@ -165,9 +175,10 @@ namespace crplan::cli
             const std::vector<PlannerOutcome> outcomes = plannerOutcomes(result.experiment);
             const std::string title = stem + ": " + fs::path(config.scene).filename().string();
             written.push_back((dir / (stem + ".png")).string());
-            drawPlannerComparison(outcomes, title, written.back());
+            drawPlannerComparison(outcomes, title, files.add(written.back(), "--out"));
             written.push_back((dir / (stem + ".html")).string());
-            writeAtomically(written.back(), benchmarkReport(outcomes, title));
+            files.addBytes(written.back(), benchmarkReport(outcomes, title), "--out");
+            files.commit();
             std::ostringstream text;
             text << outcomeSummary(outcomes);
             for (const std::string &file : written)

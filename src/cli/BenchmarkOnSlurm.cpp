@@ -17,7 +17,7 @@ namespace crplan::cli
         if (options.shards > config.runs)
             throw InputError("--shards " + std::to_string(options.shards) + ": " + config.file + " has only " +
                              std::to_string(config.runs) + " run(s) per planner");
-        prepareOutputDirectory(out);
+        makeOutputDirectory(out);
         SlurmWork work;
         work.name = config.name;
         work.dir = fs::canonical(out);

@@ -1,13 +1,13 @@
 #include "CliSupport.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputDirectory.hpp"
+#include "crplan/io/StandardOutput.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <iostream>
 #include <sstream>
 
 namespace crplan::cli
@@ -100,25 +100,7 @@ namespace crplan::cli
 
     void emit(bool asJson, const nlohmann::ordered_json &json, const std::string &text)
     {
-        const std::string out = asJson ? json.dump(2) + "\n" : text;
-        std::fwrite(out.data(), 1, out.size(), stdout);
-        std::fflush(stdout);
-    }
-
-    void writeAtomically(const std::string &path, const std::string &text)
-    {
-        const std::string temporary = path + ".partial";
-        {
-            std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-            out << text;
-            if (!out.flush())
-            {
-                std::error_code ignored;
-                std::filesystem::remove(temporary, ignored);
-                throw InputError(path + ": cannot write");
-            }
-        }
-        std::filesystem::rename(temporary, path);
+        io::writeStandardOutput(asJson ? json.dump(2) + "\n" : text);
     }
 
     void checkViewerOutput(const std::string &file, const std::string &option)
@@ -136,15 +118,10 @@ namespace crplan::cli
         return text.str();
     }
 
-    void prepareOutputDirectory(const std::string &dir)
+    void makeOutputDirectory(const std::string &dir)
     {
-        std::error_code error;
-        std::filesystem::create_directories(dir, error);
-        if (error || !std::filesystem::is_directory(dir))
-            throw InputError("--out " + dir + ": cannot create the directory" +
-                             (error ? " (" + error.message() + ")" : ""));
-        const std::string probe = (std::filesystem::path(dir) / ".crplan-write-probe").string();
-        writeAtomically(probe, "");
-        std::filesystem::remove(probe);
+        io::OutputDirectory out(dir, "--out");
+        out.create();
+        out.keep();
     }
 }  // namespace crplan::cli

@@ -23,12 +23,8 @@ namespace crplan::cli
     std::string sectionsTable(const Robot &robot, const Shape &shape, const Points &endpoints);
 
     /// Prints `json` (pretty) or `text` on stdout in one write, so that a failure before this
-    /// point leaves stdout empty.
+    /// point leaves stdout empty; InputError when stdout cannot take it (io::writeStandardOutput).
     void emit(bool asJson, const nlohmann::ordered_json &json, const std::string &text);
-
-    /// Writes `text` to `path` through a temporary file and a rename, so a failure never leaves
-    /// half a file; throws InputError naming the path when it cannot be written.
-    void writeAtomically(const std::string &path, const std::string &text);
 
     /// InputError naming `option` and `file` unless it names a viewer page (.html or .htm), checked
     /// before any work so that nothing is written for a wrong name.
@@ -37,7 +33,7 @@ namespace crplan::cli
     /// Every byte of the file at `path`; empty when it is missing or unreadable.
     std::string readWholeFile(const std::string &path);
 
-    /// Creates the output directory `dir` (given as --out) if needed and proves it writable, so
-    /// that long work never runs for nothing; InputError naming it otherwise.
-    void prepareOutputDirectory(const std::string &dir);
+    /// Makes the folder `dir` (given as --out) for jobs that write into it later (Slurm), and
+    /// keeps it; InputError naming it when it cannot be one.
+    void makeOutputDirectory(const std::string &dir);
 }  // namespace crplan::cli

@@ -4,6 +4,8 @@
 
 #include "crplan/base/TimeLimit.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputSet.hpp"
+#include "crplan/io/OutputTarget.hpp"
 #include "crplan/experiment/PlanRunner.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
 #include "crplan/scene/SceneLoader.hpp"
@@ -133,6 +135,11 @@ namespace crplan::cli
                 imageFormatOf(o.render); // a bad extension fails before planning
             if (!o.view.empty())
                 checkViewerOutput(o.view, "--view");
+            const std::pair<const std::string &, const char *> outputs[] = {
+                {o.out, "--out"}, {o.render, "--render"}, {o.view, "--view"}};
+            for (const auto &[file, option] : outputs)
+                if (!file.empty())
+                    io::checkOutputTarget(file, option);
             const std::optional<ShapeInterpolation> interpolation =
                 o.interpolation.empty() ? std::nullopt
                                         : std::optional(parseShapeInterpolation(o.interpolation, "--interpolation"));
@@ -147,17 +154,19 @@ namespace crplan::cli
             request.simplify = !o.noSimplify;
             request.objective = parsePathObjective(o.objective);
             const PlanResult result = planScene(context, request);
+            io::OutputSet files; // all of them or none
             if (!o.out.empty() && result.path.size() > 1)
-                writeAtomically(o.out, pathJson(context->scene().robot, result.path).dump(1) + "\n");
+                files.addBytes(o.out, pathJson(context->scene().robot, result.path).dump(1) + "\n", "--out");
             if (!o.render.empty())
             {
                 RenderOptions picture;
                 picture.title = std::filesystem::path(o.scene).filename().string() + ": " + result.planner + ", " + toString(result.status) + ", " +
                                 std::to_string(result.path.size()) + " states";
-                renderScene(context->scene(), result.path, picture, o.render);
+                renderScene(context->scene(), result.path, picture, files.add(o.render, "--render"));
             }
             if (!o.view.empty() && !result.path.empty())
-                writeAtomically(o.view, viewerPage(context->scene(), {{result.planner, result.path}}));
+                files.addBytes(o.view, viewerPage(context->scene(), {{result.planner, result.path}}), "--view");
+            files.commit();
             emit(o.json, summaryJson(result, seed), summaryText(result, seed));
             if (result.status != PlanStatus::Exact)
                 throw ExitCode{exitCodeOf(result.status)};

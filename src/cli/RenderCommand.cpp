@@ -3,6 +3,8 @@
 #include "Commands.hpp"
 #include "PathFile.hpp"
 
+#include "crplan/io/OutputFile.hpp"
+#include "crplan/io/OutputTarget.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/render/ImageCanvas.hpp"
 #include "crplan/scene/SceneLoader.hpp"
@@ -53,6 +55,7 @@ namespace crplan::cli
         {
             // Everything given on the command line is checked before the scene is read.
             imageFormatOf(o.output);
+            io::checkOutputTarget(o.output, "-o");
             RenderOptions options;
             options.view = parseView(o.view);
             options.framing = parseFraming(o.framing, "--frame");
@@ -60,7 +63,9 @@ namespace crplan::cli
             options.frames = parseFrames(o.frames);
             const Scene scene = loadScene(o.scene);
             const std::vector<Shape> path = o.path.empty() ? std::vector<Shape>{} : readPathFile(scene.robot, o.path);
-            renderScene(scene, path, options, o.output);
+            io::OutputFile file(o.output, "-o");
+            renderScene(scene, path, options, file);
+            file.commit();
         }
     } // namespace
 

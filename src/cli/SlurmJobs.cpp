@@ -5,6 +5,7 @@
 #include "Subprocess.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputFile.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -302,8 +303,8 @@ namespace crplan::cli
         fs::create_directories(slurmDir(work.dir));
         const fs::path shardScript = slurmDir(work.dir) / "shards.sbatch",
                        mergeScript = slurmDir(work.dir) / "merge.sbatch";
-        writeAtomically(shardScript.string(), scripts.shards);
-        writeAtomically(mergeScript.string(), scripts.merge);
+        io::writeWholeFile(shardScript, scripts.shards);
+        io::writeWholeFile(mergeScript, scripts.merge);
 
         const std::string n = std::to_string(options.shards);
         const std::string arrayId = submit(work.dir, {"--array=1-" + n, shardScript.string()}, "shards job");

@@ -3,6 +3,8 @@
 #include "CliSupport.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputSet.hpp"
+#include "crplan/io/OutputTarget.hpp"
 #include "crplan/render/Charts.hpp"
 
 #include <nlohmann/json.hpp>
@@ -86,7 +88,7 @@ namespace crplan::cli
         }
 
         /// The thesis' Figs 4.5–4.10 for this sweep.
-        void drawOutcomes(const SweepSettings &settings, const SweepResult &result, const std::string &path)
+        void drawOutcomes(const SweepSettings &settings, const SweepResult &result, io::OutputFile &file)
         {
             std::vector<WeightOutcome> outcomes;
             for (const SweepRun &r : result.runs)
@@ -98,7 +100,7 @@ namespace crplan::cli
                   << ", step " << settings.step << (settings.thesisCompat ? ", thesis-compat" : "") << margin.str()
                   << (settings.waypoint ? "" : ", no waypoint") << ": " << result.validCount() << " of "
                   << result.runs.size() << " valid";
-            drawWeightOctant(outcomes, title.str(), path);
+            drawWeightOctant(outcomes, title.str(), file);
         }
 
         nlohmann::ordered_json readSummary(const SweepSettings &settings, const fs::path &file)
@@ -170,11 +172,19 @@ namespace crplan::cli
         }
     } // namespace
 
+    void checkSweepFiles(const fs::path &dir)
+    {
+        for (const char *name : {"runs.csv", "summary.json", "weights.png"})
+            io::checkOutputTarget(dir / name, "--out", true);
+    }
+
     void writeSweepFiles(const SweepSettings &settings, const SweepResult &result, const fs::path &dir)
     {
-        writeAtomically((dir / "runs.csv").string(), runsCsv(result));
-        writeAtomically((dir / "summary.json").string(), summaryJson(settings, result).dump(2) + "\n");
-        drawOutcomes(settings, result, (dir / "weights.png").string());
+        io::OutputSet files;
+        files.addBytes(dir / "runs.csv", runsCsv(result), "--out");
+        files.addBytes(dir / "summary.json", summaryJson(settings, result).dump(2) + "\n", "--out");
+        drawOutcomes(settings, result, files.add(dir / "weights.png", "--out"));
+        files.commit();
     }
 
     SweepResult readSweepFiles(const SweepSettings &settings, const fs::path &dir)

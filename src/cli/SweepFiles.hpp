@@ -8,6 +8,11 @@
 
 namespace crplan::cli
 {
+    /// InputError naming the first of the files writeSweepFiles writes into `dir` (which need not
+    /// exist yet) that cannot be written there, checked before the sweep runs.
+    void checkSweepFiles(const std::filesystem::path &dir);
+
+    /// The three files, all or none (io::OutputSet); `dir` must exist.
     void writeSweepFiles(const SweepSettings &settings, const SweepResult &result, const std::filesystem::path &dir);
 
     /// The result whose files writeSweepFiles wrote into `dir`: every run as it was (the weights

@@ -9,6 +9,9 @@
 
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputFile.hpp"
+#include "crplan/io/OutputTarget.hpp"
+#include "crplan/io/StandardOutput.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/teleop/RecordedInput.hpp"
 #include "crplan/teleop/TeleopController.hpp"
@@ -101,7 +104,7 @@ namespace crplan::cli
             const auto emitLine = [&](double t, const Shape &shape)
             {
                 if (o.jsonLines)
-                    std::cout << csv.jsonLine(t, shape, status) << std::flush;
+                    io::writeStandardOutput(csv.jsonLine(t, shape, status));
             };
             emitLine(0.0, controller.shape());
             std::size_t ticks = 0, refused = 0, clamped = 0;
@@ -194,6 +197,11 @@ namespace crplan::cli
                 throw InputError("--record: only live joystick input is recorded");
             if (o.headless && !o.screenshot.empty())
                 throw InputError("--screenshot: needs the window (drop --headless)");
+            const std::pair<const std::string &, const char *> outputs[] = {
+                {o.record, "--record"}, {o.output, "--out"}, {o.screenshot, "--screenshot"}};
+            for (const auto &[file, option] : outputs)
+                if (!file.empty())
+                    io::checkOutputTarget(file, option);
             const Scene scene = loadScene(o.scene);
             TeleopMapping mapping = o.mapping.empty() ? TeleopMapping{} : loadTeleopMapping(o.mapping);
             if (!o.mode.empty())
@@ -242,8 +250,9 @@ namespace crplan::cli
                 };
             }
             const std::string text = controlLoop(o, scene, mapping, source, observe);
+            // A live session cannot be repeated: its recording is kept even if a later output fails.
             if (!o.record.empty())
-                writeAtomically(o.record, recording);
+                io::writeWholeFile(o.record, recording, "--record");
             if (!o.screenshot.empty())
                 window->saveScreenshot(o.screenshot);
 #else
@@ -253,7 +262,7 @@ namespace crplan::cli
             const std::string text = controlLoop(o, scene, mapping, recordedSource(recorded, nullptr), {});
 #endif
             if (!o.output.empty())
-                writeAtomically(o.output, text);
+                io::writeWholeFile(o.output, text, "--out");
         }
     } // namespace
 

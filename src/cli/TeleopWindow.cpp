@@ -1,11 +1,14 @@
 #include "TeleopWindow.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputFile.hpp"
+#include "crplan/render/ImageCanvas.hpp"
 #include "crplan/render/SceneRenderer.hpp"
 
 #include <SDL.h>
 #include <cairo.h>
 
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -146,10 +149,12 @@ namespace crplan::cli
         const int read = SDL_RenderReadPixels(w.renderer, nullptr, SDL_PIXELFORMAT_ARGB8888,
                                               cairo_image_surface_get_data(shot), cairo_image_surface_get_stride(shot));
         cairo_surface_mark_dirty(shot);
-        const bool written = read == 0 && cairo_surface_write_to_png(shot, path.c_str()) == CAIRO_STATUS_SUCCESS;
-        cairo_surface_destroy(shot);
-        if (!written)
-            throw InputError("--screenshot " + path + ": cannot write it");
+        const std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t *)> owned(shot, cairo_surface_destroy);
+        if (read != 0)
+            throw InputError("--screenshot " + path + ": cannot read the window (" + SDL_GetError() + ")");
+        io::OutputFile file(path, "--screenshot");
+        writePng(shot, file);
+        file.commit();
     }
 
     bool TeleopWindow::closeRequested()

@@ -7,6 +7,7 @@
 #include "SweepFiles.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputDirectory.hpp"
 #include "crplan/experiment/BenchmarkRun.hpp"
 #include "crplan/experiment/ThesisExperiment.hpp"
 
@@ -123,9 +124,12 @@ namespace crplan::cli
             const fs::path dir = shard.count == 1 ? fs::path(o.out) : shardDirectory(o.out, shard);
             if (shard.count > 1)
                 settings.weights = shardWeights(settings, shard);
-            prepareOutputDirectory(dir.string());
+            io::OutputDirectory out(dir, "--out");
+            checkSweepFiles(dir);
             const SweepResult result = runThesisSweep(settings, reportProgress);
+            out.create();
             writeSweepFiles(settings, result, dir);
+            out.keep();
             reportTotals(result);
         }
 
@@ -134,6 +138,8 @@ namespace crplan::cli
         void mergeShards(const SweepOptions &o)
         {
             const SweepSettings settings = settingsOf(o);
+            io::OutputDirectory out(o.out, "--out");
+            checkSweepFiles(o.out);
             SweepResult merged;
             for (unsigned k = 1; k <= o.merge; ++k)
             {
@@ -158,8 +164,9 @@ namespace crplan::cli
                 merged.runs.insert(merged.runs.end(), part.runs.begin(), part.runs.end());
                 merged.time += part.time;
             }
-            prepareOutputDirectory(o.out);
+            out.create();
             writeSweepFiles(settings, merged, o.out);
+            out.keep();
             reportTotals(merged);
         }
 
@@ -184,7 +191,7 @@ namespace crplan::cli
             if (o.slurm.shards > runs)
                 throw InputError("--shards " + std::to_string(o.slurm.shards) + ": the sweep has only " +
                                  std::to_string(runs) + " weight vector(s)");
-            prepareOutputDirectory(o.out);
+            makeOutputDirectory(o.out);
             std::ostringstream step;
             step.precision(17);
             step << o.step;

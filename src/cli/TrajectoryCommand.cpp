@@ -8,6 +8,8 @@
 
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputFile.hpp"
+#include "crplan/io/OutputTarget.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/teleop/ActuatorTrajectory.hpp"
 
@@ -44,6 +46,7 @@ namespace crplan::cli
 
         void run(const TrajectoryOptions &o, bool accelGiven)
         {
+            io::checkOutputTarget(o.output, "-o");
             const Scene scene = loadScene(o.scene);
             const std::vector<Shape> path = readPathFile(scene.robot, o.path);
             const ShapeInterpolation interpolation = parseShapeInterpolation(o.interpolation, "--interpolation");
@@ -70,8 +73,10 @@ namespace crplan::cli
                 status.clearance = world.clearance(sample.shape.data());
                 text += csv.row(sample.t, sample.shape, status);
             }
-            writeAtomically(o.output, text);
-            std::cout << samples.size() << " samples, " << samples.back().t << " s, written to " << o.output << "\n";
+            io::writeWholeFile(o.output, text, "-o");
+            std::ostringstream report;
+            report << samples.size() << " samples, " << samples.back().t << " s, written to " << o.output << "\n";
+            emit(false, {}, report.str());
         }
     } // namespace
 

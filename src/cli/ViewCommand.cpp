@@ -6,6 +6,8 @@
 #include "TrajectoryFile.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputFile.hpp"
+#include "crplan/io/OutputTarget.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/view/ViewerPage.hpp"
 
@@ -27,13 +29,14 @@ namespace crplan::cli
         void run(const ViewCliOptions &o)
         {
             checkViewerOutput(o.output, "-o");
+            io::checkOutputTarget(o.output, "-o");
             const Scene scene = loadScene(o.scene);
             std::vector<ViewerPath> paths;
             for (const std::string &file : o.paths)
                 paths.push_back({std::filesystem::path(file).stem().string(), readPathFile(scene.robot, file)});
             for (const std::string &file : o.trajectories)
                 paths.push_back({std::filesystem::path(file).stem().string(), readTrajectoryFile(scene.robot, file)});
-            writeAtomically(o.output, viewerPage(scene, paths));
+            io::writeWholeFile(o.output, viewerPage(scene, paths), "-o");
         }
     } // namespace
 

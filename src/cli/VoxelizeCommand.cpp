@@ -4,6 +4,7 @@
 #include "Commands.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputFile.hpp"
 #include "crplan/scene/detail/OctomapLoader.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/collision/Voxelizer.hpp"
@@ -60,11 +61,16 @@ namespace crplan::cli
         void run(const VoxelizeOptions &o)
         {
             const bool binary = isBinaryOutput(o.output);
+            io::OutputFile file(o.output, "-o");
             const Scene scene = loadScene(o.scene);
             const Eigen::AlignedBox3d region = scene.bounds();
             const std::unique_ptr<octomap::OcTree> tree = voxelize(scene.obstacles, region, o.resolution);
-            if (!(binary ? tree->writeBinary(o.output) : tree->write(o.output)))
-                throw InputError("-o: cannot write '" + o.output + "'");
+            if (!(binary ? tree->writeBinary(file.stream()) : tree->write(file.stream())))
+            {
+                file.finish(); // OctoMap only says that the stream failed; this says why (a full disk)
+                throw InputError("-o " + o.output + ": OctoMap could not write the map");
+            }
+            file.commit();
             const nlohmann::ordered_json result = summary(o, region, *tree);
             emit(o.json, result, describe(result));
         }

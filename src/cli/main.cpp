@@ -2,6 +2,7 @@
 #include "Commands.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/StandardOutput.hpp"
 
 #include <ompl/util/Console.h>
 
@@ -20,57 +21,77 @@ namespace
         std::cerr << "crplan: error: " << (word.rfind('-', 0) == 0 ? "unknown option '" : "unknown subcommand '")
                   << word << "' (subcommands: " << known.str() << "; crplan --help lists them)\n";
     }
+
+    /// The command's exit status.
+    int run(int argc, char **argv)
+    {
+        CLI::App app{"crplan: motion planning for multi-section constant-curvature continuum manipulators"};
+        app.require_subcommand(1);
+        crplan::cli::addKinematicsCommands(app);
+        crplan::cli::addPerfCommand(app);
+        crplan::cli::addVoxelizeCommand(app);
+        crplan::cli::addDistanceFieldCommand(app);
+        crplan::cli::addPlanCommands(app);
+        crplan::cli::addCheckCommand(app);
+        crplan::cli::addBenchmarkCommand(app);
+        crplan::cli::addRenderCommand(app);
+        crplan::cli::addThesisSweepCommand(app);
+        crplan::cli::addViewCommand(app);
+        crplan::cli::addTrajectoryCommand(app);
+        crplan::cli::addTeleopCommand(app);
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        try
+        {
+            app.parse(argc, argv);
+        }
+        catch (const crplan::cli::ExitCode &e)
+        {
+            return e.code;
+        }
+        catch (const CLI::ParseError &e)
+        {
+            // CLI11 prints the message (or the help); a usage error is bad input like any other: 2.
+            if (app.get_subcommands().empty() && !app.remaining().empty())
+            {
+                reportUnknownSubcommand(app);
+                return 2;
+            }
+            return app.exit(e) == 0 ? 0 : 2;
+        }
+        catch (const crplan::InputError &e)
+        {
+            std::cerr << "crplan: error: " << e.what() << "\n";
+            return 2;
+        }
+        catch (const crplan::IkError &e)
+        {
+            std::cerr << "crplan: error: " << e.what() << "\n";
+            return 2;
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << "crplan: internal error: " << e.what() << "\n";
+            return 1;
+        }
+        return 0;
+    }
 } // namespace
 
 int main(int argc, char **argv)
 {
-    CLI::App app{"crplan: motion planning for multi-section constant-curvature continuum manipulators"};
-    app.require_subcommand(1);
-    crplan::cli::addKinematicsCommands(app);
-    crplan::cli::addPerfCommand(app);
-    crplan::cli::addVoxelizeCommand(app);
-    crplan::cli::addDistanceFieldCommand(app);
-    crplan::cli::addPlanCommands(app);
-    crplan::cli::addCheckCommand(app);
-    crplan::cli::addBenchmarkCommand(app);
-    crplan::cli::addRenderCommand(app);
-    crplan::cli::addThesisSweepCommand(app);
-    crplan::cli::addViewCommand(app);
-    crplan::cli::addTrajectoryCommand(app);
-    crplan::cli::addTeleopCommand(app);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const int status = run(argc, argv);
+    // Output that never arrived (a full disk, /dev/full) makes a command that ended well fail; one
+    // that failed has said why already.
     try
     {
-        app.parse(argc, argv);
-    }
-    catch (const crplan::cli::ExitCode &e)
-    {
-        return e.code;
-    }
-    catch (const CLI::ParseError &e)
-    {
-        // CLI11 prints the message (or the help); a usage error is bad input like any other: 2.
-        if (app.get_subcommands().empty() && !app.remaining().empty())
-        {
-            reportUnknownSubcommand(app);
-            return 2;
-        }
-        return app.exit(e) == 0 ? 0 : 2;
+        crplan::io::closeStandardOutput();
     }
     catch (const crplan::InputError &e)
     {
+        if (status != 0)
+            return status;
         std::cerr << "crplan: error: " << e.what() << "\n";
         return 2;
     }
-    catch (const crplan::IkError &e)
-    {
-        std::cerr << "crplan: error: " << e.what() << "\n";
-        return 2;
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "crplan: internal error: " << e.what() << "\n";
-        return 1;
-    }
-    return 0;
+    return status;
 }

@@ -5,6 +5,7 @@
 #include "crplan/collision/detail/GridDistanceTransform.hpp"
 #include "crplan/collision/detail/OctreeGeometry.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputFile.hpp"
 #include "crplan/scene/ObstacleGeometry.hpp"
 
 #include <octomap/OcTree.h>
@@ -16,7 +17,6 @@
 #include <fstream>
 #include <sstream>
 
-#include <unistd.h>
 
 namespace crplan
 {
@@ -176,27 +176,16 @@ namespace crplan
 
     void DistanceField::save(const std::string &path) const
     {
-        // Each process writes its own file and renames it when complete, so that concurrent
-        // builds of one field (parallel tests) never mix and a reader never sees half a file.
-        const std::string partial = path + ".partial." + std::to_string(::getpid());
-        {
-            std::ofstream out(partial, std::ios::binary);
-            out.write(kMagic, sizeof kMagic);
-            write(out, origin_);
-            write(out, h_);
-            write(out, n_);
-            out.write(reinterpret_cast<const char *>(values_.data()), std::streamsize(bytes()));
-            if (!out)
-                throw InputError("distance field: cannot write '" + partial + "'");
-        }
-        std::error_code error;
-        std::filesystem::rename(partial, path, error);
-        if (error)
-        {
-            std::error_code ignored;
-            std::filesystem::remove(partial, ignored);
-            throw InputError("distance field: cannot rename '" + partial + "' to '" + path + "': " + error.message());
-        }
+        // Each writer has its own temporary, so concurrent builds of one field (parallel tests)
+        // never mix and a reader never sees half a file.
+        io::OutputFile file(path, "distance field");
+        std::ostream &out = file.stream();
+        out.write(kMagic, sizeof kMagic);
+        write(out, origin_);
+        write(out, h_);
+        write(out, n_);
+        out.write(reinterpret_cast<const char *>(values_.data()), std::streamsize(bytes()));
+        file.commit();
     }
 
     DistanceField DistanceField::load(const std::string &path)

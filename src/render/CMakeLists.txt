@@ -1,2 +1,2 @@
 # Pictures of scenes, paths and results with cairo.
-crplan_module(render PUBLIC crplan_scene PkgConfig::CAIRO PRIVATE Boost::headers)
+crplan_module(render PUBLIC crplan_scene crplan_io PkgConfig::CAIRO PRIVATE Boost::headers)

@@ -1,6 +1,7 @@
 #include "crplan/render/ImageCanvas.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputFile.hpp"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -9,7 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
+#include <ostream>
 
 namespace crplan
 {
@@ -22,10 +23,10 @@ namespace crplan
             return ext;
         }
 
-        /// cairo's stream callback: appends a chunk to the temporary file.
+        /// cairo's stream callback: appends a chunk to the output (it must not throw through cairo).
         cairo_status_t appendChunk(void *closure, const unsigned char *data, unsigned int length)
         {
-            auto &file = *static_cast<std::ofstream *>(closure);
+            auto &file = *static_cast<std::ostream *>(closure);
             file.write(reinterpret_cast<const char *>(data), std::streamsize(length));
             return file ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
         }
@@ -43,15 +44,29 @@ namespace crplan
         throw InputError(path + ": unknown picture format '" + ext + "' (expected .png, .svg or .pdf)");
     }
 
+    namespace
+    {
+        void requireOk(cairo_status_t status, io::OutputFile &file)
+        {
+            if (status == CAIRO_STATUS_WRITE_ERROR)
+                file.finish(); // throws, naming the system's reason
+            if (status != CAIRO_STATUS_SUCCESS)
+                throw InputError(file.target().string() + ": cannot write the picture (" +
+                                 cairo_status_to_string(status) + ")");
+        }
+    } // namespace
+
+    void writePng(cairo_surface_t *image, io::OutputFile &file)
+    {
+        requireOk(cairo_surface_write_to_png_stream(image, appendChunk, &file.stream()), file);
+    }
+
     struct ImageCanvas::Surface
     {
-        std::string outPath;
-        std::string temporaryPath;
+        io::OutputFile &file;
         ImageFormat format;
-        std::ofstream file;
         cairo_surface_t *surface{nullptr};
         cairo_t *context{nullptr};
-        bool saved{false};
 
         ~Surface()
         {
@@ -59,46 +74,31 @@ namespace crplan
                 cairo_destroy(context);
             if (surface)
                 cairo_surface_destroy(surface);
-            if (!saved)
-            {
-                file.close();
-                std::error_code ignored;
-                std::filesystem::remove(temporaryPath, ignored);
-            }
         }
 
-        void fail(const std::string &why) const { throw InputError(outPath + ": cannot write the picture (" + why + ")"); }
-
-        void requireOk(cairo_status_t status) const
-        {
-            if (status != CAIRO_STATUS_SUCCESS)
-                fail(cairo_status_to_string(status));
-        }
+        void requireOk(cairo_status_t status) const { crplan::requireOk(status, file); }
     };
 
-    ImageCanvas::ImageCanvas(const std::string &outPath, int width, int height)
-        : surface_(std::make_unique<Surface>()), width_(width), height_(height)
+    ImageCanvas::ImageCanvas(io::OutputFile &file, int width, int height)
+        : surface_(std::make_unique<Surface>(Surface{file, imageFormatOf(file.target().string())})), width_(width),
+          height_(height)
     {
         auto &s = *surface_;
-        s.outPath = outPath;
-        s.format = imageFormatOf(outPath);
         if (width < 1 || height < 1 || width > maxSide || height > maxSide)
-            throw InputError(outPath + ": picture size " + std::to_string(width) + "x" + std::to_string(height) +
-                             " is outside 1x1 … " + std::to_string(maxSide) + "x" + std::to_string(maxSide));
-        s.temporaryPath = outPath + ".partial";
-        s.file.open(s.temporaryPath, std::ios::binary | std::ios::trunc);
-        if (!s.file)
-            s.fail("cannot create " + s.temporaryPath);
+            throw InputError(file.target().string() + ": picture size " + std::to_string(width) + "x" +
+                             std::to_string(height) + " is outside 1x1 … " + std::to_string(maxSide) + "x" +
+                             std::to_string(maxSide));
+        std::ostream *stream = &file.stream();
         switch (s.format)
         {
         case ImageFormat::Png:
             s.surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
             break;
         case ImageFormat::Svg:
-            s.surface = cairo_svg_surface_create_for_stream(appendChunk, &s.file, width, height);
+            s.surface = cairo_svg_surface_create_for_stream(appendChunk, stream, width, height);
             break;
         case ImageFormat::Pdf:
-            s.surface = cairo_pdf_surface_create_for_stream(appendChunk, &s.file, width, height);
+            s.surface = cairo_pdf_surface_create_for_stream(appendChunk, stream, width, height);
             break;
         }
         s.requireOk(cairo_surface_status(s.surface));
@@ -115,16 +115,8 @@ namespace crplan
         auto &s = *surface_;
         s.requireOk(cairo_status(s.context));
         if (s.format == ImageFormat::Png)
-            s.requireOk(cairo_surface_write_to_png_stream(s.surface, appendChunk, &s.file));
+            writePng(s.surface, s.file);
         cairo_surface_finish(s.surface);
         s.requireOk(cairo_surface_status(s.surface));
-        s.file.close();
-        if (!s.file)
-            s.fail("closing " + s.temporaryPath);
-        std::error_code error;
-        std::filesystem::rename(s.temporaryPath, s.outPath, error);
-        if (error)
-            s.fail(error.message());
-        s.saved = true;
     }
 } // namespace crplan

@@ -4,6 +4,7 @@
 #include "crplan/render/CairoDrawing.hpp"
 #include "crplan/render/Charts.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputFile.hpp"
 #include "crplan/render/ImageCanvas.hpp"
 #include "crplan/render/detail/PlannerComparisonLayout.hpp"
 
@@ -272,9 +273,17 @@ namespace crplan
     void drawPlannerComparison(const std::vector<PlannerOutcome> &outcomes, const std::string &title,
                                const std::string &outPath)
     {
+        io::OutputFile out(outPath);
+        drawPlannerComparison(outcomes, title, out);
+        out.commit();
+    }
+
+    void drawPlannerComparison(const std::vector<PlannerOutcome> &outcomes, const std::string &title,
+                               io::OutputFile &out)
+    {
         validate(outcomes);
         const PlannerComparisonLayout layout = plannerComparisonLayout(outcomes);
-        ImageCanvas canvas(outPath, layout.width(), layout.height());
+        ImageCanvas canvas(out, layout.width(), layout.height());
         cairo_t *cr = canvas.context();
         drawPage(cr, canvas.width(), title, 1.4 * f);
         const std::size_t planners = outcomes.size();

@@ -2,6 +2,7 @@
 
 #include "crplan/core/BackboneSampler.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputFile.hpp"
 #include "crplan/render/ImageCanvas.hpp"
 #include "crplan/scene/ObstacleGeometry.hpp"
 #include "crplan/render/detail/ObstacleOutline.hpp"
@@ -355,8 +356,16 @@ namespace crplan
     void renderScene(const Scene &scene, const std::vector<Shape> &path, const RenderOptions &options,
                      const std::string &outPath)
     {
+        io::OutputFile out(outPath);
+        renderScene(scene, path, options, out);
+        out.commit();
+    }
+
+    void renderScene(const Scene &scene, const std::vector<Shape> &path, const RenderOptions &options,
+                     io::OutputFile &out)
+    {
         const SceneProjection projection = sceneProjection(scene, path, options);
-        ImageCanvas canvas(outPath, options.width, options.height);
+        ImageCanvas canvas(out, options.width, options.height);
         drawScene(canvas.context(), scene, path, options, projection);
         canvas.save();
     }

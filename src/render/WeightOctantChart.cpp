@@ -3,6 +3,7 @@
 #include "crplan/render/CairoDrawing.hpp"
 #include "crplan/render/Charts.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputFile.hpp"
 #include "crplan/render/ImageCanvas.hpp"
 #include "crplan/render/detail/WeightOctantLayout.hpp"
 
@@ -116,9 +117,16 @@ namespace crplan
     void drawWeightOctant(const std::vector<WeightOutcome> &outcomes, const std::string &title,
                           const std::string &outPath)
     {
+        io::OutputFile out(outPath);
+        drawWeightOctant(outcomes, title, out);
+        out.commit();
+    }
+
+    void drawWeightOctant(const std::vector<WeightOutcome> &outcomes, const std::string &title, io::OutputFile &out)
+    {
         for (std::size_t i = 0; i < outcomes.size(); ++i)
-            unitWeights(outcomes[i], i); // reject bad input before anything is created
-        ImageCanvas canvas(outPath, weightOctantWidth, weightOctantHeight);
+            unitWeights(outcomes[i], i); // reject bad input before anything is drawn
+        ImageCanvas canvas(out, weightOctantWidth, weightOctantHeight);
         cairo_t *cr = canvas.context();
         const double fontSize = 16.0;
         drawPage(cr, canvas.width(), title, 1.3 * fontSize);

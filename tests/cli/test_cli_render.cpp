@@ -45,7 +45,7 @@ TEST(CliRender, DrawsAScenePathFileAtTheGivenSize)
     const PngImage image(out);
     EXPECT_EQ(image.width(), 500);
     EXPECT_EQ(image.height(), 400);
-    EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
+    EXPECT_TRUE(crplan::test::temporaryFilesIn(std::filesystem::path(out).parent_path()).empty());
 }
 
 TEST(CliRender, BadPathFilesExitWithTwoAndWriteNothing)

@@ -63,7 +63,7 @@ TEST(CliView, WritesOnePageWithTheSceneAndEveryPath)
     EXPECT_EQ(data["paths"][1]["label"], "second");
     EXPECT_EQ(data["paths"][1]["frames"].size(), 1u);
     EXPECT_EQ(data["obstacles"].size(), scene.obstacles.size());
-    EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
+    EXPECT_TRUE(crplan::test::temporaryFilesIn(std::filesystem::path(out).parent_path()).empty());
 }
 
 TEST(CliView, BadInputExitsWithTwoAndWritesNothing)

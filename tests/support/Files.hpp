@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace crplan::test
 {
@@ -57,9 +58,26 @@ namespace crplan::test
         return text.str();
     }
 
-    /// True when neither `path` nor the `path.partial` that crplan writes before renaming it exists.
+    /// The temporary files and scratch folders that crplan's outputs (crplan/io/OutputFile.hpp,
+    /// ScratchDirectory.hpp) make in `folder` before renaming or removing them: hidden names with
+    /// ".crplan-" in them.
+    inline std::vector<std::string> temporaryFilesIn(const std::filesystem::path &folder)
+    {
+        std::vector<std::string> found;
+        for (const auto &entry : std::filesystem::directory_iterator(folder))
+        {
+            const std::string name = entry.path().filename().string();
+            if (name.front() == '.' && name.find(".crplan-") != std::string::npos)
+                found.push_back(name);
+        }
+        return found;
+    }
+
+    /// True when neither `path` nor a temporary file of crplan's is in its folder.
     inline bool nothingAt(const std::string &path)
     {
-        return !std::filesystem::exists(path) && !std::filesystem::exists(path + ".partial");
+        const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+        return !std::filesystem::exists(path) &&
+               (!std::filesystem::is_directory(folder) || temporaryFilesIn(folder).empty());
     }
 } // namespace crplan::test

@@ -2,11 +2,17 @@
 // Result pictures drawn with cairo; the extension of outPath picks PNG / SVG / PDF; throws
 // crplan::InputError on an unknown extension, an unwritable file or values that cannot be drawn
 // (non-finite, negative weights or times, more solved and crashed runs than runs, more planners or
-// path measures than fit into ImageCanvas::maxSide or the width). Written through a temporary file.
+// path measures than fit into ImageCanvas::maxSide or the width). Each is written whole or not at
+// all: by name, or into an io::OutputFile that the caller commits.
 #include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
+
+namespace crplan::io
+{
+    class OutputFile;
+}
 
 namespace crplan
 {
@@ -25,6 +31,7 @@ namespace crplan
     /// The thesis' Figs 4.5–4.10: weight vectors on the first octant of the unit sphere, valid vs not.
     void drawWeightOctant(const std::vector<WeightOutcome> &outcomes, const std::string &title,
                           const std::string &outPath);
+    void drawWeightOctant(const std::vector<WeightOutcome> &outcomes, const std::string &title, io::OutputFile &out);
 
     struct PlannerOutcome
     {
@@ -43,4 +50,6 @@ namespace crplan
     /// the median, and per path measure min / quartiles / median / max.
     void drawPlannerComparison(const std::vector<PlannerOutcome> &outcomes, const std::string &title,
                                const std::string &outPath);
+    void drawPlannerComparison(const std::vector<PlannerOutcome> &outcomes, const std::string &title,
+                               io::OutputFile &out);
 } // namespace crplan

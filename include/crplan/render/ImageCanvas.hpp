@@ -1,11 +1,16 @@
 #pragma once
-// A cairo drawing surface that becomes a PNG, SVG or PDF file (picked by the output's extension).
-// The file is written through a temporary file and a rename, so a failure never leaves half a
-// picture behind.
+// A cairo drawing surface that becomes a PNG, SVG or PDF file (picked by the output's extension),
+// drawn into an io::OutputFile: the picture appears whole when the file is committed, or not at all.
 #include <memory>
 #include <string>
 
 typedef struct _cairo cairo_t;
+typedef struct _cairo_surface cairo_surface_t;
+
+namespace crplan::io
+{
+    class OutputFile;
+}
 
 namespace crplan
 {
@@ -19,15 +24,19 @@ namespace crplan
     /// From the extension of `path` (.png, .svg, .pdf, any case); InputError naming the path otherwise.
     ImageFormat imageFormatOf(const std::string &path);
 
+    /// Writes the image surface `image` as PNG into `file` (not committed); InputError naming
+    /// the file and the reason if that fails.
+    void writePng(cairo_surface_t *image, io::OutputFile &file);
+
     class ImageCanvas
     {
     public:
         /// Largest accepted width or height (pixels for PNG, points for SVG/PDF).
         static constexpr int maxSide = 8192;
 
-        /// InputError on an unknown extension, a size outside 1…maxSide or a temporary file that
-        /// cannot be created next to `outPath`.
-        ImageCanvas(const std::string &outPath, int width, int height);
+        /// Draws into `file` (its target's extension picks the format); InputError on an unknown
+        /// extension or a size outside 1…maxSide.
+        ImageCanvas(io::OutputFile &file, int width, int height);
         ~ImageCanvas();
         ImageCanvas(const ImageCanvas &) = delete;
         ImageCanvas &operator=(const ImageCanvas &) = delete;
@@ -36,7 +45,8 @@ namespace crplan
         int width() const { return width_; }
         int height() const { return height_; }
 
-        /// Finishes the picture and renames it onto the output path; InputError if writing fails.
+        /// Finishes the picture into the file, which the caller then commits; InputError if
+        /// drawing or writing failed.
         void save();
 
     private:

@@ -8,6 +8,7 @@
 #include "crplan/render/CairoDrawing.hpp"
 #include "crplan/scene/Scene.hpp"
 #include "crplan/render/SceneProjection.hpp"
+#include "crplan/io/OutputFile.hpp"
 
 #include <string>
 #include <vector>
@@ -51,6 +52,10 @@ namespace crplan
     /// section count or non-finite values, a bad size or extension, an unwritable file.
     void renderScene(const Scene &scene, const std::vector<Shape> &path, const RenderOptions &options,
                      const std::string &outPath);
+    /// The same into `out` (its target's extension picks the format), which the caller commits,
+    /// e.g. with a command's other outputs (io::OutputSet).
+    void renderScene(const Scene &scene, const std::vector<Shape> &path, const RenderOptions &options,
+                     io::OutputFile &out);
 
     /// The same picture drawn on `cr` (options.width × options.height from its origin) with a
     /// projection made by sceneProjection, e.g. one kept fixed while the arm moves in a live view.

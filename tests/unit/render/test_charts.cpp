@@ -36,7 +36,7 @@ namespace
         EXPECT_EQ(fileStart(pdf, 5), "%PDF-");
         EXPECT_NE(fileStart(pdf).find("/MediaBox [ 0 0 " + std::to_string(width) + " " + std::to_string(height) + " ]"),
                   std::string::npos);
-        EXPECT_FALSE(std::filesystem::exists(png + ".partial"));
+        EXPECT_TRUE(crplan::test::temporaryFilesIn(std::filesystem::path(png).parent_path()).empty());
     }
 
     /// A small sweep: a grid of weight vectors, valid when λ is the largest component.
@@ -101,9 +101,7 @@ TEST(Charts, PlannerComparisonWritesEachFormatAtItsSize)
 TEST(Charts, BadInputThrowsAndWritesNothing)
 {
     crplan::test::TempDir dir;
-    const auto nothingAt = [&](const std::string &path) {
-        return !std::filesystem::exists(path) && !std::filesystem::exists(path + ".partial");
-    };
+    using crplan::test::nothingAt;
     for (const std::string name : {"w.jpg", "w", "w.png.txt"})
     {
         EXPECT_THROW(crplan::drawWeightOctant(sweep(), "t", dir.file(name)), crplan::InputError) << name;

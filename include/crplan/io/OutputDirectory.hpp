@@ -1,0 +1,31 @@
+#pragma once
+// A folder a command writes its outputs into (--out DIR): checked at once, made only when the
+// command is about to write, and removed again if the command fails before keep(), as far as the
+// command made it (folders that were missing and are still empty; never anything else).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace crplan::io
+{
+    class OutputDirectory
+    {
+    public:
+        /// InputError naming `option` and `dir` unless `dir` is a folder or can be made as one.
+        OutputDirectory(std::filesystem::path dir, std::string option);
+        ~OutputDirectory();
+        OutputDirectory(const OutputDirectory &) = delete;
+        OutputDirectory &operator=(const OutputDirectory &) = delete;
+
+        const std::filesystem::path &path() const { return dir_; }
+        /// Makes the missing folders; InputError naming the folder if that fails.
+        void create();
+        /// The command succeeded: the folders stay.
+        void keep() { made_.clear(); }
+
+    private:
+        std::filesystem::path dir_;
+        std::string option_;
+        std::vector<std::filesystem::path> made_; ///< innermost last
+    };
+} // namespace crplan::io

@@ -1,0 +1,2 @@
+# Output files written whole or not at all, checked targets, checked standard output.
+crplan_module(io PUBLIC crplan_core)
