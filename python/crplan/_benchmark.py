@@ -1,8 +1,7 @@
 """benchmark(): an OMPL benchmark file run as `crplan benchmark` runs it, its runs as rows."""
 import os
 
-from ._crplan import _benchmark
-from ._files import write_atomically
+from ._crplan import _benchmark, _write_file
 
 
 def benchmark(config, out, shard="1/1", resume=False, progress=None):
@@ -21,5 +20,5 @@ def benchmark(config, out, shard="1/1", resume=False, progress=None):
     ValueError on a bad config (file, key and value named)."""
     result = _benchmark(config, out, shard, resume, progress)
     log = os.path.join(out, result["stem"] + ".log")
-    write_atomically(log, result["log_text"])
+    _write_file(log, result["log_text"])
     return {"name": result["name"], "journal": result["journal"], "log": log, "runs": result["runs"]}

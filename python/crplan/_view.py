@@ -1,6 +1,5 @@
 """view(): the 3-D viewer page of a scene and paths, as `crplan view` writes it."""
-from ._crplan import _view_page
-from ._files import write_atomically
+from ._crplan import _view_page, _write_file
 
 
 def view(scene, out, paths=None):
@@ -16,4 +15,4 @@ def view(scene, out, paths=None):
         paths = {}
     elif not isinstance(paths, dict):
         paths = {f"path {i + 1}": states for i, states in enumerate(paths)}
-    write_atomically(out, _view_page(scene, paths))
+    _write_file(str(out), _view_page(scene, paths))

@@ -15,4 +15,5 @@ namespace crplan::python
     void bindBenchmark(py::module_ &module);  ///< _benchmark (crplan.benchmark's compiled half)
     void bindRender(py::module_ &module);     ///< render (pictures of a scene and a path)
     void bindView(py::module_ &module);       ///< _view_page (crplan.view's compiled half)
+    void bindFiles(py::module_ &module);      ///< _write_file (files written whole or not at all)
 } // namespace crplan::python

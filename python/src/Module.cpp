@@ -17,4 +17,5 @@ PYBIND11_MODULE(_crplan, module)
     crplan::python::bindBenchmark(module);
     crplan::python::bindRender(module);
     crplan::python::bindView(module);
+    crplan::python::bindFiles(module);
 }

@@ -29,7 +29,7 @@ def test_runs_are_rows_with_typed_properties_and_the_log_is_written(tmp_path):
     log = (tmp_path / "small.log").read_text()
     assert log.startswith("OMPL version") and "RRTConnect" in log
     assert (tmp_path / "small.journal").exists()
-    assert not list(tmp_path.glob("*.partial"))
+    assert not list(tmp_path.glob(".*.crplan-*"))  # no temporary left
 
 
 def test_resume_runs_nothing_twice_and_shards_split_the_runs(tmp_path):
