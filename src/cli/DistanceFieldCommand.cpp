@@ -4,6 +4,8 @@
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 
+#include "crplan/io/OutputSet.hpp"
+#include "crplan/io/OutputTarget.hpp"
 #include "crplan/collision/DistanceField.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/scene/SceneLoader.hpp"
@@ -85,7 +87,12 @@ namespace crplan::cli
             std::size_t count = 0;
             for (const Obstacle &obstacle : scene.obstacles)
                 count += hasDistanceField(obstacle.type);
+            // Every field's file is checked before the first build, and all are written at the end.
+            for (const Obstacle &obstacle : scene.obstacles)
+                if (!o.output.empty() && hasDistanceField(obstacle.type))
+                    io::checkOutputTarget(outputFor(o.output, obstacle.name, count), "-o");
             nlohmann::ordered_json result = {{"scene", o.scene}, {"fields", nlohmann::ordered_json::array()}};
+            io::OutputSet files;
             for (const Obstacle &obstacle : scene.obstacles)
             {
                 if (!hasDistanceField(obstacle.type))
@@ -93,9 +100,10 @@ namespace crplan::cli
                 const DistanceFieldBuild build = buildDistanceField(obstacle, scene.robot, options);
                 const std::string output = o.output.empty() ? "" : outputFor(o.output, obstacle.name, count);
                 if (!output.empty())
-                    build.field.save(output);
+                    build.field.writeTo(files.add(output, "-o").stream());
                 result["fields"].push_back(describeField(obstacle, build, output));
             }
+            files.commit();
             emit(o.json, result, describe(result));
         }
     } // namespace

@@ -179,13 +179,17 @@ namespace crplan
         // Each writer has its own temporary, so concurrent builds of one field (parallel tests)
         // never mix and a reader never sees half a file.
         io::OutputFile file(path, "distance field");
-        std::ostream &out = file.stream();
+        writeTo(file.stream());
+        file.commit();
+    }
+
+    void DistanceField::writeTo(std::ostream &out) const
+    {
         out.write(kMagic, sizeof kMagic);
         write(out, origin_);
         write(out, h_);
         write(out, n_);
         out.write(reinterpret_cast<const char *>(values_.data()), std::streamsize(bytes()));
-        file.commit();
     }
 
     DistanceField DistanceField::load(const std::string &path)

@@ -88,6 +88,11 @@ TEST(CliOutputs, AnOutputThatIsAFolderIsRefusedBeforeAnyWork)
     expectRefused(runCrplan({"plan", planarPipe, "--planner", "greedy_potential", "--out", dir.file("p.json")}),
                   dir.file("p.json") + ": is a directory");
     EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"p.json"});
+    const CliResult field = runCrplan({"distance-field", bundledFile("octarm6_pipe_octomap.yaml"), "--no-cache", "-o",
+                                       dir.file("p.json")});
+    expectRefused(field, "-o " + dir.file("p.json") + ": is a directory");
+    EXPECT_EQ(field.err.find("built in"), std::string::npos) << "no field built before the check";
+    EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"p.json"});
 
     const std::string config = cheapBenchmark(dir);
     for (const std::string extension : {".log", ".db", ".png", ".html"})

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iosfwd>
 #include <limits>
 #include <string>
 #include <vector>
@@ -57,8 +58,11 @@ namespace crplan
         /// The same for `double` or for four points at once (Lanes4); defined in detail/FieldLookup.hpp.
         template <class T> T distanceAt(const T &px, const T &py, const T &pz) const;
 
-        /// Writes the field in a binary form that load() reads; throws InputError on I/O failure.
+        /// Writes the field in a binary form that load() reads, whole or not at all (crplan/io);
+        /// throws InputError naming the file on I/O failure.
         void save(const std::string &path) const;
+        /// The same bytes into `out` (e.g. an io::OutputFile's stream, committed with other files).
+        void writeTo(std::ostream &out) const;
         /// The field save() wrote; throws InputError naming the file when it is not one.
         static DistanceField load(const std::string &path);
 
