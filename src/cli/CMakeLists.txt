@@ -1,6 +1,16 @@
 # The `crplan` command: its commands as a library (the tests use its helpers), and main().
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+
+# The helpers that read and write the commands' inputs and outputs (--skp/--xyz rows, path files),
+# apart from the commands so that the fuzzers (tests/fuzz/) link them without every module.
+set(support_sources ${CMAKE_CURRENT_SOURCE_DIR}/CliSupport.cpp ${CMAKE_CURRENT_SOURCE_DIR}/PathFile.cpp)
+list(REMOVE_ITEM sources ${support_sources})
+add_library(crplan_cli_support STATIC ${support_sources})
+target_include_directories(crplan_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crplan_cli_support PUBLIC crplan_core nlohmann_json::nlohmann_json PRIVATE crplan_scene)
+target_compile_options(crplan_cli_support PRIVATE -Wall -Wextra)
+
 # Live joysticks and the live window of `crplan teleop` (SDL2, Debian's libsdl2-dev); without it the
 # command replays recorded input headless only.
 find_package(SDL2 CONFIG QUIET)
@@ -10,7 +20,7 @@ if(NOT SDL2_FOUND)
 endif()
 add_library(crplan_cli_commands STATIC ${sources})
 target_include_directories(crplan_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crplan_cli_commands PUBLIC crplan CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+target_link_libraries(crplan_cli_commands PUBLIC crplan crplan_cli_support CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_options(crplan_cli_commands PRIVATE -Wall -Wextra)
 if(SDL2_FOUND)
   target_link_libraries(crplan_cli_commands PUBLIC SDL2::SDL2)

@@ -77,7 +77,12 @@ namespace crplan::cli
 
     std::vector<Shape> readPathFile(const Robot &robot, const std::string &path)
     {
-        const std::string text = readInputFile(path, "--path " + path);
+        const std::string name = "--path " + path;
+        return parsePathFile(robot, readInputFile(path, name), name);
+    }
+
+    std::vector<Shape> parsePathFile(const Robot &robot, const std::string &text, const std::string &name)
+    {
         nlohmann::json root;
         try
         {
@@ -85,13 +90,13 @@ namespace crplan::cli
         }
         catch (const nlohmann::json::exception &e)
         {
-            throw InputError("--path " + path + ": not valid JSON (" + e.what() + ")");
+            throw InputError(name + ": not valid JSON (" + e.what() + ")");
         }
         if (!root.is_object() || !root.contains("states") || !root["states"].is_array() || root["states"].empty())
-            throw InputError("--path " + path + ": expected {\"states\": [...]} with at least one state");
+            throw InputError(name + ": expected {\"states\": [...]} with at least one state");
         std::vector<Shape> states;
         for (std::size_t i = 0; i < root["states"].size(); ++i)
-            states.push_back(readState(robot, root["states"][i], "--path " + path + ": states[" + std::to_string(i) + "]"));
+            states.push_back(readState(robot, root["states"][i], name + ": states[" + std::to_string(i) + "]"));
         return states;
     }
 } // namespace crplan::cli

@@ -13,4 +13,7 @@ namespace crplan::cli
     /// finite number, s <= 0 or kappa < 0, or a state's `xyz` (when given) is not where forward
     /// kinematics puts `skp` on this robot (a path for another robot).
     std::vector<Shape> readPathFile(const Robot &robot, const std::string &path);
+
+    /// As readPathFile, from the file's `text`; errors begin with `name` (e.g. "--path p.json").
+    std::vector<Shape> parsePathFile(const Robot &robot, const std::string &text, const std::string &name);
 } // namespace crplan::cli

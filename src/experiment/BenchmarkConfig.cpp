@@ -87,46 +87,56 @@ namespace crplan
                 field.fail("must be an integer from 1 to " + std::to_string(std::numeric_limits<Integer>::max()));
             return static_cast<Integer>(value);
         }
+
+        BenchmarkConfig configFrom(const yaml::Field &root, const std::string &file, const std::string &directory)
+        {
+            root.expectKeys({"name", "scene", "leg", "planners", "runs", "time_limit", "memory_limit", "seed",
+                             "objective", "simplify"});
+            BenchmarkConfig config;
+            config.file = file;
+            config.name = readName(root.child("name"));
+            config.scene = root.child("scene").toExistingFile(directory);
+            if (root.has("leg"))
+                config.leg = readLeg(root.child("leg"));
+            config.planners = readPlanners(root.child("planners"));
+            if (root.has("runs"))
+                config.runs = readAtLeastOne<unsigned>(root.child("runs"));
+            if (root.has("time_limit"))
+            {
+                const yaml::Field timeLimit = root.child("time_limit");
+                config.timeLimit = timeLimit.toPositive();
+                checkTimeLimit(config.timeLimit, timeLimit.path());
+            }
+            if (root.has("memory_limit"))
+                config.memoryLimit = root.child("memory_limit").toPositive();
+            if (root.has("seed"))
+                config.seed = readAtLeastOne<std::uint32_t>(root.child("seed"));
+            if (root.has("objective"))
+            {
+                const yaml::Field objective = root.child("objective");
+                try
+                {
+                    config.objective = parsePathObjective(objective.toString());
+                }
+                catch (const InputError &e)
+                {
+                    throw InputError(objective.path() + ": " + e.what());
+                }
+            }
+            if (root.has("simplify"))
+                config.simplify = root.child("simplify").toBool();
+            return config;
+        }
     } // namespace
 
     BenchmarkConfig loadBenchmarkConfig(const std::string &path)
     {
-        const yaml::Field root = yaml::loadFile(path);
-        root.expectKeys({"name", "scene", "leg", "planners", "runs", "time_limit", "memory_limit", "seed",
-                         "objective", "simplify"});
-        BenchmarkConfig config;
-        config.file = path;
-        config.name = readName(root.child("name"));
-        config.scene = root.child("scene").toExistingFile(fs::path(path).parent_path());
-        if (root.has("leg"))
-            config.leg = readLeg(root.child("leg"));
-        config.planners = readPlanners(root.child("planners"));
-        if (root.has("runs"))
-            config.runs = readAtLeastOne<unsigned>(root.child("runs"));
-        if (root.has("time_limit"))
-        {
-            const yaml::Field timeLimit = root.child("time_limit");
-            config.timeLimit = timeLimit.toPositive();
-            checkTimeLimit(config.timeLimit, timeLimit.path());
-        }
-        if (root.has("memory_limit"))
-            config.memoryLimit = root.child("memory_limit").toPositive();
-        if (root.has("seed"))
-            config.seed = readAtLeastOne<std::uint32_t>(root.child("seed"));
-        if (root.has("objective"))
-        {
-            const yaml::Field objective = root.child("objective");
-            try
-            {
-                config.objective = parsePathObjective(objective.toString());
-            }
-            catch (const InputError &e)
-            {
-                throw InputError(objective.path() + ": " + e.what());
-            }
-        }
-        if (root.has("simplify"))
-            config.simplify = root.child("simplify").toBool();
-        return config;
+        return configFrom(yaml::loadFile(path), path, fs::path(path).parent_path());
+    }
+
+    BenchmarkConfig parseBenchmarkConfig(const std::string &text, const std::string &name,
+                                         const std::string &directory)
+    {
+        return configFrom(yaml::loadText(text, name), name, directory);
     }
 } // namespace crplan

@@ -39,4 +39,9 @@ namespace crplan
     /// InputError naming the file, the key and the value. Planner and parameter names are checked
     /// when the planners are made (see BenchmarkRun.hpp), with the same kind of message.
     BenchmarkConfig loadBenchmarkConfig(const std::string &path);
+
+    /// As loadBenchmarkConfig, from a benchmark description in `text`: errors name `name` where they
+    /// would name the file, and the scene resolves against `directory`.
+    BenchmarkConfig parseBenchmarkConfig(const std::string &text, const std::string &name,
+                                         const std::string &directory);
 } // namespace crplan
