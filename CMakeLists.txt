@@ -12,9 +12,21 @@ endif()
 option(CRPLAN_BUILD_TESTS "Build the unit tests" ON)
 option(CRPLAN_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(CRPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CRPLAN_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz/ (Clang; ASan and UBSan everywhere)" OFF)
 
 if(CRPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every module gets libFuzzer's coverage instrumentation and the sanitizers; only the targets of
+# tests/fuzz/ link libFuzzer's main(). UB aborts, so the fuzzer counts it as a crash.
+if(CRPLAN_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CRPLAN_BUILD_FUZZERS needs Clang (e.g. CXX=clang++-14), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -55,8 +67,8 @@ if(Python3_FOUND)
   find_package(pybind11 CONFIG)
 endif()
 set(crplan_python_default OFF)
-# Not under the sanitizers: the interpreter is not instrumented, so ASan would have to be preloaded into it.
-if(Python3_FOUND AND pybind11_FOUND AND NOT CRPLAN_SANITIZE)
+# Not under the sanitizers (nor in the fuzz build): the interpreter is not instrumented, so ASan would have to be preloaded into it.
+if(Python3_FOUND AND pybind11_FOUND AND NOT CRPLAN_SANITIZE AND NOT CRPLAN_BUILD_FUZZERS)
   set(crplan_python_default ON)
 endif()
 option(CRPLAN_BUILD_PYTHON "Build the crplan Python module (needs Python 3, NumPy and pybind11)"
@@ -82,6 +94,9 @@ endif()
 add_subdirectory(examples)
 if(CRPLAN_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+if(CRPLAN_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(CRPLAN_BUILD_BENCHMARKS)

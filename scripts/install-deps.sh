@@ -23,6 +23,8 @@ packages=(
   xvfb                            # the live window's test runs under a virtual X server (xvfb-run)
   libgtest-dev libgmock-dev       # unit tests
   libbenchmark-dev                # micro-benchmarks
+  clang-14 libclang-rt-14-dev     # the fuzzers (scripts/fuzz.sh): Clang, its ASan/UBSan and libFuzzer runtimes
+  libomp-14-dev                   # Clang's OpenMP, for the planners in the fuzz build
   slurm-wlm munge                 # the --slurm tests' private single-node cluster (tests/slurm/)
   pybind11-dev python3-dev        # the crplan Python module (python/), for Debian's /usr/bin/python3
   python3-numpy                   # its arrays in and out

@@ -1,0 +1,11 @@
+# The thesis experiment (docs/experiment.md): OctArm VI reaching past a 6-inch PVC pipe that lies across its
+# free path to the goal. The pipe runs along x through (0, -30, 80), radius 8.5 cm, without end.
+# The waypoint guides the tip between the pipe and the base. Units: cm.
+robot: robots/octarm6.yaml
+motion: spatial
+obstacles:
+  - {name: pipe, type: cylinder, center: [0, -30, 80], axis: [1, 0, 0], radius: 8.5, length: .inf}
+start: {xyz: [[0, 0, 30], [0, 0, 66], [0, 0, 107]]}       # straight: s = 30, 30, 35
+waypoints:
+  - {xyz: [[0, 12, 30], [0, 15, 65], [0, -25, 65]]}
+goal: {xyz: [[0, -3, 35], [0, -29, 58], [0, -65, 81]], tolerance: 15}

@@ -1,0 +1,19 @@
+// Mesh files for `type: mesh` obstacles (STL, ASCII or binary), through the production loader and
+// Assimp's file reader.
+#include "FuzzInput.hpp"
+
+#include "crplan/core/Error.hpp"
+#include "crplan/scene/detail/MeshLoader.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
+{
+    static const crplan::fuzz::ScratchFile file(".stl");
+    try
+    {
+        crplan::loadMesh(file.write(data, size));
+    }
+    catch (const crplan::InputError &)
+    {
+    }
+    return 0;
+}

@@ -1,0 +1,23 @@
+// The rows of --skp and --xyz ("a b c; a b c; ..."), as fk, ik and check parse them.
+#include "FuzzInput.hpp"
+
+#include "CliSupport.hpp"
+
+#include "crplan/core/Error.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
+{
+    try
+    {
+        for (const Eigen::Vector3d &row : crplan::cli::parseRows(crplan::fuzz::text(data, size), "--skp"))
+            if (!row.allFinite())
+                std::abort(); // parseRows promises finite numbers only
+    }
+    catch (const crplan::InputError &)
+    {
+    }
+    return 0;
+}
