@@ -40,7 +40,9 @@ namespace crplan
 
         const std::vector<OwnRange> &ownRanges()
         {
-            static const char *const throwsOutside = "OMPL throws outside (0, 1]";
+            // KPIECE's setup and setter throw below machine epsilon, not only at 0 (found by fuzz_planner_parameters).
+            static constexpr double fractionLower = std::numeric_limits<double>::epsilon();
+            static const char *const throwsOutside = "OMPL throws below machine epsilon and beyond 1";
             static const char *const fmtRadius =
                 "a smaller radius leaves samples unconnected and OMPL crashes; FMT's guarantee needs > 1";
             static const char *const fmtSamples =
@@ -48,14 +50,14 @@ namespace crplan
             static const char *const bitBatch =
                 "BIT* draws a whole batch without looking at the time limit; 100000 samples take seconds";
             static const std::vector<OwnRange> table = {
-                {typeid(og::KPIECE1), "border_fraction", 0.0, 1.0, true, throwsOutside},
-                {typeid(og::KPIECE1), "failed_expansion_score_factor", 0.0, 1.0, true, throwsOutside},
-                {typeid(og::KPIECE1), "min_valid_path_fraction", 0.0, 1.0, true, throwsOutside},
-                {typeid(og::BKPIECE1), "border_fraction", 0.0, 1.0, true, throwsOutside},
-                {typeid(og::BKPIECE1), "failed_expansion_score_factor", 0.0, 1.0, true, throwsOutside},
-                {typeid(og::BKPIECE1), "min_valid_path_fraction", 0.0, 1.0, true, throwsOutside},
-                {typeid(og::LBKPIECE1), "border_fraction", 0.0, 1.0, true, throwsOutside},
-                {typeid(og::LBKPIECE1), "min_valid_path_fraction", 0.0, 1.0, true, throwsOutside},
+                {typeid(og::KPIECE1), "border_fraction", fractionLower, 1.0, false, throwsOutside},
+                {typeid(og::KPIECE1), "failed_expansion_score_factor", fractionLower, 1.0, false, throwsOutside},
+                {typeid(og::KPIECE1), "min_valid_path_fraction", fractionLower, 1.0, false, throwsOutside},
+                {typeid(og::BKPIECE1), "border_fraction", fractionLower, 1.0, false, throwsOutside},
+                {typeid(og::BKPIECE1), "failed_expansion_score_factor", fractionLower, 1.0, false, throwsOutside},
+                {typeid(og::BKPIECE1), "min_valid_path_fraction", fractionLower, 1.0, false, throwsOutside},
+                {typeid(og::LBKPIECE1), "border_fraction", fractionLower, 1.0, false, throwsOutside},
+                {typeid(og::LBKPIECE1), "min_valid_path_fraction", fractionLower, 1.0, false, throwsOutside},
                 {typeid(og::FMT), "radius_multiplier", 1.0, 50.0, false, fmtRadius},
                 {typeid(og::BFMT), "radius_multiplier", 1.0, 50.0, false, fmtRadius},
                 {typeid(og::FMT), "num_samples", 10.0, 10000.0, false, fmtSamples},

@@ -56,7 +56,7 @@ TEST(PlannerParameters, DomainsComeFromTheDeclaredTypeAndOmplsSuggestion)
 TEST(PlannerParameters, CrplansOwnRangesReplaceSuggestionsOmplRejectsOrCrashesIn)
 {
     const ParameterDomain fraction = parameterDomain(*plannerOnThePipe("KPIECE1"), "min_valid_path_fraction");
-    EXPECT_EQ(fraction.describe(), "a number in (0, 1]");
+    EXPECT_EQ(fraction.describe(), "a number in [2.22044604925031e-16, 1]");
     EXPECT_FALSE(fraction.reason.empty());
     EXPECT_EQ(parameterDomain(*plannerOnThePipe("BFMT"), "radius_multiplier").describe(), "a number in [1, 50]");
     EXPECT_EQ(parameterDomain(*plannerOnThePipe("FMT"), "num_samples").describe(), "an integer from 10 to 10000");
@@ -128,12 +128,32 @@ TEST(PlannerParameters, ValuesOmplAssertsThrowsOrOverrunsOnAreRejectedNamingTheR
     expectRejected("FMT", "num_samples", "100000000", "an integer from 10 to 10000");
     expectRejected("FMT", "num_samples", "-1", "an integer from 10 to 10000");
     for (const char *kpiece : {"KPIECE1", "BKPIECE1", "LBKPIECE1"})
-        expectRejected(kpiece, "min_valid_path_fraction", "0", "a number in (0, 1]");
+        expectRejected(kpiece, "min_valid_path_fraction", "0", "a number in [2.22044604925031e-16, 1]");
     for (const char *kpiece : {"KPIECE1", "BKPIECE1"})
-        expectRejected(kpiece, "failed_expansion_score_factor", "-1", "a number in (0, 1]");
+        expectRejected(kpiece, "failed_expansion_score_factor", "-1", "a number in [2.22044604925031e-16, 1]");
     for (const char *bit : {"BITstar", "ABITstar"})
         for (const char *batch : {"-1", "1000000"})
             expectRejected(bit, "samples_per_batch", batch, "an integer from 1 to 10000");
+}
+
+// fuzz_planner_parameters: KPIECE1 accepted failed_expansion_score_factor = 2e-300, then its setup()
+// threw OMPL's "must be in the range (0,1]": OMPL's bound is machine epsilon, not 0.
+TEST(PlannerParameters, KpieceFractionsBelowMachineEpsilonAreRejectedAndEpsilonSetsUp)
+{
+    const std::map<std::string, std::vector<const char *>> fractions = {
+        {"KPIECE1", {"border_fraction", "failed_expansion_score_factor", "min_valid_path_fraction"}},
+        {"BKPIECE1", {"border_fraction", "failed_expansion_score_factor", "min_valid_path_fraction"}},
+        {"LBKPIECE1", {"border_fraction", "min_valid_path_fraction"}}};
+    const std::string epsilon = "2.220446049250313e-16"; // std::numeric_limits<double>::epsilon()
+    for (const auto &[planner, keys] : fractions)
+        for (const char *key : keys)
+        {
+            SCOPED_TRACE(planner + " " + key);
+            expectRejected(planner, key, "2e-300", "a number in [2.22044604925031e-16, 1]");
+            const auto kpiece = plannerOnThePipe(planner);
+            setPlannerParameters(*kpiece, {{key, epsilon}});
+            EXPECT_NO_THROW(kpiece->setup());
+        }
 }
 
 TEST(PlannerParameters, OrderedSamplingNeedsInformedOrRejectionSampling) // issue #18 row 1
