@@ -191,8 +191,10 @@ namespace crplan::yaml
     {
         const std::filesystem::path given = toString();
         const std::filesystem::path path = given.is_absolute() ? given : std::filesystem::path(directory) / given;
-        if (!std::filesystem::is_regular_file(path))
-            fail("no such file '" + path.string() + "'");
+        // A name the system cannot look up (too long, say) is as missing as a name not there.
+        std::error_code error;
+        if (!std::filesystem::is_regular_file(path, error))
+            fail("no such file '" + path.string() + "'" + (error ? " (" + error.message() + ")" : ""));
         return std::filesystem::absolute(path).lexically_normal().string();
     }
 

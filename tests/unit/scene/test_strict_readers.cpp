@@ -117,4 +117,13 @@ namespace crplan
         const std::string half = dir.write("half.stl", whole.substr(0, whole.size() / 2));
         expectInputError([&] { loadMesh(half); }, {half, "endsolid"});
     }
+
+    // fuzz_scene: a robot file name longer than a file name can be made std::filesystem throw
+    // "File name too long" out of the loader.
+    TEST(StrictReaders, AFileNameTooLongToLookUpIsRejectedNamingTheKey)
+    {
+        const std::string name(300, 'r');
+        for (const std::string &scene : {"robot: " + name + "\n", "robot: " + name + "/" + name + ".yaml\n"})
+            expectInputError([&] { parseScene(scene, "long.yaml", "."); }, {"long.yaml", "robot", "no such file", name});
+    }
 } // namespace crplan
