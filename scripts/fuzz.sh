@@ -3,7 +3,8 @@
 # for a bounded time or a fixed number of executions (tests/fuzz/README.md). Exits non-zero when any
 # target crashes, leaks, times out or runs out of memory.
 #   scripts/fuzz.sh [SECONDS] [TARGET…]        # SECONDS per target, default 60
-#   scripts/fuzz.sh --runs N [TARGET…]          # N executions per target (the long local run)
+#   scripts/fuzz.sh --runs N [SECONDS] [TARGET…] # N executions per target (the long local run), at most
+#                                               # SECONDS each if given
 # TARGETs are names such as fuzz_scene (default: all). The seed corpora in tests/fuzz/corpus/ are
 # copied to a temporary working corpus, so the tracked files are never rewritten; crashing inputs
 # are kept in build/fuzz/artifacts/<target>/, the logs in build/fuzz/logs/.
@@ -15,6 +16,10 @@ limit=(-max_total_time=60)
 if [ "${1:-}" = "--runs" ]; then
   limit=(-runs="${2:?--runs needs a number}")
   shift 2
+  if [[ "${1:-}" =~ ^[0-9]+$ ]]; then
+    limit+=(-max_total_time="$1")
+    shift
+  fi
 elif [[ "${1:-}" =~ ^[0-9]+$ ]]; then
   limit=(-max_total_time="$1")
   shift
