@@ -1,8 +1,8 @@
 // The --set name=value layer (setPlannerParameters): the first byte picks a registered planner, each
 // following line "<byte><value>" sets the parameter the byte picks to the value. A value accepted
 // must read back from the planner inside its domain (where the planner's default does: OMPL 1.5.2's
-// LazyPRM reads max_nearest_neighbors back as 0 whatever it is set to), and the planner must then
-// set up on a small problem; a rejection must be an InputError.
+// PRMs declare max_nearest_neighbors without a getter, so it reads back as 0), and the planner must
+// then set up on a small problem; a rejection must be an InputError.
 #include "FuzzInput.hpp"
 
 #include "crplan/base/PlanningContext.hpp"

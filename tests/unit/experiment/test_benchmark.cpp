@@ -304,6 +304,17 @@ TEST(BenchmarkConfig, BundledConfigsLoadAndTheRealScenesHaveEveryPlanner)
     EXPECT_EQ(scenes.size(), 5u);
 }
 
+// The reader from text (what fuzz_benchmark_config calls): the scene resolves against the directory
+// given, and errors name the text's name.
+TEST(BenchmarkConfig, ParsedFromTextResolvesTheSceneAgainstTheDirectoryGiven)
+{
+    const std::string text = "name: t\nscene: octarm6_pipe.yaml\nplanners: [{planner: RRT}]\n";
+    EXPECT_EQ(parseBenchmarkConfig(text, "text.yaml", environmentsDir()).scene,
+              std::filesystem::path(pipeScene).lexically_normal().string());
+    test::expectInputError([&] { parseBenchmarkConfig(text, "text.yaml", CRPLAN_SOURCE_DIR); },
+                           {"text.yaml: scene", "no such file", "octarm6_pipe.yaml"});
+}
+
 TEST_F(BenchmarkLog, OutcomesCountTheSolvedRunsAndTheirMeasures)
 {
     const auto outcomes = cli::plannerOutcomes(result_->experiment);
