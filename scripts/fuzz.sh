@@ -75,7 +75,7 @@ for target in "${targets[@]}"; do
     "$(awk -v n="${executions:-0}" -v s="$seconds" 'BEGIN { print n / s }')" "$crashes"
   if [ "$status" -ne 0 ]; then
     echo "  $target failed (exit $status); log $log, input in $dir/artifacts/$target/:"
-    grep -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error|.*deadly signal|.*uncaught exception)' "$log" | head -5 | sed 's/^/  /'
+    grep -aE '^(==[0-9]+==ERROR|SUMMARY|terminate called|  what\(\)|.*runtime error)' "$log" | sed -n '1,5s/^/  /p' || true
   fi
 done
 exit "$failed"
