@@ -8,7 +8,7 @@ set(support_sources ${CMAKE_CURRENT_SOURCE_DIR}/CliSupport.cpp ${CMAKE_CURRENT_S
 list(REMOVE_ITEM sources ${support_sources})
 add_library(crplan_cli_support STATIC ${support_sources})
 target_include_directories(crplan_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crplan_cli_support PUBLIC crplan_core nlohmann_json::nlohmann_json PRIVATE crplan_scene)
+target_link_libraries(crplan_cli_support PUBLIC crplan_core nlohmann_json::nlohmann_json PRIVATE crplan_scene crplan_io)
 target_compile_options(crplan_cli_support PRIVATE -Wall -Wextra)
 
 # Live joysticks and the live window of `crplan teleop` (SDL2, Debian's libsdl2-dev); without it the
