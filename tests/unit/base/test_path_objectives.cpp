@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include <algorithm>
@@ -153,7 +154,12 @@ TEST(PathObjectives, RrtStarImprovesWorkspaceLength)
     const auto planner = makePlanner("RRTstar", context->spaceInformation());
     planner->setProblemDefinition(pdef);
     planner->setup();
-    ASSERT_TRUE(planner->solve(0.5));
+    // Until a path has been reported and 2,000 iterations have run (at most a minute), not for a
+    // time alone: under the sanitizers and load, half a second can end before the first path.
+    ompl::base::IterationTerminationCondition iterations(2000);
+    const ompl::base::PlannerTerminationCondition exact([&] { return !reported.empty(); });
+    ASSERT_TRUE(planner->solve(ompl::base::plannerOrTerminationCondition(
+        ompl::base::timedPlannerTerminationCondition(60.0), ompl::base::plannerAndTerminationCondition(iterations, exact))));
     ASSERT_TRUE(pdef->hasExactSolution());
     ASSERT_FALSE(reported.empty());
     for (std::size_t i = 1; i < reported.size(); ++i)
