@@ -1,6 +1,8 @@
 #pragma once
-// Helpers shared by the fuzz targets: the input as text, and a per-process scratch file for the
-// loaders that only read from a path.
+// Helpers shared by the fuzz targets: the documented rejection, the input as text, and a
+// per-process scratch file for the loaders that only read from a path.
+#include "crplan/core/Error.hpp"
+
 #include <unistd.h>
 
 #include <cstddef>
@@ -11,6 +13,21 @@
 
 namespace crplan::fuzz
 {
+    /// True when `parse` runs through, false when it rejects its input with an InputError (the
+    /// documented rejection of bad input); anything else escapes, for libFuzzer to report.
+    template <class Parse> bool accepts(const Parse &parse)
+    {
+        try
+        {
+            parse();
+            return true;
+        }
+        catch (const InputError &)
+        {
+            return false;
+        }
+    }
+
     inline std::string text(const std::uint8_t *data, std::size_t size)
     {
         return std::string(reinterpret_cast<const char *>(data), size);
@@ -22,8 +39,7 @@ namespace crplan::fuzz
     {
     public:
         explicit ScratchFile(const std::string &extension)
-            : path_((std::filesystem::temp_directory_path() /
-                     ("crplan_fuzz_" + std::to_string(::getpid()) + extension))
+            : path_((std::filesystem::temp_directory_path() / ("crplan_fuzz_" + std::to_string(::getpid()) + extension))
                         .string())
         {
         }

@@ -2,18 +2,11 @@
 // Assimp's file reader.
 #include "FuzzInput.hpp"
 
-#include "crplan/core/Error.hpp"
 #include "crplan/scene/detail/MeshLoader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     static const crplan::fuzz::ScratchFile file(".stl");
-    try
-    {
-        crplan::loadMesh(file.write(data, size));
-    }
-    catch (const crplan::InputError &)
-    {
-    }
+    crplan::fuzz::accepts([&] { crplan::loadMesh(file.write(data, size)); });
     return 0;
 }

@@ -3,19 +3,13 @@
 
 #include "PathFile.hpp"
 
-#include "crplan/core/Error.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/RobotLoader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     static const crplan::Robot robot = crplan::loadRobot(crplan::bundledFile("robots/octarm6.yaml"));
-    try
-    {
-        crplan::cli::parsePathFile(robot, crplan::fuzz::text(data, size), "--path fuzz.json");
-    }
-    catch (const crplan::InputError &)
-    {
-    }
+    crplan::fuzz::accepts([&]
+                          { crplan::cli::parsePathFile(robot, crplan::fuzz::text(data, size), "--path fuzz.json"); });
     return 0;
 }

@@ -6,7 +6,6 @@
 #include "FuzzInput.hpp"
 
 #include "crplan/base/PlanningContext.hpp"
-#include "crplan/core/Error.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
 
 #include <ompl/util/Console.h>
@@ -88,32 +87,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     if (size == 0)
         return 0;
     const auto &catalogue = crplan::plannerCatalogue();
-    const auto planner = crplan::makePlanner(catalogue[data[0] % catalogue.size()].name,
-                                             problem.context.spaceInformation());
+    const auto planner =
+        crplan::makePlanner(catalogue[data[0] % catalogue.size()].name, problem.context.spaceInformation());
     const auto values = valuesFrom(crplan::fuzz::text(data + 1, size - 1), *planner);
     const auto defaults = crplan::plannerParameters(*planner);
-    try
-    {
-        crplan::setPlannerParameters(*planner, values);
-    }
-    catch (const crplan::InputError &)
-    {
+    if (!crplan::fuzz::accepts([&] { crplan::setPlannerParameters(*planner, values); }))
         return 0;
-    }
     const auto now = crplan::plannerParameters(*planner);
     for (const auto &[key, value] : values)
     {
         const crplan::ParameterDomain domain = crplan::parameterDomain(*planner, key);
         if (inDomain(domain, defaults.at(key)) && !inDomain(domain, now.at(key)))
         {
-            std::fprintf(stderr, "%s: %s = '%s' accepted, reads back as '%s', outside %s\n",
-                         planner->getName().c_str(), key.c_str(), value.c_str(), now.at(key).c_str(),
-                         domain.describe().c_str());
+            std::fprintf(stderr, "%s: %s = '%s' accepted, reads back as '%s', outside %s\n", planner->getName().c_str(),
+                         key.c_str(), value.c_str(), now.at(key).c_str(), domain.describe().c_str());
             std::abort();
         }
     }
-    planner->setProblemDefinition(problem.context.problem(problem.start,
-                                                          crplan::forwardKinematics(problem.robot, problem.goal)));
+    planner->setProblemDefinition(
+        problem.context.problem(problem.start, crplan::forwardKinematics(problem.robot, problem.goal)));
     planner->setup(); // an exception here is an accepted value the planner cannot run with
     return 0;
 }

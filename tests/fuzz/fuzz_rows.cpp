@@ -3,21 +3,17 @@
 
 #include "CliSupport.hpp"
 
-#include "crplan/core/Error.hpp"
-
 #include <cmath>
 #include <cstdlib>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    try
-    {
-        for (const Eigen::Vector3d &row : crplan::cli::parseRows(crplan::fuzz::text(data, size), "--skp"))
-            if (!row.allFinite())
-                std::abort(); // parseRows promises finite numbers only
-    }
-    catch (const crplan::InputError &)
-    {
-    }
+    crplan::fuzz::accepts(
+        [&]
+        {
+            for (const Eigen::Vector3d &row : crplan::cli::parseRows(crplan::fuzz::text(data, size), "--skp"))
+                if (!row.allFinite())
+                    std::abort(); // parseRows promises finite numbers only
+        });
     return 0;
 }

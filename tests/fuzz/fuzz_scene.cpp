@@ -2,20 +2,12 @@
 // relative to the bundled environments/ (robot: robots/octarm6.yaml, file: maps/octarm6_pipe.bt).
 #include "FuzzInput.hpp"
 
-#include "crplan/core/Error.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     static const std::string environments = crplan::environmentsDir();
-    try
-    {
-        crplan::parseScene(crplan::fuzz::text(data, size), "fuzz_scene.yaml", environments);
-    }
-    catch (const crplan::InputError &)
-    {
-        // the documented rejection; anything else escapes and libFuzzer reports it
-    }
+    crplan::fuzz::accepts([&] { crplan::parseScene(crplan::fuzz::text(data, size), "fuzz_scene.yaml", environments); });
     return 0;
 }
