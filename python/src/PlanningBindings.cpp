@@ -54,7 +54,8 @@ namespace crplan::python
         }
 
         PlanOutcome plan(const SceneHandle &h, const std::string &planner, const py::dict &params, double time,
-                         std::optional<long> seed, bool waypoints, bool simplify, const std::string &objective)
+                         std::optional<long> seed, bool waypoints, bool simplify, const std::string &objective,
+                         const std::optional<std::string> &interpolation)
         {
             if (!(time > 0.0) || !std::isfinite(time))
                 throw InputError("time must be a finite number of seconds > 0");
@@ -67,13 +68,16 @@ namespace crplan::python
             request.waypoints = waypoints;
             request.simplify = simplify;
             request.objective = parsePathObjective(objective);
+            Scene scene = *h.scene;
+            if (interpolation)
+                scene.interpolation = parseShapeInterpolation(*interpolation, "interpolation");
             PlanOutcome outcome{{}, h.scene->robot, 0, std::nullopt};
             py::gil_scoped_release release;
             if (seed)
                 seedOmpl(*seed);
             outcome.seed = seed ? *seed : long(ompl::RNG::getSeed());
             // A context per plan: nothing is shared between plans in concurrent threads.
-            const auto context = std::make_shared<const PlanningContext>(*h.scene);
+            const auto context = std::make_shared<const PlanningContext>(std::move(scene));
             outcome.result = planScene(context, request);
             if (!outcome.result.path.empty())
                 outcome.measures = measurePath(h.scene->robot, outcome.result.path,
@@ -139,7 +143,10 @@ namespace crplan::python
                                    "every state and motion of the path re-validated")
             .def_property_readonly("invalid_reason", [](const PlanOutcome &o) { return o.result.invalidReason; },
                                    "what failed re-validation (empty when valid)")
-            .def_property_readonly("time", [](const PlanOutcome &o) { return o.result.time; }, "seconds")
+            .def_property_readonly("time", [](const PlanOutcome &o) { return o.result.time; },
+                                   "seconds, set-up and every leg")
+            .def_property_readonly("setup_time", [](const PlanOutcome &o) { return o.result.setupTime; },
+                                   "seconds in the planner's set-up (distance fields), before any leg's time limit")
             .def_property_readonly("goal_distance", [](const PlanOutcome &o) { return o.result.goalDistance; },
                                    "last configuration to the scene's goal [cm]")
             .def_property_readonly("iterations", [](const PlanOutcome &o) { return o.result.iterations; },
@@ -162,12 +169,13 @@ namespace crplan::python
 
         m.def("plan", &plan, py::arg("scene"), py::arg("planner") = "RRTConnect", py::arg("params") = py::dict(),
               py::arg("time") = 5.0, py::arg("seed") = py::none(), py::arg("waypoints") = true,
-              py::arg("simplify") = true, py::arg("objective") = "path_length",
+              py::arg("simplify") = true, py::arg("objective") = "path_length", py::arg("interpolation") = py::none(),
               "Plans the scene start -> waypoints -> goal (as `crplan plan`), without the GIL.\n\n"
               "planner: a name from planners(); params: planner parameters by name (values as str(value), "
               "bools as 1/0); time: seconds per leg; seed: OMPL's seed (same seed, same path); waypoints: plan "
               "through the scene's waypoints; simplify: shortcut sampling planners' paths; objective: "
-              "path_length, workspace_length, actuator_change or clearance. ValueError on an unknown planner, "
+              "path_length, workspace_length, actuator_change or clearance; interpolation: the motion model, actuator or "
+              "bending (default: the scene's, docs/motion-model.md). ValueError on an unknown planner, "
               "parameter or value, or a start, waypoint or goal in contact.\n\n"
               "OMPL's seed is process-wide: seeded plans repeat when run one after the other, not when "
               "several threads plan at once.");

@@ -96,6 +96,7 @@ namespace crplan::cli
                                           {"status", toString(r.status)},
                                           {"states", r.path.size()},
                                           {"time_s", r.time},
+                                          {"setup_s", r.setupTime},
                                           {"goal_distance", r.goalDistance},
                                           {"iterations", r.iterations},
                                           {"valid", r.valid},
@@ -110,7 +111,7 @@ namespace crplan::cli
         {
             std::ostringstream out;
             out << r.planner << ": " << toString(r.status) << ", " << r.path.size() << " states, " << r.time
-                << " s, goal distance " << r.goalDistance << ", iterations " << r.iterations << ", seed " << seed
+                << " s (set-up " << r.setupTime << " s), goal distance " << r.goalDistance << ", iterations " << r.iterations << ", seed " << seed
                 << (r.valid ? ", path re-validated" : ", INVALID: " + r.invalidReason) << "\n";
             for (const auto &leg : r.legs)
                 out << "  leg to " << leg.target << ": " << toString(leg.status) << ", " << leg.states << " states, "

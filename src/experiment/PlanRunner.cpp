@@ -104,7 +104,10 @@ namespace crplan
             planner->setProblemDefinition(pdef);
             if (!setUp)
             {
+                // Before the leg's timer: what set-up costs (building distance fields) is no leg's time.
+                const ompl::time::point setupStart = ompl::time::now();
                 planner->setup();
+                result.setupTime = ompl::time::seconds(ompl::time::now() - setupStart);
                 setUp = true;
             }
             const ompl::time::point legStart = ompl::time::now();

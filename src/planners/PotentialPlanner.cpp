@@ -42,8 +42,13 @@ namespace crplan
         // The validity checker may be set after construction but must be there by now: a missing one
         // is reported before the first solve() (which takes the checker in force then), and before
         // SpaceInformation::setup() would put an all-valid one in its place.
-        requireArmValidityChecker(*si_, getName());
+        const CollisionWorld &obstacles = requireArmValidityChecker(*si_, getName()).world();
         Planner::setup();
+        // The clearance term reads the octomaps' and meshes' distance fields (docs/potentials.md §4.4):
+        // built, or read from the cache, here and not at the first solve(), so that their cost never
+        // counts against a solve's time limit and the path is the same whatever the cache holds.
+        if (!settings_.thesisCompat)
+            obstacles.distanceFields();
     }
 
     const CollisionWorld &PotentialPlanner::world() const

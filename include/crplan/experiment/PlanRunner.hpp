@@ -45,7 +45,8 @@ namespace crplan
         PlanStatus status{PlanStatus::Failed};
         std::vector<Shape> path; ///< every configuration, start first
         std::vector<LegResult> legs;
-        double time{0.0};
+        double time{0.0};      ///< seconds, set-up and every leg
+        double setupTime{0.0}; ///< seconds in the planner's set-up (the distance fields: PotentialPlanner::setup)
         double goalDistance{0.0}; ///< last configuration to the scene's goal
         std::size_t iterations{0};
         bool valid{false}; ///< every state and motion of `path` re-validated

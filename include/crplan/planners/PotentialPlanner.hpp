@@ -17,7 +17,9 @@ namespace crplan
     public:
         ~PotentialPlanner() override;
 
-        /// Throws InputError when the SpaceInformation has no ArmValidityChecker.
+        /// Throws InputError when the SpaceInformation has no ArmValidityChecker. Builds the
+        /// CollisionWorld's distance fields when the obstacle term reads them (not thesis_compat), so
+        /// that a solve's time limit is the search's alone.
         void setup() override;
         void clear() override;
         /// The start and the found configurations as a chain.
