@@ -110,6 +110,7 @@ namespace crplan
             {
                 key.add(obstacle.mesh->vertices.data(), obstacle.mesh->vertices.size() * sizeof(Eigen::Vector3d));
                 key.add(obstacle.mesh->triangles.data(), obstacle.mesh->triangles.size() * sizeof(Eigen::Vector3i));
+                key.add(obstacle.solid); // a solid's field is 0 inside, a surface's only on it
             }
             key.add(obstacle.pose.matrix().data(), 16 * sizeof(double));
             key.add(obstacle.scale);

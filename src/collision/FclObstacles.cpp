@@ -1,6 +1,7 @@
 #include "crplan/collision/detail/FclObstacles.hpp"
 
 #include "crplan/collision/detail/FclGeometry.hpp"
+#include "crplan/collision/detail/MeshWinding.hpp"
 #include "crplan/scene/ObstacleGeometry.hpp"
 
 #include <algorithm>
@@ -48,8 +49,22 @@ namespace crplan
             manager_.registerObject(object.get());
             objects_.push_back(std::move(object));
             sceneIndex_.push_back(i);
+            if (scene.obstacles[i].solid)
+                solids_.push_back({scene.obstacles[i], obstacleBounds(scene.obstacles[i]), i});
         }
         manager_.setup();
+    }
+
+    bool FclObstacles::Solid::encloses(const CapsuleChain &body) const
+    {
+        // Outside the mesh's box the winding number is 0: most queries stop at the box test.
+        const Eigen::Vector3d &base = body.start(0);
+        return bounds.contains(base) && insideSolidMesh(obstacle, base);
+    }
+
+    bool FclObstacles::enclosed(const CapsuleChain &body) const
+    {
+        return std::any_of(solids_.begin(), solids_.end(), [&](const Solid &solid) { return solid.encloses(body); });
     }
 
     bool FclObstacles::touches(BodyQuery &query) const
@@ -58,7 +73,7 @@ namespace crplan
         bool hit = false;
         for (std::size_t k = 0; k < query.fcl.size() && !hit; ++k)
             manager_.collide(&query.fcl.capsule(k), &hit, collideCallback);
-        return hit;
+        return hit || enclosed(query.body);
     }
 
     double FclObstacles::clearance(BodyQuery &query, double bound) const
@@ -67,7 +82,8 @@ namespace crplan
         double best = bound;
         for (std::size_t k = 0; k < query.fcl.size() && best > 0.0; ++k)
             manager_.distance(&query.fcl.capsule(k), &best, distanceCallback);
-        return best;
+        // best > 0: no capsule touches a surface (a touching one would have given 0 < bound).
+        return best > 0.0 && enclosed(query.body) ? 0.0 : best;
     }
 
     void FclObstacles::clearances(BodyQuery &query, double *out) const
@@ -82,6 +98,9 @@ namespace crplan
                     best = std::min(best, fclDistance(query.fcl.capsule(k), *objects_[i]));
             out[sceneIndex_[i]] = best;
         }
+        for (const Solid &solid : solids_)
+            if (out[solid.sceneIndex] > 0.0 && solid.encloses(query.body))
+                out[solid.sceneIndex] = 0.0;
         for (const std::size_t i : absent_)
             out[i] = std::numeric_limits<double>::infinity();
     }

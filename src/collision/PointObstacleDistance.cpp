@@ -1,5 +1,7 @@
 #include "crplan/collision/PointObstacleDistance.hpp"
 
+#include "crplan/collision/detail/MeshWinding.hpp"
+
 #include <octomap/OcTree.h>
 
 #include <algorithm>
@@ -72,30 +74,19 @@ namespace crplan
             return a + (vb / denominator) * ab + (vc / denominator) * ac;
         }
 
-        /// Signed solid angle of triangle abc seen from the origin (Van Oosterom–Strackee).
-        double solidAngle(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c)
-        {
-            const double la = a.norm(), lb = b.norm(), lc = c.norm();
-            const double numerator = a.dot(b.cross(c));
-            const double denominator = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-            return 2.0 * std::atan2(numerator, denominator);
-        }
-
         double meshDistance(const Obstacle &obstacle, const Eigen::Vector3d &p)
         {
             const TriangleMesh &mesh = *obstacle.mesh;
             const Eigen::Vector3d local = obstacle.pose.inverse() * p / obstacle.scale;
             double nearest2 = std::numeric_limits<double>::infinity();
-            double winding = 0.0;
             for (const Eigen::Vector3i &t : mesh.triangles)
             {
                 const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
                 nearest2 = std::min(nearest2, (closestOnTriangle(local, a, b, c) - local).squaredNorm());
-                winding += solidAngle(a - local, b - local, c - local);
             }
             const double distance = obstacle.scale * std::sqrt(nearest2);
-            const bool inside = std::abs(winding) >= 2.0 * M_PI; // winding number ±1 is ±4π
-            return inside ? -distance : distance;
+            // A surface mesh has no inside: its distance is never negative.
+            return insideSolidMesh(obstacle, p) ? -distance : distance;
         }
 
         /// Distance from p to the box spanned by the finest voxel centres of a leaf.

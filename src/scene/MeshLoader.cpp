@@ -7,9 +7,13 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <sstream>
+#include <tuple>
 
 namespace crplan
 {
@@ -67,7 +71,90 @@ namespace crplan
             if (bytes.compare(lastLine, 8, "endsolid") != 0)
                 reject(path, "ASCII STL without its closing 'endsolid' line (truncated?)");
         }
+
+        /// Lexicographic order on positions (-0 and +0 compare equal, as they should).
+        struct PositionLess
+        {
+            bool operator()(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
+            {
+                return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+            }
+        };
+
+        /// One vertex per distinct position, in order of first use; triangles re-indexed.
+        void weld(TriangleMesh &mesh)
+        {
+            std::map<Eigen::Vector3d, int, PositionLess> index;
+            std::vector<Eigen::Vector3d> vertices;
+            std::vector<int> welded(mesh.vertices.size());
+            for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+            {
+                const auto [at, inserted] = index.emplace(mesh.vertices[v], int(vertices.size()));
+                if (inserted)
+                    vertices.push_back(mesh.vertices[v]);
+                welded[v] = at->second;
+            }
+            for (Eigen::Vector3i &t : mesh.triangles)
+                t = Eigen::Vector3i(welded[t[0]], welded[t[1]], welded[t[2]]);
+            mesh.vertices = std::move(vertices);
+        }
+
+        /// An edge as the triangles run it: from `from` to `to`.
+        struct DirectedEdge
+        {
+            int from, to;
+            int low() const { return std::min(from, to); }
+            int high() const { return std::max(from, to); }
+        };
+
+        std::string describeEdge(const TriangleMesh &mesh, int a, int b)
+        {
+            std::ostringstream out;
+            out << "edge between vertices " << a << " (" << mesh.vertices[a].transpose() << ") and " << b << " ("
+                << mesh.vertices[b].transpose() << ")";
+            return out.str();
+        }
+
+        /// What is wrong with an edge that `forward` triangles run from its lower vertex index to
+        /// its higher and `backward` the other way; "" when it is one of each.
+        std::string edgeDefect(int forward, int backward)
+        {
+            const int triangles = forward + backward;
+            if (triangles == 1)
+                return "borders only one triangle (the surface has a hole or a boundary there)";
+            if (triangles > 2)
+                return "borders " + std::to_string(triangles) + " triangles (not edge-manifold)";
+            if (forward != backward)
+                return "is run in the same direction by both its triangles (inconsistent orientation)";
+            return "";
+        }
     } // namespace
+
+    std::string closedSurfaceDefect(const TriangleMesh &mesh)
+    {
+        std::vector<DirectedEdge> edges;
+        edges.reserve(3 * mesh.triangles.size());
+        for (const Eigen::Vector3i &t : mesh.triangles)
+            if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0])
+                for (int k = 0; k < 3; ++k)
+                    edges.push_back({t[k], t[(k + 1) % 3]});
+        if (edges.empty())
+            return "it has no triangle with three distinct vertices";
+        const auto undirected = [](const DirectedEdge &e) { return std::make_pair(e.low(), e.high()); };
+        std::sort(edges.begin(), edges.end(),
+                  [&](const DirectedEdge &a, const DirectedEdge &b) { return undirected(a) < undirected(b); });
+        for (auto first = edges.begin(); first != edges.end();)
+        {
+            const auto last = std::find_if(first, edges.end(),
+                                           [&](const DirectedEdge &e) { return undirected(e) != undirected(*first); });
+            const auto forward = int(std::count_if(first, last, [](const DirectedEdge &e) { return e.from < e.to; }));
+            const std::string defect = edgeDefect(forward, int(last - first) - forward);
+            if (!defect.empty())
+                return describeEdge(mesh, first->low(), first->high()) + " " + defect;
+            first = last;
+        }
+        return "";
+    }
 
     TriangleMesh loadMesh(const std::string &path)
     {
@@ -85,6 +172,8 @@ namespace crplan
             append(path, *scene->mMeshes[m], mesh);
         if (mesh.triangles.empty())
             reject(path, "holds no triangle");
+        weld(mesh);
+        mesh.closed = closedSurfaceDefect(mesh).empty();
         return mesh;
     }
 } // namespace crplan

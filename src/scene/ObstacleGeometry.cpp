@@ -1,6 +1,7 @@
 #include "crplan/scene/ObstacleGeometry.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/scene/detail/MeshLoader.hpp"
 
 #include <octomap/OcTree.h>
 
@@ -45,6 +46,9 @@ namespace crplan
                     reject(o, "triangle (" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " +
                                   std::to_string(t[2]) + ") indexes beyond the " + std::to_string(vertexCount) +
                                   " vertices");
+            // Checked afresh, not read from `closed`: hand-made meshes reach here too.
+            if (const std::string defect = o.solid ? closedSurfaceDefect(*o.mesh) : ""; !defect.empty())
+                reject(o, "a solid mesh must be closed (file '" + o.file + "'): its " + defect);
         }
 
         Eigen::Isometry3d frameAt(const Eigen::Vector3d &origin, const Eigen::Vector3d &zAxis)

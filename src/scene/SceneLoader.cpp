@@ -123,6 +123,24 @@ namespace crplan
             }
         }
 
+        /// `solid: true | false | auto` (default auto): a closed mesh is a solid, an open one a
+        /// surface; a solid must be closed (environments/README.md "Meshes").
+        bool readSolid(const yaml::Field &field, const Obstacle &o)
+        {
+            if (!field.has("solid"))
+                return o.mesh->closed;
+            const yaml::Field solid = field.child("solid");
+            if (solid.node.IsScalar() && solid.node.Scalar() == "auto")
+                return o.mesh->closed;
+            bool value = false;
+            if (!solid.node.IsScalar() || !YAML::convert<bool>::decode(solid.node, value))
+                solid.fail("expected true, false or auto");
+            if (value && !o.mesh->closed)
+                solid.fail("obstacle '" + o.name + "' cannot be a solid: mesh '" + o.file + "' is not closed, its " +
+                           closedSurfaceDefect(*o.mesh) + " (give solid: false or auto to use it as a surface)");
+            return value;
+        }
+
         void readGeometry(const yaml::Field &field, const fs::path &directory, Obstacle &o)
         {
             switch (o.type)
@@ -153,6 +171,10 @@ namespace crplan
                 o.radius = field.child("radius").toPositive();
                 break;
             case Obstacle::Type::Mesh:
+                field.expectKeys({"name", "type", "file", "position", "rpy", "scale", "solid"});
+                readPlacedFile(field, directory, o);
+                o.solid = readSolid(field, o);
+                break;
             case Obstacle::Type::Octomap:
                 field.expectKeys({"name", "type", "file", "position", "rpy", "scale"});
                 readPlacedFile(field, directory, o);

@@ -2,6 +2,7 @@
 // the thesis' known clearance (docs/experiment.md), limit and collision verdicts, and clean failures.
 #include "CliRunner.hpp"
 #include "Files.hpp"
+#include "Meshes.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/scene/DataDirectories.hpp"
@@ -106,6 +107,52 @@ namespace crplan
         EXPECT_EQ(plan.exitCode, 2) << plan.describe();
         EXPECT_NE(plan.err.find("start"), std::string::npos) << plan.err;
         EXPECT_NE(plan.err.find("safety_margin 17.1 cm"), std::string::npos) << plan.err;
+    }
+
+    TEST(CliCheck, ArmInsideAClosedMeshIsInContactAsInsideABox)
+    {
+        // A cube of edge 300 around the straight start (z = −100 … 200): as a box, as a closed mesh
+        // (a solid by default), as the same mesh declared a surface and as the mesh without its top.
+        const test::TempDir dir;
+        dir.write("cube.stl", test::asciiStl(test::unitCube()));
+        dir.write("open.stl", test::asciiStl(test::openBox()));
+        const auto scene = [&](const std::string &name, const std::string &obstacle)
+        {
+            return dir.write(name + ".yaml", "robot: " + bundledFile("robots/octarm6.yaml") + "
+obstacles:
+  - " +
+                                                 obstacle +
+                                                 "
+start: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}
+"
+                                                 "goal: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}
+");
+        };
+        const std::string placed = "position: [0, 0, 50], scale: 300";
+        const std::vector<std::string> start{"--skp", "30 0 0; 30 0 0; 35 0 0"};
+        struct Case
+        {
+            std::string name, obstacle;
+            double clearance; ///< 0: contact
+        };
+        // A surface's nearest wall: the lid, 89 above the tip, or without it the floor, 100 below the
+        // base; less the radius 4.5.
+        for (const Case &c : {Case{"box", "{type: box, center: [0, 0, 50], size: [300, 300, 300]}", 0.0},
+                              Case{"solid", "{type: mesh, file: cube.stl, " + placed + "}", 0.0},
+                              Case{"surface", "{type: mesh, file: cube.stl, " + placed + ", solid: false}", 84.5},
+                              Case{"open", "{type: mesh, file: open.stl, " + placed + "}", 95.5}})
+        {
+            const json out = checkJson({scene(c.name, c.obstacle), start[0], start[1]});
+            EXPECT_EQ(out.at("collision").get<bool>(), c.clearance == 0.0) << c.name;
+            EXPECT_EQ(out.at("valid").get<bool>(), c.clearance > 0.0) << c.name;
+            EXPECT_NEAR(out.at("clearance").get<double>(), c.clearance, 1e-4) << c.name;
+        }
+        const test::CliResult openSolid = test::runCrplan(
+            {"check", scene("open_solid", "{name: tray, type: mesh, file: open.stl, " + placed + ", solid: true}"),
+             start[0], start[1]});
+        EXPECT_EQ(openSolid.exitCode, 2) << openSolid.describe();
+        for (const std::string part : {"open_solid.yaml", "obstacles[0].solid", "'tray'", "open.stl", "not closed"})
+            EXPECT_NE(openSolid.err.find(part), std::string::npos) << part << " missing: " << openSolid.err;
     }
 
     TEST(CliCheck, BadInputFailsCleanly)

@@ -47,7 +47,7 @@ namespace crplan::test
         return out;
     }
 
-    /// A unit cube centred at the origin, outward-oriented, 12 triangles.
+    /// A unit cube centred at the origin, outward-oriented, 12 triangles: closed.
     inline TriangleMesh unitCube()
     {
         TriangleMesh mesh;
@@ -55,6 +55,16 @@ namespace crplan::test
             mesh.vertices.emplace_back(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5);
         mesh.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                           {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+        mesh.closed = true;
+        return mesh;
+    }
+
+    /// unitCube() without its top face (z = +0.5, the triangles {4, 5, 6} and {5, 7, 6}): open.
+    inline TriangleMesh openBox()
+    {
+        TriangleMesh mesh = unitCube();
+        mesh.triangles.erase(mesh.triangles.begin() + 2, mesh.triangles.begin() + 4);
+        mesh.closed = false;
         return mesh;
     }
 } // namespace crplan::test

@@ -81,7 +81,8 @@ namespace crplan::test
         return o;
     }
 
-    /// unitCube() with edge `edge` as a closed mesh, placed by `pose` after scaling by `scale`.
+    /// unitCube() with edge `edge` as a closed mesh, placed by `pose` after scaling by `scale`: a
+    /// solid, as the scene loader makes a closed mesh by default.
     inline Obstacle cubeMesh(double edge, const Eigen::Isometry3d &pose, double scale)
     {
         auto mesh = std::make_shared<TriangleMesh>(unitCube());
@@ -91,6 +92,7 @@ namespace crplan::test
         o.type = Obstacle::Type::Mesh;
         o.name = "cube mesh";
         o.mesh = mesh;
+        o.solid = true;
         o.pose = pose;
         o.scale = scale;
         return o;

@@ -24,8 +24,9 @@ namespace crplan
     };
 
     /// All const queries are thread-safe (planners and benchmarks call them concurrently).
-    /// Meshes are surfaces (FCL's BVH semantics): a body wholly inside a closed mesh does not touch
-    /// it. Contact is distance ≤ radius + the scene's safety margin, so inCollision() ⇔
+    /// A solid mesh (a closed one, unless the scene says `solid: false`) is solid as a box is: a body
+    /// wholly inside it touches it, with clearance 0; an open mesh is a surface (environments/
+    /// README.md "Meshes"). Contact is distance ≤ radius + the scene's safety margin, so inCollision() ⇔
     /// clearance() ≤ safetyMargin() (with margin 0: clearance() == 0).
     class CollisionWorld
     {

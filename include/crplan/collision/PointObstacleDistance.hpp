@@ -7,8 +7,9 @@ namespace crplan
 {
     /// Signed Euclidean distance (world units) from `point` to the obstacle's surface, negative
     /// inside. Exact for cylinders (capped, or infinite), boxes, spheres and capsules. Meshes:
-    /// distance to the nearest triangle, negative where the winding number is at least 1/2
-    /// (inside a closed mesh). Octomaps have no surface here: throws std::invalid_argument.
+    /// distance to the nearest triangle, negative inside a solid mesh (non-zero winding number,
+    /// MeshWinding.hpp); a surface (open) mesh has no inside, its distance is never negative.
+    /// Octomaps have no surface here: throws std::invalid_argument.
     double signedDistance(const Obstacle &obstacle, const Eigen::Vector3d &point);
 
     /// `point` is more than `clearance` from the obstacle. Octomaps, conservatively: no occupied

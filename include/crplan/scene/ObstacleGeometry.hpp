@@ -12,8 +12,8 @@
 namespace crplan
 {
     /// Throws InputError naming the obstacle when a field is non-finite, out of range or missing
-    /// (non-positive sizes, zero axis, absent or empty mesh, index out of range, absent octree,
-    /// an extent that hasRepresentableExtent refuses).
+    /// (non-positive sizes, zero axis, absent or empty mesh, index out of range, a solid mesh that
+    /// is not closed, absent octree, an extent that hasRepresentableExtent refuses).
     void validateObstacle(const Obstacle &obstacle);
 
     /// True when the obstacle's world bounds (corners and sizes) can be squared without overflow,

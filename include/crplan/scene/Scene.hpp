@@ -25,6 +25,9 @@ namespace crplan
     {
         std::vector<Eigen::Vector3d> vertices;
         std::vector<Eigen::Vector3i> triangles;
+        /// Bounds a volume: every edge borders exactly two triangles that run it in opposite
+        /// directions (closedSurfaceDefect, scene/detail/MeshLoader.hpp; environments/README.md).
+        bool closed{false};
     };
 
     /// One obstacle, in world coordinates (cm). Plain data; collision geometry is built from it.
@@ -55,6 +58,9 @@ namespace crplan
         double scale{1.0};                ///< mesh, octomap (e.g. 100: metres → cm)
         std::string file;                 ///< mesh, octomap: absolute path
         std::shared_ptr<const TriangleMesh> mesh;      ///< mesh: loaded at scene load
+        /// mesh: a solid (its inside is an obstacle too, as for a box) rather than a surface; only
+        /// a closed mesh can be one (scene key `solid`, default: closed ⇒ solid).
+        bool solid{false};
         std::shared_ptr<const octomap::OcTree> octree; ///< octomap: loaded at scene load, non-empty
 
         bool isInfinite() const { return type == Type::Cylinder && !std::isfinite(length); }

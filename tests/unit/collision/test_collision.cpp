@@ -171,14 +171,6 @@ namespace crplan
             }
     }
 
-    TEST(CollisionWorld, MeshesAreSurfaces)
-    {
-        // A body wholly inside a closed mesh does not cross it (FCL BVH semantics, documented).
-        const CollisionWorld world(sceneWith({cubeMesh({0, 0, 50}, 300)}));
-        EXPECT_FALSE(world.inCollision(straight.data()));
-        EXPECT_GT(world.clearance(straight.data()), 0.0);
-    }
-
     TEST(CollisionWorld, ClearanceMatchesIndependentDistancesOnRandomShapes)
     {
         // Pipe along x (docs/experiment.md): in the YZ plane the axis is the point (−30, 80). Sphere: 3D point.

@@ -102,6 +102,7 @@ namespace crplan
         Obstacle mesh;
         mesh.type = Obstacle::Type::Mesh;
         mesh.mesh = std::make_shared<TriangleMesh>(test::unitCube());
+        mesh.solid = true;
         mesh.pose = pose;
         mesh.scale = 10.0;
         Obstacle box;

@@ -510,4 +510,39 @@ namespace crplan
         expectInputError([&] { requireCollisionFree(careful, [](const Shape &) { return true; }); },
                          {"start", "collision", "safety_margin 0.25 cm"});
     }
+
+    TEST(SceneLoader, MeshSolidKeyDefaultsToClosednessAndRefusesOpenSolids)
+    {
+        const TempDir dir;
+        dir.write("cube.stl", test::asciiStl(test::unitCube()));
+        dir.write("open.stl", test::asciiStl(test::openBox()));
+        const auto solidOf = [&](const std::string &file, const std::string &key)
+        {
+            const std::string entry = "{name: part, type: mesh, file: " + file + ", position: [0, 60, 40]" + key + "}";
+            const Scene scene = loadScene(dir.write("scene.yaml", withObstacle(entry)));
+            EXPECT_EQ(scene.obstacles.at(0).mesh->closed, file == "cube.stl");
+            return scene.obstacles.at(0).solid;
+        };
+        EXPECT_TRUE(solidOf("cube.stl", ""));
+        EXPECT_TRUE(solidOf("cube.stl", ", solid: auto"));
+        EXPECT_TRUE(solidOf("cube.stl", ", solid: true"));
+        EXPECT_FALSE(solidOf("cube.stl", ", solid: false"));
+        EXPECT_FALSE(solidOf("open.stl", ""));
+        EXPECT_FALSE(solidOf("open.stl", ", solid: auto"));
+        EXPECT_FALSE(solidOf("open.stl", ", solid: false"));
+        EXPECT_TRUE(findType(loadScene(bundledFile("octarm6_rubble.yaml")), Obstacle::Type::Mesh)->solid);
+
+        const std::string open = dir.write(
+            "open_solid.yaml", withObstacle("{name: tray, type: mesh, file: open.stl, position: [0, 60, 40], solid: true}"));
+        expectInputError([&] { loadScene(open); },
+                         {"open_solid.yaml", "obstacles[0].solid", "'tray'", "open.stl", "not closed",
+                          "borders only one triangle", "solid: false"});
+        const std::string typo = dir.write(
+            "typo.yaml", withObstacle("{type: mesh, file: cube.stl, position: [0, 60, 40], solid: sometimes}"));
+        expectInputError([&] { loadScene(typo); }, {"typo.yaml", "obstacles[0].solid", "true, false or auto", "sometimes"});
+        const std::string octomapSolid =
+            dir.write("map.yaml", withObstacle("{type: octomap, file: " + bundledFile("maps/octarm6_pipe.bt") +
+                                               ", position: [0, 60, 40], solid: true}"));
+        expectInputError([&] { loadScene(octomapSolid); }, {"map.yaml", "solid"});
+    }
 } // namespace crplan

@@ -1,6 +1,7 @@
 #pragma once
 // FCL collision objects for scene obstacles (world pose included): cylinders (infinite ones
-// clipped to a given box), boxes, spheres, capsules, meshes as fcl::BVHModel<OBBRSS> surfaces,
+// clipped to a given box), boxes, spheres, capsules, meshes as fcl::BVHModel<OBBRSS> surfaces
+// (FclObstacles adds a solid mesh's inside),
 // octomaps as fcl::OcTree (scaled copy, world AABB from the occupied voxels rather than from
 // the tree depth).
 #include "crplan/scene/Scene.hpp"
