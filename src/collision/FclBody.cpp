@@ -24,6 +24,7 @@ namespace crplan
             pose.translation() = 0.5 * (body.start(k) + body.end(k));
             if (length > 0.0)
                 pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+            shapes_[k]->radius = body.radius(k); // per configuration: the arc chords' sagitta
             shapes_[k]->lz = length;
             shapes_[k]->computeLocalAABB();
             objects_[k]->setTransform(pose);

@@ -6,6 +6,7 @@
 #include "crplan/core/detail/SampleBatch.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace crplan
 {
@@ -43,29 +44,32 @@ namespace crplan
         const std::size_t perLane = obstacleCount();
         for (const auto &primitive : primitives_)
             primitive->lowerClearances(batch, radius, out, perLane);
-        double nearest[SampleBatch::kMaxLanes];
+        // A capsule's field clearance is the least field distance at its ends less its radius:
+        // the arc chords' (points 0 … m, grown by the sagitta), the dead length's (m … end).
+        const std::size_t m = batch.arcSegments();
+        double arc[SampleBatch::kMaxLanes], dead[SampleBatch::kMaxLanes];
         for (std::size_t o = 0; o < perLane; ++o)
         {
             if (!fields_[o] || fields_[o]->cellCount() == 0)
                 continue; // a primitive, or nothing occupied: +inf stays
-            nearestLanes(*fields_[o], batch, nearest);
+            nearestLanes(*fields_[o], batch, 0, m + 1, arc);
+            nearestLanes(*fields_[o], batch, m, batch.points(), dead);
             for (std::size_t l = 0; l < batch.lanes(); ++l)
             {
                 double &best = out[l * perLane + o];
-                best = std::min(best, std::max(0.0, nearest[l] - radius));
+                best = std::min(best, std::max(0.0, std::min(arc[l] - (radius + batch.sagitta(l)), dead[l] - radius)));
             }
         }
     }
 
     CRPLAN_HOT_LOOP void FieldClearances::nearestLanes(const DistanceField &field, const SampleBatch &batch,
-                                                       double *nearest)
+                                                       std::size_t first, std::size_t end, double *nearest)
     {
         // Four lanes at a time over the padded lanes (those past lanes() repeat a real one).
         for (std::size_t l = 0; l < batch.paddedLanes(); l += kLanes4)
         {
-            Lanes4 least = field.distanceAt(loadLanes(batch.x(0) + l), loadLanes(batch.y(0) + l),
-                                            loadLanes(batch.z(0) + l));
-            for (std::size_t j = 1; j < batch.points(); ++j)
+            Lanes4 least = Lanes4{} + std::numeric_limits<double>::infinity();
+            for (std::size_t j = first; j < end; ++j)
                 least = lanesMin(least, field.distanceAt(loadLanes(batch.x(j) + l), loadLanes(batch.y(j) + l),
                                                          loadLanes(batch.z(j) + l)));
             storeLanes(nearest + l, least);

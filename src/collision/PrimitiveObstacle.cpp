@@ -108,15 +108,24 @@ namespace crplan
                                             std::size_t perLane) const
     {
         const std::size_t lanes = batch.lanes();
+        // Each lane's capsule radii: its arc chords' (grown by the sagitta), its dead length's.
+        double arcRadius[SampleBatch::kMaxLanes], deadRadius[SampleBatch::kMaxLanes];
+        for (std::size_t l = 0; l < batch.paddedLanes(); ++l)
+        {
+            arcRadius[l] = radius + batch.sagitta(l);
+            deadRadius[l] = radius;
+        }
         if (type_ == Obstacle::Type::Cylinder && infinite_)
         {
-            double squared[SampleBatch::kMaxLanes];
-            chainAxisDistanceSquared(batch, squared);
+            double arc[SampleBatch::kMaxLanes], dead[SampleBatch::kMaxLanes];
+            chainAxisDistanceSquared(batch, 1, batch.arcSegments() + 1, arc);
+            chainAxisDistanceSquared(batch, batch.arcSegments() + 1, batch.points(), dead);
             // The square root is monotonic: the root of the least square is the least root.
             for (std::size_t l = 0; l < lanes; ++l)
             {
                 double &best = out[l * perLane + sceneIndex_];
-                best = std::min(best, std::max(0.0, std::sqrt(squared[l]) - radius_ - radius));
+                best = std::min(best, std::max(0.0, std::sqrt(arc[l]) - radius_ - arcRadius[l]));
+                best = std::min(best, std::max(0.0, std::sqrt(dead[l]) - radius_ - deadRadius[l]));
             }
             return;
         }
@@ -127,11 +136,13 @@ namespace crplan
         toLocal(batch, 0, local[0]);
         for (std::size_t k = 1; k < batch.points(); ++k)
         {
+            const double *radii = k <= batch.arcSegments() ? arcRadius : deadRadius;
             toLocal(batch, k, local[k % 2]);
-            const std::uint32_t near = gapMask(local[(k - 1) % 2], local[k % 2], batch.paddedLanes(), radius, best);
+            const std::uint32_t near = gapMask(local[(k - 1) % 2], local[k % 2], batch.paddedLanes(), radii, best);
             for (std::size_t l = 0; l < lanes; ++l)
                 if (near >> l & 1u)
-                    best[l] = std::min(best[l], std::max(0.0, distance(batch.point(k - 1, l), batch.point(k, l)) - radius));
+                    best[l] = std::min(best[l],
+                                       std::max(0.0, distance(batch.point(k - 1, l), batch.point(k, l)) - radii[l]));
         }
         for (std::size_t l = 0; l < lanes; ++l)
             out[l * perLane + sceneIndex_] = best[l];
@@ -150,7 +161,7 @@ namespace crplan
     }
 
     CRPLAN_HOT_LOOP std::uint32_t PrimitiveObstacle::gapMask(const LocalPoints &a, const LocalPoints &b,
-                                                             std::size_t paddedLanes, double radius,
+                                                             std::size_t paddedLanes, const double *radii,
                                                              const double *best) const
     {
         // In the obstacle's frame, the gap between the grown capsule's box and the solid's box
@@ -161,6 +172,7 @@ namespace crplan
         for (std::size_t l = 0; l < paddedLanes; l += kLanes4)
         {
             Lanes4 gapSquared = zero;
+            const Lanes4 radius = loadLanes(radii + l);
             for (int r = 0; r < 3; ++r)
             {
                 const Lanes4 p = loadLanes(a[r] + l), q = loadLanes(b[r] + l);
@@ -177,7 +189,8 @@ namespace crplan
         return near;
     }
 
-    CRPLAN_HOT_LOOP void PrimitiveObstacle::chainAxisDistanceSquared(const SampleBatch &batch, double *squared) const
+    CRPLAN_HOT_LOOP void PrimitiveObstacle::chainAxisDistanceSquared(const SampleBatch &batch, std::size_t first,
+                                                                     std::size_t end, double *squared) const
     {
         // Each point projected across the axis once, four lanes at a time.
         const auto project = [&](std::size_t j, std::size_t l, Lanes4 &u, Lanes4 &v)
@@ -185,9 +198,9 @@ namespace crplan
         for (std::size_t l = 0; l < batch.paddedLanes(); l += kLanes4)
         {
             Lanes4 u, v;
-            project(0, l, u, v);
+            project(first - 1, l, u, v);
             Lanes4 nearest = Lanes4{} + std::numeric_limits<double>::infinity();
-            for (std::size_t j = 1; j < batch.points(); ++j)
+            for (std::size_t j = first; j < end; ++j)
             {
                 Lanes4 pu, pv;
                 project(j, l, pu, pv);

@@ -12,6 +12,18 @@
 
 namespace crplan
 {
+    double arcChordSagitta(const SectionShape &shape, unsigned samplesPerSection)
+    {
+        const double step = shape.s / samplesPerSection, curvature = std::abs(shape.kappa);
+        const double quarter = 0.25 * curvature * step; // κΔσ/4
+        // Past a whole turn per chord every point of the circle is within its diameter of the chord.
+        if (quarter >= 0.5 * M_PI)
+            return 2.0 / curvature;
+        // 2·sin²(x)/κ = (Δσ/2)·sin(x)·sinc(x), x = κΔσ/4: no division by a small κ.
+        const double sinc = std::abs(quarter) < 1e-4 ? 1.0 - quarter * quarter / 6.0 : std::sin(quarter) / quarter;
+        return 0.5 * step * std::sin(quarter) * sinc;
+    }
+
     BackboneSampler::BackboneSampler(unsigned samplesPerSection) : m_(samplesPerSection)
     {
         if (m_ == 0)
@@ -176,7 +188,10 @@ namespace crplan
     {
         // Whole blocks of four lanes; the lanes past `lanes` repeat the last section.
         out.setLanes(lanes);
+        out.setArcSegments(m_);
         const std::size_t padded = out.paddedLanes();
+        for (std::size_t l = 0; l < padded; ++l)
+            out.setSagitta(l, arcChordSagitta(shapes[std::min(l, lanes - 1)], m_));
         for (int r = 0; r < 3; ++r)
             std::fill_n(out.coordinate(r, 0), padded, frame.p[r]);
         for (std::size_t l = 0; l < padded; l += kLanes4)

@@ -63,12 +63,14 @@ namespace crplan
                 thread_local SampleBatch section;
                 clearances.assign(world_.obstacleCount(), kInfinity);
                 const Robot &robot = world_.robot();
-                const std::size_t perSection = world_.options().samplesPerSection + 2;
+                const unsigned m = world_.options().samplesPerSection;
+                const std::size_t perSection = m + 2;
                 if (measuresChains() && backbone.points.size() == 1 + robot.size() * perSection)
                     // The capsules of the given backbone, section by section, as lowerMinima takes them.
                     for (std::size_t i = 0; i < robot.size(); ++i)
                     {
-                        section.assign(&backbone.points[i * perSection], perSection + 1);
+                        section.assign(&backbone.points[i * perSection], perSection + 1, m,
+                                       arcChordSagitta(shape[i], m));
                         lowerClearances(section, robot.section(i).radius, clearances.data());
                     }
                 else

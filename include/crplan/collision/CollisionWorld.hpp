@@ -59,8 +59,9 @@ namespace crplan
         /// Whether lowerObstacleClearances() is available (every obstacle has a closed form).
         bool measuresChains() const;
 
-        /// Part of the body at a time: for each lane l of `batch`, the capsules of radius `radius`
-        /// between its consecutive points; lowers out[l · obstacleCount() + o] to obstacle o's
+        /// Part of the body at a time: for each lane l of `batch`, the capsules between its
+        /// consecutive points, of radius `radius` (the section's) plus batch.growth(j, l) (an arc
+        /// chord's sagitta, as the whole body's capsules have it); lowers out[l · obstacleCount() + o] to obstacle o's
         /// clearance where that is smaller. Starting from +inf and taking every section's capsules
         /// (each from the previous section's last backbone point) gives obstacleClearances(). Only
         /// where measuresChains().

@@ -30,15 +30,17 @@ namespace crplan
         /// agrees with CollisionWorld's within it, for capsules shorter than a cell.
         double errorBound() const;
 
-        /// As CollisionWorld::lowerObstacleClearances: for each lane l of `batch`, the capsules of
-        /// radius `radius` between its consecutive points lower out[l · obstacleCount() + o]. A
-        /// field obstacle's capsule clearance is the least field distance at its two ends minus
-        /// the radius (at least 0).
+        /// As CollisionWorld::lowerObstacleClearances: for each lane l of `batch`, the capsules
+        /// between its consecutive points (radius `radius` plus batch.growth) lower
+        /// out[l · obstacleCount() + o]. A field obstacle's capsule clearance is the least field
+        /// distance at its two ends minus its radius (at least 0).
         void lowerObstacleClearances(const SampleBatch &batch, double radius, double *out) const;
 
     private:
-        /// Per lane of `batch`, the least field distance at its points (nearest[0 … paddedLanes()).
-        static void nearestLanes(const DistanceField &field, const SampleBatch &batch, double *nearest);
+        /// Per lane of `batch`, the least field distance at its points first … end − 1
+        /// (nearest[0 … paddedLanes()).
+        static void nearestLanes(const DistanceField &field, const SampleBatch &batch, std::size_t first,
+                                 std::size_t end, double *nearest);
 
         std::vector<std::unique_ptr<const DistanceField>> fields_;  ///< per obstacle
         std::vector<std::unique_ptr<PrimitiveObstacle>> primitives_; ///< the others, in closed form

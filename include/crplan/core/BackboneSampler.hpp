@@ -18,6 +18,13 @@ namespace crplan
         std::size_t segments() const { return points.empty() ? 0 : points.size() - 1; }
     };
 
+    /// How far the arc of `shape` strays from the chords between its samples, each spanning
+    /// Δσ = s / samplesPerSection of it: the sagitta (1 − cos(κΔσ/2)) / κ, written 2·sin²(κΔσ/4) / κ
+    /// so that it goes to 0 with κ (docs/kinematics.md §3 "A conservative body"). Every point of
+    /// that arc piece lies within it of its chord (also past a half turn, where it is the distance
+    /// to the chord's midpoint), so a capsule grown by it holds the arc's tube.
+    double arcChordSagitta(const SectionShape &shape, unsigned samplesPerSection);
+
     class BackboneSampler
     {
     public:
@@ -48,7 +55,8 @@ namespace crplan
         /// sampleSectionAt for `lanes` (at most SampleBatch::kMaxLanes) sections from one base
         /// `frame`, side by side: lane l is shapes[l] with bends[l] (lanes ≥ 1). `out` (of
         /// pointsPerSection() + 1 points) gets frame.p as point 0 and the samples after it; they
-        /// are sampleSectionAt's to the bit (one code, for one lane and for four).
+        /// are sampleSectionAt's to the bit (one code, for one lane and for four). Each lane's
+        /// sagitta (arcChordSagitta) and the m arc segments are set in `out` too.
         void sampleSections(const SectionShape *shapes, const SectionBend *bends, std::size_t lanes,
                             double deadLength, const Frame &frame, SampleBatch &out) const;
 

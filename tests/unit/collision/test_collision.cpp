@@ -189,7 +189,11 @@ namespace crplan
             for (std::size_t k = 0; k + 1 < backbone.points.size(); ++k)
             {
                 const Eigen::Vector3d &a = backbone.points[k], &b = backbone.points[k + 1];
-                const double r = robot.section(backbone.section[k + 1]).radius;
+                // Arc chords (the first 16 of a section's 18 segments) are grown by their sagitta.
+                const SectionShape &section = shape[backbone.section[k + 1]];
+                const double sagitta =
+                    k % 18 < 16 && section.kappa > 0.0 ? (1 - std::cos(section.theta() / 32)) / section.kappa : 0.0;
+                const double r = robot.section(backbone.section[k + 1]).radius + sagitta;
                 toPipe = std::min(toPipe, planarPointSegment({-30, 80}, a.tail<2>(), b.tail<2>()) - 8.5 - r);
                 toBall = std::min(toBall, spatialPointSegment(ball.center, a, b) - 7 - r);
             }
@@ -323,7 +327,7 @@ namespace crplan
             {
                 for (std::size_t j = 0; j < chain.size(); ++j)
                     chain[j] = batch.point(j, l);
-                alone.assign(chain.data(), chain.size());
+                alone.assign(chain.data(), chain.size(), batch.arcSegments(), batch.sagitta(l));
                 std::vector<double> one(before.begin() + std::ptrdiff_t(l * o),
                                         before.begin() + std::ptrdiff_t((l + 1) * o));
                 world.lowerObstacleClearances(alone, robot.section(i).radius, one.data());
@@ -346,13 +350,14 @@ namespace crplan
         const Robot robot = octArm();
         const BackboneSampler sampler(world.options().samplesPerSection);
         const std::size_t perSection = sampler.pointsPerSection();
-        const auto sectionBySection = [&](const Backbone &backbone)
+        const unsigned m = sampler.samplesPerSection();
+        const auto sectionBySection = [&](const Backbone &backbone, const Shape &shape)
         {
             std::vector<double> minima(obstacles.size(), inf);
             SampleBatch section;
             for (std::size_t i = 0; i < robot.size(); ++i)
             {
-                section.assign(&backbone.points[i * perSection], perSection + 1);
+                section.assign(&backbone.points[i * perSection], perSection + 1, m, arcChordSagitta(shape[i], m));
                 world.lowerObstacleClearances(section, robot.section(i).radius, minima.data());
             }
             return minima;
@@ -365,7 +370,7 @@ namespace crplan
             const Shape shape = sampleShape(robot, rng);
             std::vector<double> whole(obstacles.size());
             world.obstacleClearances(shape.data(), whole.data());
-            EXPECT_EQ(sectionBySection(sampler.sample(robot, shape)), whole) << "shape " << i;
+            EXPECT_EQ(sectionBySection(sampler.sample(robot, shape), shape), whole) << "shape " << i;
 
             Shape solved(robot.size());
             std::vector<SectionBend> bends(robot.size());
@@ -374,7 +379,7 @@ namespace crplan
                       IkFailure::None);
             Backbone viaIk;
             sampler.sample(robot, solved.data(), viaIk, bends.data());
-            const std::vector<double> minima = sectionBySection(viaIk);
+            const std::vector<double> minima = sectionBySection(viaIk, solved);
             // Arcs bent past a whole turn solve to the shorter arc: compare with the solution's body.
             world.obstacleClearances(solved.data(), whole.data());
             for (std::size_t j = 0; j < obstacles.size(); ++j)
@@ -517,23 +522,24 @@ namespace crplan
     TEST(CollisionWorld, MoreSamplesPerSectionApproachTheArc)
     {
         // A bent base section (φ = 0: an arc about (1/κ, 0, 0) in the xz plane). A sphere outside the
-        // bend sees the chords farther away than the arc; refining m brings them closer, down to the
-        // arc's own clearance |c − centre| − 1/κ − radii within the chords' sagitta.
+        // bend sees the chords farther away than the arc, but their capsules are grown by the
+        // sagitta (docs/kinematics.md §3): never above the arc's own clearance
+        // |c − centre| − 1/κ − radii, and refining m brings them up to it, within twice the sagitta.
         const double kappa = 0.06;
         const Shape bent{{40, kappa, 0}, {30, 0, 0}, {35, 0, 0}};
         const Obstacle outside = sphere({18, 0, 30}, 4);
         const double arcClearance = (outside.center - Eigen::Vector3d(1 / kappa, 0, 0)).norm() - 1 / kappa - 4 - 4.5;
-        double previous = inf;
+        double previous = -inf;
         for (unsigned m : {2u, 4u, 16u, 64u})
         {
             const CollisionWorld world(sceneWith({outside}), BodyOptions{m, false, true});
             const double clearance = world.clearance(bent.data());
-            EXPECT_LE(clearance, previous) << "m = " << m;
-            EXPECT_GE(clearance, arcClearance - 1e-12) << "m = " << m;
+            EXPECT_GE(clearance, previous) << "m = " << m;
+            EXPECT_LE(clearance, arcClearance + 1e-12) << "m = " << m;
             previous = clearance;
         }
         const double sagitta = (1 - std::cos(40 * kappa / (2 * 64))) / kappa;
-        EXPECT_NEAR(previous, arcClearance, sagitta);
+        EXPECT_NEAR(previous, arcClearance, 2 * sagitta);
     }
 
     TEST(CollisionWorld, RejectsMalformedObstaclesByName)

@@ -54,7 +54,7 @@ namespace crplan
             SampleBatch section;
             for (std::size_t i = 0; i < robot.size(); ++i)
             {
-                section.assign(&backbone.points[i * perSection], perSection + 1);
+                section.assign(&backbone.points[i * perSection], perSection + 1, 16, arcChordSagitta(shape[i], 16));
                 fields.lowerObstacleClearances(section, robot.section(i).radius, out.data());
             }
             return out;

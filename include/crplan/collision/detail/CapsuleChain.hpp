@@ -2,7 +2,9 @@
 // The arm's body for one configuration (docs/kinematics.md §2-3 "Sampling the body"): a capsule around each
 // segment between consecutive backbone points. Segment k runs from points[k] to points[k+1] and
 // has the radius of the section owning points[k+1], so the first segment of each section starts at
-// the previous section's dead-length end (the base origin for section 0).
+// the previous section's dead-length end (the base origin for section 0). The capsules of a
+// section's arc chords are grown by the chord's sagitta (arcChordSagitta, docs/kinematics.md §3
+// "A conservative body"), so that they hold the true arc's tube; the dead length's are not.
 #include "crplan/core/BackboneSampler.hpp"
 
 #include <Eigen/Geometry>
@@ -15,12 +17,14 @@ namespace crplan
     public:
         CapsuleChain(const Robot &robot, unsigned samplesPerSection);
 
-        /// Re-samples the body of `shape` (robot.size() sections); reuses storage.
+        /// Re-samples the body of `shape` (robot.size() sections) and sets each capsule's radius;
+        /// reuses storage.
         void update(const Robot &robot, const SectionShape *shape);
 
         std::size_t size() const { return radius_.size(); }
         const Eigen::Vector3d &start(std::size_t k) const { return backbone_.points[k]; }
         const Eigen::Vector3d &end(std::size_t k) const { return backbone_.points[k + 1]; }
+        /// The section's radius, plus its sagitta for an arc chord: per capsule and configuration.
         double radius(std::size_t k) const { return radius_[k]; }
         unsigned section(std::size_t k) const { return backbone_.section[k + 1]; }
 
@@ -32,6 +36,7 @@ namespace crplan
 
     private:
         BackboneSampler sampler_;
+        std::vector<double> sectionRadius_; ///< the robot's, per section
         Backbone backbone_;
         std::vector<double> radius_;
         std::vector<Eigen::AlignedBox3d> boxes_;

@@ -19,7 +19,7 @@ namespace crplan
         /// The capsules no longer match the body (call after CapsuleChain::update).
         void invalidate() { current_ = false; }
 
-        /// Poses every capsule on `body` unless already done since the last invalidate().
+        /// Poses and sizes every capsule as `body`'s unless already done since the last invalidate().
         void sync(const CapsuleChain &body);
 
         std::size_t size() const { return objects_.size(); }

@@ -60,8 +60,8 @@ namespace crplan
         /// Whether lowerClearances() is available: the body can then be measured a part at a time.
         virtual bool measuresChains() const { return false; }
 
-        /// For each lane l of `batch`, the capsules of radius `radius` between its consecutive
-        /// points: lowers out[l · perLane + scene index] of each covered obstacle to its clearance
+        /// For each lane l of `batch`, the capsules between its consecutive points, of radius
+        /// `radius` (the section's) plus batch.growth(j, l) (the arc chords' sagitta): lowers out[l · perLane + scene index] of each covered obstacle to its clearance
         /// where that is smaller. Only where measuresChains().
         virtual void lowerClearances(const SampleBatch &, double, double *, std::size_t) const
         {

@@ -35,15 +35,17 @@ namespace crplan
             u = across_(0, 0) * x + across_(0, 1) * y + across_(0, 2) * z + across_(0, 3);
             v = across_(1, 0) * x + across_(1, 1) * y + across_(1, 2) * z + across_(1, 3);
         }
-        /// Least squared distance from an infinite cylinder's axis to each lane's chain of `batch`.
-        void chainAxisDistanceSquared(const SampleBatch &batch, double *squared) const;
+        /// Least squared distance from an infinite cylinder's axis to the segments of each lane of
+        /// `batch` that end at points first … end − 1 (+inf when there are none).
+        void chainAxisDistanceSquared(const SampleBatch &batch, std::size_t first, std::size_t end,
+                                      double *squared) const;
         /// One point of each lane of a SampleBatch in the obstacle's frame: [coordinate][lane].
         using LocalPoints = double[3][SampleBatch::kMaxLanes];
         /// Point j of each (padded) lane of `batch`, in the obstacle's frame.
         void toLocal(const SampleBatch &batch, std::size_t j, LocalPoints &local) const;
-        /// Bit l set for each lane l whose capsule of `radius` from a[·][l] to b[·][l] (obstacle
-        /// frame) may clear the obstacle by less than best[l].
-        std::uint32_t gapMask(const LocalPoints &a, const LocalPoints &b, std::size_t paddedLanes, double radius,
+        /// Bit l set for each lane l whose capsule of radius radii[l] from a[·][l] to b[·][l]
+        /// (obstacle frame) may clear the obstacle by less than best[l].
+        std::uint32_t gapMask(const LocalPoints &a, const LocalPoints &b, std::size_t paddedLanes, const double *radii,
                               const double *best) const;
 
         Obstacle::Type type_;

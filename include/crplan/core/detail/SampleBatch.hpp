@@ -1,7 +1,8 @@
 #pragma once
 // The body samples of up to kMaxLanes sections that start from one base frame (a prefix's
 // siblings in the greedy planner's prefix tree), stored coordinate by coordinate so that loops
-// over the lanes vectorise: each section is one lane.
+// over the lanes vectorise: each section is one lane. Each lane also carries its arc chords'
+// sagitta, by which their capsules are grown (docs/kinematics.md §3 "A conservative body").
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -50,12 +51,25 @@ namespace crplan
                 coordinate(r, j)[lane] = p[r];
         }
 
-        /// One lane holding the chain points[0…count−1].
-        void assign(const Eigen::Vector3d *points, std::size_t count)
+        /// The segments from point j − 1 to point j, j = 1 … arcSegments(), are chords of the
+        /// section's arc; those after it are straight (the dead length).
+        std::size_t arcSegments() const { return arcSegments_; }
+        void setArcSegments(std::size_t count) { arcSegments_ = count; }
+        /// Lane l's chord sagitta (arcChordSagitta): what the capsules of its arc chords add to the radius.
+        double sagitta(std::size_t lane) const { return sagitta_[lane]; }
+        void setSagitta(std::size_t lane, double h) { sagitta_[lane] = h; }
+        /// The growth of lane l's capsule from point j − 1 to point j (j ≥ 1).
+        double growth(std::size_t j, std::size_t lane) const { return j <= arcSegments_ ? sagitta_[lane] : 0.0; }
+
+        /// One lane holding the chain points[0…count−1], whose first `arcSegments` segments are arc
+        /// chords of sagitta `sagitta`.
+        void assign(const Eigen::Vector3d *points, std::size_t count, std::size_t arcSegments, double sagitta)
         {
             if (count != points_)
                 reshape(count);
             lanes_ = 1;
+            arcSegments_ = arcSegments;
+            sagitta_[0] = sagitta;
             for (std::size_t j = 0; j < count; ++j)
                 setPoint(j, 0, points[j]);
         }
@@ -63,6 +77,8 @@ namespace crplan
     private:
         std::size_t points_{0};
         std::size_t lanes_{0};
+        std::size_t arcSegments_{0};
+        double sagitta_[kMaxLanes]{};
         std::vector<double> xyz_[3]; ///< x, y, z: [j · kMaxLanes + lane]
     };
 } // namespace crplan
