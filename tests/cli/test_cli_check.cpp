@@ -118,15 +118,10 @@ namespace crplan
         dir.write("open.stl", test::asciiStl(test::openBox()));
         const auto scene = [&](const std::string &name, const std::string &obstacle)
         {
-            return dir.write(name + ".yaml", "robot: " + bundledFile("robots/octarm6.yaml") + "
-obstacles:
-  - " +
-                                                 obstacle +
-                                                 "
-start: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}
-"
-                                                 "goal: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}
-");
+            return dir.write(name + ".yaml", "robot: " + bundledFile("robots/octarm6.yaml") +
+                                                 "\nobstacles:\n  - " + obstacle +
+                                                 "\nstart: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}\n"
+                                                 "goal: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}\n");
         };
         const std::string placed = "position: [0, 0, 50], scale: 300";
         const std::vector<std::string> start{"--skp", "30 0 0; 30 0 0; 35 0 0"};
