@@ -1,10 +1,10 @@
 // One teleoperation control tick (docs/teleoperation.md): the coupled-velocity mode on all three
 // OctArm VI sections, the Jones-limit clamp, and with the pipe scene of docs/experiment.md the
-// collision guard (and the clearance `crplan teleop` reports per tick). Target: well under 1 ms.
+// certified collision guard (and the clearance `crplan teleop` reports per tick). Target: well under 1 ms.
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/RobotLoader.hpp"
-#include "crplan/teleop/TeleopController.hpp"
+#include "crplan/teleop/CertifiedStepGuard.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -26,19 +26,6 @@ namespace
         return s;
     }
 
-    class ContactGuard : public StepGuard
-    {
-    public:
-        explicit ContactGuard(const CollisionWorld &world)
-            : world_(world)
-        {
-        }
-        bool accepts(const Shape &shape) const override { return !world_.inCollision(shape.data()); }
-
-    private:
-        const CollisionWorld &world_;
-    };
-
     enum class Check
     {
         None,
@@ -51,7 +38,8 @@ namespace
         const auto check = static_cast<Check>(state.range(0));
         const Scene scene = pipeScene();
         const CollisionWorld world(scene);
-        const ContactGuard guard(world);
+        const CertifiedStepGuard guard(scene.robot, scene.motionMode, scene.interpolation,
+                                       world.options().samplesPerSection, marginExcessOf(world));
         const Shape start{{30.0, 0.0, 0.0}, {30.0, 0.0, 0.0}, {35.0, 0.0, 0.0}};
         TeleopController controller(scene.robot, MotionMode::Spatial, start, {},
                                     check == Check::None ? nullptr : &guard);

@@ -1,89 +1,51 @@
 #include "crplan/base/ArmMotionValidator.hpp"
 
-#include "crplan/core/Error.hpp"
+#include "crplan/base/ArmValidityChecker.hpp"
+#include "crplan/base/ShapeStateSpace.hpp"
 
 #include <ompl/base/ScopedState.h>
 
-#include <cmath>
-#include <queue>
-
 namespace crplan
 {
-    MotionResolution MotionResolution::fractionOfExtent(double fraction)
-    {
-        return {true, fraction};
-    }
-
-    MotionResolution MotionResolution::maxStep(double step)
-    {
-        return {false, step};
-    }
-
-    double MotionResolution::step(const ompl::base::StateSpace &space) const
-    {
-        if (!std::isfinite(value_) || value_ <= 0.0 || (fraction_ && value_ > 1.0))
-            throw InputError(std::string("motion resolution: ") + (fraction_ ? "fraction of extent" : "max step") +
-                             " = " + std::to_string(value_) + (fraction_ ? " must be in (0, 1]" : " must be > 0"));
-        return fraction_ ? value_ * space.getMaximumExtent() : value_;
-    }
-
-    ArmMotionValidator::ArmMotionValidator(const ompl::base::SpaceInformationPtr &si, MotionResolution resolution)
+    ArmMotionValidator::ArmMotionValidator(const ompl::base::SpaceInformationPtr &si, CertificationSettings settings)
         : ompl::base::MotionValidator(si)
-        , step_(resolution.step(*si->getStateSpace()))
+        , space_(requireShapeStateSpace(*si->getStateSpace(), "arm motion validator"))
+        , settings_(settings)
     {
     }
 
-    unsigned ArmMotionValidator::steps(const ompl::base::State *s1, const ompl::base::State *s2) const
+    MotionCertifier ArmMotionValidator::certifier() const
     {
-        const double d = si_->distance(s1, s2);
-        return std::max(1u, unsigned(std::ceil(d / step_)));
+        // Looked up per call: benchmarks put a counting checker in after set-up.
+        const ArmValidityChecker &checker = requireArmValidityChecker(*si_, "arm motion validator");
+        ShapeExcess excess = [this, &checker, state = ompl::base::ScopedState<>(si_->getStateSpace())](
+                                 const SectionShape *shape, double enough) mutable
+        {
+            space_.fromShape(shape, state.get());
+            return checker.marginExcess(state.get(), enough);
+        };
+        return {space_.robot(), space_.motionMode(), space_.interpolation(),
+                checker.world().options().samplesPerSection, std::move(excess), settings_};
     }
 
     bool ArmMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
     {
         if (!si_->isValid(s2))
             return false;
-        const unsigned n = steps(s1, s2);
-        if (n < 2)
-            return true;
-        ompl::base::ScopedState<> test(si_->getStateSpace());
-        // Breadth-first bisection of the inner indices 1 … n−1: each checked once, coarse first.
-        std::queue<std::pair<unsigned, unsigned>> ranges;
-        ranges.emplace(1, n - 1);
-        bool valid = true;
-        while (valid && !ranges.empty())
-        {
-            const auto [lo, hi] = ranges.front();
-            ranges.pop();
-            const unsigned mid = (lo + hi) / 2;
-            si_->getStateSpace()->interpolate(s1, s2, double(mid) / n, test.get());
-            valid = si_->isValid(test.get());
-            if (lo < mid)
-                ranges.emplace(lo, mid - 1);
-            if (mid < hi)
-                ranges.emplace(mid + 1, hi);
-        }
-        return valid;
+        const Shape a = space_.toShape(s1), b = space_.toShape(s2);
+        return certifier().certifies(a.data(), b.data());
     }
 
     bool ArmMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                                          std::pair<ompl::base::State *, double> &lastValid) const
     {
-        const unsigned n = steps(s1, s2);
-        ompl::base::ScopedState<> test(si_->getStateSpace());
-        unsigned i = 1;
-        for (; i <= n; ++i)
-        {
-            if (i < n)
-                si_->getStateSpace()->interpolate(s1, s2, double(i) / n, test.get());
-            if (!si_->isValid(i < n ? test.get() : s2))
-                break;
-        }
-        if (i > n)
+        const Shape a = space_.toShape(s1), b = space_.toShape(s2);
+        const double prefix = certifier().certifiedPrefix(a.data(), b.data());
+        if (prefix >= 1.0 && si_->isValid(s2))
             return true;
-        lastValid.second = double(i - 1) / n;
+        lastValid.second = prefix < 1.0 ? prefix : 0.0; // 1 with s2 refused: only at the margin, by rounding
         if (lastValid.first != nullptr)
-            si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+            space_.interpolate(s1, s2, lastValid.second, lastValid.first);
         return false;
     }
 } // namespace crplan

@@ -70,6 +70,11 @@ namespace crplan
         return shape.empty() ? 0.0 : world_->clearance(shape.data());
     }
 
+    double ArmValidityChecker::marginExcess(const ompl::base::State *state, double enough) const
+    {
+        return world_->marginExcess(space_.toShape(state).data(), enough);
+    }
+
     const ArmValidityChecker &requireArmValidityChecker(const ompl::base::SpaceInformation &si,
                                                         const std::string &user)
     {

@@ -304,19 +304,10 @@ namespace crplan
 
     void ShapeStateSpace::interpolate(const State *from, const State *to, double t, State *state) const
     {
+        // Section i of `state` depends only on section i of the inputs, so aliasing is safe.
         for (std::size_t i = 0; i < robot_.size(); ++i)
-        {
-            // Section i of `state` depends only on section i of the inputs, so aliasing is safe.
-            const SectionShape a = asShape(from)->section(i), b = asShape(to)->section(i);
-            if (interpolation_ == ShapeInterpolation::ActuatorLengths)
-            {
-                const SectionShape shape = interpolateActuatorLengths(robot_.section(i), a, b, t);
-                const bool planar = motion_ == MotionMode::PlanarYZ;
-                asShape(state)->setSection(i, planar ? fromBendingVector(shape.s, bending(shape), motion_, a.phi) : shape);
-                continue;
-            }
-            asShape(state)->setSection(i, interpolateSection(a, b, t, motion_));
-        }
+            asShape(state)->setSection(i, interpolateShape(robot_.section(i), motion_, interpolation_,
+                                                           asShape(from)->section(i), asShape(to)->section(i), t));
     }
 
     unsigned int ShapeStateSpace::getSerializationLength() const

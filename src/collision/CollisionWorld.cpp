@@ -4,6 +4,7 @@
 #include "crplan/collision/FieldClearances.hpp"
 #include "crplan/collision/detail/AnalyticDistance.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/core/JonesLimits.hpp"
 #include "crplan/collision/detail/FclObstacles.hpp"
 #include "crplan/scene/ObstacleGeometry.hpp"
 #include "crplan/collision/detail/PrimitiveObstacle.hpp"
@@ -170,10 +171,10 @@ namespace crplan
             return best;
         }
 
-        /// The least of the models' (and, when enabled, the self) clearances.
-        double clearance(BodyQuery &query) const
+        /// The least of the models' (and, when enabled, the self) clearances, exact below `bound`.
+        double clearance(BodyQuery &query, double bound) const
         {
-            double best = infinity;
+            double best = bound;
             for (const auto &model : models)
                 best = std::min(best, model->clearance(query, best));
             return options.selfCollision ? selfClearance(query.body, best) : best;
@@ -237,8 +238,20 @@ namespace crplan
 
     double CollisionWorld::clearance(const SectionShape *shape) const
     {
+        return clearance(shape, infinity);
+    }
+
+    double CollisionWorld::clearance(const SectionShape *shape, double bound) const
+    {
         const Impl::Lease lease(*impl_, impl_->exact, shape);
-        return impl_->clearance(*lease);
+        return impl_->clearance(*lease, bound);
+    }
+
+    double CollisionWorld::marginExcess(const SectionShape *shape, double enough) const
+    {
+        if (!withinLimits(robot(), shape))
+            return -infinity;
+        return clearance(shape, impl_->safetyMargin + enough) - impl_->safetyMargin;
     }
 
     void CollisionWorld::obstacleClearances(const SectionShape *shape, double *out) const
@@ -275,5 +288,10 @@ namespace crplan
                                impl_->fields = std::make_shared<const FieldClearances>(*this);
                        });
         return impl_->fields;
+    }
+
+    ShapeExcess marginExcessOf(const CollisionWorld &world)
+    {
+        return [&world](const SectionShape *shape, double enough) { return world.marginExcess(shape, enough); };
     }
 } // namespace crplan

@@ -53,4 +53,19 @@ namespace crplan
         shape.kappa = std::min(shape.kappa, limits.kappaMax(shape.s, shape.phi));
         return shape;
     }
+
+    SectionShape interpolateShape(const SectionParams &params, MotionMode motion, ShapeInterpolation interpolation,
+                                  const SectionShape &from, const SectionShape &to, double t)
+    {
+        if (t <= 0.0)
+            return from;
+        if (t >= 1.0)
+            return to;
+        if (interpolation == ShapeInterpolation::BendingVector)
+            return interpolateSection(from, to, t, motion);
+        const SectionShape shape = interpolateActuatorLengths(params, from, to, t);
+        if (motion != MotionMode::PlanarYZ)
+            return shape;
+        return fromBendingVector(shape.s, bendingVector(shape, motion), motion, from.phi);
+    }
 } // namespace crplan

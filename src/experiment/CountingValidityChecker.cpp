@@ -19,6 +19,12 @@ namespace crplan
         return ArmValidityChecker::isValid(state, dist);
     }
 
+    double CountingValidityChecker::marginExcess(const ompl::base::State *state, double enough) const
+    {
+        count_.fetch_add(1, std::memory_order_relaxed);
+        return ArmValidityChecker::marginExcess(state, enough);
+    }
+
     CheckCountingPlanner::CheckCountingPlanner(ompl::base::PlannerPtr inner,
                                                std::shared_ptr<CountingValidityChecker> counter,
                                                const std::string &name)

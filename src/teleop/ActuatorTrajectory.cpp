@@ -1,7 +1,6 @@
 #include "crplan/teleop/ActuatorTrajectory.hpp"
 
 #include "crplan/core/ActuatorInterpolation.hpp"
-#include "crplan/core/BendingVector.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/core/JonesLimits.hpp"
 
@@ -116,20 +115,9 @@ namespace crplan
 
             Shape interpolate(const Shape &from, const Shape &to, double u) const
             {
-                if (u >= 1.0)
-                    return to;
                 Shape out(from.size());
                 for (std::size_t i = 0; i < from.size(); ++i)
-                {
-                    if (interpolation_ == ShapeInterpolation::ActuatorLengths)
-                    {
-                        out[i] = interpolateActuatorLengths(robot_.section(i), from[i], to[i], u);
-                        continue;
-                    }
-                    const Eigen::Vector2d a = bendingVector(from[i], motion_), b = bendingVector(to[i], motion_);
-                    out[i] = fromBendingVector(from[i].s + u * (to[i].s - from[i].s), a + u * (b - a), motion_,
-                                               u < 0.5 ? from[i].phi : to[i].phi);
-                }
+                    out[i] = interpolateShape(robot_.section(i), motion_, interpolation_, from[i], to[i], u);
                 return out;
             }
 

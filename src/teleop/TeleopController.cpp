@@ -125,7 +125,7 @@ namespace crplan
         candidate_ = shape_;
         const bool clamped = command(input, candidate_);
         previous_ = input;
-        const bool refused = guard_ && !guard_->accepts(candidate_);
+        const bool refused = guard_ && !guard_->accepts(shape_, candidate_);
         if (!refused)
             std::swap(shape_, candidate_);
         return {shape_, clamped, refused};

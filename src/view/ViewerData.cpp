@@ -218,11 +218,12 @@ namespace crplan::view::detail
         /// A path edge is shown in at most this many frames, however long it is.
         constexpr std::size_t maxFramesPerEdge = 200;
 
-        /// Frames between path states a and b (a included, b not): the planners' own interpolation
-        /// (docs/path-measures.md), fine enough that the animation shows the motion that was
-        /// validated, not a blend of distant states' pictures.
-        std::vector<Shape> edgeFrames(const Robot &robot, MotionMode motion, const Shape &a, const Shape &b)
+        /// Frames between path states a and b (a included, b not): the scene's motion model
+        /// (docs/motion-model.md §1), fine enough that the animation shows the motion that was
+        /// certified, not a blend of distant states' pictures.
+        std::vector<Shape> edgeFrames(const Scene &scene, const Shape &a, const Shape &b)
         {
+            const Robot &robot = scene.robot;
             const Points from = forwardKinematics(robot, a), to = forwardKinematics(robot, b);
             double longest = 0.0;
             for (std::size_t i = 0; i < from.size(); ++i)
@@ -232,7 +233,8 @@ namespace crplan::view::detail
             std::vector<Shape> frames(count, a);
             for (std::size_t k = 1; k < count; ++k)
                 for (std::size_t i = 0; i < a.size(); ++i)
-                    frames[k][i] = interpolateSection(a[i], b[i], double(k) / double(count), motion);
+                    frames[k][i] = interpolateShape(robot.section(i), scene.motionMode, scene.interpolation, a[i], b[i],
+                                                    double(k) / double(count));
             return frames;
         }
 
@@ -254,7 +256,7 @@ namespace crplan::view::detail
                 if (i + 1 == path.states.size())
                     break;
                 const std::vector<Shape> between =
-                    edgeFrames(scene.robot, scene.motionMode, path.states[i], path.states[i + 1]);
+                    edgeFrames(scene, path.states[i], path.states[i + 1]);
                 for (std::size_t k = 1; k < between.size(); ++k)
                     frames.push_back(state(between[k], where(i) + " (interpolated)"));
             }

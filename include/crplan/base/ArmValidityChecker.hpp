@@ -27,6 +27,10 @@ namespace crplan
         /// The body's clearance (CollisionWorld::clearance: exact, +inf with nothing to meet); 0 for
         /// a state outside the Jones limits.
         double clearance(const ompl::base::State *state) const override;
+        /// clearance(state) − the world's safety margin within the Jones limits, −inf outside them:
+        /// > 0 ⇔ valid. Exact where below `enough`, any value ≥ `enough` otherwise (the motion
+        /// validator's certificates, docs/motion-model.md §4, need no more).
+        virtual double marginExcess(const ompl::base::State *state, double enough) const;
 
         const CollisionWorld &world() const { return *world_; }
 

@@ -2,6 +2,7 @@
 // Everything a planner needs for one scene: the scene, its collision world, the ShapeStateSpace
 // and an OMPL SpaceInformation with the arm's validity checker and motion validator.
 #include "crplan/collision/CollisionWorld.hpp"
+#include "crplan/core/ConservativeAdvancement.hpp"
 #include "crplan/base/PathObjectives.hpp"
 #include "crplan/scene/Scene.hpp"
 #include "crplan/base/ShapeStateSpace.hpp"
@@ -16,9 +17,8 @@ namespace crplan
     struct PlanningOptions
     {
         BodyOptions body;
-        /// Motion checking resolution as a fraction of the space's maximum extent (OMPL's
-        /// convention).
-        double motionResolution{0.01};
+        /// How the motion validator certifies motions (docs/motion-model.md §4).
+        CertificationSettings certification;
     };
 
     class PlanningContext

@@ -2,6 +2,7 @@
 // Collision and clearance of the arm's body against a scene's obstacles (docs/kinematics.md §2-3 body sampling,
 // §5 clearance). The body is a chain of capsules between consecutive backbone samples.
 #include "crplan/core/BackboneSampler.hpp"
+#include "crplan/core/MotionCertifier.hpp"
 #include "crplan/scene/Scene.hpp"
 
 #include <memory>
@@ -52,6 +53,13 @@ namespace crplan
         /// non-adjacent sections' surfaces); 0 on contact; +inf when there is nothing to meet. The
         /// true distance, whatever the safety margin.
         double clearance(const SectionShape *shape) const;
+        /// The same, exact where it is below `bound`; any value ≥ `bound` otherwise (the query stops
+        /// early: docs/motion-model.md §4 needs only to know that the clearance is large enough).
+        double clearance(const SectionShape *shape, double bound) const;
+        /// clearance − safetyMargin() for a shape within the Jones limits, −inf outside them: > 0 ⇔
+        /// valid. Exact where below `enough`, any value ≥ `enough` otherwise (a ShapeExcess for
+        /// MotionCertifier, docs/motion-model.md §4).
+        double marginExcess(const SectionShape *shape, double enough) const;
 
         /// Per-obstacle clearance (`out` has obstacleCount() entries), for eq. 56's per-obstacle terms.
         void obstacleClearances(const SectionShape *shape, double *out) const;
@@ -80,4 +88,7 @@ namespace crplan
         struct Impl;
         std::unique_ptr<Impl> impl_;
     };
+
+    /// `world`'s marginExcess as a ShapeExcess for MotionCertifier (`world` must outlive it).
+    ShapeExcess marginExcessOf(const CollisionWorld &world);
 }  // namespace crplan

@@ -32,12 +32,13 @@ namespace crplan
                                                           std::nullopt};
     };
 
-    /// Decides whether the arm may take a commanded shape (e.g. collision-free against a scene).
+    /// Decides whether the arm may move from its shape to a commanded one (e.g. the whole motion
+    /// clear of a scene: CertifiedStepGuard).
     class StepGuard
     {
     public:
         virtual ~StepGuard() = default;
-        virtual bool accepts(const Shape &shape) const = 0;
+        virtual bool accepts(const Shape &from, const Shape &to) const = 0;
     };
 
     struct TickResult

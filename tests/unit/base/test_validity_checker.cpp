@@ -1,5 +1,5 @@
 // ArmValidityChecker and ArmMotionValidator on the real ShapeStateSpace: Jones limits and
-// collisions in the thesis pipe scene (docs/experiment.md), clearance, motion resolution, threads.
+// collisions in the thesis pipe scene (docs/experiment.md), clearance, certified motions, threads.
 #include "crplan/base/ArmMotionValidator.hpp"
 #include "crplan/base/ArmValidityChecker.hpp"
 
@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <optional>
 #include <cmath>
 #include <thread>
 
@@ -74,26 +75,6 @@ namespace crplan
         const Points goal{{0, -3, 35}, {0, -29, 58}, {0, -65, 81}};
         /// The tip's end-point 6.3 from the pipe's axis: inside the pipe itself.
         const Points intoThePipe{{0, -3, 35}, {0, -30, 60}, {0, -36, 82}};
-
-        /// Counts the calls, answering with the wrapped checker.
-        class CountingChecker : public ompl::base::StateValidityChecker
-        {
-        public:
-            CountingChecker(const SpaceInformationPtr &si, ompl::base::StateValidityCheckerPtr inner)
-                : ompl::base::StateValidityChecker(si)
-                , inner_(std::move(inner))
-            {
-            }
-            bool isValid(const State *state) const override
-            {
-                ++calls;
-                return inner_->isValid(state);
-            }
-            mutable std::atomic<unsigned> calls{0};
-
-        private:
-            ompl::base::StateValidityCheckerPtr inner_;
-        };
 
         /// Both sections bent by κ in the plane φ: from φ = 0 to φ = π the docs/path-measures.md interpolation
         /// passes through the straight arm half-way.
@@ -209,40 +190,50 @@ namespace crplan
         EXPECT_THROW(ArmValidityChecker(elsewhere, world), InputError);
     }
 
-    TEST(ValidityCheckerMotion, ChecksCeilDistanceOverStepStates)
+    /// The first t of `samples` + 1 evenly spaced along the motion whose state is invalid, or none.
+    std::optional<double> firstInvalid(const PipeProblem &problem, const State *a, const State *b, double from,
+                                       double to, unsigned samples)
     {
-        const PipeProblem problem(pipeScene());
-        const auto counting = std::make_shared<CountingChecker>(problem.si, problem.si->getStateValidityChecker());
-        problem.si->setStateValidityChecker(counting);
-        const auto a = problem.state(start), b = problem.state(bentAll(0.0));
-        const double d = problem.space->distance(a.get(), b.get());
-        for (const double step : {d / 7.5, d / 3, d, 2 * d})
+        ScopedState<> s(problem.space);
+        for (unsigned k = 0; k <= samples; ++k)
         {
-            const ArmMotionValidator validator(problem.si, MotionResolution::maxStep(step));
-            const unsigned expected = std::max(1u, unsigned(std::ceil(d / step)));
-            EXPECT_EQ(validator.steps(a.get(), b.get()), expected);
-            counting->calls = 0;
-            EXPECT_TRUE(validator.checkMotion(a.get(), b.get()));
-            EXPECT_EQ(counting->calls, expected) << "step " << step;
-            std::pair<State *, double> last{nullptr, -1.0};
-            counting->calls = 0;
-            EXPECT_TRUE(validator.checkMotion(a.get(), b.get(), last));
-            EXPECT_EQ(counting->calls, expected);
+            const double t = from + (to - from) * k / samples;
+            problem.space->interpolate(a, b, t, s.get());
+            if (!problem.si->isValid(s.get()))
+                return t;
         }
-        // A fraction of the extent is that fraction times getMaximumExtent().
-        const double fraction = 0.004;
-        const ArmMotionValidator byFraction(problem.si, MotionResolution::fractionOfExtent(fraction));
-        const ArmMotionValidator byStep(problem.si,
-                                        MotionResolution::maxStep(fraction * problem.space->getMaximumExtent()));
-        EXPECT_EQ(byFraction.steps(a.get(), b.get()), byStep.steps(a.get(), b.get()));
-        EXPECT_GT(byFraction.steps(a.get(), b.get()), 1u);
+        return std::nullopt;
+    }
 
-        for (const double bad : {0.0, -1.0, std::nan("")})
+    TEST(ValidityCheckerMotion, CertifiedMotionsAreValidAtEveryDenseSample)
+    {
+        // Random pairs of valid states in the pipe-and-ball scene, in both motion models: every
+        // motion the validator accepts is valid at 1,000 states along it (an independent, dense
+        // check), and most motions that are densely valid are accepted (the bound is not vacuous).
+        for (const ShapeInterpolation model : {ShapeInterpolation::ActuatorLengths, ShapeInterpolation::BendingVector})
         {
-            EXPECT_THROW(ArmMotionValidator(problem.si, MotionResolution::maxStep(bad)), InputError);
-            EXPECT_THROW(ArmMotionValidator(problem.si, MotionResolution::fractionOfExtent(bad)), InputError);
+            const PipeProblem problem(pipeScene(true));
+            problem.space->setInterpolation(model);
+            auto sampler = problem.space->allocStateSampler();
+            ScopedState<> a(problem.space), b(problem.space);
+            unsigned accepted = 0, denselyValid = 0;
+            for (unsigned trial = 0; trial < test::trials(200);)
+            {
+                sampler->sampleUniform(a.get());
+                sampler->sampleUniformNear(b.get(), a.get(), 0.1 * problem.space->getMaximumExtent());
+                if (!problem.si->isValid(a.get()) || !problem.si->isValid(b.get()))
+                    continue;
+                ++trial;
+                const bool certified = problem.si->checkMotion(a.get(), b.get());
+                const bool dense = !firstInvalid(problem, a.get(), b.get(), 0.0, 1.0, 1000);
+                if (certified)
+                    EXPECT_TRUE(dense) << toString(model) << " trial " << trial;
+                accepted += certified;
+                denselyValid += dense;
+            }
+            EXPECT_GT(denselyValid, 0u);
+            EXPECT_GE(accepted, 0.9 * denselyValid) << toString(model);
         }
-        EXPECT_THROW(ArmMotionValidator(problem.si, MotionResolution::fractionOfExtent(1.5)), InputError);
     }
 
     TEST(ValidityCheckerMotion, FindsAnObstacleBetweenValidEnds)
@@ -256,28 +247,52 @@ namespace crplan
         ScopedState<> middle(problem.space);
         problem.space->interpolate(a.get(), b.get(), 0.5, middle.get());
         ASSERT_FALSE(problem.si->isValid(middle.get()));
+        EXPECT_FALSE(problem.si->checkMotion(a.get(), b.get()));
 
-        EXPECT_FALSE(problem.si->checkMotion(a.get(), b.get())); // the installed validator
-        const ArmMotionValidator coarse(problem.si, MotionResolution::maxStep(1e6));
-        EXPECT_TRUE(coarse.checkMotion(a.get(), b.get())); // one step: only the end is seen
-
-        const ArmMotionValidator fine(problem.si, MotionResolution::maxStep(0.5));
-        const unsigned n = fine.steps(a.get(), b.get());
+        // The certified prefix ends at a valid state just before the first contact.
+        const auto &validator = *problem.si->getMotionValidator();
         ScopedState<> last(problem.space);
         std::pair<State *, double> lastValid{last.get(), -1.0};
-        EXPECT_FALSE(fine.checkMotion(a.get(), b.get(), lastValid));
+        EXPECT_FALSE(validator.checkMotion(a.get(), b.get(), lastValid));
         EXPECT_GT(lastValid.second, 0.0);
         EXPECT_LT(lastValid.second, 0.5);
         EXPECT_TRUE(problem.si->isValid(last.get()));
-        ScopedState<> expected(problem.space), next(problem.space);
+        ScopedState<> expected(problem.space);
         problem.space->interpolate(a.get(), b.get(), lastValid.second, expected.get());
         EXPECT_EQ(problem.space->distance(last.get(), expected.get()), 0.0);
-        problem.space->interpolate(a.get(), b.get(), lastValid.second + 1.0 / n, next.get());
-        EXPECT_FALSE(problem.si->isValid(next.get()));
+        EXPECT_FALSE(firstInvalid(problem, a.get(), b.get(), 0.0, lastValid.second, 2000));
+        const std::optional<double> contact = firstInvalid(problem, a.get(), b.get(), 0.0, 1.0, 20000);
+        ASSERT_TRUE(contact);
+        EXPECT_LT(*contact - lastValid.second, 0.05);
         // The reverse motion meets the ball as far from b as the forward one from a (symmetry).
         std::pair<State *, double> back{nullptr, -1.0};
-        EXPECT_FALSE(fine.checkMotion(b.get(), a.get(), back));
-        EXPECT_NEAR(back.second, lastValid.second, 1.5 / n);
+        EXPECT_FALSE(validator.checkMotion(b.get(), a.get(), back));
+        EXPECT_NEAR(back.second, lastValid.second, 0.05);
+    }
+
+    TEST(ValidityCheckerMotion, RefusesMotionsThatLeaveTheLimitsBetweenValidEnds)
+    {
+        // With nothing to meet, only the limits decide. Bending-vector motions can leave them between
+        // two valid shapes where s changes (docs/motion-model.md §2): each one that does (found by
+        // dense sampling) is refused; actuator-length motions never leave them and are all accepted.
+        const PipeProblem problem(test::sceneWith({}));
+        auto sampler = problem.space->allocStateSampler();
+        ScopedState<> a(problem.space), b(problem.space);
+        unsigned leaving = 0;
+        for (unsigned trial = 0; trial < test::trials(400); ++trial)
+        {
+            sampler->sampleUniform(a.get());
+            sampler->sampleUniform(b.get());
+            problem.space->setInterpolation(ShapeInterpolation::BendingVector);
+            if (firstInvalid(problem, a.get(), b.get(), 0.0, 1.0, 500))
+            {
+                ++leaving;
+                EXPECT_FALSE(problem.si->checkMotion(a.get(), b.get())) << "trial " << trial;
+            }
+            problem.space->setInterpolation(ShapeInterpolation::ActuatorLengths);
+            EXPECT_TRUE(problem.si->checkMotion(a.get(), b.get())) << "trial " << trial;
+        }
+        EXPECT_GT(leaving, 0u);
     }
 
     TEST(ValidityCheckerMotion, SafetyMarginRejectsAMotionThatComesWithinIt)

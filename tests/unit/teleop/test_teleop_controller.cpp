@@ -249,7 +249,7 @@ namespace crplan
                 : kappa_(kappa)
             {
             }
-            bool accepts(const Shape &shape) const override { return shape[0].kappa <= kappa_; }
+            bool accepts(const Shape &, const Shape &to) const override { return to[0].kappa <= kappa_; }
 
         private:
             double kappa_;

@@ -23,8 +23,10 @@ namespace crplan
 
         bool isValid(const ompl::base::State *state) const override;
         bool isValid(const ompl::base::State *state, double &dist) const override;
+        /// Counted too: the motion validator's certificates check states through it.
+        double marginExcess(const ompl::base::State *state, double enough) const override;
 
-        /// The validity checks since the last reset (clearance queries are not counted).
+        /// The validity checks since the last reset (plain clearance queries are not counted).
         std::size_t count() const { return count_.load(std::memory_order_relaxed); }
         void reset() { count_.store(0, std::memory_order_relaxed); }
 

@@ -1,0 +1,51 @@
+#include "crplan/core/MotionCertifier.hpp"
+
+namespace crplan
+{
+    MotionCertifier::MotionCertifier(const Robot &robot, MotionMode motion, ShapeInterpolation interpolation,
+                                     unsigned samplesPerSection, ShapeExcess excess, CertificationSettings settings)
+        : robot_(robot)
+        , motion_(motion)
+        , interpolation_(interpolation)
+        , samplesPerSection_(samplesPerSection)
+        , excess_(std::move(excess))
+        , settings_(settings)
+    {
+    }
+
+    std::optional<double> MotionCertifier::rate(const SectionShape *from, const SectionShape *to) const
+    {
+        if (!limitsHoldAlong(robot_, motion_, interpolation_, from, to))
+            return std::nullopt;
+        return MotionBound(robot_, motion_, interpolation_, from, to, samplesPerSection_).clearanceRate();
+    }
+
+    MarginExcess MotionCertifier::along(const SectionShape *from, const SectionShape *to) const
+    {
+        return [this, from, to, shape = Shape(robot_.size())](double t, double enough) mutable
+        {
+            for (std::size_t i = 0; i < robot_.size(); ++i)
+                shape[i] = interpolateShape(robot_.section(i), motion_, interpolation_, from[i], to[i], t);
+            return excess_(shape.data(), enough);
+        };
+    }
+
+    bool MotionCertifier::certifies(const SectionShape *from, const SectionShape *to) const
+    {
+        const std::optional<double> r = rate(from, to);
+        if (!r)
+            return false;
+        const double enough = *r + settings_.slack;
+        const double end = excess_(to, enough);
+        return end > 0.0 && certifyMotion(*r, excess_(from, enough), end, along(from, to), settings_);
+    }
+
+    double MotionCertifier::certifiedPrefix(const SectionShape *from, const SectionShape *to) const
+    {
+        const std::optional<double> r = rate(from, to);
+        if (!r)
+            return 0.0;
+        const double enough = *r + settings_.slack;
+        return crplan::certifiedPrefix(*r, excess_(from, enough), excess_(to, enough), along(from, to), settings_);
+    }
+} // namespace crplan
