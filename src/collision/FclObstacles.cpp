@@ -49,41 +49,33 @@ namespace crplan
             manager_.registerObject(object.get());
             objects_.push_back(std::move(object));
             sceneIndex_.push_back(i);
-            if (scene.obstacles[i].solid)
-                solids_.push_back({scene.obstacles[i], obstacleBounds(scene.obstacles[i]), i});
+            // Every body starts at the base origin (CapsuleChain): the one point to test.
+            if (insideSolidMesh(scene.obstacles[i], scene.robot.base().translation()))
+                holdingBase_.push_back(i);
         }
         manager_.setup();
     }
 
-    bool FclObstacles::Solid::encloses(const CapsuleChain &body) const
-    {
-        // Outside the mesh's box the winding number is 0: most queries stop at the box test.
-        const Eigen::Vector3d &base = body.start(0);
-        return bounds.contains(base) && insideSolidMesh(obstacle, base);
-    }
-
-    bool FclObstacles::enclosed(const CapsuleChain &body) const
-    {
-        return std::any_of(solids_.begin(), solids_.end(), [&](const Solid &solid) { return solid.encloses(body); });
-    }
-
     bool FclObstacles::touches(BodyQuery &query) const
     {
+        if (!holdingBase_.empty())
+            return true; // every body starts inside a solid
         query.fcl.sync(query.body);
         bool hit = false;
         for (std::size_t k = 0; k < query.fcl.size() && !hit; ++k)
             manager_.collide(&query.fcl.capsule(k), &hit, collideCallback);
-        return hit || enclosed(query.body);
+        return hit;
     }
 
     double FclObstacles::clearance(BodyQuery &query, double bound) const
     {
+        if (!holdingBase_.empty())
+            return 0.0;
         query.fcl.sync(query.body);
         double best = bound;
         for (std::size_t k = 0; k < query.fcl.size() && best > 0.0; ++k)
             manager_.distance(&query.fcl.capsule(k), &best, distanceCallback);
-        // best > 0: no capsule touches a surface (a touching one would have given 0 < bound).
-        return best > 0.0 && enclosed(query.body) ? 0.0 : best;
+        return best;
     }
 
     void FclObstacles::clearances(BodyQuery &query, double *out) const
@@ -98,9 +90,8 @@ namespace crplan
                     best = std::min(best, fclDistance(query.fcl.capsule(k), *objects_[i]));
             out[sceneIndex_[i]] = best;
         }
-        for (const Solid &solid : solids_)
-            if (out[solid.sceneIndex] > 0.0 && solid.encloses(query.body))
-                out[solid.sceneIndex] = 0.0;
+        for (const std::size_t i : holdingBase_)
+            out[i] = 0.0;
         for (const std::size_t i : absent_)
             out[i] = std::numeric_limits<double>::infinity();
     }

@@ -49,9 +49,10 @@ namespace crplan
             double clearance, own;
         };
 
-        Verdict verdict(const Obstacle &obstacle, const BodyOptions &options, double margin = 0.0)
+        Verdict verdict(const Obstacle &obstacle, const BodyOptions &options, double margin = 0.0,
+                        const Robot &robot = test::octArm())
         {
-            Scene scene = sceneWith({obstacle});
+            Scene scene = sceneWith({obstacle}, robot);
             scene.safetyMargin = margin;
             const CollisionWorld world(scene, options);
             double own = -1.0;
@@ -112,11 +113,25 @@ namespace crplan
         EXPECT_THROW(CollisionWorld(sceneWith({openSolid})), InputError);
     }
 
-    TEST(SolidMeshes, BodyOutsideASolidButWithinItsBoundsIsClear)
+    TEST(SolidMeshes, TheRobotsBasePoseDecidesWhichSolidHoldsIt)
+    {
+        // The base moved to (500, 0, 0) and turned so that the straight arm runs along +x to 611.
+        Robot moved = test::octArm();
+        moved.setBasePose(BasePose{{500, 0, 0}, {0, M_PI / 2, 0}});
+        for (const BodyOptions &options : {analytic, viaFcl})
+        {
+            EXPECT_TRUE(verdict(cubeMesh({550, 0, 0}, 300), options, 0.0, moved).contact);
+            const Verdict away = verdict(closedCube(), options, 0.0, moved); // the cube left at the origin
+            EXPECT_FALSE(away.contact);
+            EXPECT_NEAR(away.clearance, 500 - 150 - 4.5, 1e-4);
+        }
+    }
+
+    TEST(SolidMeshes, BaseWithinASolidsBoundsButOutsideItIsClear)
     {
         // A cube of edge 20 turned 45° about z, centred at (12, 12, 0): the base (the origin) lies in
-        // its bounding box (half-width 10·√2 = 14.1) but outside the cube, whose nearest vertical
-        // edge is 12·√2 − 10 = 6.97 from the arm's axis.
+        // its bounding box (half-width 10·√2 = 14.1) but outside the cube (winding number 0), whose
+        // nearest vertical edge is 12·√2 − 10 = 6.97 from the arm's axis.
         const Eigen::Isometry3d pose = BasePose{{12, 12, 0}, {0, 0, M_PI / 4}}.transform();
         const Obstacle mesh = cubeMesh(1.0, pose, 20.0);
         const Obstacle primitive = box({12, 12, 0}, {20, 20, 20}, M_PI / 4);

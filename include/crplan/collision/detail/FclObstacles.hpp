@@ -1,9 +1,10 @@
 #pragma once
 // Obstacles queried through FCL: a DynamicAABBTree broad phase over their objects, libccd GJK
 // between each body capsule and the candidates it returns. FCL's meshes are surfaces; a solid
-// mesh's inside is added here: the body is one connected chain of capsules, so when none touches
-// the mesh's surface the whole body lies on one side of it, and the winding number at one body
-// point (MeshWinding.hpp) says which.
+// mesh's inside is added here. Every body is one connected chain of capsules from the base origin:
+// when no capsule touches a solid's surface, the whole body lies on the base origin's side of it.
+// So a solid holding the base origin (by its winding number, MeshWinding.hpp, tested once at
+// construction) is in contact with every body, and any other solid only where FCL finds contact.
 #include "crplan/collision/detail/ObstacleModel.hpp"
 #include "crplan/scene/Scene.hpp"
 
@@ -25,24 +26,10 @@ namespace crplan
         void clearances(BodyQuery &query, double *out) const override;
 
     private:
-        /// A solid mesh of the scene and its world bounds, for the inside test.
-        struct Solid
-        {
-            Obstacle obstacle;
-            Eigen::AlignedBox3d bounds;
-            std::size_t sceneIndex;
-
-            /// Encloses `body`, given that no capsule of it touches the mesh's surface.
-            bool encloses(const CapsuleChain &body) const;
-        };
-
-        /// Some solid mesh encloses `body`, given that no capsule touches any surface.
-        bool enclosed(const CapsuleChain &body) const;
-
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
         std::vector<std::size_t> sceneIndex_; ///< of objects_[i]; obstacles without geometry get +inf
         std::vector<std::size_t> absent_;     ///< scene indices of octomaps with nothing occupied
-        std::vector<Solid> solids_;
+        std::vector<std::size_t> holdingBase_; ///< scene indices of solid meshes around the base origin
         fcl::DynamicAABBTreeCollisionManagerd manager_;
     };
 } // namespace crplan
