@@ -3,6 +3,7 @@
 #include "CliSupport.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/ExactDecimal.hpp"
 #include "crplan/io/OutputSet.hpp"
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/render/Charts.hpp"
@@ -20,18 +21,23 @@ namespace crplan::cli
         const char *const csvHeader = "index,alpha,beta,lambda,states_leg1,states_leg2,goal_distance,valid,"
                                       "eta1,eta2,eta3,eta4,eta5,eta6,min_clearance,time_s";
 
+        /// Every number exactly (io::exactDecimal): a merged or resumed sweep re-reads the values
+        /// that were measured, and a weight vector reads back as the one that was run.
         std::string runsCsv(const SweepResult &result)
         {
             std::ostringstream csv;
-            csv.precision(12);
             csv << csvHeader << '\n';
             for (const SweepRun &r : result.runs)
             {
                 const PathMeasures &m = r.measures;
-                csv << r.index << ',' << r.weights.alpha << ',' << r.weights.beta << ',' << r.weights.lambda << ','
-                    << r.statesLeg1 << ',' << r.statesLeg2 << ',' << r.goalDistance << ',' << (r.valid() ? 1 : 0) << ','
-                    << m.eta1 << ',' << m.eta2 << ',' << m.eta3 << ',' << m.eta4 << ',' << m.eta5 << ',' << m.eta6
-                    << ',' << r.minClearance << ',' << r.time << '\n';
+                csv << r.index;
+                for (const double value : {r.weights.alpha, r.weights.beta, r.weights.lambda})
+                    csv << ',' << io::exactDecimal(value);
+                csv << ',' << r.statesLeg1 << ',' << r.statesLeg2 << ',' << io::exactDecimal(r.goalDistance) << ','
+                    << (r.valid() ? 1 : 0);
+                for (const double value : {m.eta1, m.eta2, m.eta3, m.eta4, m.eta5, m.eta6, r.minClearance, r.time})
+                    csv << ',' << io::exactDecimal(value);
+                csv << '\n';
             }
             return csv.str();
         }

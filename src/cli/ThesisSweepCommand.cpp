@@ -7,6 +7,7 @@
 #include "SweepFiles.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/ExactDecimal.hpp"
 #include "crplan/io/OutputDirectory.hpp"
 #include "crplan/experiment/BenchmarkRun.hpp"
 #include "crplan/experiment/ThesisExperiment.hpp"
@@ -192,24 +193,18 @@ namespace crplan::cli
                 throw InputError("--shards " + std::to_string(o.slurm.shards) + ": the sweep has only " +
                                  std::to_string(runs) + " weight vector(s)");
             makeOutputDirectory(o.out);
-            std::ostringstream step;
-            step.precision(17);
-            step << o.step;
             SlurmWork work;
             work.name = "thesis-sweep";
             work.dir = fs::canonical(o.out);
             work.command = {runningExecutable(), "thesis-sweep", "--experiment", o.experiment, "--attractive",
-                            o.attractive, "--obstacle", o.obstacle, "--step", step.str()};
+                            o.attractive, "--obstacle", o.obstacle, "--step", io::exactDecimal(o.step)};
             if (o.thesisCompat)
                 work.command.push_back("--thesis-compat");
             if (o.noWaypoint)
                 work.command.push_back("--no-waypoint");
             if (o.safetyMargin)
             {
-                std::ostringstream margin;
-                margin.precision(17);
-                margin << *o.safetyMargin;
-                work.command.insert(work.command.end(), {"--safety-margin", margin.str()});
+                work.command.insert(work.command.end(), {"--safety-margin", io::exactDecimal(*o.safetyMargin)});
             }
             if (o.threads > 0)
                 work.command.insert(work.command.end(), {"--threads", std::to_string(o.threads)});

@@ -1,11 +1,11 @@
 #include "TrajectoryCsv.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
+#include "crplan/io/ExactDecimal.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <vector>
 
@@ -22,13 +22,12 @@ namespace crplan::cli
             return out;
         }
 
-        /// Ten significant digits: below a micrometre on the arm's lengths, and deterministic.
+        /// Every number exactly (io::exactDecimal): a row re-reads as the very sample that was
+        /// checked, so a κ clamped onto κ_max stays within the limits (docs/trajectories.md §1).
         void append(std::string &out, double value)
         {
-            char text[32];
-            std::snprintf(text, sizeof text, std::isinf(value) ? "%.0f" : "%.10g", value);
             out += ',';
-            out += text;
+            io::appendExactDecimal(out, value);
         }
     } // namespace
 
@@ -48,9 +47,7 @@ namespace crplan::cli
 
     std::string TrajectoryCsv::row(double t, const Shape &shape, const SampleStatus &status) const
     {
-        char time[32];
-        std::snprintf(time, sizeof time, "%.6f", t);
-        std::string out = time;
+        std::string out = io::exactDecimal(t);
         const Points ends = forwardKinematics(robot_, shape);
         for (std::size_t i = 0; i < robot_.size(); ++i)
         {
@@ -75,7 +72,9 @@ namespace crplan::cli
             if (names[c] == "mode" || names[c] == "active")
                 line[names[c]] = values[c];
             else
-                line[names[c]] = std::stod(values[c]); // a clearance of inf (no obstacle) is null: JSON has none
+                // strtod, not std::stod: a subnormal reads back rather than throwing. A clearance of inf
+                // (no obstacle) is null: JSON has none.
+                line[names[c]] = std::strtod(values[c].c_str(), nullptr);
         }
         return line.dump() + "\n";
     }

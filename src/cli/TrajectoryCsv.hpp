@@ -28,7 +28,8 @@ namespace crplan::cli
         /// t, then per section i: s{i} kappa{i} phi{i} x{i} y{i} z{i} l{i}_1 l{i}_2 l{i}_3, then
         /// within_limits clearance mode active clamped refused.
         std::string header() const;
-        /// One row, numbers in a fixed format (the same sample always gives the same bytes).
+        /// One row, every number as io::exactDecimal writes it: it re-reads as exactly this sample, and
+        /// the same sample always gives the same bytes.
         std::string row(double t, const Shape &shape, const SampleStatus &status) const;
         /// The same sample as one line of JSON, the header's names as keys (numbers as numbers,
         /// mode and active as strings): what a robot driver reads from `teleop --json-lines`.

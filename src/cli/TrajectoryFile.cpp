@@ -4,6 +4,7 @@
 #include "crplan/scene/detail/InputFile.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -58,17 +59,11 @@ namespace crplan::cli
                       const std::string &where)
         {
             const std::string cell = column < row.size() ? row[column] : "";
-            std::size_t used = 0;
-            double value = NAN;
-            try
-            {
-                value = std::stod(cell, &used);
-            }
-            catch (const std::exception &)
-            {
-                used = 0;
-            }
-            if (used == 0 || used != cell.size() || !std::isfinite(value))
+            // strtod, not std::stod: a subnormal (which the writer may well write, io::exactDecimal)
+            // reads back as itself instead of throwing out_of_range.
+            char *end = nullptr;
+            const double value = std::strtod(cell.c_str(), &end);
+            if (cell.empty() || end != cell.c_str() + cell.size() || !std::isfinite(value))
                 throw InputError(where + ", column " + name + ": '" + cell + "' is not a finite number");
             return value;
         }

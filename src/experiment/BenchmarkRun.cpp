@@ -4,6 +4,7 @@
 #include "crplan/experiment/detail/CountingValidityChecker.hpp"
 #include "crplan/experiment/detail/RecordedBenchmark.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/io/ExactDecimal.hpp"
 #include "crplan/experiment/PathMeasures.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
 #include "crplan/base/PlanningContext.hpp"
@@ -69,15 +70,6 @@ namespace crplan
             }
         }
 
-        /// A REAL property's value, to the last bit.
-        std::string number(double value)
-        {
-            std::ostringstream text;
-            text.precision(17);
-            text << value;
-            return text.str();
-        }
-
         /// η1…η6 (docs/path-measures.md) of the run's solution path as "etaK REAL" properties.
         void addPathMeasures(ompl::tools::Benchmark::RunProperties &run, const PlanningContext &context,
                              const ompl::geometric::PathGeometric &path, const ObstaclePotential &obstacle)
@@ -88,7 +80,7 @@ namespace crplan
             const PathMeasures m = measurePath(context.scene().robot, shapes, obstacle);
             const double values[] = {m.eta1, m.eta2, m.eta3, m.eta4, m.eta5, m.eta6};
             for (int k = 0; k < 6; ++k)
-                run["eta" + std::to_string(k + 1) + " REAL"] = number(values[k]);
+                run["eta" + std::to_string(k + 1) + " REAL"] = io::exactDecimal(values[k]);
         }
 
         /// What the log's experiment properties record beyond OMPL's own (columns of Planner Arena's
@@ -217,8 +209,8 @@ namespace crplan
                                     : outcome.ending == Ending::OverMemory ? ompl::base::PlannerStatus::ABORT
                                                                            : ompl::base::PlannerStatus::CRASH;
                 RunRecord record{config_.planners[p].label, run, outcome.wallTime, {}, describe(*planners_[p])};
-                record.properties = {{"time REAL", number(outcome.wallTime)},
-                                     {"memory REAL", number(outcome.peakMemoryMB)},
+                record.properties = {{"time REAL", io::exactDecimal(outcome.wallTime)},
+                                     {"memory REAL", io::exactDecimal(outcome.peakMemoryMB)},
                                      {"status ENUM", std::to_string(int(status))},
                                      {"solved BOOLEAN", "0"},
                                      {"signal INTEGER", std::to_string(killed ? SIGKILL : outcome.signal)}};

@@ -1,3 +1,3 @@
 # Planning runs, path measures, OMPL benchmarks and the thesis sweep.
-crplan_module(experiment PUBLIC crplan_planners PRIVATE yaml-cpp Boost::headers Threads::Threads
+crplan_module(experiment PUBLIC crplan_planners PRIVATE crplan_io yaml-cpp Boost::headers Threads::Threads
                nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@
 #include "crplan/core/BackboneSampler.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/core/JonesLimits.hpp"
+#include "crplan/io/ExactDecimal.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/experiment/PlanRunner.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
@@ -19,7 +20,6 @@
 #include <limits>
 #include <mutex>
 #include <set>
-#include <sstream>
 #include <thread>
 
 namespace crplan
@@ -33,14 +33,6 @@ namespace crplan
             return std::chrono::duration<double>(Clock::now() - start).count();
         }
 
-        std::string exact(double value)
-        {
-            std::ostringstream out;
-            out.precision(17);
-            out << value;
-            return out.str();
-        }
-
         /// The planner settings of one run, as `crplan plan --set` would give them.
         PlanRequest requestFor(const SweepSettings &s, const PotentialWeights &w)
         {
@@ -49,10 +41,10 @@ namespace crplan
             request.waypoints = s.waypoint;
             request.timePerLeg = maxTimeLimit; // the iteration cap ends a leg, as in the thesis
             request.parameters = {
-                {"alpha", exact(w.alpha)},
-                {"beta", exact(w.beta)},
-                {"lambda", exact(w.lambda)},
-                {"step", exact(s.step)},
+                {"alpha", io::exactDecimal(w.alpha)},
+                {"beta", io::exactDecimal(w.beta)},
+                {"lambda", io::exactDecimal(w.lambda)},
+                {"step", io::exactDecimal(s.step)},
                 {"neighbourhood", s.experiment == ThesisExperiment::Planar ? "planar_yz" : "full"},
                 {"attractive", s.attractive},
                 {"obstacle", s.obstacle},
@@ -221,9 +213,9 @@ namespace crplan
     void checkSweepSettings(const SweepSettings &settings)
     {
         if (!(settings.step > 0.0) || !std::isfinite(settings.step))
-            throw InputError("step " + exact(settings.step) + " must be a finite number > 0");
+            throw InputError("step " + io::exactDecimal(settings.step) + " must be a finite number > 0");
         if (settings.safetyMargin && (!std::isfinite(*settings.safetyMargin) || *settings.safetyMargin < 0.0))
-            throw InputError("safety margin " + exact(*settings.safetyMargin) + " must be a finite number >= 0");
+            throw InputError("safety margin " + io::exactDecimal(*settings.safetyMargin) + " must be a finite number >= 0");
         sweepIndices(settings);
         // The planner's own parameter setters check the rest (potential variants); the context
         // checks that start, waypoint and goal keep the margin.

@@ -4,8 +4,11 @@
 #include "CliRunner.hpp"
 #include "Files.hpp"
 #include "PngImage.hpp"
+#include "TrajectoryFile.hpp"
 
+#include "crplan/core/JonesLimits.hpp"
 #include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -74,7 +77,7 @@ TEST(CliTeleop, RecordedSessionReplaysByteIdenticallyWithinTheLimits)
     const auto table = rows(text);
     ASSERT_EQ(table.size(), 1u + 1u + 6000u); // header, the start, one row per tick
     const auto &header = table.front();
-    EXPECT_EQ(table.back()[column(header, "t")], "60.000000");
+    EXPECT_EQ(table.back()[column(header, "t")], "60");
     std::set<std::string> modes, runs;
     double largestBend = 0.0;
     for (std::size_t r = 1; r < table.size(); ++r)
@@ -88,6 +91,33 @@ TEST(CliTeleop, RecordedSessionReplaysByteIdenticallyWithinTheLimits)
     EXPECT_EQ(modes, (std::set<std::string>{"coupled", "independent", "position"}));
     EXPECT_EQ(runs, (std::set<std::string>{"1-1", "1-2", "2-3", "2-2", "3-3", "1-3"}));
     EXPECT_GT(largestBend, 0.01);
+}
+
+TEST(CliTeleop, EveryReplayedRowReReadsWithinTheJonesLimits)
+{
+    // The session clamps κ onto κ_max over a thousand times; written with ten significant digits,
+    // 73 of those rows read back a few 1e-12 beyond κ_max. Written exactly, each row reads back as
+    // the shape the controller checked, so "within_limits = 1" holds for what a driver reads.
+    crplan::test::TempDir dir;
+    const std::string out = dir.file("t.csv");
+    const auto r = runCrplan({"teleop", pipeScene, "--input", session, "--headless", "--out", out});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    ASSERT_NE(r.out.find("clamped"), std::string::npos) << r.out;
+    const crplan::Robot robot = crplan::loadScene(pipeScene).robot;
+    const std::vector<crplan::Shape> shapes = crplan::cli::readTrajectoryFile(robot, out);
+    const auto table = rows(readFile(out));
+    ASSERT_EQ(shapes.size() + 1, table.size());
+    std::size_t onTheLimit = 0;
+    for (std::size_t k = 0; k < shapes.size(); ++k)
+    {
+        ASSERT_EQ(table[k + 1][column(table.front(), "within_limits")], "1") << "row " << k + 1;
+        EXPECT_TRUE(crplan::withinLimits(robot, shapes[k].data())) << "row " << k + 1;
+        for (std::size_t i = 0; i < robot.size(); ++i)
+            onTheLimit += crplan::JonesLimits(robot.section(i)).kappaMax(shapes[k][i].s, shapes[k][i].phi) -
+                              shapes[k][i].kappa <
+                          1e-9;
+    }
+    EXPECT_GT(onTheLimit, 100u); // the clamp's rows are there, on κ_max to the rounding
 }
 
 TEST(CliTeleop, TheScenesSafetyMarginIsKeptAsContactIs)
@@ -148,7 +178,7 @@ TEST(CliTeleop, RateIsSimulatedTime)
     crplan::test::TempDir dir;
     const auto r = replay(dir.file("slow.csv"), {"--rate", "50"});
     ASSERT_EQ(r.exitCode, 0) << r.describe();
-    EXPECT_EQ(rows(readFile(dir.file("slow.csv"))).back().front(), "120.000000");
+    EXPECT_EQ(rows(readFile(dir.file("slow.csv"))).back().front(), "120");
 }
 
 TEST(CliTeleop, BadInputFilesAndOptionsExitWithTwo)

@@ -3,12 +3,20 @@
 // the limits or touches an obstacle is reported by segment, with nothing written.
 #include "CliRunner.hpp"
 #include "Files.hpp"
+#include "PathFile.hpp"
+#include "TrajectoryCsv.hpp"
+#include "TrajectoryFile.hpp"
 
+#include "crplan/core/JonesLimits.hpp"
 #include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
+#include "crplan/teleop/ActuatorTrajectory.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -85,6 +93,18 @@ namespace
     }
 
     const std::string straight = R"({"skp": [[30, 0, 0], [30, 0, 0], [35, 0, 0]]})";
+
+    /// Whether two shapes are the same doubles, bit for bit (-0 and 0 differ).
+    bool sameBits(const crplan::Shape &a, const crplan::Shape &b)
+    {
+        if (a.size() != b.size())
+            return false;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            for (const auto member : {&crplan::SectionShape::s, &crplan::SectionShape::kappa, &crplan::SectionShape::phi})
+                if (std::memcmp(&(a[i].*member), &(b[i].*member), sizeof(double)) != 0)
+                    return false;
+        return true;
+    }
 } // namespace
 
 TEST(CliTrajectory, PlannedPathBecomesATimedCsvWithinEveryLimit)
@@ -184,4 +204,48 @@ TEST(CliTrajectory, PlanningWithActuatorInterpolationGivesPathsWithinTheLimits)
     const auto bad = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--interpolation", "spline"});
     EXPECT_EQ(bad.exitCode, 2) << bad.describe();
     EXPECT_NE(bad.err.find("spline"), std::string::npos) << bad.err;
+}
+
+TEST(CliTrajectory, CsvReReadsBitIdenticallyToTheSamples)
+{
+    // `trajectory` on a planned path, against the samples timeParameterise makes here from the
+    // same path file: every row reads back as its sample to the last bit (ten significant digits
+    // did not), so what was checked is what a driver sends.
+    crplan::test::TempDir dir;
+    const std::string path = dir.file("path.json"), out = dir.file("traj.csv");
+    ASSERT_EQ(runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "1", "--out", path}).exitCode, 0);
+    const auto r = runCrplan({"trajectory", path, "--scene", pipeScene, "--interpolation", "actuator", "--rate", "100",
+                              "--max-actuator-speed", "5", "-o", out});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const crplan::Scene scene = crplan::loadScene(pipeScene);
+    const auto samples = crplan::timeParameterise(scene.robot, scene.motionMode, crplan::cli::readPathFile(scene.robot, path),
+                                                  crplan::ShapeInterpolation::ActuatorLengths, {100.0, 5.0, std::nullopt});
+    const std::vector<crplan::Shape> reread = crplan::cli::readTrajectoryFile(scene.robot, out);
+    ASSERT_EQ(reread.size(), samples.size());
+    const Csv csv = readCsv(out);
+    for (std::size_t k = 0; k < samples.size(); ++k)
+    {
+        ASSERT_TRUE(sameBits(reread[k], samples[k].shape)) << "row " << k + 2;
+        ASSERT_EQ(csv.number(k, "t"), samples[k].t) << "row " << k + 2;
+    }
+}
+
+TEST(CliTrajectory, CsvRowsOfAwkwardShapesReadBackBitForBit)
+{
+    // κ on κ_max as kappaMax gives it, −0, subnormal and tiny κ, thirds: each reads back as itself.
+    const crplan::Robot robot = crplan::loadScene(pipeScene).robot;
+    const crplan::JonesLimits first(robot.section(0));
+    const double onLimit = first.kappaMax(31.0 / 3.0 + 20.0, 1.0 / 3.0);
+    const std::vector<crplan::Shape> shapes{
+        {{31.0 / 3.0 + 20.0, onLimit, 1.0 / 3.0}, {30.1, 0.1, -0.0}, {35.0, std::numeric_limits<double>::denorm_min(), -2.0}},
+        {{29.999999999999996, 1e-300, 3.141592653589793}, {30.0, 0.0, 0.0}, {33.3, 1.0 / 30.0, -1.0 / 7.0}}};
+    const crplan::cli::TrajectoryCsv csv(robot);
+    std::string text = csv.header();
+    for (std::size_t k = 0; k < shapes.size(); ++k)
+        text += csv.row(0.1 * double(k), shapes[k], {"trajectory", "1-3"});
+    crplan::test::TempDir dir;
+    const auto reread = crplan::cli::readTrajectoryFile(robot, dir.write("awkward.csv", text));
+    ASSERT_EQ(reread.size(), shapes.size());
+    for (std::size_t k = 0; k < shapes.size(); ++k)
+        EXPECT_TRUE(sameBits(reread[k], shapes[k])) << text;
 }
