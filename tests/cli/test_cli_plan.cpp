@@ -2,13 +2,20 @@
 // determinism for a fixed seed, bad input.
 #include "CliRunner.hpp"
 #include "Files.hpp"
+#include "PathFile.hpp"
 
+#include "crplan/experiment/PlanRunner.hpp"
 #include "crplan/scene/DataDirectories.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 
 using crplan::test::readFile;
@@ -17,6 +24,32 @@ using crplan::test::runCrplan;
 namespace
 {
     const std::string pipeScene = crplan::bundledFile("octarm6_pipe.yaml");
+
+    /// An environment variable set for the commands this test runs, restored afterwards.
+    class ScopedVariable
+    {
+    public:
+        ScopedVariable(const char *name, const std::string &value)
+            : name_(name)
+        {
+            if (const char *old = std::getenv(name))
+                old_ = old;
+            setenv(name, value.c_str(), 1);
+        }
+        ~ScopedVariable()
+        {
+            if (old_)
+                setenv(name_, old_->c_str(), 1);
+            else
+                unsetenv(name_);
+        }
+        ScopedVariable(const ScopedVariable &) = delete;
+        ScopedVariable &operator=(const ScopedVariable &) = delete;
+
+    private:
+        const char *name_;
+        std::optional<std::string> old_;
+    };
 } // namespace
 
 TEST(CliPlan, SummaryAndPathFileHaveTheDocumentedShape)
@@ -181,3 +214,71 @@ namespace crplan
         EXPECT_TRUE(r.out.empty()) << r.out;
     }
 } // namespace crplan
+
+TEST(CliPlan, PathFileReReadsToTheStatesThatWereChecked)
+{
+    // Each state's xyz was computed from the in-memory shape: forward kinematics of the re-read skp
+    // gives it to the last bit only if skp re-read exactly. The re-read path re-validates.
+    crplan::test::TempDir dir;
+    const std::string out = dir.file("path.json");
+    ASSERT_EQ(runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "3", "--out", out}).exitCode, 0);
+    const crplan::Scene scene = crplan::loadScene(pipeScene);
+    const std::vector<crplan::Shape> path = crplan::cli::readPathFile(scene.robot, out);
+    const auto file = nlohmann::json::parse(readFile(out));
+    ASSERT_EQ(path.size(), file["states"].size());
+    for (std::size_t k = 0; k < path.size(); ++k)
+    {
+        const crplan::Points xyz = crplan::forwardKinematics(scene.robot, path[k]);
+        for (std::size_t i = 0; i < xyz.size(); ++i)
+            for (int c = 0; c < 3; ++c)
+            {
+                const double written = file["states"][k]["xyz"][i][std::size_t(c)].get<double>();
+                ASSERT_EQ(std::memcmp(&written, &xyz[i][c], sizeof written), 0) << "states[" << k << "].xyz[" << i << "]";
+            }
+    }
+    const auto context = std::make_shared<const crplan::PlanningContext>(scene);
+    EXPECT_EQ(crplan::revalidate(*context, path), "");
+}
+
+TEST(CliPlan, DistanceFieldsAreBuiltBeforeTheTimeLimitSoTheCacheChangesNothing)
+{
+    // An octomap whose distance field takes seconds to build (a 50 cm box in 0.5 cm voxels), a
+    // greedy walk capped at 6 iterations (milliseconds), a 1 s limit. The field is built in the
+    // planner's set-up, before the leg's timer: with an empty cache and with the cache it filled,
+    // the leg keeps its time, the exit status and the path file are the same. (When the build ran
+    // inside the leg, the empty cache left the walk no time: a shorter, different path.)
+    crplan::test::TempDir dir;
+    const std::string box = dir.write("box.yaml", "robot: " + crplan::bundledFile("robots/octarm6.yaml") +
+                                                      "\nmotion: planar_yz\n"
+                                                      "obstacles: [{type: box, center: [0, -60, 60], size: [50, 50, 50]}]\n"
+                                                      "start: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}\n"
+                                                      "goal: {skp: [[31, 0.005, 1.5708], [31, 0.005, 1.5708], "
+                                                      "[36, 0.005, 1.5708]]}\n");
+    const std::string map = dir.file("box.bt");
+    ASSERT_EQ(runCrplan({"voxelize", box, "--resolution", "0.5", "-o", map}).exitCode, 0);
+    const std::string scene = dir.write("map.yaml", "robot: " + crplan::bundledFile("robots/octarm6.yaml") +
+                                                        "\nmotion: planar_yz\n"
+                                                        "obstacles: [{type: octomap, file: " + map + "}]\n"
+                                                        "start: {skp: [[30, 0, 0], [30, 0, 0], [35, 0, 0]]}\n"
+                                                        "goal: {skp: [[31, 0.005, 1.5708], [31, 0.005, 1.5708], "
+                                                        "[36, 0.005, 1.5708]]}\n");
+    const ScopedVariable cache("CRPLAN_CACHE_DIR", dir.file("cache"));
+    const auto plan = [&](const std::string &out)
+    {
+        return runCrplan({"plan", scene, "--planner", "greedy_potential", "--time", "1", "--seed", "1", "--set",
+                          "max_iterations=6", "--json", "--out", out});
+    };
+    const auto cold = plan(dir.file("cold.json"));
+    ASSERT_TRUE(std::filesystem::exists(dir.file("cache"))) << cold.describe();
+    const auto warm = plan(dir.file("warm.json"));
+    EXPECT_EQ(cold.exitCode, warm.exitCode) << cold.describe() << warm.describe();
+    ASSERT_TRUE(cold.exitCode == 0 || cold.exitCode == 3) << cold.describe();
+    EXPECT_EQ(readFile(dir.file("cold.json")), readFile(dir.file("warm.json")));
+    const auto coldSummary = nlohmann::json::parse(cold.out), warmSummary = nlohmann::json::parse(warm.out);
+    EXPECT_GT(coldSummary["setup_s"].get<double>(), warmSummary["setup_s"].get<double>());
+    for (const auto *summary : {&coldSummary, &warmSummary})
+    {
+        EXPECT_EQ((*summary)["legs"][0]["stop"], "iteration cap") << *summary;
+        EXPECT_LT((*summary)["legs"][0]["time_s"].get<double>(), 1.0) << *summary;
+    }
+}
