@@ -22,7 +22,7 @@ namespace crplan
 {
     namespace
     {
-        constexpr char kMagic[8] = {'C', 'R', 'P', 'D', 'F', 'L', 'D', '1'};
+        constexpr char kMagic[8] = {'C', 'R', 'P', 'D', 'F', 'L', 'D', '2'}; // 2: with its FieldErrors
         constexpr double kBandCells = 32.0; ///< cells of the grid around the obstacle and the reach box
 
         /// FNV-1a over byte strings: a stable key for the cache (std::hash may change between builds).
@@ -120,16 +120,46 @@ namespace crplan
             return key.hex();
         }
 
+        /// docs/potentials.md §4.4 "Error bound", with ρ = √3·h/2 (half a cell diagonal). At a centre
+        /// c the value f(c) is within ρ of D(c) both ways (every point of the obstacle lies in a
+        /// marked cell, every marked centre within ρ0 ≤ ρ of the obstacle; ρ0 = 0 when the marked
+        /// cells are the leaves' volume). Interpolating with weights w_i at centres c_i (Σ w_i c_i = p):
+        /// over: f(c_i) ≤ |c_i − m| for the marked centre m nearest p's nearest obstacle point, so
+        ///   value ≤ √(Σ w_i |c_i − m|²) = √(|p − m|² + V) ≤ √((D + ρ)² + ρ²) ≤ D + √2·ρ
+        ///   (V = Σ w_i |c_i − p|² ≤ 3h²/4 = ρ²);
+        /// under: value ≥ Σ w_i (D(c_i) − ρ0) ≥ D − Σ w_i |c_i − p| − ρ0 ≥ D − ρ − ρ0.
+        /// Both grow by the placement's displacement and by the float values' rounding.
+        FieldErrors fieldErrors(const OccupancyGrid &grid, const LeafMarking &marking, const std::vector<float> &values)
+        {
+            const double rho = 0.5 * std::sqrt(3.0) * grid.h;
+            float largest = 0.0f;
+            for (const float v : values)
+                if (std::isfinite(v))
+                    largest = std::max(largest, v);
+            const double rounding = std::ldexp(double(largest), -23) + 1e-12 * grid.h;
+            FieldErrors errors;
+            errors.over = std::sqrt(2.0) * rho + marking.displacement + rounding;
+            errors.under = rho + (marking.onCells ? 0.0 : rho) + marking.displacement + rounding;
+            // The region is the occupied box and the reach box, each grown by kBandCells cells,
+            // intersected: what it leaves out is that far from the reach box, and a point of the
+            // reach box past the last centres is a cell less from anything the grid holds.
+            errors.band = (kBandCells - 1.0) * grid.h;
+            return errors;
+        }
+
         DistanceField computeField(const Obstacle &obstacle, OccupancyGrid grid)
         {
-            if (obstacle.type == Obstacle::Type::Octomap)
-                markOccupiedLeaves(*obstacle.octree, obstacle.pose, obstacle.scale, grid);
-            else
-                // World-unit voxels on the grid's own cells (the grid's origin is on the voxel lattice).
-                markOccupiedLeaves(*voxelize({obstacle}, grid.bounds(), grid.h), Eigen::Isometry3d::Identity(), 1.0,
-                                   grid);
+            // Meshes: world-unit voxels on the grid's own cells (the grid's origin is on the voxel
+            // lattice); a voxel's centre is marked within ρ of the mesh, so not onCells.
+            const LeafMarking marking =
+                obstacle.type == Obstacle::Type::Octomap
+                    ? markOccupiedLeaves(*obstacle.octree, obstacle.pose, obstacle.scale, grid)
+                    : LeafMarking{false, markOccupiedLeaves(*voxelize({obstacle}, grid.bounds(), grid.h),
+                                                            Eigen::Isometry3d::Identity(), 1.0, grid)
+                                             .displacement};
             std::vector<float> values = euclideanDistances(grid);
-            return {grid.origin, grid.h, grid.n, std::move(values)};
+            const FieldErrors errors = fieldErrors(grid, marking, values);
+            return {grid.origin, grid.h, grid.n, std::move(values), errors};
         }
 
         template <class T> void write(std::ostream &out, const T &value)
@@ -155,12 +185,13 @@ namespace crplan
     }
 
     DistanceField::DistanceField(Eigen::Vector3d origin, double resolution, Eigen::Vector3i cells,
-                                 std::vector<float> values)
+                                 std::vector<float> values, FieldErrors errors)
         : origin_(std::move(origin))
         , h_(resolution)
         , inverse_(1.0 / resolution)
         , n_(std::move(cells))
         , values_(std::move(values))
+        , errors_(errors)
     {
         if (n_.minCoeff() < 2 || values_.size() != std::size_t(n_.x()) * std::size_t(n_.y()) * std::size_t(n_.z()))
             throw InputError("distance field: " + std::to_string(values_.size()) + " values for a grid of " +
@@ -190,6 +221,7 @@ namespace crplan
         write(out, origin_);
         write(out, h_);
         write(out, n_);
+        write(out, errors_);
         out.write(reinterpret_cast<const char *>(values_.data()), std::streamsize(bytes()));
     }
 
@@ -203,17 +235,20 @@ namespace crplan
         Eigen::Vector3d origin;
         double h = 0.0;
         Eigen::Vector3i n;
+        FieldErrors errors;
         read(in, origin);
         read(in, h);
         read(in, n);
+        read(in, errors);
         const double cells = double(n.x()) * n.y() * n.z();
-        if (!in || !(h > 0.0) || n.minCoeff() < 2 || cells > 64 * DistanceFieldOptions::kMaxCells)
+        if (!in || !(h > 0.0) || n.minCoeff() < 2 || cells > 64 * DistanceFieldOptions::kMaxCells ||
+            !(errors.over >= 0.0) || !(errors.under >= 0.0) || !(errors.band >= 0.0))
             throw InputError("distance field '" + path + "': malformed header");
         std::vector<float> values(std::size_t(n.x()) * std::size_t(n.y()) * std::size_t(n.z()));
         in.read(reinterpret_cast<char *>(values.data()), std::streamsize(values.size() * sizeof(float)));
         if (!in || in.peek() != std::ifstream::traits_type::eof())
             throw InputError("distance field '" + path + "': truncated or overlong");
-        return {origin, h, n, std::move(values)};
+        return {origin, h, n, std::move(values), errors};
     }
 
     bool hasDistanceField(Obstacle::Type type)

@@ -10,9 +10,31 @@
 
 namespace crplan
 {
+    namespace
+    {
+        /// A field obstacle's ClearanceBounds (docs/potentials.md §4.4 "Contact"). A capsule k of
+        /// radius r_k and length L_k with ends a, b: the exact distance D is 1-Lipschitz, so the
+        /// segment is at least min(D(a), D(b)) − L_k/2 from the obstacle, and D ≥ min(field −
+        /// over, band) at a and b. Chords are no longer than their arc, s/m ≤ l_max/m, the dead
+        /// length's halves d/2; a sagitta is at most half its chord.
+        ClearanceBounds fieldBounds(const DistanceField &field, const CollisionWorld &world)
+        {
+            const unsigned m = world.options().samplesPerSection;
+            double longest = 0.0, widest = 0.0;
+            for (const SectionParams &section : world.robot().sections())
+            {
+                longest = std::max({longest, section.lMax / m, 0.5 * section.deadLength});
+                widest = std::max(widest, section.radius + 0.5 * section.lMax / m);
+            }
+            const FieldErrors &errors = field.errors();
+            return {errors.over + 0.5 * longest, errors.under, errors.band - 0.5 * longest - widest};
+        }
+    } // namespace
+
     FieldClearances::FieldClearances(const CollisionWorld &world, const DistanceFieldOptions &options)
         : fields_(world.obstacleCount())
         , builds_(world.obstacleCount())
+        , bounds_(world.obstacleCount())
     {
         for (std::size_t o = 0; o < world.obstacleCount(); ++o)
         {
@@ -25,6 +47,8 @@ namespace crplan
             builds_[o] = buildDistanceField(obstacle, world.robot(), options);
             fields_[o] = std::make_unique<const DistanceField>(std::move(builds_[o].field));
             builds_[o].field = {}; // held once, in fields_
+            if (fields_[o]->cellCount() > 0)
+                bounds_[o] = fieldBounds(*fields_[o], world);
         }
     }
 
@@ -45,7 +69,8 @@ namespace crplan
         for (const auto &primitive : primitives_)
             primitive->lowerClearances(batch, radius, out, perLane);
         // A capsule's field clearance is the least field distance at its ends less its radius:
-        // the arc chords' (points 0 … m, grown by the sagitta), the dead length's (m … end).
+        // the arc chords' (points 0 … m, grown by the sagitta), the dead length's (m … end). Not
+        // clamped at 0: how deep the field sees the body proves contact (ClearanceBounds).
         const std::size_t m = batch.arcSegments();
         double arc[SampleBatch::kMaxLanes], dead[SampleBatch::kMaxLanes];
         for (std::size_t o = 0; o < perLane; ++o)
@@ -57,7 +82,7 @@ namespace crplan
             for (std::size_t l = 0; l < batch.lanes(); ++l)
             {
                 double &best = out[l * perLane + o];
-                best = std::min(best, std::max(0.0, std::min(arc[l] - (radius + batch.sagitta(l)), dead[l] - radius)));
+                best = std::min({best, arc[l] - (radius + batch.sagitta(l)), dead[l] - radius});
             }
         }
     }

@@ -1,5 +1,6 @@
 #include "crplan/collision/detail/GridDistanceTransform.hpp"
 
+#include "crplan/collision/detail/OctreeGeometry.hpp"
 #include "crplan/scene/ObstacleGeometry.hpp"
 
 #include <dynamicEDT3D/dynamicEDT3D.h>
@@ -46,15 +47,40 @@ namespace crplan
     {
     }
 
-    void markOccupiedLeaves(const octomap::OcTree &tree, const Eigen::Isometry3d &pose, double scale,
-                            OccupancyGrid &grid)
+    bool nearAxisPermutation(const Eigen::Matrix3d &rotation, double tolerance, Eigen::Matrix3d &permutation)
     {
-        const bool unrotated = pose.linear().isIdentity(1e-12);
+        permutation = rotation.array().round().matrix();
+        // One ±1 per row and column: the rows of a signed permutation are ±unit vectors.
+        return (permutation.cwiseAbs() * Eigen::Vector3d::Ones()).isOnes(0.0) &&
+               (permutation.cwiseAbs().transpose() * Eigen::Vector3d::Ones()).isOnes(0.0) &&
+               (rotation - permutation).cwiseAbs().maxCoeff() <= tolerance;
+    }
+
+    LeafMarking markOccupiedLeaves(const octomap::OcTree &tree, const Eigen::Isometry3d &pose, double scale,
+                                   OccupancyGrid &grid)
+    {
         const double nearby = 0.5 * std::sqrt(3.0) * grid.h; // half a cell diagonal
+        // A leaf point x is placed at R·(scale·x) + t; with P for R it moves by at most
+        // ‖R − P‖·scale·|x| ≤ ‖R − P‖_F·scale·(the farthest occupied corner's norm).
+        const Eigen::AlignedBox3d occupied = occupiedBounds(tree);
+        const double farthest =
+            occupied.isEmpty() ? 0.0 : scale * occupied.min().cwiseAbs().cwiseMax(occupied.max().cwiseAbs()).norm();
+        constexpr double kSnapCells = 0.01;
+        Eigen::Matrix3d permutation;
+        const bool snapped =
+            nearAxisPermutation(pose.linear(), 1.0, permutation) &&
+            (pose.linear() - permutation).norm() * farthest <= kSnapCells * grid.h;
+        Eigen::Isometry3d placed = pose;
+        LeafMarking marking;
+        if (snapped)
+        {
+            placed.linear() = permutation;
+            marking.displacement = (pose.linear() - permutation).norm() * farthest;
+        }
         // The grid as a box in the map's frame: only leaves there can mark a cell.
         const Eigen::AlignedBox3d world(grid.bounds().min() - Eigen::Vector3d::Constant(nearby),
                                         grid.bounds().max() + Eigen::Vector3d::Constant(nearby));
-        const Eigen::AlignedBox3d local = transformedBox(world, pose.inverse());
+        const Eigen::AlignedBox3d local = transformedBox(world, placed.inverse());
         const Eigen::Vector3d lo = local.min() / scale, hi = local.max() / scale;
         for (auto it = tree.begin_leafs_bbx(octomap::point3d(float(lo.x()), float(lo.y()), float(lo.z())),
                                             octomap::point3d(float(hi.x()), float(hi.y()), float(hi.z()))),
@@ -67,9 +93,10 @@ namespace crplan
             const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * it.getSize());
             const Eigen::AlignedBox3d leaf(scale * (centre - half), scale * (centre + half));
             Eigen::Vector3i a, b;
-            if (unrotated)
+            if (snapped)
             {
-                if (cellRange(grid, leaf.translated(pose.translation()), a, b))
+                // A signed permutation maps the box onto a box exactly (its corners onto corners).
+                if (cellRange(grid, transformedBox(leaf, placed), a, b))
                     for (int z = a.z(); z <= b.z(); ++z)
                         for (int y = a.y(); y <= b.y(); ++y)
                             for (int x = a.x(); x <= b.x(); ++x)
@@ -87,6 +114,12 @@ namespace crplan
                         if (leaf.exteriorDistance(toMap * grid.centre(x, y, z)) <= nearby)
                             mark(grid, x, y, z);
         }
+        // Leaves fill whole cells when the voxel is the cell and the lattices meet: the grid is
+        // anchored on the map's origin (DistanceField.cpp), so its lattice is the voxels' when h
+        // is the voxel's edge (times the scale).
+        const double voxel = scale * tree.getResolution();
+        marking.onCells = snapped && std::abs(grid.h - voxel) <= 1e-12 * voxel;
+        return marking;
     }
 
     std::vector<float> euclideanDistances(const OccupancyGrid &grid)

@@ -234,7 +234,8 @@ namespace crplan
                     return;
                 const double obstacle =
                     in_.sectionwise ? in_.field.obstacle().fromMinima(prefixMinima(n), leaf.height,
-                                                                      n * in_.field.sampler().pointsPerSection())
+                                                                      n * in_.field.sampler().pointsPerSection(),
+                                                                      c.shape.data())
                                     : wholeBodyObstacle(c.shape);
                 if (!std::isfinite(obstacle))
                     return;

@@ -31,18 +31,26 @@ namespace crplan
             return variant == ObstacleVariant::Obs2 ? heightSum / double(samples) : 0.0;
         }
 
-        /// eq. 56/57 over per-obstacle distances: Σ 1/d, +inf once one is within `contact` (the
-        /// safety margin: docs/potentials.md §4).
-        double inverseDistanceSum(const double *distances, std::size_t count, double contact)
+        /// Below this (cm) apart, a clearance and the margin are left to the exact check: far
+        /// above the rounding of either.
+        constexpr double kRounding = 1e-9;
+
+        enum class Contact
         {
-            double u = 0.0;
-            for (std::size_t o = 0; o < count; ++o)
-            {
-                if (distances[o] <= contact)
-                    return kInfinity;
-                u += 1.0 / distances[o];
-            }
-            return u;
+            Clear,
+            Touches,
+            Unsure
+        };
+
+        /// What obstacle o's clearance c, within `bounds` of the exact one, says of contact
+        /// (exact clearance ≤ margin). A closed form's c is exact: 0 is contact itself.
+        Contact contactOf(double c, const ClearanceBounds &bounds, double margin)
+        {
+            if (std::min(c - bounds.clearSlack, bounds.certifiable) > margin + kRounding)
+                return Contact::Clear;
+            if (c + bounds.contactSlack < margin - kRounding || (bounds.contactSlack == 0.0 && c == 0.0))
+                return Contact::Touches;
+            return Contact::Unsure;
         }
 
         class ClearancePotential final : public ObstaclePotential
@@ -75,7 +83,7 @@ namespace crplan
                     }
                 else
                     world_.obstacleClearances(shape, clearances.data());
-                return fromMinima(clearances.data(), sampleHeightSum(backbone), backbone.points.size() - 1);
+                return fromMinima(clearances.data(), sampleHeightSum(backbone), backbone.points.size() - 1, shape);
             }
 
             bool sectionwise(unsigned samplesPerSection) const override
@@ -87,13 +95,19 @@ namespace crplan
             {
                 lowerClearances(batch, radius, minima);
                 const std::size_t count = minimaCount();
+                // Only a certain contact prunes: the rest is settled on the whole body (fromMinima).
                 for (std::size_t l = 0; l < batch.lanes(); ++l)
-                    clear[l] = std::all_of(minima + l * count, minima + (l + 1) * count,
-                                           [margin = world_.safetyMargin()](double c) { return c > margin; });
+                {
+                    clear[l] = true;
+                    for (std::size_t o = 0; o < count && clear[l]; ++o)
+                        clear[l] = contactOf(minima[l * count + o], bounds(o), world_.safetyMargin()) !=
+                                   Contact::Touches;
+                }
             }
-            double fromMinima(const double *minima, double heightSum, std::size_t samples) const override
+            double fromMinima(const double *minima, double heightSum, std::size_t samples,
+                              const SectionShape *shape) const override
             {
-                const double u = inverseDistanceSum(minima, minimaCount(), world_.safetyMargin());
+                const double u = obstacleSum(minima, shape);
                 return std::isfinite(u) ? u + obs2Term(variant_, heightSum, samples) : u;
             }
             bool usesHeights() const override { return variant_ == ObstacleVariant::Obs2; }
@@ -107,10 +121,49 @@ namespace crplan
                 else
                     world_.lowerObstacleClearances(batch, radius, minima);
             }
+            const ClearanceBounds &bounds(std::size_t o) const { return fields_ ? fields_->bounds(o) : exact_; }
+
+            /// eq. 56/57: Σ_o 1/d_o, +inf exactly where world_.inCollision(shape). The minima settle
+            /// contact where their bounds allow; otherwise the exact check does, and where it finds
+            /// room that a field did not (d_o ≤ margin), d_o is measured exactly.
+            double obstacleSum(const double *minima, const SectionShape *shape) const
+            {
+                const double margin = world_.safetyMargin();
+                bool unsure = false;
+                for (std::size_t o = 0; o < minimaCount(); ++o)
+                {
+                    const Contact c = contactOf(minima[o], bounds(o), margin);
+                    if (c == Contact::Touches)
+                        return kInfinity;
+                    unsure = unsure || c == Contact::Unsure;
+                }
+                if (unsure && world_.inCollision(shape))
+                    return kInfinity;
+                thread_local std::vector<double> exact;
+                exact.clear();
+                double u = 0.0;
+                for (std::size_t o = 0; o < minimaCount(); ++o)
+                {
+                    double d = minima[o];
+                    if (!(d > margin))
+                    {
+                        if (exact.empty())
+                        {
+                            exact.resize(world_.obstacleCount());
+                            world_.obstacleClearances(shape, exact.data());
+                        }
+                        // Clear by the exact check: its clearance exceeds the margin (to rounding).
+                        d = std::max(exact[o], std::nextafter(margin, kInfinity));
+                    }
+                    u += 1.0 / d;
+                }
+                return u;
+            }
 
             const CollisionWorld &world_;
             std::shared_ptr<const FieldClearances> fields_;
             ObstacleVariant variant_;
+            ClearanceBounds exact_{}; ///< closed forms and exact clearances: no slack
         };
 
         struct Axis
@@ -141,7 +194,7 @@ namespace crplan
                 for (std::size_t a = 0; a < axes_.size(); ++a)
                     for (std::size_t k = 1; k < backbone.points.size(); ++k)
                         nearest[a] = std::min(nearest[a], axes_[a].distance(backbone.points[k]));
-                return fromMinima(nearest.data(), sampleHeightSum(backbone), backbone.points.size() - 1);
+                return fromMinima(nearest.data(), sampleHeightSum(backbone), backbone.points.size() - 1, nullptr);
             }
 
             bool sectionwise(unsigned) const override { return true; }
@@ -161,7 +214,8 @@ namespace crplan
                     }
                 }
             }
-            double fromMinima(const double *nearest, double heightSum, std::size_t samples) const override
+            double fromMinima(const double *nearest, double heightSum, std::size_t samples,
+                              const SectionShape *) const override
             {
                 double u = 0.0;
                 for (std::size_t a = 0; a < axes_.size(); ++a)
@@ -198,7 +252,7 @@ namespace crplan
         throw std::logic_error("this obstacle potential has no section-by-section form");
     }
 
-    double ObstaclePotential::fromMinima(const double *, double, std::size_t) const
+    double ObstaclePotential::fromMinima(const double *, double, std::size_t, const SectionShape *) const
     {
         throw std::logic_error("this obstacle potential has no section-by-section form");
     }

@@ -30,15 +30,27 @@ namespace crplan
         static constexpr double kMaxCells = 16e6;
     };
 
+    /// How far a field's value may be from the exact distance D to its obstacle (world units,
+    /// docs/potentials.md §4.4 "Error bound"): at any point p of the reach box,
+    /// D(p) ≥ min(value − over, band) and, inside the grid, D(p) ≤ value + under.
+    struct FieldErrors
+    {
+        double over{0.0};  ///< how much the value may exceed D
+        double under{0.0}; ///< how much it may fall short of D
+        /// The least distance from the reach box to any part of the obstacle the grid leaves out.
+        double band{std::numeric_limits<double>::infinity()};
+    };
+
     /// Distances from the obstacle's occupied cells, sampled at cell centres origin + (i + ½)·h.
-    /// Inside the grid the value agrees with the exact distance to the obstacle within
-    /// errorBound(); past the grid it continues as the distance to the nearest grid centre plus
-    /// that centre's value (an upper bound, continuous). An obstacle with nothing occupied gives +inf.
+    /// Inside the grid the value agrees with the exact distance to the obstacle within errors();
+    /// past the grid it continues as the distance to the nearest grid centre plus that centre's
+    /// value (an upper bound, continuous). An obstacle with nothing occupied gives +inf.
     class DistanceField
     {
     public:
         DistanceField() = default;
-        DistanceField(Eigen::Vector3d origin, double resolution, Eigen::Vector3i cells, std::vector<float> values);
+        DistanceField(Eigen::Vector3d origin, double resolution, Eigen::Vector3i cells, std::vector<float> values,
+                      FieldErrors errors);
 
         double resolution() const { return h_; }
         const Eigen::Vector3i &cells() const { return n_; }
@@ -46,9 +58,10 @@ namespace crplan
         std::size_t bytes() const { return values_.size() * sizeof(float); }
         /// The world box the cells cover.
         Eigen::AlignedBox3d bounds() const { return {origin_, origin_ + h_ * n_.cast<double>()}; }
-        /// |value − exact distance| inside the grid: half a cell diagonal from discretising the
-        /// obstacle, half a diagonal more from interpolating between centres.
-        double errorBound() const { return std::sqrt(3.0) * h_; }
+        /// The proven bounds on the value's error (docs/potentials.md §4.4 "Error bound").
+        const FieldErrors &errors() const { return errors_; }
+        /// |value − exact distance| inside the grid: the larger of errors().over and .under.
+        double errorBound() const { return std::max(errors_.over, errors_.under); }
         /// Cell (x, y, z)'s value (world units).
         float value(int x, int y, int z) const { return values_[index(x, y, z)]; }
 
@@ -77,6 +90,7 @@ namespace crplan
         Eigen::Vector3i n_{Eigen::Vector3i::Zero()};
         double last_[3]{0.0, 0.0, 0.0}; ///< n − 1 per axis: the last centre's index
         std::vector<float> values_;     ///< [(z · ny + y) · nx + x]
+        FieldErrors errors_;
     };
 
     /// What building a field took.

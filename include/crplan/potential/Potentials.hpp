@@ -68,18 +68,21 @@ namespace crplan
         /// Lowers the minima by one section, for each lane l of `batch` (sections from one base:
         /// point 0 is the previous section's last backbone point, the base origin for section 1,
         /// then the section's samples): lane l's minima are minima[l · minimaCount() …], `radius`
-        /// is the section's. clear[l] is false on contact: every configuration sharing lane l's
-        /// sections is in contact.
+        /// is the section's. clear[l] is false on certain contact: every configuration sharing
+        /// lane l's sections is in contact.
         virtual void lowerMinima(const SampleBatch &batch, double radius, double *minima, bool *clear) const;
-        /// U_obs from the whole body's minima and the sum of its samples' z (base origin excluded).
-        virtual double fromMinima(const double *minima, double heightSum, std::size_t samples) const;
+        /// U_obs from the whole body's minima and the sum of its samples' z (base origin excluded);
+        /// `shape` is the configuration's, for a contact the minima cannot settle.
+        virtual double fromMinima(const double *minima, double heightSum, std::size_t samples,
+                                  const SectionShape *shape) const;
         /// Whether fromMinima uses the height sum (OBS2); when not, callers may pass anything.
         virtual bool usesHeights() const;
     };
 
     /// eq. 56/57 with d = clearance of the arm's capsule body: Σ_obstacles 1 / clearance_o, +inf
-    /// once a clearance is ≤ the world's safety margin; with OBS2 the mean z of the body samples
-    /// (base origin excluded) is added.
+    /// exactly where world.inCollision() (docs/potentials.md §4.4 "Contact": distance fields give
+    /// the values, and the verdict where their error bounds settle it); with OBS2 the mean z of
+    /// the body samples (base origin excluded) is added.
     std::unique_ptr<ObstaclePotential> makeClearancePotential(const CollisionWorld &world, ObstacleVariant variant);
 
     /// The thesis' own code (docs/planners.md §3 "thesis compatibility"): body = the sample points only,

@@ -6,6 +6,7 @@
 #include "crplan/collision/DistanceField.hpp"
 #include "crplan/collision/FieldClearances.hpp"
 #include "crplan/collision/detail/FieldLookup.hpp"
+#include "crplan/collision/detail/GridDistanceTransform.hpp"
 #include "crplan/core/detail/SampleBatch.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
@@ -20,7 +21,9 @@
 #include <octomap/OcTree.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace crplan
@@ -214,6 +217,133 @@ namespace crplan
     INSTANTIATE_TEST_SUITE_P(OctomapsAndMeshes, FieldClearancesOnBundledScenes,
                              testing::Values("octarm6_pipe_octomap.yaml", "octarm6_geb079.yaml",
                                              "octarm6_rubble.yaml"));
+} // namespace crplan
+
+namespace crplan
+{
+    namespace
+    {
+        /// The scene of the building scan (environments/maps/geb079.bt, 8 cm voxels) turned by `rpy`
+        /// so that its corridor's floor and walls stand around the arm, written to `dir`.
+        Scene scanScene(const test::TempDir &dir, const std::string &rpy)
+        {
+            const std::string environments = std::string(CRPLAN_SOURCE_DIR) + "/environments/";
+            return loadScene(dir.write(
+                "scan.yaml", "robot: " + environments + "robots/octarm6.yaml\nmotion: spatial\nobstacles:\n"
+                             "  - {name: scan, type: octomap, file: " + environments + "maps/geb079.bt, "
+                             "position: [100, 70, -1506], rpy: " + rpy + ", scale: 100}\n"
+                             "start: {xyz: [[0, 0, 30], [0, 0, 66], [0, 0, 107]]}\n"
+                             "goal: {xyz: [[0, 0, 30], [0, 0, 66], [0, 0, 107]], tolerance: 15}\n"));
+        }
+
+        std::size_t zeroCells(const DistanceField &field)
+        {
+            std::size_t zeros = 0;
+            for (int z = 0; z < field.cells().z(); ++z)
+                for (int y = 0; y < field.cells().y(); ++y)
+                    for (int x = 0; x < field.cells().x(); ++x)
+                        zeros += field.value(x, y, z) == 0.0f;
+            return zeros;
+        }
+
+        /// Exact distance from `p` (world) to the occupied leaves of an octomap obstacle, and the
+        /// finest voxels inside `box`, by brute force over the leaves.
+        struct Leaves
+        {
+            explicit Leaves(const Obstacle &o)
+                : toMap(o.pose.inverse())
+                , scale(o.scale)
+            {
+                for (auto it = o.octree->begin_leafs(); it != o.octree->end_leafs(); ++it)
+                    if (o.octree->isNodeOccupied(*it))
+                    {
+                        const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
+                        const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * it.getSize());
+                        boxes.emplace_back(c - half, c + half);
+                        // A pruned leaf's finest voxels, one by one.
+                        const double res = o.octree->getResolution();
+                        const int per = int(std::lround(it.getSize() / res));
+                        for (int i = 0; i < per; ++i)
+                            for (int j = 0; j < per; ++j)
+                                for (int k = 0; k < per; ++k)
+                                    voxels.push_back(o.pose * (scale * (c - half + res * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5))));
+                        centres.push_back(o.pose * (scale * c));
+                    }
+            }
+            double distance(const Eigen::Vector3d &p) const
+            {
+                const Eigen::Vector3d local = toMap * p / scale;
+                double best = std::numeric_limits<double>::infinity();
+                for (const Eigen::AlignedBox3d &b : boxes)
+                    best = std::min(best, b.exteriorDistance(local));
+                return scale * best;
+            }
+            Eigen::Isometry3d toMap;
+            double scale;
+            std::vector<Eigen::AlignedBox3d> boxes;
+            std::vector<Eigen::Vector3d> voxels; ///< the finest voxels' centres (world)
+            std::vector<Eigen::Vector3d> centres;
+        };
+    } // namespace
+
+    TEST(DistanceField, AQuarterTurnedMapIsBuiltCellForCell)
+    {
+        // rpy [0, −1.5708, 0] is 4e-6 from a quarter turn about y: the voxels still fall on cells,
+        // so the field has a zero cell per voxel inside its grid, as the unrotated map has (the
+        // rule for other rotations marks every cell within half a diagonal: a cell more all round).
+        const test::TempDir dir;
+        const Scene scene = scanScene(dir, "[0, -1.5708, 0]");
+        const Obstacle &scan = scene.obstacles[0];
+        const DistanceField field = buildDistanceField(scan, scene.robot, uncached()).field;
+        ASSERT_EQ(field.resolution(), 8.0);
+        const Leaves leaves(scan);
+        const long inside = std::count_if(leaves.voxels.begin(), leaves.voxels.end(),
+                                          [&](const Eigen::Vector3d &c) { return field.bounds().contains(c); });
+        ASSERT_GT(inside, 1000);
+        EXPECT_EQ(long(zeroCells(field)), inside);
+        // The exact check sees the true pose: the snap's displacement is part of the error bound.
+        EXPECT_LT(field.errors().under, 0.9 * field.resolution());
+        Eigen::Matrix3d permutation;
+        EXPECT_TRUE(nearAxisPermutation(scan.pose.linear(), 1e-5, permutation));
+        EXPECT_FALSE(nearAxisPermutation(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY()).toRotationMatrix(), 1e-5,
+                                         permutation));
+    }
+
+    TEST(DistanceField, ErrorBoundsHoldAgainstExactDistancesOnRandomPoints)
+    {
+        // docs/potentials.md §4.4 "Error bound": value − over ≤ D ≤ value + under at every point
+        // of the grid, D the exact distance to the voxels. Points are drawn near the scan's voxels
+        // (where discretisation shows), for the map on cells (a quarter turn) and turned freely.
+        const test::TempDir dir;
+        ompl::RNG rng(79);
+        for (const char *rpy : {"[0, -1.5708, 0]", "[0.3, -1.2, 0.5]"})
+        {
+            const Scene scene = scanScene(dir, rpy);
+            const Obstacle &scan = scene.obstacles[0];
+            const DistanceField field = buildDistanceField(scan, scene.robot, uncached()).field;
+            const Leaves leaves(scan);
+            const double h = field.resolution();
+            double over = 0.0, under = 0.0;
+            for (int n = 0, tried = 0; n < 400 && tried < 100000; ++tried)
+            {
+                const Eigen::Vector3d &near = leaves.centres[std::size_t(rng.uniformInt(0, int(leaves.centres.size()) - 1))];
+                const Eigen::Vector3d p = near + 3.0 * h * Eigen::Vector3d(rng.uniformReal(-1, 1), rng.uniformReal(-1, 1),
+                                                                         rng.uniformReal(-1, 1));
+                if (!field.bounds().contains(p))
+                    continue;
+                ++n;
+                const double exact = leaves.distance(p), value = field.distance(p);
+                ASSERT_GE(exact, value - field.errors().over) << rpy << " at " << p.transpose();
+                ASSERT_LE(exact, value + field.errors().under) << rpy << " at " << p.transpose();
+                over = std::max(over, value - exact);
+                under = std::max(under, exact - value);
+            }
+            RecordProperty(std::string("observed_over_under_cells ") + rpy,
+                           std::to_string(over / h) + " " + std::to_string(under / h));
+            std::printf("%s: observed over %.3f h (bound %.3f h), under %.3f h (bound %.3f h)\n", rpy, over / h,
+                        field.errors().over / h, under / h, field.errors().under / h);
+        }
+    }
 } // namespace crplan
 
 // Lanes4 values cross no library boundary here (-Wpsabi's note does not apply, as in Lanes.hpp).

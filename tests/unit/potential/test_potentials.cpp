@@ -2,6 +2,12 @@
 // normalisation over a neighbourhood.
 #include "crplan/potential/Potentials.hpp"
 
+#include "crplan/base/ShapeSampling.hpp"
+#include "crplan/collision/FieldClearances.hpp"
+#include "crplan/core/detail/SampleBatch.hpp"
+#include "crplan/scene/SceneLoader.hpp"
+
+#include "Files.hpp"
 #include "Robots.hpp"
 
 #include <gtest/gtest.h>
@@ -44,3 +50,49 @@ TEST(Potentials, KnownValues)
     EXPECT_DOUBLE_EQ(limitPotential(robot, &quarter, 2), 0.25);
     EXPECT_TRUE(std::isinf(limitPotential(robot, &beyond, 2)));
 }
+
+namespace crplan
+{
+    TEST(Potentials, ContactVerdictOnAQuarterTurnedScanIsTheExactChecks)
+    {
+        // docs/potentials.md §4.4 "Contact": the clearance term reads the scan's distance field,
+        // but is infinite exactly where CollisionWorld::inCollision says contact. The building scan
+        // turned a quarter turn about y stands around the arm (floor and walls); the field alone
+        // (contact iff a field clearance ≤ the margin) disagrees with the exact check there.
+        const test::TempDir dir;
+        const std::string environments = std::string(CRPLAN_SOURCE_DIR) + "/environments/";
+        const Scene scene = loadScene(dir.write(
+            "scan.yaml", "robot: " + environments + "robots/octarm6.yaml\nmotion: spatial\nobstacles:\n"
+                         "  - {name: scan, type: octomap, file: " + environments + "maps/geb079.bt, "
+                         "position: [100, 70, -1506], rpy: [0, -1.5708, 0], scale: 100}\n"
+                         "start: {xyz: [[0, 0, 30], [0, 0, 66], [0, 0, 107]]}\n"
+                         "goal: {xyz: [[0, 0, 30], [0, 0, 66], [0, 0, 107]], tolerance: 15}\n"));
+        const CollisionWorld world(scene);
+        const auto potential = makeClearancePotential(world, ObstacleVariant::Obs1);
+        const auto fields = world.distanceFields();
+        ASSERT_NE(fields, nullptr);
+        const BackboneSampler sampler(16);
+        ompl::RNG rng(24);
+        int contacts = 0, fieldDisagrees = 0;
+        for (int n = 0; n < 300; ++n)
+        {
+            const Shape shape = sampleShape(scene.robot, rng);
+            const Backbone backbone = sampler.sample(scene.robot, shape);
+            const bool contact = world.inCollision(shape.data());
+            ASSERT_EQ(!std::isfinite(potential->evaluate(shape.data(), backbone)), contact) << "configuration " << n;
+            contacts += contact;
+            // The field's own rule, as the potentials had it.
+            double fieldClearance = std::numeric_limits<double>::infinity();
+            SampleBatch section;
+            for (std::size_t i = 0; i < scene.robot.size(); ++i)
+            {
+                section.assign(&backbone.points[i * 18], 19, 16, arcChordSagitta(shape[i], 16));
+                fields->lowerObstacleClearances(section, scene.robot.section(i).radius, &fieldClearance);
+            }
+            fieldDisagrees += (fieldClearance <= world.safetyMargin()) != contact;
+        }
+        EXPECT_GT(contacts, 10);
+        EXPECT_LT(contacts, 290);
+        EXPECT_GT(fieldDisagrees, 0) << "the scene no longer shows the field's disagreement";
+    }
+} // namespace crplan

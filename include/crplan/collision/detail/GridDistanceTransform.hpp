@@ -35,12 +35,29 @@ namespace crplan
         std::size_t occupiedCount{0};
     };
 
+    /// How markOccupiedLeaves placed the leaves (docs/potentials.md §4.4 "Occupancy").
+    struct LeafMarking
+    {
+        /// The marked cells are exactly the leaves' volume (a leaf lattice on the grid's lattice):
+        /// every marked centre lies in a leaf.
+        bool onCells{false};
+        /// How far the placement used may be from the true one (a near quarter turn taken exact).
+        double displacement{0.0};
+    };
+
+    /// A rotation within `tolerance` (largest entry) of an axis permutation with signs, the
+    /// permutation written to `permutation`: its entries are R's rounded to −1, 0 or 1.
+    bool nearAxisPermutation(const Eigen::Matrix3d &rotation, double tolerance, Eigen::Matrix3d &permutation);
+
     /// Marks the cells that the occupied leaves of `tree`, placed in the world by x ↦ pose·(scale·x),
-    /// overlap: for an unrotated pose the cells a leaf's box shares volume with, otherwise the cells
-    /// whose centre lies within half a cell diagonal of it. Either way every point of a leaf lies in
-    /// a marked cell and every marked centre lies within half a cell diagonal of a leaf.
-    void markOccupiedLeaves(const octomap::OcTree &tree, const Eigen::Isometry3d &pose, double scale,
-                            OccupancyGrid &grid);
+    /// overlap. When the pose's rotation moves no occupied point more than 1 % of a cell from an
+    /// axis permutation P (quarter turns: rpy [0, −1.5708, 0] is 4e-6 from one), the leaves are
+    /// placed with P: their boxes stay axis-aligned boxes, and the cells each shares volume with
+    /// are marked. Otherwise the cells whose centre lies within half a cell diagonal of a leaf are.
+    /// Either way every point of a leaf (as placed) lies in a marked cell and every marked centre
+    /// lies within half a cell diagonal of a leaf.
+    LeafMarking markOccupiedLeaves(const octomap::OcTree &tree, const Eigen::Isometry3d &pose, double scale,
+                                   OccupancyGrid &grid);
 
     /// Each cell centre's distance (world units) to the nearest occupied cell centre, 0 in
     /// occupied cells; +inf everywhere when none is occupied.
