@@ -73,9 +73,11 @@ class SceneBuilder:
         """The points within `radius` of segment [a, b]."""
         return self._obstacle("capsule", name, a=a, b=b, radius=radius)
 
-    def add_mesh(self, file, position=None, rpy=None, scale=None, name=None):
-        """A mesh file (STL, ...): a file point q is at pose · (scale · q) in the world."""
-        return self._obstacle("mesh", name, file=file, position=position, rpy=rpy, scale=scale)
+    def add_mesh(self, file, position=None, rpy=None, scale=None, name=None, solid=None):
+        """A mesh file (STL, ...): a file point q is at pose · (scale · q) in the world. `solid`: True,
+        False or "auto" (the default: a closed mesh is a solid, an open one a surface;
+        environments/README.md "Meshes")."""
+        return self._obstacle("mesh", name, file=file, position=position, rpy=rpy, scale=scale, solid=solid)
 
     def add_octomap(self, file, position=None, rpy=None, scale=None, name=None):
         """An octomap (.bt or .ot), placed as a mesh is."""

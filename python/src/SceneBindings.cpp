@@ -91,6 +91,8 @@ namespace crplan::python
             {
                 const auto box = o.bounds();
                 py::dict d(py::arg("name") = o.name, py::arg("type") = toString(o.type));
+                if (o.type == Obstacle::Type::Mesh)
+                    d["solid"] = o.solid;
                 if (!box.isEmpty())
                 {
                     d["bounds_min"] = Eigen::Vector3d(box.min());
@@ -125,7 +127,8 @@ namespace crplan::python
             .def_property_readonly("safety_margin", [](const SceneHandle &h) { return h.scene->safetyMargin; },
                                    "least clearance a valid configuration exceeds [cm] (the scene's safety_margin)")
             .def_property_readonly("obstacles", &obstacles,
-                                   "one dict per obstacle: name, type and (when finite) world bounds_min/bounds_max")
+                                   "one dict per obstacle: name, type, for meshes solid (environments/README.md \"Meshes\") and "
+                                   "(when finite) world bounds_min/bounds_max")
             .def_property_readonly(
                 "start", [](const SceneHandle &h) { return configurationShapes(h.scene->start, h.scene->robot.size()); },
                 "the start's shape, (n, 3) s kappa phi")

@@ -148,3 +148,38 @@ def test_built_scenes_are_checked_as_files_are():
     bad(pipe_builder().start(xyz=[[0, 0, 30], [0, 0, 66]]), "start")  # two rows for three sections
     with pytest.raises(ValueError, match="exactly one of xyz"):
         crplan.SceneBuilder().start()
+
+
+def _cube_stl(path, faces):
+    """An ASCII STL of the cube [-0.5, 0.5]^3, outward-oriented, with the faces named in `faces`
+    ("-x", "+x", ...)."""
+    corner = lambda i: [0.5 if i & bit else -0.5 for bit in (1, 2, 4)]
+    quads = {"-z": (0, 2, 3, 1), "+z": (4, 5, 7, 6), "-y": (0, 1, 5, 4), "+y": (2, 6, 7, 3),
+             "-x": (0, 4, 6, 2), "+x": (1, 3, 7, 5)}
+    lines = ["solid cube"]
+    for face in faces:
+        a, b, c, d = quads[face]
+        for tri in ((a, b, c), (a, c, d)):
+            lines += ["facet normal 0 0 0", "outer loop"] + ["vertex %g %g %g" % tuple(corner(v)) for v in tri]
+            lines += ["endloop", "endfacet"]
+    path.write_text("\n".join(lines + ["endsolid cube", ""]))
+    return str(path)
+
+
+def test_closed_meshes_are_solids_and_open_ones_surfaces(tmp_path):
+    closed = _cube_stl(tmp_path / "cube.stl", ["-x", "+x", "-y", "+y", "-z", "+z"])
+    lidless = _cube_stl(tmp_path / "open.stl", ["-x", "+x", "-y", "+y", "-z"])
+    straight = np.array([[30, 0, 0], [30, 0, 0], [35, 0, 0]], dtype=float)
+
+    def around_arm(file, **solid):
+        return (crplan.SceneBuilder().add_mesh(file, position=[0, 0, 50], scale=300, name="cube", **solid)
+                .start(skp=straight).goal(skp=straight).build())
+
+    solid = around_arm(closed)
+    assert solid.obstacles[0]["solid"] is True
+    assert solid.check(straight)["collision"] and solid.clearance(straight) == 0.0
+    for surface in (around_arm(closed, solid=False), around_arm(lidless), around_arm(lidless, solid="auto")):
+        assert surface.obstacles[0]["solid"] is False
+        assert not surface.check(straight)["collision"]
+    with pytest.raises(ValueError, match=r"obstacles\[0\]\.solid.*'cube'.*not closed"):
+        around_arm(lidless, solid=True)
