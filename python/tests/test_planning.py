@@ -53,6 +53,15 @@ def test_plan_matches_the_command_line_summary(pipe):
     assert ours.path.shape[0] == cli["states"]
     assert ours.goal_distance == pytest.approx(cli["goal_distance"], abs=1e-9)
     assert [leg.states for leg in ours.legs] == [leg["states"] for leg in cli["legs"]]
+    assert 0 <= ours.setup_time <= ours.time and 0 <= cli["setup_s"] <= cli["time_s"]
+
+
+def test_set_up_is_timed_apart_from_the_legs(pipe):
+    # The planner's set-up (where the potential planners build their distance fields) comes before
+    # the first leg's time limit: the legs' times and the set-up's add up to at most the whole.
+    result = crplan.plan(pipe, "greedy_potential", seed=3)
+    assert result.setup_time >= 0
+    assert result.setup_time + sum(leg.time for leg in result.legs) <= result.time
 
 
 def test_planner_parameters(pipe):
