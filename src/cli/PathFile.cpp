@@ -73,6 +73,18 @@ namespace crplan::cli
             }
             return shape;
         }
+
+        nlohmann::json parsedJson(const std::string &text, const std::string &name)
+        {
+            try
+            {
+                return nlohmann::json::parse(text);
+            }
+            catch (const nlohmann::json::exception &e)
+            {
+                throw InputError(name + ": not valid JSON (" + e.what() + ")");
+            }
+        }
     } // namespace
 
     std::vector<Shape> readPathFile(const Robot &robot, const std::string &path)
@@ -83,20 +95,24 @@ namespace crplan::cli
 
     std::vector<Shape> parsePathFile(const Robot &robot, const std::string &text, const std::string &name)
     {
-        nlohmann::json root;
-        try
-        {
-            root = nlohmann::json::parse(text);
-        }
-        catch (const nlohmann::json::exception &e)
-        {
-            throw InputError(name + ": not valid JSON (" + e.what() + ")");
-        }
+        const nlohmann::json root = parsedJson(text, name);
         if (!root.is_object() || !root.contains("states") || !root["states"].is_array() || root["states"].empty())
             throw InputError(name + ": expected {\"states\": [...]} with at least one state");
         std::vector<Shape> states;
         for (std::size_t i = 0; i < root["states"].size(); ++i)
             states.push_back(readState(robot, root["states"][i], name + ": states[" + std::to_string(i) + "]"));
         return states;
+    }
+
+    std::optional<ShapeInterpolation> readPathInterpolation(const std::string &path)
+    {
+        const std::string name = "--path " + path;
+        const nlohmann::json root = parsedJson(readInputFile(path, name), name);
+        if (!root.is_object() || !root.contains("interpolation"))
+            return std::nullopt;
+        const nlohmann::json &value = root["interpolation"];
+        if (!value.is_string())
+            throw InputError(name + ": interpolation: expected \"actuator\" or \"bending\", got " + value.dump());
+        return parseShapeInterpolation(value.get<std::string>(), name + ": interpolation");
     }
 } // namespace crplan::cli

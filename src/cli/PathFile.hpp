@@ -1,8 +1,11 @@
 #pragma once
-// Reading the path files `crplan plan --out` writes: {"states": [{"skp": [[s, kappa, phi], …],
-// "xyz": [[x, y, z], …]}, …]}.
+// Reading the path files `crplan plan --out` writes: {"interpolation": "actuator"|"bending",
+// "states": [{"skp": [[s, kappa, phi], …], "xyz": [[x, y, z], …]}, …]}; "interpolation" (the motion
+// model the path's motions were certified in, docs/motion-model.md) and "xyz" are optional.
+#include "crplan/core/ActuatorInterpolation.hpp"
 #include "crplan/core/Kinematics.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,4 +19,8 @@ namespace crplan::cli
 
     /// As readPathFile, from the file's `text`; errors begin with `name` (e.g. "--path p.json").
     std::vector<Shape> parsePathFile(const Robot &robot, const std::string &text, const std::string &name);
+
+    /// The file's "interpolation", none when it has none; InputError as readPathFile, or naming an
+    /// unknown model.
+    std::optional<ShapeInterpolation> readPathInterpolation(const std::string &path);
 } // namespace crplan::cli

@@ -65,7 +65,9 @@ namespace crplan::cli
             return out;
         }
 
-        nlohmann::ordered_json pathJson(const Robot &robot, const std::vector<Shape> &path)
+        /// The path file (PathFile.hpp); `interpolation` is the motion model its motions were certified in.
+        nlohmann::ordered_json pathJson(const Robot &robot, const std::vector<Shape> &path,
+                                        ShapeInterpolation interpolation)
         {
             nlohmann::ordered_json states = nlohmann::ordered_json::array();
             for (const Shape &shape : path)
@@ -75,7 +77,7 @@ namespace crplan::cli
                     skp.emplace_back(s.s, s.kappa, s.phi);
                 states.push_back({{"skp", rows(skp)}, {"xyz", rows(forwardKinematics(robot, shape))}});
             }
-            return {{"states", states}};
+            return {{"interpolation", toString(interpolation)}, {"states", states}};
         }
 
         nlohmann::ordered_json summaryJson(const PlanResult &r, long seed)
@@ -144,9 +146,10 @@ namespace crplan::cli
             const std::optional<ShapeInterpolation> interpolation =
                 o.interpolation.empty() ? std::nullopt
                                         : std::optional(parseShapeInterpolation(o.interpolation, "--interpolation"));
-            auto context = std::make_shared<const PlanningContext>(loadScene(o.scene));
+            Scene scene = loadScene(o.scene);
             if (interpolation)
-                context->space()->setInterpolation(*interpolation);
+                scene.interpolation = *interpolation;
+            auto context = std::make_shared<const PlanningContext>(std::move(scene));
             PlanRequest request;
             request.planner = o.planner;
             request.parameters = parseSettings(o.set);
@@ -157,7 +160,7 @@ namespace crplan::cli
             const PlanResult result = planScene(context, request);
             io::OutputSet files; // all of them or none
             if (!o.out.empty() && result.path.size() > 1)
-                files.addBytes(o.out, pathJson(context->scene().robot, result.path).dump(1) + "\n", "--out");
+                files.addBytes(o.out, pathJson(context->scene().robot, result.path, context->scene().interpolation).dump(1) + "\n", "--out");
             if (!o.render.empty())
             {
                 RenderOptions picture;
@@ -211,8 +214,8 @@ namespace crplan::cli
                          "what optimising planners minimise: path_length (default), workspace_length, "
                          "actuator_change, clearance");
         plan->add_option("--interpolation", o->interpolation,
-                         "how the state space interpolates edges: bending or actuator (limit-safe); default: the scene's "
-                         "interpolation key, else bending");
+                         "the motion model: actuator or bending (docs/motion-model.md); default: the scene's "
+                         "interpolation key, else actuator");
         plan->add_flag("--no-waypoints", o->noWaypoints, "plan straight from start to goal");
         plan->add_flag("--no-simplify", o->noSimplify, "keep sampling planners' raw paths");
         plan->add_option("--out", o->out, "write the path as JSON");

@@ -13,6 +13,7 @@
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/io/StandardOutput.hpp"
 #include "crplan/scene/SceneLoader.hpp"
+#include "crplan/teleop/CertifiedStepGuard.hpp"
 #include "crplan/teleop/RecordedInput.hpp"
 #include "crplan/teleop/TeleopController.hpp"
 #ifdef CRPLAN_HAVE_SDL2
@@ -49,21 +50,6 @@ namespace crplan::cli
         /// The next tick's raw input, or none when the input has ended.
         using TickSource = std::function<std::optional<RawTick>()>;
 
-        /// Refuses every step that would bring the arm's body into contact with an obstacle
-        /// (docs/teleoperation.md §9).
-        class CollisionGuard : public StepGuard
-        {
-        public:
-            explicit CollisionGuard(const CollisionWorld &world)
-                : world_(world)
-            {
-            }
-            bool accepts(const Shape &shape) const override { return !world_.inCollision(shape.data()); }
-
-        private:
-            const CollisionWorld &world_;
-        };
-
         std::vector<RawTick> recordedTicks(const std::string &path)
         {
             std::ifstream in(path);
@@ -94,7 +80,8 @@ namespace crplan::cli
                                 const TickSource &next, const TickObserver &observe)
         {
             const CollisionWorld world(scene);
-            const CollisionGuard guard(world);
+            const CertifiedStepGuard guard(scene.robot, scene.motionMode, scene.interpolation,
+                                           world.options().samplesPerSection, marginExcessOf(world));
             TeleopController controller(scene.robot, scene.motionMode, scene.start.shape, mapping.settings, &guard);
             const TrajectoryCsv csv(scene.robot);
             std::string text = csv.header();

@@ -91,7 +91,7 @@ namespace crplan
         BenchmarkConfig configFrom(const yaml::Field &root, const std::string &file, const std::string &directory)
         {
             root.expectKeys({"name", "scene", "leg", "planners", "runs", "time_limit", "memory_limit", "seed",
-                             "objective", "simplify"});
+                             "objective", "simplify", "interpolation"});
             BenchmarkConfig config;
             config.file = file;
             config.name = readName(root.child("name"));
@@ -125,6 +125,18 @@ namespace crplan
             }
             if (root.has("simplify"))
                 config.simplify = root.child("simplify").toBool();
+            if (root.has("interpolation"))
+            {
+                const yaml::Field interpolation = root.child("interpolation");
+                try
+                {
+                    config.interpolation = parseShapeInterpolation(interpolation.toString(), interpolation.path());
+                }
+                catch (const InputError &)
+                {
+                    interpolation.fail("unknown interpolation (expected actuator or bending)");
+                }
+            }
             return config;
         }
     } // namespace

@@ -251,7 +251,10 @@ namespace crplan
             static std::shared_ptr<const PlanningContext> loadContext(const BenchmarkConfig &config)
             {
                 reseedOmpl(config.seed);
-                return std::make_shared<const PlanningContext>(loadScene(config.scene));
+                Scene scene = loadScene(config.scene);
+                if (config.interpolation)
+                    scene.interpolation = *config.interpolation;
+                return std::make_shared<const PlanningContext>(std::move(scene));
             }
 
             /// The benchmarked problem, start → the config's leg, anew (with a goal seeded now).

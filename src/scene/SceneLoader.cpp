@@ -343,7 +343,7 @@ namespace crplan
                          tolerance,
                          safetyMargin,
                          root.has("interpolation") ? readInterpolation(root.child("interpolation"))
-                                                   : ShapeInterpolation::BendingVector};
+                                                   : ShapeInterpolation::ActuatorLengths};
         }
     } // namespace
 

@@ -110,14 +110,16 @@ namespace
 TEST(CliTrajectory, PlannedPathBecomesATimedCsvWithinEveryLimit)
 {
     crplan::test::TempDir dir;
-    const std::string path = dir.file("path.json");
-    const auto plan = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "1", "--out", path});
-    ASSERT_EQ(plan.exitCode, 0) << plan.describe();
     for (const std::string interpolation : {"actuator", "bending"})
     {
+        // Planned in one motion model, executed in the same one (the path file's, by default).
+        const std::string path = dir.file("path_" + interpolation + ".json");
+        const auto plan = runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "1", "--interpolation",
+                                     interpolation, "--out", path});
+        ASSERT_EQ(plan.exitCode, 0) << plan.describe();
         const std::string out = dir.file("traj_" + interpolation + ".csv");
-        const auto r = runCrplan({"trajectory", path, "--scene", pipeScene, "--interpolation", interpolation, "--rate",
-                                  "50", "--max-actuator-speed", "2", "--max-actuator-accel", "5", "-o", out});
+        const auto r = runCrplan({"trajectory", path, "--scene", pipeScene, "--rate", "50", "--max-actuator-speed", "2",
+                                  "--max-actuator-accel", "5", "-o", out});
         ASSERT_EQ(r.exitCode, 0) << r.describe();
         const Csv csv = readCsv(out);
         ASSERT_GT(csv.rows.size(), 10u);
@@ -137,6 +139,13 @@ TEST(CliTrajectory, PlannedPathBecomesATimedCsvWithinEveryLimit)
         const auto [first, second] = actuatorDifferences(csv);
         EXPECT_LE(first, 2.0 / 50.0 + 1e-8) << interpolation;
         EXPECT_LE(second, 5.0 / 2500.0 + 1e-8) << interpolation;
+        // The other model would execute motions that were never certified: refused.
+        const std::string other = interpolation == "actuator" ? "bending" : "actuator";
+        const auto mismatch = runCrplan({"trajectory", path, "--scene", pipeScene, "--interpolation", other, "--rate",
+                                         "50", "--max-actuator-speed", "2", "-o", dir.file("other.csv")});
+        EXPECT_EQ(mismatch.exitCode, 2) << mismatch.describe();
+        EXPECT_NE(mismatch.err.find("certified with " + interpolation), std::string::npos) << mismatch.err;
+        EXPECT_TRUE(crplan::test::nothingAt(dir.file("other.csv")));
     }
 }
 

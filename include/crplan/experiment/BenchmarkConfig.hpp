@@ -2,9 +2,11 @@
 // A benchmark file (format: benchmarks/README.md, "OMPL benchmarks"): which scene, which problem
 // of it, which planners with which parameters, how many runs, and the limits of each run.
 #include "crplan/base/PathObjectives.hpp"
+#include "crplan/core/ActuatorInterpolation.hpp"
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,8 @@ namespace crplan
         std::uint32_t seed{1};      ///< OMPL's seed; run r's samplers are seeded from seed + r
         PathObjective objective{PathObjective::PathLength};
         bool simplify{false}; ///< let OMPL shortcut each solution before the path measures are taken
+        /// The motion model (docs/motion-model.md) instead of the scene's.
+        std::optional<ShapeInterpolation> interpolation;
     };
 
     /// Reads and checks a benchmark file: unknown keys, wrong types, NaN, runs < 1, limits <= 0,

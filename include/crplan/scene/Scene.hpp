@@ -93,9 +93,11 @@ namespace crplan
         /// cm: a configuration is valid only if its clearance exceeds it (docs/kinematics.md §3); 0 is
         /// the thesis' own definition, where any clearance > 0 will do.
         double safetyMargin{0.0};
-        /// How planners' edges between two shapes run (docs/trajectories.md §5): the bending vector
-        /// linear (the default) or every actuator length linear, which keeps the Jones limits.
-        ShapeInterpolation interpolation{ShapeInterpolation::BendingVector};
+        /// The motion model (docs/motion-model.md): how the arm moves between two shapes, for the
+        /// planners' motions, path re-validation, trajectories, teleoperation and the viewer alike.
+        /// Every actuator length linear (the default: what the hardware executes, within the Jones
+        /// limits) or the bending vector linear.
+        ShapeInterpolation interpolation{ShapeInterpolation::ActuatorLengths};
 
         /// Axis-aligned box holding the robot's reach around its base (a cube of half-width
         /// Robot::reach()) and every finite obstacle's bounds(); consumers clip infinite
