@@ -171,9 +171,11 @@ TEST(Planning, SamplingPlannerPathsRevalidate)
 
 TEST(Planning, PathsOnASceneWithAMarginKeepItAtEveryState)
 {
-    // The thesis sweep's planar weight 3 (default mode) slides along the pipe at a numerically zero
-    // clearance without a margin (benchmarks/thesis/RESULTS.md); with one, neither it nor a sampling
-    // planner comes that close, and the margin-free path fails re-validation under the margin.
+    // The thesis sweep's planar weight 3 (default mode) slides along the pipe at a clearance of a
+    // few hundredths of a millimetre without a margin (benchmarks/thesis/RESULTS.md; numerically zero
+    // before the arc chords' capsules were grown by their sagitta, docs/kinematics.md §3); with one,
+    // neither it nor a sampling planner comes that close, and the margin-free path fails
+    // re-validation under the margin.
     const PotentialWeights w = thesisWeights()[3];
     const auto exact = [](double v)
     {
@@ -191,7 +193,7 @@ TEST(Planning, PathsOnASceneWithAMarginKeepItAtEveryState)
     const auto careful = contextWithMargin("octarm6_pipe_planar.yaml", 0.5);
     const PlanResult slides = planScene(free, grazing);
     expectRevalidates(*free, slides);
-    ASSERT_LT(leastClearance(*free, slides.path), 1e-6);
+    ASSERT_LT(leastClearance(*free, slides.path), 0.01);
     EXPECT_NE(revalidate(*careful, slides.path), "");
 
     const PlanResult keeps = planScene(careful, grazing);
