@@ -20,6 +20,9 @@ namespace crplan
             {
                 return atFrom > 0.0 && atTo > 0.0 && atFrom + atTo > displacement(rate) + slack;
             }
+            /// Both ends within `resolution` of the margin: halving goes on only while one end has
+            /// room, which bounds the depth by log2(rate / resolution) (docs/motion-model.md §4).
+            bool grazes(double resolution) const { return atFrom < resolution && atTo < resolution; }
         };
     } // namespace
 
@@ -36,9 +39,9 @@ namespace crplan
             open.pop_front();
             if (s.certified(rate, settings.slack))
                 continue;
-            const double displacement = s.displacement(rate);
-            if (displacement <= settings.resolution || ++evaluations > settings.maxEvaluations)
+            if (s.grazes(settings.resolution) || ++evaluations > settings.maxEvaluations)
                 return false;
+            const double displacement = s.displacement(rate);
             const double t = s.middle();
             // Enough to certify both halves whatever their other ends hold.
             const double middle = excess(t, 0.5 * displacement + settings.slack);
@@ -65,9 +68,9 @@ namespace crplan
             open.pop_back();
             if (s.certified(rate, settings.slack))
                 continue;
-            const double displacement = s.displacement(rate);
-            if (displacement <= settings.resolution || ++evaluations > settings.maxEvaluations)
+            if (s.grazes(settings.resolution) || ++evaluations > settings.maxEvaluations)
                 return s.from;
+            const double displacement = s.displacement(rate);
             const double t = s.middle();
             const double middle = excess(t, 0.5 * displacement + settings.slack);
             if (middle > 0.0)

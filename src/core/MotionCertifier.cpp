@@ -46,6 +46,19 @@ namespace crplan
         if (!r)
             return 0.0;
         const double enough = *r + settings_.slack;
-        return crplan::certifiedPrefix(*r, excess_(from, enough), excess_(to, enough), along(from, to), settings_);
+        double t = crplan::certifiedPrefix(*r, excess_(from, enough), excess_(to, enough), along(from, to), settings_);
+        if (t >= 1.0)
+            return 1.0;
+        // The prefix must also certify as a motion of its own, as a re-check of the path will see
+        // it (from `from` to the shape at t, with its own stretches): back off until it does.
+        Shape at(robot_.size());
+        for (int attempt = 0; attempt < 4 && t > 0.0; ++attempt, t *= 0.5)
+        {
+            for (std::size_t i = 0; i < robot_.size(); ++i)
+                at[i] = interpolateShape(robot_.section(i), motion_, interpolation_, from[i], to[i], t);
+            if (certifies(from, at.data()))
+                return t;
+        }
+        return 0.0;
     }
 } // namespace crplan

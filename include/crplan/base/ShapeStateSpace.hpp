@@ -1,6 +1,6 @@
 #pragma once
 // OMPL state space over per-section shape (s, κ, φ) (docs/kinematics.md §1), with the Jones-limit-aware
-// sampler and the interpolation of docs/path-measures.md (s linear, (κ cos φ, κ sin φ) linear).
+// sampler and the motion model's interpolation (docs/motion-model.md §1: actuator lengths or the bending vector linear).
 //
 // Bounds: s ∈ [l_min, l_max], κ ∈ [0, JonesLimits::kappaBound()], φ ∈ [−π, π) (SO(2)); planar
 // (MotionMode::PlanarYZ) states have φ ∈ {−π/2, +π/2}, i.e. a signed curvature in the base YZ plane.
@@ -49,7 +49,8 @@ namespace crplan
         const Robot &robot() const { return robot_; }
         MotionMode motionMode() const { return motion_; }
 
-        /// How interpolate() moves between states; BendingVector unless set. Set it before planning.
+        /// How interpolate() moves between states (the motion model, docs/motion-model.md §1);
+        /// ActuatorLengths unless set, as a scene's default. Set it before planning.
         void setInterpolation(ShapeInterpolation interpolation) { interpolation_ = interpolation; }
         ShapeInterpolation interpolation() const { return interpolation_; }
 
@@ -78,13 +79,12 @@ namespace crplan
         double distance(const ompl::base::State *state1, const ompl::base::State *state2) const override;
         /// s and (κ cos φ, κ sin φ) equal within 2ε per coordinate, as RealVectorStateSpace compares.
         bool equalStates(const ompl::base::State *state1, const ompl::base::State *state2) const override;
-        /// By default docs/path-measures.md: s and (κ cos φ, κ sin φ) linear in t. Where the interpolated
-        /// bending vector is exactly zero, φ is taken from `from`. `state` may alias `from` or `to`.
-        /// Within the limits only while s is constant: actuator lengths (eq. 51-53) follow
-        /// l_j(t) = lerp(l_j) − t(1−t)·Δs·Δ(l_j/s), so long edges that change s can overshoot a limit.
-        /// With ShapeInterpolation::ActuatorLengths every actuator length moves linearly instead
-        /// (docs/trajectories.md §2): every edge between limit-valid states stays within the limits
-        /// (planar: projected onto the plane). The distance is unchanged.
+        /// The motion model's interpolateShape (docs/motion-model.md §1): by default every actuator
+        /// length linear, so every edge between limit-valid states stays within the limits (planar:
+        /// projected onto the plane); with ShapeInterpolation::BendingVector docs/path-measures.md's
+        /// s and (κ cos φ, κ sin φ) linear in t, which can leave the limits where s changes
+        /// (motion-model.md §2). t = 0 and 1 give the ends; `state` may alias `from` or `to`. The
+        /// distance is the same for both.
         void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                          ompl::base::State *state) const override;
         unsigned int getSerializationLength() const override;
@@ -119,7 +119,7 @@ namespace crplan
         Robot robot_;
         MotionMode motion_;
         std::vector<SectionData> sections_;
-        ShapeInterpolation interpolation_{ShapeInterpolation::BendingVector};
+        ShapeInterpolation interpolation_{ShapeInterpolation::ActuatorLengths};
     };
 
     /// `space` as a ShapeStateSpace; throws InputError naming `user` when it is another space.

@@ -16,9 +16,9 @@ namespace crplan
 
     struct CertificationSettings
     {
-        /// cm: a stretch whose ends both come within this of the margin, yet that moves the body
-        /// farther than their excesses, is refused rather than halved further (the motion grazes
-        /// the margin; this bounds the work).
+        /// cm: a stretch that is not certified and whose ends both come within this of the margin
+        /// is refused rather than halved further (the motion grazes the margin; this bounds the
+        /// depth of the halving).
         double resolution{1e-3};
         /// cm: added to every displacement, for the rounding of interpolated shapes.
         double slack{1e-9};

@@ -23,8 +23,10 @@ namespace crplan
 
         /// The whole continuous motion from `from` (valid) to `to` keeps the limits and the margin.
         bool certifies(const SectionShape *from, const SectionShape *to) const;
-        /// certifiedPrefix (ConservativeAdvancement.hpp) of the motion: 1 when certifies(), else the
-        /// fraction up to which it is certified (0 where the limits break along a bending motion).
+        /// certifiedPrefix (ConservativeAdvancement.hpp) of the motion: 1 when certifies(), else a
+        /// fraction t up to which it is certified such that the motion from `from` to its shape at t
+        /// certifies as a motion of its own (what a re-check of a planner's path sees); 0 where the
+        /// limits break along a bending motion.
         double certifiedPrefix(const SectionShape *from, const SectionShape *to) const;
 
     private:

@@ -14,6 +14,8 @@ namespace crplan
     TEST(PlanningContext, TheScenesInterpolationIsTheStateSpaces)
     {
         Scene scene = test::bundledScene("octarm6_pipe.yaml");
+        EXPECT_EQ(PlanningContext(scene).space()->interpolation(), ShapeInterpolation::ActuatorLengths);
+        scene.interpolation = ShapeInterpolation::BendingVector;
         EXPECT_EQ(PlanningContext(scene).space()->interpolation(), ShapeInterpolation::BendingVector);
         scene.interpolation = ShapeInterpolation::ActuatorLengths;
         const PlanningContext context(scene);

@@ -167,6 +167,7 @@ namespace crplan
 
         TEST_P(StateSpaces, InterpolationIsLinearInLengthAndBendingVector)
         {
+            shapes_->setInterpolation(ShapeInterpolation::BendingVector); // the default is actuator lengths
             ScopedState<ShapeStateSpace> from(shapes_), to(shapes_), between(shapes_);
             for (int k = 0; k < scaled(200); ++k)
             {
@@ -193,6 +194,7 @@ namespace crplan
 
         TEST_P(StateSpaces, InterpolatedActuatorLengthsFollowTheProductRule)
         {
+            shapes_->setInterpolation(ShapeInterpolation::BendingVector); // the product rule is the bending motion's
             // l_j = s·g_j with g_j = 1 + d·κ·f_j(φ) linear in the bending vector (eq. 51-53), so along
             // docs/path-measures.md's interpolation l_j(t) = lerp(l_j) − t(1−t)·Δs·Δg_j: within the limits whenever
             // Δs = 0, off by at most |Δs·Δg_j|/4 otherwise.
@@ -587,7 +589,8 @@ namespace crplan
             // with actuators (41.8, 33.1, 33.1), i.e. g_1 = 41.8/36. Both are valid; halfway s = 39 and
             // g_1 = (1 + 41.8/36)/2, so the first actuator is 39·77.8/72 ≈ 42.142 > l_max.
             const Robot robot("base", {octArm().section(0)});
-            const ShapeStateSpace space(robot);
+            ShapeStateSpace space(robot);
+            space.setInterpolation(ShapeInterpolation::BendingVector);
             const JonesLimits &limits = space.limits(0);
             const SectionShape straight{42.0, 0.0, 0.0}, bent{36.0, (41.8 / 36.0 - 1.0) / 3.0, -M_PI / 2.0};
             ASSERT_TRUE(limits.contains(straight));
@@ -643,7 +646,9 @@ namespace crplan
 
         TEST(StateSpacesShape, InterpolationThroughStraightKeepsAConvention)
         {
-            const ShapeStateSpace spatial(octArm()), planar(octArm(), MotionMode::PlanarYZ);
+            ShapeStateSpace spatial(octArm()), planar(octArm(), MotionMode::PlanarYZ);
+            spatial.setInterpolation(ShapeInterpolation::BendingVector);
+            planar.setInterpolation(ShapeInterpolation::BendingVector);
             ompl::base::State *a = spatial.allocState(), *b = spatial.allocState(), *m = spatial.allocState();
             // Both straight: the bending vector stays exactly 0 and φ comes from `from`.
             spatial.fromShape({{30.0, 0.0, 1.0}, {30.0, 0.0, 1.0}, {40.0, 0.0, 1.0}}, a);

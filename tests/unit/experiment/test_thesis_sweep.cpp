@@ -97,9 +97,10 @@ TEST(ThesisSweep, SafetyMarginOverridesTheSceneAndEndsTheGrazing)
     // RESULTS.md's default/planar-eq49-obs1 row of weight 0: 40 + 46 configurations.
     EXPECT_EQ(zero.runs[0].statesLeg1, 40u);
     EXPECT_EQ(zero.runs[0].statesLeg2, 46u);
-    EXPECT_FALSE(zero.runs[0].grazing());
-    EXPECT_TRUE(zero.runs[1].grazing()) << zero.runs[1].minClearance;
-    EXPECT_EQ(zero.grazingCount(), 1u);
+    // Run 1 comes within a chord's sagitta of the pipe: the conservative body keeps that much
+    // (docs/kinematics.md §3), so it no longer touches at margin 0, but nearly.
+    EXPECT_GT(zero.runs[0].minClearance, 0.01);
+    EXPECT_LT(zero.runs[1].minClearance, 0.01);
 
     settings.safetyMargin = 0.5;
     EXPECT_EQ(sweepSafetyMargin(settings), 0.5);

@@ -358,13 +358,14 @@ namespace crplan
         EXPECT_EQ(loadScene(path).safetyMargin, 0.5);
     }
 
-    TEST(SceneLoader, InterpolationIsReadAndDefaultsToTheBendingVector)
+    TEST(SceneLoader, InterpolationIsReadAndDefaultsToActuatorLengths)
     {
-        EXPECT_EQ(loadScene(bundledFile("octarm6_pipe.yaml")).interpolation, ShapeInterpolation::BendingVector);
+        // The motion model (docs/motion-model.md §1): what the hardware executes unless a scene says otherwise.
+        EXPECT_EQ(loadScene(bundledFile("octarm6_pipe.yaml")).interpolation, ShapeInterpolation::ActuatorLengths);
         const TempDir dir;
         const std::string path =
-            dir.write("actuator.yaml", robotLine() + "interpolation: actuator\n" + kStartLine + kGoalLine);
-        EXPECT_EQ(loadScene(path).interpolation, ShapeInterpolation::ActuatorLengths);
+            dir.write("bending.yaml", robotLine() + "interpolation: bending\n" + kStartLine + kGoalLine);
+        EXPECT_EQ(loadScene(path).interpolation, ShapeInterpolation::BendingVector);
     }
 
     TEST(SceneLoader, RelativePathsResolveAgainstTheSceneFile)

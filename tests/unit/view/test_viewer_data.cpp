@@ -9,6 +9,8 @@
 #include "crplan/view/detail/ExposedFaces.hpp"
 #include "crplan/view/detail/ViewerData.hpp"
 
+#include "crplan/core/JonesLimits.hpp"
+
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
@@ -94,25 +96,41 @@ TEST(ViewerData, ConfigurationsAreForwardKinematicsWithTheWorldsClearance)
     }
 }
 
-TEST(ViewerData, PathFramesAreThePlannersInterpolationBetweenTheStates)
+TEST(ViewerData, PathFramesAreTheScenesMotionModelBetweenTheStates)
 {
-    const crplan::Scene &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
-    const crplan::Shape &a = scene.start.shape, &b = scene.goal.shape;
-    const json path = viewerData(scene, {{"p", {a, b}}})["paths"][0];
-    const json &stateFrames = path["stateFrames"], &frames = path["frames"];
-    ASSERT_EQ(stateFrames.size(), 2u);
-    const std::size_t count = stateFrames[1].get<std::size_t>();
-    ASSERT_GT(count, 10u) << "start and goal are far apart";
-    ASSERT_EQ(frames.size(), count + 1);
-    for (std::size_t k = 0; k <= count; ++k)
-        for (std::size_t i = 0; i < a.size(); ++i)
-        {
-            const crplan::SectionShape q =
-                crplan::interpolateSection(a[i], b[i], double(k) / double(count), scene.motionMode);
-            const json &skp = frames[k]["skp"][i];
-            EXPECT_NEAR(skp[0].get<double>(), q.s, 1e-9) << k;
-            EXPECT_NEAR(skp[1].get<double>(), q.kappa, 1e-9) << k;
-        }
+    // docs/motion-model.md §1: by default every actuator length linear; with `interpolation: bending`
+    // s and the bending vector linear.
+    crplan::Scene scene = crplan::test::bundledScene("octarm6_pipe.yaml");
+    const crplan::Shape a = scene.start.shape, b = scene.goal.shape;
+    for (const auto model : {crplan::ShapeInterpolation::ActuatorLengths, crplan::ShapeInterpolation::BendingVector})
+    {
+        scene.interpolation = model;
+        const json path = viewerData(scene, {{"p", {a, b}}})["paths"][0];
+        const json &stateFrames = path["stateFrames"], &frames = path["frames"];
+        ASSERT_EQ(stateFrames.size(), 2u);
+        const std::size_t count = stateFrames[1].get<std::size_t>();
+        ASSERT_GT(count, 10u) << "start and goal are far apart";
+        ASSERT_EQ(frames.size(), count + 1);
+        for (std::size_t k = 0; k <= count; ++k)
+            for (std::size_t i = 0; i < a.size(); ++i)
+            {
+                const double t = double(k) / double(count);
+                const json &skp = frames[k]["skp"][i];
+                const crplan::SectionShape frame{skp[0].get<double>(), skp[1].get<double>(), skp[2].get<double>()};
+                if (model == crplan::ShapeInterpolation::BendingVector)
+                {
+                    const crplan::SectionShape q = crplan::interpolateSection(a[i], b[i], t, scene.motionMode);
+                    EXPECT_NEAR(frame.s, q.s, 1e-9) << k;
+                    EXPECT_NEAR(frame.kappa, q.kappa, 1e-9) << k;
+                    continue;
+                }
+                const crplan::JonesLimits limits(scene.robot.section(i));
+                const auto la = limits.actuatorLengths(a[i]), lb = limits.actuatorLengths(b[i]);
+                const auto l = limits.actuatorLengths(frame);
+                for (int j = 0; j < 3; ++j)
+                    EXPECT_NEAR(l[j], (1.0 - t) * la[j] + t * lb[j], 1e-9) << k;
+            }
+    }
 }
 
 TEST(ViewerData, BadStatesAreInputErrorsNamingThePathAndState)
