@@ -12,29 +12,29 @@ namespace crplan
 {
     namespace
     {
-        /// A field obstacle's ClearanceBounds (docs/potentials.md §4.4 "Contact"). A capsule k of
-        /// radius r_k and length L_k with ends a, b: the exact distance D is 1-Lipschitz, so the
-        /// segment is at least min(D(a), D(b)) − L_k/2 from the obstacle, and D ≥ min(field −
-        /// over, band) at a and b. Chords are no longer than their arc, s/m ≤ l_max/m, the dead
-        /// length's halves d/2; a sagitta is at most half its chord.
-        ClearanceBounds fieldBounds(const DistanceField &field, const CollisionWorld &world)
+        /// A lower bound on the distance from the segment [a, b] of length `length` to an obstacle
+        /// that is at least `da` from a and `db` from b (docs/potentials.md §4.4 "Contact"). An
+        /// obstacle point x whose nearest point of the segment lies at t from a, inside it, is
+        /// δ from it with δ² = |x − a|² − t² = |x − b|² − (length − t)², so δ² ≥ the least over t
+        /// of max(da² − t², db² − (length − t)²), met where the two are equal (clamped to the
+        /// segment). One nearest to the end a is |x − a| ≥ max(da, db − length) from it (the
+        /// triangle inequality), and likewise at b.
+        // Always inlined, as DistanceField::distanceAt (detail/FieldLookup.hpp): Lanes4 is passed
+        // differently in measureLanes' AVX2 clone than in baseline code.
+        __attribute__((always_inline)) inline Lanes4 segmentDistanceBound(const Lanes4 &da, const Lanes4 &db, const Lanes4 &chord)
         {
-            const unsigned m = world.options().samplesPerSection;
-            double longest = 0.0, widest = 0.0;
-            for (const SectionParams &section : world.robot().sections())
-            {
-                longest = std::max({longest, section.lMax / m, 0.5 * section.deadLength});
-                widest = std::max(widest, section.radius + 0.5 * section.lMax / m);
-            }
-            const FieldErrors &errors = field.errors();
-            return {errors.over + 0.5 * longest, errors.under, errors.band - 0.5 * longest - widest};
+            const Lanes4 zero{};
+            const Lanes4 length = lanesMax(chord, zero + 1e-12); // a longer segment only lowers the bound
+            const Lanes4 t = lanesMin(lanesMax((da * da - db * db + length * length) / (2.0 * length), zero), length);
+            const Lanes4 u = length - t;
+            const Lanes4 across = field_lookup::root(lanesMax(lanesMax(da * da - t * t, db * db - u * u), zero));
+            return lanesMin(across, lanesMin(lanesMax(da, db - length), lanesMax(db, da - length)));
         }
     } // namespace
 
     FieldClearances::FieldClearances(const CollisionWorld &world, const DistanceFieldOptions &options)
         : fields_(world.obstacleCount())
         , builds_(world.obstacleCount())
-        , bounds_(world.obstacleCount())
     {
         for (std::size_t o = 0; o < world.obstacleCount(); ++o)
         {
@@ -47,8 +47,6 @@ namespace crplan
             builds_[o] = buildDistanceField(obstacle, world.robot(), options);
             fields_[o] = std::make_unique<const DistanceField>(std::move(builds_[o].field));
             builds_[o].field = {}; // held once, in fields_
-            if (fields_[o]->cellCount() > 0)
-                bounds_[o] = fieldBounds(*fields_[o], world);
         }
     }
 
@@ -65,39 +63,82 @@ namespace crplan
 
     void FieldClearances::lowerObstacleClearances(const SampleBatch &batch, double radius, double *out) const
     {
-        const std::size_t perLane = obstacleCount();
+        lowerClearances(batch, radius, out, obstacleCount(), false);
+    }
+
+    void FieldClearances::lowerClearancesAndBounds(const SampleBatch &batch, double radius, double *out) const
+    {
+        lowerClearances(batch, radius, out, 2 * obstacleCount(), true);
+    }
+
+    void FieldClearances::lowerClearances(const SampleBatch &batch, double radius, double *out, std::size_t stride,
+                                          bool withBounds) const
+    {
+        const std::size_t n = obstacleCount();
         for (const auto &primitive : primitives_)
-            primitive->lowerClearances(batch, radius, out, perLane);
+            primitive->lowerClearances(batch, radius, out, stride);
         // A capsule's field clearance is the least field distance at its ends less its radius:
         // the arc chords' (points 0 … m, grown by the sagitta), the dead length's (m … end). Not
-        // clamped at 0: how deep the field sees the body proves contact (ClearanceBounds).
-        const std::size_t m = batch.arcSegments();
-        double arc[SampleBatch::kMaxLanes], dead[SampleBatch::kMaxLanes];
-        for (std::size_t o = 0; o < perLane; ++o)
+        // clamped at 0: how deep the field sees the body proves contact (contactSlack).
+        double arc[SampleBatch::kMaxLanes], dead[SampleBatch::kMaxLanes], bound[SampleBatch::kMaxLanes];
+        for (std::size_t o = 0; o < n; ++o)
         {
-            if (!fields_[o] || fields_[o]->cellCount() == 0)
-                continue; // a primitive, or nothing occupied: +inf stays
-            nearestLanes(*fields_[o], batch, 0, m + 1, arc);
-            nearestLanes(*fields_[o], batch, m, batch.points(), dead);
+            const bool field = fields_[o] && fields_[o]->cellCount() > 0;
+            if (field)
+                measureLanes(*fields_[o], batch, arc, dead, bound);
             for (std::size_t l = 0; l < batch.lanes(); ++l)
             {
-                double &best = out[l * perLane + o];
-                best = std::min({best, arc[l] - (radius + batch.sagitta(l)), dead[l] - radius});
+                double *lane = out + l * stride;
+                if (field)
+                    lane[o] = std::min({lane[o], arc[l] - (radius + batch.sagitta(l)), dead[l] - radius});
+                if (withBounds)
+                    // A closed form is exact: its running minimum is its bound's.
+                    lane[n + o] = field ? std::min(lane[n + o], bound[l] - radius) : lane[o];
             }
         }
     }
 
-    CRPLAN_HOT_LOOP void FieldClearances::nearestLanes(const DistanceField &field, const SampleBatch &batch,
-                                                       std::size_t first, std::size_t end, double *nearest)
+    CRPLAN_HOT_LOOP void FieldClearances::measureLanes(const DistanceField &field, const SampleBatch &batch,
+                                                       double *arc, double *dead, double *bound)
     {
+        const std::size_t m = batch.arcSegments();
+        const FieldErrors &errors = field.errors();
+        double sagitta[SampleBatch::kMaxLanes];
+        for (std::size_t l = 0; l < batch.paddedLanes(); ++l)
+            sagitta[l] = batch.sagitta(l);
         // Four lanes at a time over the padded lanes (those past lanes() repeat a real one).
         for (std::size_t l = 0; l < batch.paddedLanes(); l += kLanes4)
         {
-            Lanes4 least = Lanes4{} + std::numeric_limits<double>::infinity();
-            for (std::size_t j = first; j < end; ++j)
-                least = lanesMin(least, field.distanceAt(loadLanes(batch.x(j) + l), loadLanes(batch.y(j) + l),
-                                                         loadLanes(batch.z(j) + l)));
-            storeLanes(nearest + l, least);
+            const Lanes4 zero{};
+            const Lanes4 growth = loadLanes(sagitta + l);
+            Lanes4 arcLeast = zero + std::numeric_limits<double>::infinity(), deadLeast = arcLeast,
+                   boundLeast = arcLeast, previousLow{};
+            Lanes4 px{}, py{}, pz{};
+            for (std::size_t j = 0; j < batch.points(); ++j)
+            {
+                const Lanes4 x = loadLanes(batch.x(j) + l), y = loadLanes(batch.y(j) + l), z = loadLanes(batch.z(j) + l);
+                const Lanes4 value = field.distanceAt(x, y, z);
+                if (j <= m)
+                    arcLeast = lanesMin(arcLeast, value);
+                if (j >= m)
+                    deadLeast = lanesMin(deadLeast, value);
+                // The exact distance here is at least min(value − over, band) (errors()).
+                const Lanes4 low = lanesMax(lanesMin(value - errors.over, zero + errors.band), zero);
+                if (j > 0)
+                {
+                    const Lanes4 dx = x - px, dy = y - py, dz = z - pz;
+                    const Lanes4 length = field_lookup::root(dx * dx + dy * dy + dz * dz);
+                    const Lanes4 segment = segmentDistanceBound(previousLow, low, length);
+                    boundLeast = lanesMin(boundLeast, j <= m ? segment - growth : segment);
+                }
+                previousLow = low;
+                px = x;
+                py = y;
+                pz = z;
+            }
+            storeLanes(arc + l, arcLeast);
+            storeLanes(dead + l, deadLeast);
+            storeLanes(bound + l, boundLeast);
         }
     }
 

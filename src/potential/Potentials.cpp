@@ -42,13 +42,14 @@ namespace crplan
             Unsure
         };
 
-        /// What obstacle o's clearance c, within `bounds` of the exact one, says of contact
-        /// (exact clearance ≤ margin). A closed form's c is exact: 0 is contact itself.
-        Contact contactOf(double c, const ClearanceBounds &bounds, double margin)
+        /// What obstacle o's clearance says of contact (exact clearance ≤ margin): `value` is its
+        /// field (or closed-form) clearance, the exact one at most max(0, value + contactSlack);
+        /// `bound` a proven lower bound on the exact one. A closed form is exact: 0 is contact itself.
+        Contact contactVerdict(double value, double bound, double contactSlack, double margin)
         {
-            if (std::min(c - bounds.clearSlack, bounds.certifiable) > margin + kRounding)
+            if (bound > margin + kRounding)
                 return Contact::Clear;
-            if (c + bounds.contactSlack < margin - kRounding || (bounds.contactSlack == 0.0 && c == 0.0))
+            if (value + contactSlack < margin - kRounding || (contactSlack == 0.0 && value == 0.0))
                 return Contact::Touches;
             return Contact::Unsure;
         }
@@ -69,7 +70,7 @@ namespace crplan
             {
                 thread_local std::vector<double> clearances;
                 thread_local SampleBatch section;
-                clearances.assign(world_.obstacleCount(), kInfinity);
+                clearances.assign(minimaCount(), kInfinity);
                 const Robot &robot = world_.robot();
                 const unsigned m = world_.options().samplesPerSection;
                 const std::size_t perSection = m + 2;
@@ -82,7 +83,7 @@ namespace crplan
                         lowerClearances(section, robot.section(i).radius, clearances.data());
                     }
                 else
-                    world_.obstacleClearances(shape, clearances.data());
+                    world_.obstacleClearances(shape, clearances.data()); // exact: no fields, no bounds
                 return fromMinima(clearances.data(), sampleHeightSum(backbone), backbone.points.size() - 1, shape);
             }
 
@@ -90,7 +91,8 @@ namespace crplan
             {
                 return measuresChains() && world_.options().samplesPerSection == samplesPerSection;
             }
-            std::size_t minimaCount() const override { return world_.obstacleCount(); }
+            /// Per obstacle its clearance; with fields also its proven lower bound (after all the clearances).
+            std::size_t minimaCount() const override { return fields_ ? 2 * obstacles() : obstacles(); }
             void lowerMinima(const SampleBatch &batch, double radius, double *minima, bool *clear) const override
             {
                 lowerClearances(batch, radius, minima);
@@ -99,9 +101,8 @@ namespace crplan
                 for (std::size_t l = 0; l < batch.lanes(); ++l)
                 {
                     clear[l] = true;
-                    for (std::size_t o = 0; o < count && clear[l]; ++o)
-                        clear[l] = contactOf(minima[l * count + o], bounds(o), world_.safetyMargin()) !=
-                                   Contact::Touches;
+                    for (std::size_t o = 0; o < obstacles() && clear[l]; ++o)
+                        clear[l] = contactOf(minima + l * count, o) != Contact::Touches;
                 }
             }
             double fromMinima(const double *minima, double heightSum, std::size_t samples,
@@ -114,14 +115,22 @@ namespace crplan
 
         private:
             bool measuresChains() const { return fields_ || world_.measuresChains(); }
+            std::size_t obstacles() const { return world_.obstacleCount(); }
             void lowerClearances(const SampleBatch &batch, double radius, double *minima) const
             {
                 if (fields_)
-                    fields_->lowerObstacleClearances(batch, radius, minima);
+                    fields_->lowerClearancesAndBounds(batch, radius, minima);
                 else
                     world_.lowerObstacleClearances(batch, radius, minima);
             }
-            const ClearanceBounds &bounds(std::size_t o) const { return fields_ ? fields_->bounds(o) : exact_; }
+            /// Obstacle o's verdict from one body's minima (closed forms and exact clearances are
+            /// their own bounds, with no slack).
+            Contact contactOf(const double *minima, std::size_t o) const
+            {
+                const double bound = minima[minimaCount() - obstacles() + o];
+                return contactVerdict(minima[o], bound, fields_ ? fields_->contactSlack(o) : 0.0,
+                                         world_.safetyMargin());
+            }
 
             /// eq. 56/57: Σ_o 1/d_o, +inf exactly where world_.inCollision(shape). The minima settle
             /// contact where their bounds allow; otherwise the exact check does, and where it finds
@@ -130,9 +139,9 @@ namespace crplan
             {
                 const double margin = world_.safetyMargin();
                 bool unsure = false;
-                for (std::size_t o = 0; o < minimaCount(); ++o)
+                for (std::size_t o = 0; o < obstacles(); ++o)
                 {
-                    const Contact c = contactOf(minima[o], bounds(o), margin);
+                    const Contact c = contactOf(minima, o);
                     if (c == Contact::Touches)
                         return kInfinity;
                     unsure = unsure || c == Contact::Unsure;
@@ -142,7 +151,7 @@ namespace crplan
                 thread_local std::vector<double> exact;
                 exact.clear();
                 double u = 0.0;
-                for (std::size_t o = 0; o < minimaCount(); ++o)
+                for (std::size_t o = 0; o < obstacles(); ++o)
                 {
                     double d = minima[o];
                     if (!(d > margin))
@@ -163,7 +172,6 @@ namespace crplan
             const CollisionWorld &world_;
             std::shared_ptr<const FieldClearances> fields_;
             ObstacleVariant variant_;
-            ClearanceBounds exact_{}; ///< closed forms and exact clearances: no slack
         };
 
         struct Axis

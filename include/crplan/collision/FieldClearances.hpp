@@ -5,7 +5,6 @@
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/collision/DistanceField.hpp"
 
-#include <limits>
 #include <memory>
 #include <vector>
 
@@ -13,16 +12,6 @@ namespace crplan
 {
     class SampleBatch; ///< core/detail: a batch of sibling sections' samples, lane by lane
     class PrimitiveObstacle;
-
-    /// How an obstacle's clearance c from lowerObstacleClearances bounds the exact one e
-    /// (CollisionWorld's, docs/potentials.md §4.4 "Contact"): e ≥ min(c − clearSlack, certifiable)
-    /// and e ≤ max(0, c + contactSlack). Closed forms are exact (0, 0, +inf).
-    struct ClearanceBounds
-    {
-        double clearSlack{0.0};
-        double contactSlack{0.0};
-        double certifiable{std::numeric_limits<double>::infinity()};
-    };
 
     /// Const queries are thread-safe.
     class FieldClearances
@@ -39,9 +28,10 @@ namespace crplan
         const std::vector<DistanceFieldBuild> &builds() const { return builds_; }
         /// The largest field's error bound (0 without fields): DistanceField::errorBound().
         double errorBound() const;
-        /// Obstacle o's ClearanceBounds: from its field's errors, the body's longest capsule and
-        /// largest radius; exact for a primitive.
-        const ClearanceBounds &bounds(std::size_t o) const { return bounds_[o]; }
+        /// How far obstacle o's exact clearance e may exceed its field clearance c inside the
+        /// grid: e ≤ max(0, c + contactSlack(o)) (the field's errors().under; 0 for a primitive,
+        /// whose c is exact).
+        double contactSlack(std::size_t o) const { return fields_[o] ? fields_[o]->errors().under : 0.0; }
 
         /// As CollisionWorld::lowerObstacleClearances: for each lane l of `batch`, the capsules
         /// between its consecutive points (radius `radius` plus batch.growth) lower
@@ -49,17 +39,25 @@ namespace crplan
         /// distance at its two ends minus its radius: negative where the field sees the capsule
         /// reach into the obstacle (a closed form's clearance is at least 0).
         void lowerObstacleClearances(const SampleBatch &batch, double radius, double *out) const;
+        /// The same clearances, and with them proven lower bounds on the exact ones (CollisionWorld's,
+        /// docs/potentials.md §4.4 "Contact"): lane l's clearances are out[l · 2N + o] and its
+        /// bounds out[l · 2N + N + o], N = obstacleCount(). A primitive's bound is its clearance.
+        void lowerClearancesAndBounds(const SampleBatch &batch, double radius, double *out) const;
 
     private:
-        /// Per lane of `batch`, the least field distance at its points first … end − 1
-        /// (nearest[0 … paddedLanes()).
-        static void nearestLanes(const DistanceField &field, const SampleBatch &batch, std::size_t first,
-                                 std::size_t end, double *nearest);
+        /// Both of the above: the bounds at out[l · stride + N + o] when `withBounds`.
+        void lowerClearances(const SampleBatch &batch, double radius, double *out, std::size_t stride,
+                             bool withBounds) const;
+        /// Per lane of `batch` (arrays of paddedLanes() entries): the least field distance at its
+        /// arc points 0 … m (arc) and at its dead-length points m … end (dead), and the least over
+        /// its capsules of a proven lower bound on the exact distance from the capsule's segment to
+        /// the obstacle less the capsule's growth (bound).
+        static void measureLanes(const DistanceField &field, const SampleBatch &batch, double *arc, double *dead,
+                                 double *bound);
 
         std::vector<std::unique_ptr<const DistanceField>> fields_;  ///< per obstacle
         std::vector<std::unique_ptr<PrimitiveObstacle>> primitives_; ///< the others, in closed form
         std::vector<DistanceFieldBuild> builds_;
-        std::vector<ClearanceBounds> bounds_; ///< per obstacle
     };
 
     /// Whether `world` has an obstacle with a distance field (an octomap or a mesh).
