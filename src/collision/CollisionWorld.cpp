@@ -21,6 +21,10 @@ namespace crplan
     namespace
     {
         constexpr double infinity = std::numeric_limits<double>::infinity();
+        /// How far below the clearance's excess over the margin marginExcess may report it: far
+        /// from obstacles a search that may stop within 1/(1 + this) of the answer is much cheaper,
+        /// and a certificate loses little (docs/motion-model.md §4).
+        constexpr double kCertificationTolerance = 0.25;
 
         /// Calls visit(k, l) for every pair of capsules of sections at least two apart, until it
         /// returns true.
@@ -171,21 +175,23 @@ namespace crplan
             return best;
         }
 
-        /// The least of the models' (and, when enabled, the self) clearances, exact below `bound`.
-        double clearance(BodyQuery &query, double bound) const
+        /// The least of the models' (and, when enabled, the self) clearances, exact below `bound`
+        /// (or a lower bound within `tolerance`: ObstacleModel::lowerClearance).
+        double clearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance = {}) const
         {
             double best = bound;
             for (const auto &model : models)
-                best = std::min(best, model->clearance(query, best));
+                best = std::min(best, model->lowerClearance(query, best, tolerance));
             return options.selfCollision ? selfClearance(query.body, best) : best;
         }
 
         /// Contact of the grown body: every model's touch test on capsules grown by the margin is
-        /// the test "clearance ≤ margin", at the cost of the margin-free one.
-        bool touches(BodyQuery &grownQuery) const
+        /// the test "clearance ≤ margin", at the cost of the margin-free one. `listed`: the capsules
+        /// not in grownQuery.listed are known clear of the octomaps and meshes.
+        bool touches(BodyQuery &grownQuery, bool listed = false) const
         {
             for (const auto &model : models)
-                if (model->touches(grownQuery))
+                if (listed ? model->touchesAmong(grownQuery, grownQuery.listed) : model->touches(grownQuery))
                     return true;
             return options.selfCollision && selfTouches(grownQuery.body, safetyMargin);
         }
@@ -236,6 +242,17 @@ namespace crplan
         return impl_->touches(*lease);
     }
 
+    bool CollisionWorld::inCollision(const SectionShape *shape, const CapsuleFilter &mayTouch) const
+    {
+        const Impl::Lease lease(*impl_, impl_->grown, shape);
+        BodyQuery &query = *lease;
+        query.listed.clear();
+        for (std::size_t k = 0; k < query.body.size(); ++k)
+            if (mayTouch(query.body.start(k), query.body.end(k), query.body.radius(k)))
+                query.listed.push_back(std::uint32_t(k));
+        return impl_->touches(query, true);
+    }
+
     double CollisionWorld::clearance(const SectionShape *shape) const
     {
         return clearance(shape, infinity);
@@ -251,7 +268,9 @@ namespace crplan
     {
         if (!withinLimits(robot(), shape))
             return -infinity;
-        return clearance(shape, impl_->safetyMargin + enough) - impl_->safetyMargin;
+        const double margin = impl_->safetyMargin;
+        const Impl::Lease lease(*impl_, impl_->exact, shape);
+        return impl_->clearance(*lease, margin + enough, {margin, kCertificationTolerance}) - margin;
     }
 
     void CollisionWorld::obstacleClearances(const SectionShape *shape, double *out) const

@@ -111,10 +111,11 @@ namespace crplan
         return result.isCollision();
     }
 
-    double fclDistance(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b)
+    double fclDistance(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b, double relativeError)
     {
         // Unsigned distance with libccd: GST_INDEP's signed variant aborts on penetrating capsules.
         fcl::DistanceRequestd request;
+        request.rel_err = relativeError;
         request.gjk_solver_type = fcl::GST_LIBCCD;
         request.distance_tolerance = 1e-10; // at FCL's 1e-6, box–capsule distances strayed by 1e-3 cm
         fcl::DistanceResultd result;

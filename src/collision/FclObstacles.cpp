@@ -23,15 +23,22 @@ namespace crplan
             return hit;
         }
 
-        /// `data` carries the running minimum over all capsules; handing it back as `dist` lets
-        /// the broad phase prune candidates farther than what was already found.
+        /// The running minimum over all capsules, and how far it may be approximated.
+        struct Nearest
+        {
+            double best;
+            ClearanceTolerance tolerance;
+        };
+
+        /// Handing tolerance.cut(best) back as `dist` lets the broad phase prune candidates farther
+        /// than that (exactly what was already found, without a tolerance).
         bool distanceCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *data, double &dist)
         {
-            double &best = *static_cast<double *>(data);
-            if (boxGap(box(*a), box(*b)) < best)
-                best = std::min(best, fclDistance(*a, *b));
-            dist = best;
-            return best <= 0.0;
+            Nearest &nearest = *static_cast<Nearest *>(data);
+            if (boxGap(box(*a), box(*b)) < nearest.tolerance.cut(nearest.best))
+                nearest.best = std::min(nearest.best, fclDistance(*a, *b, nearest.tolerance.relative));
+            dist = nearest.tolerance.cut(nearest.best);
+            return nearest.best <= 0.0;
         }
     } // namespace
 
@@ -69,13 +76,22 @@ namespace crplan
 
     double FclObstacles::clearance(BodyQuery &query, double bound) const
     {
+        return lowerClearance(query, bound, {});
+    }
+
+    double FclObstacles::lowerClearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance) const
+    {
         if (!holdingBase_.empty())
             return 0.0;
         query.fcl.sync(query.body);
-        double best = bound;
-        for (std::size_t k = 0; k < query.fcl.size() && best > 0.0; ++k)
-            manager_.distance(&query.fcl.capsule(k), &best, distanceCallback);
-        return best;
+        // FCL approximates a BVH distance from above, within its relative error: that keeps the
+        // sign only against a floor of 0, so with a margin the search is exact.
+        const ClearanceTolerance usable{tolerance.floor, tolerance.floor == 0.0 ? tolerance.relative : 0.0};
+        Nearest nearest{bound, usable};
+        for (std::size_t k = 0; k < query.fcl.size() && nearest.best > 0.0; ++k)
+            manager_.distance(&query.fcl.capsule(k), &nearest, distanceCallback);
+        // Whatever was pruned or approximated lies at least cut(best) away: a lower bound.
+        return std::min(nearest.best, usable.cut(nearest.best));
     }
 
     void FclObstacles::clearances(BodyQuery &query, double *out) const

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 
 namespace crplan
@@ -39,6 +40,18 @@ namespace crplan
             const double d = segmentBoxDistance(local.points[k] - center, local.points[k + 1] - center,
                                                 Eigen::Vector3d::Constant(half));
             return std::max(0.0, d - local.radius[k]);
+        }
+
+        /// capsuleCubeClearance(…) ≤ 0, mostly without it: the cube holds its centre and lies within
+        /// its half diagonal of it, so the segment's distance to the centre settles most cubes.
+        bool capsuleTouchesCube(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
+        {
+            const double d = segmentPointDistance(local.points[k], local.points[k + 1], center);
+            if (d <= local.radius[k])
+                return true;
+            if (d > local.radius[k] + std::sqrt(3.0) * half)
+                return false;
+            return capsuleCubeClearance(local, k, center, half) <= 0.0;
         }
     } // namespace
 
@@ -106,7 +119,7 @@ namespace crplan
         if (isLeaf(n))
         {
             for (std::size_t j = 0; j < count; ++j)
-                if (capsuleCubeClearance(local, active[j], n.center, n.half) <= 0.0)
+                if (capsuleTouchesCube(local, active[j], n.center, n.half))
                     return true;
             return false;
         }
@@ -127,8 +140,11 @@ namespace crplan
             }
             std::size_t kept = 0;
             Eigen::AlignedBox3d keptBox;
+            // A capsule farther than its radius from the child's cube touches nothing inside it:
+            // the exact test drops the corners of its box, where most of a map's leaves near a
+            // capsule lie.
             for (std::size_t j = 0; j < count; ++j)
-                if (local.boxes[active[j]].intersects(box))
+                if (local.boxes[active[j]].intersects(box) && capsuleTouchesCube(local, active[j], c.center, c.half))
                 {
                     keptBox.extend(local.boxes[active[j]]);
                     next[kept++] = active[j];
@@ -141,27 +157,42 @@ namespace crplan
 
     bool VoxelObstacle::touches(BodyQuery &query) const
     {
-        if (empty() || !query.body.bounds().intersects(bounds_))
+        return touchesListed(query, query.body.size(), [](std::size_t k) { return std::uint32_t(k); });
+    }
+
+    bool VoxelObstacle::touchesAmong(BodyQuery &query, const std::vector<std::uint32_t> &capsules) const
+    {
+        return touchesListed(query, capsules.size(), [&](std::size_t j) { return capsules[j]; });
+    }
+
+    template <class Capsule>
+    bool VoxelObstacle::touchesListed(BodyQuery &query, std::size_t listed, Capsule capsule) const
+    {
+        if (empty() || listed == 0 || !query.body.bounds().intersects(bounds_))
             return false;
         toLocal(query);
         std::size_t count = 0;
         Eigen::AlignedBox3d around;
-        for (std::size_t k = 0; k < query.body.size(); ++k)
+        for (std::size_t j = 0; j < listed; ++j)
+        {
+            const std::uint32_t k = capsule(j);
             if (query.body.box(k).intersects(bounds_))
             {
-                query.indices[count++] = std::uint32_t(k);
+                query.indices[count++] = k;
                 around.extend(query.local.boxes[k]);
             }
+        }
         return count > 0 && touchesBelow(root(), query.local, around, query.indices.data(), count, query.body.size());
     }
 
     void VoxelObstacle::nearestBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
-                                     std::uint32_t *active, std::size_t count, std::size_t stride, double &best) const
+                                     std::uint32_t *active, std::size_t count, std::size_t stride,
+                                     Nearest &nearest) const
     {
         if (isLeaf(n))
         {
             for (std::size_t j = 0; j < count; ++j)
-                best = std::min(best, capsuleCubeClearance(local, active[j], n.center, n.half));
+                nearest.best = std::min(nearest.best, capsuleCubeClearance(local, active[j], n.center, n.half));
             return;
         }
         // Branch and bound. The active capsules lie in `around`, so its gap to a child bounds
@@ -172,32 +203,52 @@ namespace crplan
             if (tree_->nodeChildExists(n.node, i))
             {
                 const Node c = child(n, i);
-                const double gap = boxGap(cube(c.center, c.half), around);
-                if (gap >= best || !occupied(c))
+                if (!occupied(c))
                     continue;
+                const double gap = boxGap(cube(c.center, c.half), around);
+                if (gap >= nearest.cut())
+                {
+                    nearest.pruned = std::min(nearest.pruned, gap);
+                    continue;
+                }
                 std::size_t j = m++; // insertion keeps them ordered by gap
                 for (; j > 0 && children[j - 1].first > gap; --j)
                     children[j] = children[j - 1];
                 children[j] = {gap, c};
             }
         std::uint32_t *next = active + stride; // the next level's slice of the scratch
-        for (std::size_t j = 0; j < m && children[j].first < best; ++j)
+        for (std::size_t j = 0; j < m; ++j)
         {
+            if (children[j].first >= nearest.cut())
+            {
+                nearest.pruned = std::min(nearest.pruned, children[j].first);
+                continue;
+            }
             const Node &c = children[j].second;
             std::size_t kept = 0;
             Eigen::AlignedBox3d keptBox;
             for (std::size_t q = 0; q < count; ++q)
-                if (clearanceBound(local, active[q], c.center, c.half) < best)
+            {
+                const double lower = clearanceBound(local, active[q], c.center, c.half);
+                if (lower < nearest.cut())
                 {
                     keptBox.extend(local.boxes[active[q]]);
                     next[kept++] = active[q];
                 }
+                else
+                    nearest.pruned = std::min(nearest.pruned, lower);
+            }
             if (kept > 0)
-                nearestBelow(c, local, keptBox, next, kept, stride, best);
+                nearestBelow(c, local, keptBox, next, kept, stride, nearest);
         }
     }
 
     double VoxelObstacle::clearance(BodyQuery &query, double bound) const
+    {
+        return lowerClearance(query, bound, {});
+    }
+
+    double VoxelObstacle::lowerClearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance) const
     {
         if (empty())
             return bound;
@@ -211,9 +262,11 @@ namespace crplan
             query.indices[k] = std::uint32_t(k);
             around.extend(query.local.boxes[k]);
         }
-        double best = bound / scale_;
-        nearestBelow(top, query.local, around, query.indices.data(), query.body.size(), query.body.size(), best);
-        return best * scale_;
+        Nearest nearest{{tolerance.floor / scale_, tolerance.relative}, bound / scale_,
+                        std::numeric_limits<double>::infinity()};
+        nearestBelow(top, query.local, around, query.indices.data(), query.body.size(), query.body.size(), nearest);
+        // What was dropped is at least `pruned` away: the least of the two is a lower bound.
+        return std::min(nearest.best, std::max(0.0, nearest.pruned)) * scale_;
     }
 
     void VoxelObstacle::clearances(BodyQuery &query, double *out) const

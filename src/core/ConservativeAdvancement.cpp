@@ -44,7 +44,7 @@ namespace crplan
             const double displacement = s.displacement(rate);
             const double t = s.middle();
             // Enough to certify both halves whatever their other ends hold.
-            const double middle = excess(t, 0.5 * displacement + settings.slack);
+            const double middle = excess(t, settings.enough(0.5 * displacement));
             if (!(middle > 0.0))
                 return false;
             open.push_back({s.from, s.atFrom, t, middle});
@@ -72,7 +72,7 @@ namespace crplan
                 return s.from;
             const double displacement = s.displacement(rate);
             const double t = s.middle();
-            const double middle = excess(t, 0.5 * displacement + settings.slack);
+            const double middle = excess(t, settings.enough(0.5 * displacement));
             if (middle > 0.0)
                 open.push_back({t, middle, s.to, s.atTo});
             open.push_back({s.from, s.atFrom, t, middle});

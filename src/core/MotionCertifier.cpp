@@ -35,7 +35,7 @@ namespace crplan
         const std::optional<double> r = rate(from, to);
         if (!r)
             return false;
-        const double enough = *r + settings_.slack;
+        const double enough = settings_.enough(*r);
         const double end = excess_(to, enough);
         return end > 0.0 && certifyMotion(*r, excess_(from, enough), end, along(from, to), settings_);
     }
@@ -45,7 +45,7 @@ namespace crplan
         const std::optional<double> r = rate(from, to);
         if (!r)
             return 0.0;
-        const double enough = *r + settings_.slack;
+        const double enough = settings_.enough(*r);
         double t = crplan::certifiedPrefix(*r, excess_(from, enough), excess_(to, enough), along(from, to), settings_);
         if (t >= 1.0)
             return 1.0;

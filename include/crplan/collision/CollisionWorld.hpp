@@ -5,6 +5,7 @@
 #include "crplan/core/MotionCertifier.hpp"
 #include "crplan/scene/Scene.hpp"
 
+#include <functional>
 #include <memory>
 
 namespace crplan
@@ -48,6 +49,13 @@ namespace crplan
 
         /// The body touches an obstacle (or itself, when enabled) or comes within safetyMargin() of one.
         bool inCollision(const SectionShape *shape) const;
+        /// Whether a capsule of the body (segment a–b, radius r: its own grown by the safety margin)
+        /// may come within r of an octomap or mesh obstacle; false only where it provably does not.
+        using CapsuleFilter = std::function<bool(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r)>;
+        /// inCollision(shape), testing octomaps only on the capsules `mayTouch` lets through (the
+        /// potentials' fields certify the others, docs/potentials.md §4.4 "Contact"): the same
+        /// answer, since the others are clear of them.
+        bool inCollision(const SectionShape *shape, const CapsuleFilter &mayTouch) const;
 
         /// Minimum distance from the body's surface to any obstacle (or, when enabled, between
         /// non-adjacent sections' surfaces); 0 on contact; +inf when there is nothing to meet. The
@@ -56,9 +64,10 @@ namespace crplan
         /// The same, exact where it is below `bound`; any value ≥ `bound` otherwise (the query stops
         /// early: docs/motion-model.md §4 needs only to know that the clearance is large enough).
         double clearance(const SectionShape *shape, double bound) const;
-        /// clearance − safetyMargin() for a shape within the Jones limits, −inf outside them: > 0 ⇔
-        /// valid. Exact where below `enough`, any value ≥ `enough` otherwise (a ShapeExcess for
-        /// MotionCertifier, docs/motion-model.md §4).
+        /// A lower bound on clearance − safetyMargin() for a shape within the Jones limits (−inf
+        /// outside them) that is > 0 ⇔ the shape is valid, and at least 1/1.25 of the true excess
+        /// (or of `enough`, when that is less): the search stops early far from obstacles (a
+        /// ShapeExcess for MotionCertifier, docs/motion-model.md §4).
         double marginExcess(const SectionShape *shape, double enough) const;
 
         /// Per-obstacle clearance (`out` has obstacleCount() entries), for eq. 56's per-obstacle terms.

@@ -9,9 +9,10 @@
 
 namespace crplan
 {
-    /// The configuration at parameter t of the motion: its clearance minus the safety margin when it
-    /// is valid, a value ≤ 0 when it is not (outside the limits, or within the margin). Exact when
-    /// below `enough`; any value ≥ `enough` otherwise (lets the clearance query prune).
+    /// The configuration at parameter t of the motion: a lower bound on its clearance minus the
+    /// safety margin that is > 0 exactly when it is valid (≤ 0 outside the limits, or within the
+    /// margin). Nothing beyond `enough` is needed (lets the clearance query prune); the nearer the
+    /// bound is to the truth, the fewer stretches are halved.
     using MarginExcess = std::function<double(double t, double enough)>;
 
     struct CertificationSettings
@@ -24,6 +25,8 @@ namespace crplan
         double slack{1e-9};
         /// Configurations evaluated for one motion at most; past it the motion is refused.
         std::size_t maxEvaluations{1u << 16};
+        /// What a stretch end is asked (MarginExcess's `enough`) to cover `displacement`.
+        double enough(double displacement) const { return displacement + slack; }
     };
 
     /// Whether the whole motion is certified: `rate` bounds how fast the clearance changes per unit

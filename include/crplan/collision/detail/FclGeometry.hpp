@@ -20,6 +20,7 @@ namespace crplan
     bool fclCollide(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b);
 
     /// FCL's distance of two objects, 0 on contact (libccd GJK, unsigned). Should FCL throw, the
-    /// gap between their bounding boxes, a lower bound, stands in (never an over-estimate).
-    double fclDistance(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b);
+    /// gap between their bounding boxes, a lower bound, stands in (never an over-estimate). With a
+    /// `relativeError` r, a mesh's distance d may come out up to (1 + r)·d (FCL's rel_err).
+    double fclDistance(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b, double relativeError = 0.0);
 } // namespace crplan

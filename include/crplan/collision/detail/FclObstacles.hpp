@@ -23,6 +23,9 @@ namespace crplan
 
         bool touches(BodyQuery &query) const override;
         double clearance(BodyQuery &query, double bound) const override;
+        /// Broad phase pruned at tolerance.cut(best); against a floor of 0, FCL's own relative error
+        /// for mesh distances too.
+        double lowerClearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance) const override;
         void clearances(BodyQuery &query, double *out) const override;
 
     private:

@@ -40,6 +40,19 @@ namespace crplan
         FclBody fcl;
         LocalCapsules local;                ///< scratch for models working in their own frame
         std::vector<std::uint32_t> indices; ///< scratch for models that filter capsules
+        std::vector<std::uint32_t> listed;  ///< the capsules a filtered contact test lists (CollisionWorld's)
+    };
+
+    /// How far a clearance lower bound may fall short (docs/motion-model.md §4): by at most
+    /// `relative` of its excess over `floor` (a margin), so it is above the floor exactly when the
+    /// true clearance is. relative = 0: exact.
+    struct ClearanceTolerance
+    {
+        double floor{0.0};
+        double relative{0.0};
+
+        /// Below this a candidate must still be searched, once `best` is known.
+        double cut(double best) const { return best <= floor ? best : floor + (best - floor) / (1.0 + relative); }
     };
 
     class ObstacleModel
@@ -49,10 +62,26 @@ namespace crplan
 
         /// Some capsule comes within its radius of an obstacle (clearance 0).
         virtual bool touches(BodyQuery &query) const = 0;
+        /// touches() where the capsules not listed in `capsules` are known to be clear of this
+        /// model's octomaps and meshes: a model may test only the listed ones (by default it
+        /// tests them all), and the answer is touches()' (CollisionWorld::inCollision's filter).
+        virtual bool touchesAmong(BodyQuery &query, const std::vector<std::uint32_t> &capsules) const
+        {
+            (void)capsules;
+            return touches(query);
+        }
 
         /// min over capsules and covered obstacles of max(0, distance − radius), exact when below
         /// `bound`; any value ≥ `bound` otherwise (lets callers prune).
         virtual double clearance(BodyQuery &query, double bound) const = 0;
+
+        /// A lower bound L on clearance(query, bound): L ≤ the true value, and floor + (L' − floor)/(1 +
+        /// relative) ≤ L for L' = clearance(query, bound). Exact (clearance()) unless a model can
+        /// prune its search with it.
+        virtual double lowerClearance(BodyQuery &query, double bound, const ClearanceTolerance &) const
+        {
+            return clearance(query, bound);
+        }
 
         /// Each covered obstacle's clearance, written to out[its scene index].
         virtual void clearances(BodyQuery &query, double *out) const = 0;

@@ -25,7 +25,12 @@ namespace crplan
         bool empty() const { return bounds_.isEmpty(); }
 
         bool touches(BodyQuery &query) const override;
+        /// Tests the listed capsules only.
+        bool touchesAmong(BodyQuery &query, const std::vector<std::uint32_t> &capsules) const override;
         double clearance(BodyQuery &query, double bound) const override;
+        /// Branch and bound that drops a node whose gap is above tolerance.cut(best): far fewer
+        /// nodes far from the map (what certifying a motion asks, docs/motion-model.md §4).
+        double lowerClearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance) const override;
         void clearances(BodyQuery &query, double *out) const override;
 
     private:
@@ -43,10 +48,22 @@ namespace crplan
 
         /// Expresses the body in the map's frame and units, sizes the index scratch.
         void toLocal(BodyQuery &query) const;
+        /// touches() over the capsules capsule(0 … listed − 1).
+        template <class Capsule> bool touchesListed(BodyQuery &query, std::size_t listed, Capsule capsule) const;
         bool touchesBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
                           std::uint32_t *active, std::size_t count, std::size_t stride) const;
+        /// The search of lowerClearance, in map units: `best` the least clearance found, `pruned`
+        /// the least lower bound of what was dropped.
+        struct Nearest
+        {
+            ClearanceTolerance tolerance;
+            double best;
+            double pruned;
+
+            double cut() const { return tolerance.cut(best); }
+        };
         void nearestBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
-                          std::uint32_t *active, std::size_t count, std::size_t stride, double &best) const;
+                          std::uint32_t *active, std::size_t count, std::size_t stride, Nearest &nearest) const;
 
         std::shared_ptr<const octomap::OcTree> tree_;
         Eigen::Isometry3d toMap_; ///< world → map frame (before dividing by the scale)
