@@ -19,16 +19,25 @@ namespace crplan
         /// of max(da² − t², db² − (length − t)²), met where the two are equal (clamped to the
         /// segment). One nearest to the end a is |x − a| ≥ max(da, db − length) from it (the
         /// triangle inequality), and likewise at b.
-        // Always inlined, as DistanceField::distanceAt (detail/FieldLookup.hpp): Lanes4 is passed
-        // differently in measureLanes' AVX2 clone than in baseline code.
-        __attribute__((always_inline)) inline Lanes4 segmentDistanceBound(const Lanes4 &da, const Lanes4 &db, const Lanes4 &chord)
+        // For `double` and Lanes4; always inlined, as DistanceField::distanceAt (detail/FieldLookup.hpp):
+        // Lanes4 is passed differently in measureLanes' AVX2 clone than in baseline code.
+        template <class T>
+        __attribute__((always_inline)) inline T segmentDistanceBound(const T &da, const T &db, const T &chord)
         {
-            const Lanes4 zero{};
-            const Lanes4 length = lanesMax(chord, zero + 1e-12); // a longer segment only lowers the bound
-            const Lanes4 t = lanesMin(lanesMax((da * da - db * db + length * length) / (2.0 * length), zero), length);
-            const Lanes4 u = length - t;
-            const Lanes4 across = field_lookup::root(lanesMax(lanesMax(da * da - t * t, db * db - u * u), zero));
+            const T zero{};
+            const T length = lanesMax(chord, zero + 1e-12); // a longer segment only lowers the bound
+            const T t = lanesMin(lanesMax((da * da - db * db + length * length) / (2.0 * length), zero), length);
+            const T u = length - t;
+            const T across = field_lookup::root(lanesMax(lanesMax(da * da - t * t, db * db - u * u), zero));
             return lanesMin(across, lanesMin(lanesMax(da, db - length), lanesMax(db, da - length)));
+        }
+
+        /// A lower bound on the exact distance to the field's obstacle at a point of the reach box
+        /// where the field reads `value` (DistanceField::errors()).
+        template <class T> T distanceBound(const T &value, const FieldErrors &errors)
+        {
+            const T zero{};
+            return lanesMax(lanesMin(value - errors.over, zero + errors.band), zero);
         }
     } // namespace
 
@@ -122,8 +131,7 @@ namespace crplan
                     arcLeast = lanesMin(arcLeast, value);
                 if (j >= m)
                     deadLeast = lanesMin(deadLeast, value);
-                // The exact distance here is at least min(value − over, band) (errors()).
-                const Lanes4 low = lanesMax(lanesMin(value - errors.over, zero + errors.band), zero);
+                const Lanes4 low = distanceBound(value, errors);
                 if (j > 0)
                 {
                     const Lanes4 dx = x - px, dy = y - py, dz = z - pz;
@@ -140,6 +148,17 @@ namespace crplan
             storeLanes(dead + l, deadLeast);
             storeLanes(bound + l, boundLeast);
         }
+    }
+
+    double FieldClearances::segmentBound(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
+    {
+        double least = std::numeric_limits<double>::infinity();
+        for (const auto &field : fields_)
+            if (field && field->cellCount() > 0)
+                least = std::min(least, segmentDistanceBound(distanceBound(field->distance(a), field->errors()),
+                                                             distanceBound(field->distance(b), field->errors()),
+                                                             (b - a).norm()));
+        return least;
     }
 
     bool usesDistanceFields(const CollisionWorld &world)

@@ -132,6 +132,16 @@ namespace crplan
                                          world_.safetyMargin());
             }
 
+            /// world_.inCollision(shape), the octomaps tested only on the capsules their fields do
+            /// not certify clear (docs/potentials.md §4.4 "Contact").
+            bool inCollision(const SectionShape *shape) const
+            {
+                if (!fields_)
+                    return world_.inCollision(shape);
+                return world_.inCollision(shape, [this](const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r)
+                                          { return !(fields_->segmentBound(a, b) - r > kRounding); });
+            }
+
             /// eq. 56/57: Σ_o 1/d_o, +inf exactly where world_.inCollision(shape). The minima settle
             /// contact where their bounds allow; otherwise the exact check does, and where it finds
             /// room that a field did not (d_o ≤ margin), d_o is measured exactly.
@@ -146,7 +156,7 @@ namespace crplan
                         return kInfinity;
                     unsure = unsure || c == Contact::Unsure;
                 }
-                if (unsure && world_.inCollision(shape))
+                if (unsure && inCollision(shape))
                     return kInfinity;
                 thread_local std::vector<double> exact;
                 exact.clear();

@@ -44,6 +44,10 @@ namespace crplan
         /// bounds out[l · 2N + N + o], N = obstacleCount(). A primitive's bound is its clearance.
         void lowerClearancesAndBounds(const SampleBatch &batch, double radius, double *out) const;
 
+        /// A proven lower bound on the distance from the segment a–b (in the reach box) to every
+        /// octomap and mesh obstacle, from their fields (+inf without any): docs/potentials.md §4.4 "Contact".
+        double segmentBound(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
+
     private:
         /// Both of the above: the bounds at out[l · stride + N + o] when `withBounds`.
         void lowerClearances(const SampleBatch &batch, double radius, double *out, std::size_t stride,

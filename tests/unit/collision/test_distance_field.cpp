@@ -370,3 +370,52 @@ namespace crplan
         }
     }
 } // namespace crplan
+
+namespace crplan
+{
+    TEST(DistanceField, CapsuleBoundsAreBelowTheExactClearanceAndCertifyNearTheMap)
+    {
+        // docs/potentials.md §4.4 "Contact": lowerClearancesAndBounds' bound (the field's lower
+        // bounds at a capsule's two ends, joined by the two-ball bound) never exceeds the exact
+        // clearance, and certifies every body clear by more than the field's over-estimate and a
+        // few millimetres; the contact test restricted to the capsules segmentBound leaves
+        // uncertain is inCollision's. The pipe map's 0.5 cm cells: over-estimate 0.61 cm; the old
+        // rule (least field clearance less 0.61 cm and half the longest capsule, 1.67 cm) left every
+        // body nearer than 2.3 cm to the exact check.
+        const Scene scene = loadScene(bundledFile("octarm6_pipe_octomap.yaml"));
+        const CollisionWorld world(scene);
+        const FieldClearances fields(world, DistanceFieldOptions{});
+        const double over = fields.field(0)->errors().over;
+        const BackboneSampler sampler(16);
+        const std::size_t perSection = sampler.pointsPerSection();
+        ompl::RNG rng(8);
+        std::size_t near = 0, certifiedNear = 0, contacts = 0;
+        for (int n = 0; n < 1000; ++n)
+        {
+            const Shape shape = sampleShape(scene.robot, rng, scene.motionMode);
+            const Backbone backbone = sampler.sample(scene.robot, shape);
+            double minima[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+            SampleBatch section;
+            for (std::size_t i = 0; i < scene.robot.size(); ++i)
+            {
+                section.assign(&backbone.points[i * perSection], perSection + 1, 16, arcChordSagitta(shape[i], 16));
+                fields.lowerClearancesAndBounds(section, scene.robot.section(i).radius, minima);
+            }
+            const double exact = world.clearance(shape.data());
+            EXPECT_LE(minima[1], exact + 1e-9) << "configuration " << n;
+            if (exact > over + 0.5 && exact < 3.0)
+            {
+                ++near;
+                certifiedNear += minima[1] > 0.0;
+            }
+            const bool contact = world.inCollision(shape.data());
+            contacts += contact;
+            const auto mayTouch = [&](const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r)
+            { return !(fields.segmentBound(a, b) - r > 1e-9); };
+            EXPECT_EQ(world.inCollision(shape.data(), mayTouch), contact) << "configuration " << n;
+        }
+        EXPECT_GT(contacts, 0u);
+        EXPECT_GE(near, 10u) << "too few configurations between 1.1 and 3 cm from the pipe";
+        EXPECT_EQ(certifiedNear, near);
+    }
+} // namespace crplan
