@@ -242,14 +242,22 @@ namespace crplan
         return impl_->touches(*lease);
     }
 
-    bool CollisionWorld::inCollision(const SectionShape *shape, const CapsuleFilter &mayTouch) const
+    bool CollisionWorld::inCollision(const SectionShape *shape, const CapsuleFilter &known) const
     {
         const Impl::Lease lease(*impl_, impl_->grown, shape);
         BodyQuery &query = *lease;
         query.listed.clear();
         for (std::size_t k = 0; k < query.body.size(); ++k)
-            if (mayTouch(query.body.start(k), query.body.end(k), query.body.radius(k)))
+            switch (known(query.body.start(k), query.body.end(k), query.body.radius(k)))
+            {
+            case CapsuleKnown::Touches:
+                return true;
+            case CapsuleKnown::Unknown:
                 query.listed.push_back(std::uint32_t(k));
+                break;
+            case CapsuleKnown::Clear:
+                break;
+            }
         return impl_->touches(query, true);
     }
 

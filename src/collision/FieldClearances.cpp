@@ -5,6 +5,8 @@
 #include "crplan/core/detail/HotLoop.hpp"
 #include "crplan/core/detail/SampleBatch.hpp"
 
+#include <octomap/OcTree.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -44,6 +46,7 @@ namespace crplan
     FieldClearances::FieldClearances(const CollisionWorld &world, const DistanceFieldOptions &options)
         : fields_(world.obstacleCount())
         , builds_(world.obstacleCount())
+        , maps_(world.obstacleCount())
     {
         for (std::size_t o = 0; o < world.obstacleCount(); ++o)
         {
@@ -56,6 +59,8 @@ namespace crplan
             builds_[o] = buildDistanceField(obstacle, world.robot(), options);
             fields_[o] = std::make_unique<const DistanceField>(std::move(builds_[o].field));
             builds_[o].field = {}; // held once, in fields_
+            if (obstacle.type == Obstacle::Type::Octomap)
+                maps_[o] = {obstacle.octree, obstacle.pose.inverse(), obstacle.scale};
         }
     }
 
@@ -159,6 +164,37 @@ namespace crplan
                                                              distanceBound(field->distance(b), field->errors()),
                                                              (b - a).norm()));
         return least;
+    }
+
+    bool FieldClearances::touchWitness(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r) const
+    {
+        for (std::size_t o = 0; o < obstacleCount(); ++o)
+        {
+            const DistanceField *field = fields_[o].get();
+            const Map &map = maps_[o];
+            if (!map.tree || !field || field->cellCount() == 0)
+                continue;
+            const double step = 0.5 * field->resolution();
+            for (const Eigen::Vector3d &p : {a, Eigen::Vector3d(0.5 * (a + b)), b})
+            {
+                // The field falls towards the nearest obstacle; a point a little less than r from p
+                // that way is within r of the segment, and an occupied leaf holding it touches the
+                // capsule as the exact test has it (distance to the leaf ≤ r).
+                Eigen::Vector3d slope;
+                for (int i = 0; i < 3; ++i)
+                {
+                    const Eigen::Vector3d e = step * Eigen::Vector3d::Unit(i);
+                    slope[i] = field->distance(p + e) - field->distance(p - e);
+                }
+                if (!(slope.norm() > 0.0))
+                    continue;
+                const Eigen::Vector3d q = map.toMap * (p - 0.999 * r * slope.normalized()) / map.scale;
+                const octomap::OcTreeNode *leaf = map.tree->search(q.x(), q.y(), q.z());
+                if (leaf && map.tree->isNodeOccupied(leaf))
+                    return true;
+            }
+        }
+        return false;
     }
 
     bool usesDistanceFields(const CollisionWorld &world)

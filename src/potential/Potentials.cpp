@@ -132,14 +132,20 @@ namespace crplan
                                          world_.safetyMargin());
             }
 
-            /// world_.inCollision(shape), the octomaps tested only on the capsules their fields do
-            /// not certify clear (docs/potentials.md §4.4 "Contact").
+            /// world_.inCollision(shape), the octomaps tested only on the capsules their fields
+            /// neither certify clear nor find a leaf touching (docs/potentials.md §4.4 "Contact").
             bool inCollision(const SectionShape *shape) const
             {
                 if (!fields_)
                     return world_.inCollision(shape);
-                return world_.inCollision(shape, [this](const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r)
-                                          { return !(fields_->segmentBound(a, b) - r > kRounding); });
+                using Known = CollisionWorld::CapsuleKnown;
+                return world_.inCollision(shape,
+                                          [this](const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r)
+                                          {
+                                              if (fields_->segmentBound(a, b) - r > kRounding)
+                                                  return Known::Clear;
+                                              return fields_->touchWitness(a, b, r) ? Known::Touches : Known::Unknown;
+                                          });
             }
 
             /// eq. 56/57: Σ_o 1/d_o, +inf exactly where world_.inCollision(shape). The minima settle

@@ -49,13 +49,20 @@ namespace crplan
 
         /// The body touches an obstacle (or itself, when enabled) or comes within safetyMargin() of one.
         bool inCollision(const SectionShape *shape) const;
-        /// Whether a capsule of the body (segment a–b, radius r: its own grown by the safety margin)
-        /// may come within r of an octomap or mesh obstacle; false only where it provably does not.
-        using CapsuleFilter = std::function<bool(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r)>;
-        /// inCollision(shape), testing octomaps only on the capsules `mayTouch` lets through (the
-        /// potentials' fields certify the others, docs/potentials.md §4.4 "Contact"): the same
-        /// answer, since the others are clear of them.
-        bool inCollision(const SectionShape *shape, const CapsuleFilter &mayTouch) const;
+        /// What a caller knows of a capsule of the body (segment a–b, radius r: its own grown by the
+        /// safety margin) against the octomaps and meshes: proven clear of them (it does not come
+        /// within r), proven to touch one, or neither (the exact test decides).
+        enum class CapsuleKnown
+        {
+            Clear,
+            Touches,
+            Unknown
+        };
+        using CapsuleFilter = std::function<CapsuleKnown(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r)>;
+        /// inCollision(shape), testing octomaps only on the capsules `known` leaves Unknown (the
+        /// potentials' fields settle the others, docs/potentials.md §4.4 "Contact"): the same
+        /// answer, since the Clear ones are clear of them and a Touches one touches.
+        bool inCollision(const SectionShape *shape, const CapsuleFilter &known) const;
 
         /// Minimum distance from the body's surface to any obstacle (or, when enabled, between
         /// non-adjacent sections' surfaces); 0 on contact; +inf when there is nothing to meet. The

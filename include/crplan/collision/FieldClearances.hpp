@@ -8,6 +8,11 @@
 #include <memory>
 #include <vector>
 
+namespace octomap
+{
+    class OcTree;
+} // namespace octomap
+
 namespace crplan
 {
     class SampleBatch; ///< core/detail: a batch of sibling sections' samples, lane by lane
@@ -48,7 +53,20 @@ namespace crplan
         /// octomap and mesh obstacle, from their fields (+inf without any): docs/potentials.md §4.4 "Contact".
         double segmentBound(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
 
+        /// Whether the capsule a–b of radius r provably touches an octomap obstacle: a point of an
+        /// occupied leaf within r of its segment, sought from its ends and middle towards lower
+        /// field values (docs/potentials.md §4.4 "Contact"). False proves nothing.
+        bool touchWitness(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r) const;
+
     private:
+        /// An octomap obstacle's leaves, for touchWitness.
+        struct Map
+        {
+            std::shared_ptr<const octomap::OcTree> tree; ///< null for other obstacles
+            Eigen::Isometry3d toMap{Eigen::Isometry3d::Identity()}; ///< world → map frame (before the scale)
+            double scale{1.0};
+        };
+
         /// Both of the above: the bounds at out[l · stride + N + o] when `withBounds`.
         void lowerClearances(const SampleBatch &batch, double radius, double *out, std::size_t stride,
                              bool withBounds) const;
@@ -62,6 +80,7 @@ namespace crplan
         std::vector<std::unique_ptr<const DistanceField>> fields_;  ///< per obstacle
         std::vector<std::unique_ptr<PrimitiveObstacle>> primitives_; ///< the others, in closed form
         std::vector<DistanceFieldBuild> builds_;
+        std::vector<Map> maps_; ///< per obstacle
     };
 
     /// Whether `world` has an obstacle with a distance field (an octomap or a mesh).

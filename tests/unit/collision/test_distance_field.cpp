@@ -389,7 +389,7 @@ namespace crplan
         const BackboneSampler sampler(16);
         const std::size_t perSection = sampler.pointsPerSection();
         ompl::RNG rng(8);
-        std::size_t near = 0, certifiedNear = 0, contacts = 0;
+        std::size_t near = 0, certifiedNear = 0, contacts = 0, witnesses = 0;
         for (int n = 0; n < 1000; ++n)
         {
             const Shape shape = sampleShape(scene.robot, rng, scene.motionMode);
@@ -410,11 +410,22 @@ namespace crplan
             }
             const bool contact = world.inCollision(shape.data());
             contacts += contact;
-            const auto mayTouch = [&](const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r)
-            { return !(fields.segmentBound(a, b) - r > 1e-9); };
-            EXPECT_EQ(world.inCollision(shape.data(), mayTouch), contact) << "configuration " << n;
+            using Known = CollisionWorld::CapsuleKnown;
+            const auto certified = [&](const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r)
+            { return fields.segmentBound(a, b) - r > 1e-9 ? Known::Clear : Known::Unknown; };
+            EXPECT_EQ(world.inCollision(shape.data(), certified), contact) << "configuration " << n;
+            // A witness is a proof: a capsule it finds touching is in contact by the exact test.
+            bool witnessed = false;
+            for (std::size_t k = 1; k < backbone.points.size(); ++k)
+                witnessed = witnessed || fields.touchWitness(backbone.points[k - 1], backbone.points[k],
+                                                             scene.robot.section(std::min<std::size_t>(
+                                                                 (k - 1) / perSection, scene.robot.size() - 1)).radius);
+            if (witnessed)
+                EXPECT_TRUE(contact) << "configuration " << n;
+            witnesses += witnessed;
         }
         EXPECT_GT(contacts, 0u);
+        EXPECT_GT(witnesses, contacts / 2) << "the witness finds too few contacts";
         EXPECT_GE(near, 10u) << "too few configurations between 1.1 and 3 cm from the pipe";
         EXPECT_EQ(certifiedNear, near);
     }
