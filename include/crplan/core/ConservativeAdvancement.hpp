@@ -24,9 +24,10 @@ namespace crplan
         /// cm: added to every displacement, for the rounding of interpolated shapes.
         double slack{1e-9};
         /// Configurations evaluated for one motion at most; past it the motion is refused (a
-        /// certified motion takes 8 to 20 on the bundled scenes; this bounds one check's time,
-        /// which a planner's termination condition cannot interrupt).
-        std::size_t maxEvaluations{1u << 10};
+        /// certified motion takes 8 to 20 on average on the bundled scenes, a few hugging a map
+        /// thousands; this bounds one check's time, which a planner's termination condition cannot
+        /// interrupt).
+        std::size_t maxEvaluations{1u << 13};
         /// What a stretch end is asked (MarginExcess's `enough`) to cover `displacement`.
         double enough(double displacement) const { return displacement + slack; }
     };
