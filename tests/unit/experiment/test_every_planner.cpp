@@ -38,13 +38,14 @@ namespace
     }
 
     /// Seconds a solve may run past its limit: a planner stops at its next termination check, and the
-    /// machine may be busy (load per core) or sanitized. Generous: it catches hangs, not slowness.
+    /// machine may be busy (load per core) or sanitized. Generous: it catches hangs, not slowness
+    /// (FMT's first batch of certified motions on the rubble takes over 2 s on a busy machine).
     double overrunAllowance()
     {
         double load = 1.0;
         getloadavg(&load, 1);
         const double perCore = load / std::max(1u, std::thread::hardware_concurrency());
-        return 2.0 * std::max(1.0, perCore) * (test::sanitized() ? 10.0 : 1.0);
+        return 3.0 * std::max(1.0, perCore) * (test::sanitized() ? 10.0 : 1.0);
     }
 
     /// OMPL's seed for the RNGs made from now on (the planner's, its samplers'), without OMPL's
