@@ -23,6 +23,10 @@ for planner in greedy_potential RRTConnect; do
   # 0: goal reached; 3: a valid path that stops short of the goal; anything else is an error.
   [ "$status" -eq 0 ] || [ "$status" -eq 3 ] || exit "$status"
   echo "   path: $out/pipe_$planner.json, picture: $out/pipe_$planner.png"
+  # What plan calls valid the arm can execute (docs/motion-model.md): the path as actuator commands.
+  "$crplan" trajectory "$out/pipe_$planner.json" --scene "$scene" --rate 100 --max-actuator-speed 5 \
+    -o "$out/pipe_$planner.csv"
+  echo "   trajectory (100 Hz, actuators at most 5 cm/s): $out/pipe_$planner.csv"
   echo
 done
 paths=()
