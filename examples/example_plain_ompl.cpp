@@ -54,8 +54,8 @@ namespace
         return std::make_shared<const crplan::CollisionWorld>(scene);
     }
 
-    /// The whole problem in OMPL terms: ShapeStateSpace, ArmValidityChecker, ArmMotionValidator (1%
-    /// of the extent, as crplan plans), the straight start and the thesis' goal end-points within 15.
+    /// The whole problem in OMPL terms: ShapeStateSpace, ArmValidityChecker, ArmMotionValidator
+    /// (certified motions, as crplan plans), the straight start and the thesis' goal end-points within 15.
     og::SimpleSetupPtr pipeProblem(const crplan::Robot &robot)
     {
         const auto space = std::make_shared<crplan::ShapeStateSpace>(robot);
