@@ -279,7 +279,8 @@ namespace crplan
         auto sampler = problem.space->allocStateSampler();
         ScopedState<> a(problem.space), b(problem.space);
         unsigned leaving = 0;
-        for (unsigned trial = 0; trial < test::trials(400); ++trial)
+        // Not fewer under the sanitizers: leaving motions are rare among uniform pairs (a few in 400).
+        for (unsigned trial = 0; trial < 400; ++trial)
         {
             sampler->sampleUniform(a.get());
             sampler->sampleUniform(b.get());
