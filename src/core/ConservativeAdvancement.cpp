@@ -1,6 +1,7 @@
 #include "crplan/core/ConservativeAdvancement.hpp"
 
 #include <deque>
+#include <optional>
 #include <vector>
 
 namespace crplan
@@ -24,6 +25,17 @@ namespace crplan
             /// room, which bounds the depth by log2(rate / resolution) (docs/motion-model.md §4).
             bool grazes(double resolution) const { return atFrom < resolution && atTo < resolution; }
         };
+
+        /// The excess at the middle of `s`, a stretch that is not certified, asked for enough to
+        /// certify both halves whatever their other ends hold; none where halving must stop (the
+        /// stretch grazes the margin, or the motion's evaluations are spent).
+        std::optional<double> middleExcess(const Stretch &s, double rate, const MarginExcess &excess,
+                                           const CertificationSettings &settings, std::size_t &evaluations)
+        {
+            if (s.grazes(settings.resolution) || ++evaluations > settings.maxEvaluations)
+                return std::nullopt;
+            return excess(s.middle(), settings.enough(0.5 * s.displacement(rate)));
+        }
     } // namespace
 
     bool certifyMotion(double rate, double start, double end, const MarginExcess &excess,
@@ -39,16 +51,12 @@ namespace crplan
             open.pop_front();
             if (s.certified(rate, settings.slack))
                 continue;
-            if (s.grazes(settings.resolution) || ++evaluations > settings.maxEvaluations)
+            const std::optional<double> middle = middleExcess(s, rate, excess, settings, evaluations);
+            if (!middle || !(*middle > 0.0))
                 return false;
-            const double displacement = s.displacement(rate);
             const double t = s.middle();
-            // Enough to certify both halves whatever their other ends hold.
-            const double middle = excess(t, settings.enough(0.5 * displacement));
-            if (!(middle > 0.0))
-                return false;
-            open.push_back({s.from, s.atFrom, t, middle});
-            open.push_back({t, middle, s.to, s.atTo});
+            open.push_back({s.from, s.atFrom, t, *middle});
+            open.push_back({t, *middle, s.to, s.atTo});
         }
         return true;
     }
@@ -68,14 +76,13 @@ namespace crplan
             open.pop_back();
             if (s.certified(rate, settings.slack))
                 continue;
-            if (s.grazes(settings.resolution) || ++evaluations > settings.maxEvaluations)
+            const std::optional<double> middle = middleExcess(s, rate, excess, settings, evaluations);
+            if (!middle)
                 return s.from;
-            const double displacement = s.displacement(rate);
             const double t = s.middle();
-            const double middle = excess(t, settings.enough(0.5 * displacement));
-            if (middle > 0.0)
-                open.push_back({t, middle, s.to, s.atTo});
-            open.push_back({s.from, s.atFrom, t, middle});
+            if (*middle > 0.0)
+                open.push_back({t, *middle, s.to, s.atTo});
+            open.push_back({s.from, s.atFrom, t, *middle});
         }
         return 1.0;
     }

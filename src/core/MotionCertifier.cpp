@@ -20,12 +20,17 @@ namespace crplan
         return MotionBound(robot_, motion_, interpolation_, from, to, samplesPerSection_).clearanceRate();
     }
 
+    void MotionCertifier::shapeAt(const SectionShape *from, const SectionShape *to, double t, Shape &out) const
+    {
+        for (std::size_t i = 0; i < robot_.size(); ++i)
+            out[i] = interpolateShape(robot_.section(i), motion_, interpolation_, from[i], to[i], t);
+    }
+
     MarginExcess MotionCertifier::along(const SectionShape *from, const SectionShape *to) const
     {
         return [this, from, to, shape = Shape(robot_.size())](double t, double enough) mutable
         {
-            for (std::size_t i = 0; i < robot_.size(); ++i)
-                shape[i] = interpolateShape(robot_.section(i), motion_, interpolation_, from[i], to[i], t);
+            shapeAt(from, to, t, shape);
             return excess_(shape.data(), enough);
         };
     }
@@ -54,8 +59,7 @@ namespace crplan
         Shape at(robot_.size());
         for (int attempt = 0; attempt < 4 && t > 0.0; ++attempt, t *= 0.5)
         {
-            for (std::size_t i = 0; i < robot_.size(); ++i)
-                at[i] = interpolateShape(robot_.section(i), motion_, interpolation_, from[i], to[i], t);
+            shapeAt(from, to, t, at);
             if (certifies(from, at.data()))
                 return t;
         }

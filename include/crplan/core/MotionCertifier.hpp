@@ -33,6 +33,8 @@ namespace crplan
         /// The motion's clearance rate bound, or none when the limits break along it.
         std::optional<double> rate(const SectionShape *from, const SectionShape *to) const;
         MarginExcess along(const SectionShape *from, const SectionShape *to) const;
+        /// The motion's shape at t into `out` (one entry per section).
+        void shapeAt(const SectionShape *from, const SectionShape *to, double t, Shape &out) const;
 
         const Robot &robot_;
         MotionMode motion_;
