@@ -29,6 +29,8 @@ packages=(
   pybind11-dev python3-dev        # the crplan Python module (python/), for Debian's /usr/bin/python3
   python3-numpy                   # its arrays in and out
   python3-pytest                  # its tests (ctest runs them)
+  python3-mypy                    # the typed example's check (mypy --strict, python/tests/)
+  python3-venv python3-pip python3-setuptools python3-wheel  # the `pip install .` test (pyproject.toml)
 )
 
 missing=()
