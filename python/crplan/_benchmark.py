@@ -2,6 +2,7 @@
 import os
 
 from ._crplan import _benchmark, _write_file
+from ._status import PlannerStatus
 
 
 def benchmark(config, out, shard="1/1", resume=False, progress=None):
@@ -16,9 +17,13 @@ def benchmark(config, out, shard="1/1", resume=False, progress=None):
 
     Returns a dict: name, journal and log (paths) and runs, one dict per run with "planner", "run"
     and OMPL's properties by name without their type ("time", "solved", "status", "eta1", ...;
-    REAL as float, INTEGER and ENUM as int, BOOLEAN as bool). A crashed run has status 6 (CRASH).
-    ValueError on a bad config (file, key and value named)."""
+    REAL as float, INTEGER and ENUM as int, BOOLEAN as bool; "status" as a PlannerStatus, OMPL's
+    numbers: a crashed run has PlannerStatus.CRASH, 7). ValueError on a bad config (file, key and
+    value named)."""
     result = _benchmark(config, out, shard, resume, progress)
-    log = os.path.join(out, result["stem"] + ".log")
+    for run in result["runs"]:
+        if "status" in run:
+            run["status"] = PlannerStatus(run["status"])
+    log = os.path.join(os.fspath(out), result["stem"] + ".log")
     _write_file(log, result["log_text"])
     return {"name": result["name"], "journal": result["journal"], "log": log, "runs": result["runs"]}

@@ -1,6 +1,7 @@
 """SceneBuilder: a scene assembled in code, then validated exactly as a scene file is."""
 import json
 import math
+import os
 
 from ._crplan import Scene
 
@@ -10,6 +11,8 @@ def _yaml(value):
     YAML's .inf and .nan, which JSON cannot write)."""
     if hasattr(value, "tolist"):
         value = value.tolist()
+    if isinstance(value, os.PathLike):
+        value = os.fspath(value)
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, (int, float)):

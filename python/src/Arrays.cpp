@@ -19,35 +19,59 @@ namespace crplan::python
             return out.str();
         }
 
-        py::array asArray(const py::object &values, const std::string &what)
+        std::string typeName(const py::handle &value)
         {
+            return py::str(py::type::handle_of(value).attr("__name__"));
+        }
+
+        /// `values` as an array of real numbers, as numpy.asarray reads it; InputError for what is
+        /// not one (ragged lists, strings, objects, complex numbers: no silent loss of a part).
+        py::array realArray(const py::object &values, const std::string &what)
+        {
+            py::array array;
             if (py::isinstance<py::array>(values))
-                return py::reinterpret_borrow<py::array>(values);
-            auto converted = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values);
-            if (!converted)
-                throw InputError(what + ": expected an array of numbers, got " +
-                                 std::string(py::str(py::type::handle_of(values).attr("__name__"))));
-            return std::move(converted);
+                array = py::reinterpret_borrow<py::array>(values);
+            else
+            {
+                try
+                {
+                    array = py::module_::import("numpy").attr("asarray")(values);
+                }
+                catch (const py::error_already_set &)
+                {
+                    throw InputError(what + ": expected an array of numbers, got " + typeName(values));
+                }
+                if (array.dtype().kind() == 'U' || array.dtype().kind() == 'S')
+                    throw InputError(what + ": expected an array of numbers, got " + typeName(values));
+            }
+            const char kind = array.dtype().kind();
+            if (kind != 'f' && kind != 'i' && kind != 'u')
+                throw InputError(what + ": expected an array of real numbers, got dtype " +
+                                 std::string(py::str(array.dtype())));
+            return array;
+        }
+
+        /// One conversion to C-contiguous float64, none for an array that already is one.
+        py::array asFloat64(const py::array &array)
+        {
+            return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
         }
     } // namespace
 
     ConfigurationArray::ConfigurationArray(const py::object &values, std::size_t sections, std::string what)
-      : array_(asArray(values, what))
-      , what_(std::move(what))
+      : what_(std::move(what))
       , sections_(sections)
     {
-        if (!py::array_t<double>::check_(array_))
-            throw InputError(what_ + ": expected dtype float64, got " + std::string(py::str(array_.dtype())) +
-                             " (numpy.asarray(a, dtype=float) converts)");
-        if (!(array_.flags() & py::array::c_style))
-            throw InputError(what_ + ": the array must be C-contiguous (numpy.ascontiguousarray(a) copies it)");
-        const auto ndim = array_.ndim();
-        const bool rowsFit = ndim >= 2 && array_.shape(ndim - 1) == 3 &&
-                             std::size_t(array_.shape(ndim - 2)) == sections;
+        // The shape is checked before the conversion, so that a wrong one costs no copy.
+        const py::array given = realArray(values, what_);
+        const auto ndim = given.ndim();
+        const bool rowsFit = ndim >= 2 && given.shape(ndim - 1) == 3 &&
+                             std::size_t(given.shape(ndim - 2)) == sections;
         if ((ndim != 2 && ndim != 3) || !rowsFit)
             throw InputError(what_ + ": expected shape (N, " + std::to_string(sections) + ", 3) or (" +
                              std::to_string(sections) + ", 3), one row of 3 per section, got shape " +
-                             shapeText(array_));
+                             shapeText(given));
+        array_ = asFloat64(given);
         single_ = ndim == 2;
         count_ = single_ ? 1 : std::size_t(array_.shape(0));
         data_ = static_cast<const double *>(array_.data());
@@ -67,9 +91,15 @@ namespace crplan::python
             if (!std::isfinite(r[0]) || !std::isfinite(r[1]) || !std::isfinite(r[2]))
                 throw InputError(name(index) + ", section " + std::to_string(i + 1) +
                                  ": s, kappa and phi must be finite numbers");
+            if (!(r[0] > 0.0))
+                throw InputError(name(index) + ", section " + std::to_string(i + 1) + ": s must be > 0");
             if (r[1] < 0.0)
                 throw InputError(name(index) + ", section " + std::to_string(i + 1) +
                                  ": kappa must be >= 0 (bend the other way with phi + pi)");
+            // Finite s and kappa can still bend by an overflowing angle s·kappa (1e308 each).
+            if (!std::isfinite(r[0] * r[1]))
+                throw InputError(name(index) + ", section " + std::to_string(i + 1) +
+                                 ": s times kappa overflows (the bending angle is not finite)");
             out[i] = {r[0], r[1], r[2]};
         }
     }
@@ -94,6 +124,16 @@ namespace crplan::python
             shape.push_back(py::ssize_t(count_));
         shape.insert(shape.end(), trailing.begin(), trailing.end());
         return shape;
+    }
+
+    void finiteEndpoints(const ConfigurationArray &in, std::size_t index, const Robot &robot, const Shape &shape,
+                         Eigen::Vector3d *out)
+    {
+        forwardKinematics(robot, shape.data(), out);
+        for (std::size_t k = 0; k < robot.size(); ++k)
+            if (!out[k].allFinite())
+                throw InputError(in.name(index) + ", section " + std::to_string(k + 1) +
+                                 ": the section's end-point is not finite (the coordinates overflow)");
     }
 
     py::array_t<double> shapesArray(const std::vector<Shape> &configurations, std::size_t sections)

@@ -13,12 +13,13 @@ namespace crplan::python
 {
     namespace py = pybind11;
 
-    /// A checked input: C-contiguous float64 with `count` configurations of `sections` rows of 3.
+    /// A checked input: `count` configurations of `sections` rows of 3, as C-contiguous float64.
     class ConfigurationArray
     {
     public:
-        /// Lists are converted to float64; NumPy arrays must be float64 and C-contiguous already
-        /// (no silent copies). InputError naming `what` on a wrong dtype, layout or shape.
+        /// Any array-like of real numbers (lists, integer or float arrays, strided or Fortran-order
+        /// views), converted once (not at all when already C-contiguous float64). InputError naming
+        /// `what` for anything else (ragged lists, strings, bool, complex, object) or a wrong shape.
         ConfigurationArray(const py::object &values, std::size_t sections, std::string what);
 
         std::size_t count() const { return count_; }
@@ -30,7 +31,7 @@ namespace crplan::python
         }
 
         /// Configuration `index` as shapes; InputError naming it and the section for a
-        /// non-finite value or κ < 0. Call without the GIL.
+        /// non-finite value, s <= 0, κ < 0 or an overflowing s·κ (as path files). Call without the GIL.
         void readShape(std::size_t index, Shape &out) const;
         /// Configuration `index` as points; InputError for a non-finite coordinate.
         void readPoints(std::size_t index, Points &out) const;
@@ -43,6 +44,16 @@ namespace crplan::python
         py::array_t<T> newArray(const std::vector<py::ssize_t> &trailing) const
         {
             return py::array_t<T>(shapeWith(trailing));
+        }
+
+        /// One number per configuration (from newArray<T>({})) as the result: the array for a batch,
+        /// a Python scalar (bool, float) for one configuration, alike for every function.
+        template <class T>
+        py::object perConfiguration(const py::array_t<T> &values) const
+        {
+            if (single_)
+                return py::cast(*values.data());
+            return values;
         }
 
     private:
@@ -89,6 +100,11 @@ namespace crplan::python
             f(i, points);
         }
     }
+
+    /// Forward kinematics of `shape`, configuration `index` of `in`, into `out` (robot.size() points);
+    /// InputError naming it and the section whose end-point is not finite (the coordinates overflow).
+    void finiteEndpoints(const ConfigurationArray &in, std::size_t index, const Robot &robot, const Shape &shape,
+                         Eigen::Vector3d *out);
 
     /// `configurations` as a float64 array [M, n, 3] of s κ φ rows.
     py::array_t<double> shapesArray(const std::vector<Shape> &configurations, std::size_t sections);

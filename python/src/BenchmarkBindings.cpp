@@ -1,12 +1,16 @@
 // OMPL benchmarks as `crplan benchmark` runs them (benchmarks/README.md, "OMPL benchmarks"): each
 // run in a child process and kept in a journal, the runs returned as rows.
 #include "Bindings.hpp"
+#include "FilePath.hpp"
 
 #include "crplan/experiment/BenchmarkRun.hpp"
+
+#include <ompl/base/PlannerStatus.h>
 
 #include <pybind11/stl.h>
 
 #include <filesystem>
+#include <iterator>
 
 namespace crplan::python
 {
@@ -24,6 +28,27 @@ namespace crplan::python
             if (type == "BOOLEAN")
                 return {name, py::bool_(value != "0")};
             return {key, py::str(value)};
+        }
+
+        /// OMPL's planner status values by their enumerators' names (crplan.PlannerStatus).
+        py::list plannerStatuses()
+        {
+            using S = ompl::base::PlannerStatus;
+            const std::pair<const char *, S::StatusType> statuses[] = {
+                {"UNKNOWN", S::UNKNOWN},
+                {"INVALID_START", S::INVALID_START},
+                {"INVALID_GOAL", S::INVALID_GOAL},
+                {"UNRECOGNIZED_GOAL_TYPE", S::UNRECOGNIZED_GOAL_TYPE},
+                {"TIMEOUT", S::TIMEOUT},
+                {"APPROXIMATE_SOLUTION", S::APPROXIMATE_SOLUTION},
+                {"EXACT_SOLUTION", S::EXACT_SOLUTION},
+                {"CRASH", S::CRASH},
+                {"ABORT", S::ABORT}};
+            static_assert(std::size(statuses) == S::TYPE_COUNT, "one entry per OMPL planner status");
+            py::list out;
+            for (const auto &[name, value] : statuses)
+                out.append(py::make_tuple(name, int(value)));
+            return out;
         }
 
         py::list runRows(const ompl::tools::Benchmark::CompleteExperiment &experiment)
@@ -48,13 +73,13 @@ namespace crplan::python
             return rows;
         }
 
-        py::dict benchmark(const std::string &configPath, const std::string &out, const std::string &shardText,
+        py::dict benchmark(const FilePath &configPath, const FilePath &out, const std::string &shardText,
                            bool resume, const py::object &progress)
         {
             const Shard shard = parseShard(shardText);
-            const BenchmarkConfig config = loadBenchmarkConfig(configPath);
+            const BenchmarkConfig config = loadBenchmarkConfig(configPath.value);
             const std::string stem = outputStem(config, shard);
-            const std::string journal = (std::filesystem::path(out) / (stem + ".journal")).string();
+            const std::string journal = (std::filesystem::path(out.value) / (stem + ".journal")).string();
             // After each run, with the GIL: the caller's progress callback, and Ctrl-C (Python's own
             // SIGINT handler only sets a flag) stops the benchmark there, its runs kept for resume.
             const ProgressReport report = [&progress](const RunReport &r)
@@ -82,6 +107,8 @@ namespace crplan::python
 
     void bindBenchmark(py::module_ &m)
     {
+        m.def("_planner_statuses", &plannerStatuses,
+              "OMPL's ompl::base::PlannerStatus values as (name, value) pairs, for crplan.PlannerStatus.");
         m.def("_benchmark", &benchmark, py::arg("config"), py::arg("out"), py::arg("shard") = "1/1",
               py::arg("resume") = false, py::arg("progress") = py::none(),
               "The compiled half of crplan.benchmark(): runs the config into out/<stem>.journal and returns "

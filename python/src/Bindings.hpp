@@ -16,4 +16,5 @@ namespace crplan::python
     void bindRender(py::module_ &module);     ///< render (pictures of a scene and a path)
     void bindView(py::module_ &module);       ///< _view_page (crplan.view's compiled half)
     void bindFiles(py::module_ &module);      ///< _write_file (files written whole or not at all)
+    void bindPathFiles(py::module_ &module);  ///< read_path, write_path (crplan plan --out's files)
 } // namespace crplan::python

@@ -2,6 +2,7 @@
 // output layer (crplan/io/OutputFile.hpp), so that they are written whole or not at all as the
 // CLI's are.
 #include "Bindings.hpp"
+#include "FilePath.hpp"
 
 #include "crplan/io/OutputFile.hpp"
 
@@ -13,10 +14,10 @@ namespace crplan::python
     {
         m.def(
             "_write_file",
-            [](const std::string &path, const std::string &text)
+            [](const FilePath &path, const std::string &text)
             {
                 py::gil_scoped_release release;
-                io::writeWholeFile(path, text);
+                io::writeWholeFile(path.value, text);
             },
             py::arg("path"), py::arg("text"),
             "Writes `text` to `path` whole or not at all; ValueError naming the path when it cannot be "

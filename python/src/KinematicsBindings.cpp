@@ -1,6 +1,7 @@
 // Robots and their kinematics over batches of configurations (docs/kinematics.md, docs/jones-limits.md).
 #include "Arrays.hpp"
 #include "Bindings.hpp"
+#include "FilePath.hpp"
 
 #include "crplan/core/Error.hpp"
 #include "crplan/core/JonesLimits.hpp"
@@ -13,7 +14,7 @@ namespace crplan::python
 {
     namespace
     {
-        const char *const skpShape = "skp: float64 array (N, n, 3) or (n, 3) of per-section s [cm], kappa [1/cm], "
+        const char *const skpShape = "skp: array-like (N, n, 3) or (n, 3) of per-section s [cm], kappa [1/cm], "
                                      "phi [rad]";
 
         py::array_t<double> fk(const Robot &robot, const py::object &skp)
@@ -25,7 +26,7 @@ namespace crplan::python
             forEachShape(in,
                          [&](std::size_t i, const Shape &shape)
                          {
-                             forwardKinematics(robot, shape.data(), points.data());
+                             finiteEndpoints(in, i, robot, shape, points.data());
                              for (std::size_t k = 0; k < points.size(); ++k)
                                  for (int c = 0; c < 3; ++c)
                                      xyz[3 * (i * robot.size() + k) + c] = points[k][c];
@@ -96,9 +97,7 @@ namespace crplan::python
             auto out = in.newArray<bool>({});
             bool *within = out.mutable_data();
             forEachShape(in, [&](std::size_t i, const Shape &shape) { within[i] = crplan::withinLimits(robot, shape.data()); });
-            if (in.single())
-                return py::bool_(within[0]);
-            return std::move(out);
+            return in.perConfiguration(out);
         }
 
         Robot makeRobot(const std::string &name, const std::vector<SectionParams> &sections,
@@ -138,7 +137,7 @@ namespace crplan::python
                  py::arg("base_position") = Eigen::Vector3d::Zero(), py::arg("base_rpy") = Eigen::Vector3d::Zero(),
                  "A robot from its sections; base_rpy is roll, pitch, yaw [rad] applied as Rz·Ry·Rx. "
                  "ValueError naming the field on a bad parameter.")
-            .def_static("load", &loadRobot, py::arg("path"),
+            .def_static("load", [](const FilePath &path) { return loadRobot(path.value); }, py::arg("path"),
                         "Reads a robot YAML file; ValueError naming the file and field on any problem.")
             .def_property_readonly("name", &Robot::name, "the robot file's name")
             .def_property_readonly("sections", &Robot::sections, "the sections' constants, base first")
@@ -153,7 +152,9 @@ namespace crplan::python
 
         m.def("fk", &fk, py::arg("robot"), py::arg("skp"),
               (std::string("Forward kinematics: each section's arc end-point in the world [cm].\n\n") + skpShape +
-               ".\nReturns xyz of the same shape. ValueError on a wrong dtype/shape/layout, NaN or kappa < 0.")
+               ".\nReturns xyz of the same shape. ValueError on a wrong shape, input that is not real numbers, a "
+               "non-finite value, s <= 0, kappa < 0 or an end-point that overflows, naming the configuration and "
+               "section.")
                   .c_str());
         m.def("ik", &ik, py::arg("robot"), py::arg("xyz"),
               "Closed-form inverse kinematics of world end-points xyz (N, n, 3) or (n, 3) [cm].\n\n"

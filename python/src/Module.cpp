@@ -18,4 +18,5 @@ PYBIND11_MODULE(_crplan, module)
     crplan::python::bindRender(module);
     crplan::python::bindView(module);
     crplan::python::bindFiles(module);
+    crplan::python::bindPathFiles(module);
 }

@@ -14,7 +14,9 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <cstdint>
 #include <optional>
+#include <random>
 
 namespace crplan::python
 {
@@ -25,7 +27,8 @@ namespace crplan::python
         {
             PlanResult result;
             Robot robot;
-            long seed{0};
+            std::uint64_t seed{0};
+            ShapeInterpolation interpolation{ShapeInterpolation::ActuatorLengths}; ///< the path's motion model
             std::optional<PathMeasures> measures; ///< none without a path
         };
 
@@ -45,7 +48,7 @@ namespace crplan::python
         /// OMPL derives every planner's random numbers from this seed, so the same seed gives the same
         /// path. After the first plan OMPL logs an error that seeding comes late; it still reseeds the
         /// generator of the seeds of RNGs made later, which is all planning needs.
-        void seedOmpl(long seed)
+        void seedOmpl(std::uint64_t seed)
         {
             const auto level = ompl::msg::getLogLevel();
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
@@ -53,14 +56,40 @@ namespace crplan::python
             ompl::msg::setLogLevel(level);
         }
 
+        /// OMPL's seeds are std::uint_fast32_t, 64 bits here: every whole number in [0, 2^64) is one,
+        /// as those freshSeed draws, so every reported seed (PlanResult.seed) is accepted back.
+        static_assert(sizeof(std::uint_fast32_t) == sizeof(std::uint64_t), "OMPL's seed type is 64 bits");
+
+        std::uint64_t freshSeed()
+        {
+            std::random_device device;
+            return std::uint64_t(device()) << 32 | std::uint64_t(device());
+        }
+
+        std::optional<std::uint64_t> seedOf(const py::object &seed)
+        {
+            if (seed.is_none())
+                return std::nullopt;
+            const std::string range = "seed must be a whole number in [0, 18446744073709551615]";
+            if (py::isinstance<py::bool_>(seed) || !PyIndex_Check(seed.ptr()))
+                throw InputError(range + ", got " + std::string(py::repr(seed)));
+            const auto whole = py::reinterpret_steal<py::object>(PyNumber_Index(seed.ptr()));
+            const unsigned long long value = whole ? PyLong_AsUnsignedLongLong(whole.ptr()) : 0;
+            if (!whole || PyErr_Occurred())
+            {
+                PyErr_Clear();
+                throw InputError(range + ", got " + std::string(py::repr(seed)));
+            }
+            return std::uint64_t(value);
+        }
+
         PlanOutcome plan(const SceneHandle &h, const std::string &planner, const py::dict &params, double time,
-                         std::optional<long> seed, bool waypoints, bool simplify, const std::string &objective,
+                         const py::object &seedGiven, bool waypoints, bool simplify, const std::string &objective,
                          const std::optional<std::string> &interpolation)
         {
             if (!(time > 0.0) || !std::isfinite(time))
                 throw InputError("time must be a finite number of seconds > 0");
-            if (seed && (*seed < 0 || *seed > 4294967295L))
-                throw InputError("seed must be in [0, 4294967295], got " + std::to_string(*seed));
+            const std::optional<std::uint64_t> seed = seedOf(seedGiven);
             PlanRequest request;
             request.planner = planner;
             request.parameters = parameterStrings(params);
@@ -71,11 +100,12 @@ namespace crplan::python
             Scene scene = *h.scene;
             if (interpolation)
                 scene.interpolation = parseShapeInterpolation(*interpolation, "interpolation");
-            PlanOutcome outcome{{}, h.scene->robot, 0, std::nullopt};
+            PlanOutcome outcome{{}, h.scene->robot, 0, scene.interpolation, std::nullopt};
             py::gil_scoped_release release;
-            if (seed)
-                seedOmpl(*seed);
-            outcome.seed = seed ? *seed : long(ompl::RNG::getSeed());
+            // Without a seed, a fresh one: OMPL's own (RNG::getSeed) is the process's first, which
+            // repeats no plan after the first.
+            outcome.seed = seed ? *seed : freshSeed();
+            seedOmpl(outcome.seed);
             // A context per plan: nothing is shared between plans in concurrent threads.
             const auto context = std::make_shared<const PlanningContext>(std::move(scene));
             outcome.result = planScene(context, request);
@@ -151,7 +181,11 @@ namespace crplan::python
                                    "last configuration to the scene's goal [cm]")
             .def_property_readonly("iterations", [](const PlanOutcome &o) { return o.result.iterations; },
                                    "the planner's iterations over all legs")
-            .def_readonly("seed", &PlanOutcome::seed, "OMPL's seed for this plan (give it to plan() to repeat it)")
+            .def_readonly("seed", &PlanOutcome::seed,
+                          "OMPL's seed for this plan, 0 … 2^64 - 1 (give it to plan() to repeat the plan)")
+            .def_property_readonly(
+                "interpolation", [](const PlanOutcome &o) { return toString(o.interpolation); },
+                "the motion model the path's motions were planned and certified in: \"actuator\" or \"bending\"")
             .def_property_readonly(
                 "path", [](const PlanOutcome &o) { return shapesArray(o.result.path, o.robot.size()); },
                 "every configuration, start first: (M, n, 3) s kappa phi")
@@ -172,7 +206,7 @@ namespace crplan::python
               py::arg("simplify") = true, py::arg("objective") = "path_length", py::arg("interpolation") = py::none(),
               "Plans the scene start -> waypoints -> goal (as `crplan plan`), without the GIL.\n\n"
               "planner: a name from planners(); params: planner parameters by name (values as str(value), "
-              "bools as 1/0); time: seconds per leg; seed: OMPL's seed (same seed, same path); waypoints: plan "
+              "bools as 1/0); time: seconds per leg; seed: OMPL's seed, a whole number 0 … 2^64 - 1 such as a PlanResult.seed (same seed, same path); waypoints: plan "
               "through the scene's waypoints; simplify: shortcut sampling planners' paths; objective: "
               "path_length, workspace_length, actuator_change or clearance; interpolation: the motion model, actuator or "
               "bending (default: the scene's, docs/motion-model.md). ValueError on an unknown planner, "

@@ -73,9 +73,11 @@ namespace crplan::python
                     row[2] = solved ? c.shape[j].phi : nan;
                 }
             }
-            return py::dict(py::arg("valid") = valid, py::arg("attractive") = attractiveTerm,
-                            py::arg("limit") = limitTerm, py::arg("obstacle") = obstacleTerm, py::arg("total") = total,
-                            py::arg("skp") = skp);
+            return py::dict(py::arg("valid") = in.perConfiguration(valid),
+                            py::arg("attractive") = in.perConfiguration(attractiveTerm),
+                            py::arg("limit") = in.perConfiguration(limitTerm),
+                            py::arg("obstacle") = in.perConfiguration(obstacleTerm),
+                            py::arg("total") = in.perConfiguration(total), py::arg("skp") = skp);
         }
     } // namespace
 
@@ -87,11 +89,11 @@ namespace crplan::python
               py::arg("attractive") = "eq49", py::arg("obstacle") = "obs1", py::arg("k") = 2,
               py::arg("thesis_compat") = false,
               "The potential terms of docs/potentials.md at end-point configurations xyz (N, n, 3) or (n, 3) of "
-              "the scene, towards its goal, without the GIL.\n\n"
+              "the scene (array-like), towards its goal, without the GIL.\n\n"
               "weights: (alpha, beta, lambda) of the attractive, joint-limit and obstacle terms (default the "
               "thesis' reference vector); attractive: eq49 or eq50; obstacle: obs1 or obs2; k: the even exponent "
               "of eq. 55; thesis_compat: the thesis' own IK and axis-distance obstacle term.\n"
-              "Returns a dict of arrays (N,) (scalars' arrays of shape () for one configuration): valid (IK "
+              "Returns a dict of arrays (N,) (Python scalars for one configuration (n, 3)): valid (IK "
               "solved, within limits, clear), attractive, limit, obstacle (raw terms; limit and obstacle inf "
               "when invalid), total (eq. 58-60 normalised over the given configurations, then weighted, eq. "
               "48; inf when invalid) and skp (N, n, 3), the IK's shapes (NaN where IK or limits failed).");

@@ -2,6 +2,7 @@
 // (as `crplan check` reports them; docs/jones-limits.md, docs/kinematics.md §3).
 #include "Arrays.hpp"
 #include "Bindings.hpp"
+#include "FilePath.hpp"
 #include "SceneHandle.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
@@ -25,14 +26,14 @@ namespace crplan::python
             return {std::move(scene), std::move(world)};
         }
 
-        SceneHandle load(const std::string &path)
+        SceneHandle load(const FilePath &path)
         {
-            return handleOf(loadScene(path));
+            return handleOf(loadScene(path.value));
         }
 
-        SceneHandle parse(const std::string &text, const std::string &name, const std::optional<std::string> &baseDir)
+        SceneHandle parse(const std::string &text, const std::string &name, const std::optional<FilePath> &baseDir)
         {
-            return handleOf(parseScene(text, name, baseDir.value_or(environmentsDir())));
+            return handleOf(parseScene(text, name, baseDir ? baseDir->value : environmentsDir()));
         }
 
         py::dict check(const SceneHandle &h, const py::object &skp)
@@ -69,9 +70,7 @@ namespace crplan::python
             auto out = in.newArray<T>({});
             T *values = out.mutable_data();
             forEachShape(in, [&](std::size_t i, const Shape &shape) { values[i] = f(*h.world, shape); });
-            if (in.single())
-                return py::cast(values[0]);
-            return std::move(out);
+            return in.perConfiguration(out);
         }
 
         py::array_t<double> configurationShapes(const SceneConfiguration &c, std::size_t sections)
@@ -106,7 +105,7 @@ namespace crplan::python
 
     void bindScene(py::module_ &m)
     {
-        const char *skpDoc = "skp: float64 array (N, n, 3) or (n, 3) of per-section s, kappa, phi";
+        const char *skpDoc = "skp: array-like (N, n, 3) or (n, 3) of per-section s, kappa, phi";
         py::class_<SceneHandle>(m, "Scene", "A planning problem: robot, obstacles, start, waypoints and goal.")
             .def_static("load", &load, py::arg("path"),
                         "Reads and validates a scene file (environments/README.md); ValueError naming the file, "

@@ -39,7 +39,7 @@ namespace crplan::python
                             py::arg("eta2") = m.eta2, py::arg("eta3") = m.eta3, py::arg("eta4") = m.eta4,
                             py::arg("eta5") = m.eta5, py::arg("eta6") = m.eta6,
                             py::arg("min_clearance") = r.minClearance, py::arg("grazing") = r.grazing(),
-                            py::arg("time") = r.time);
+                            py::arg("time_s") = r.time);
         }
 
         py::list sweep(const std::string &experiment, const std::string &attractive, const std::string &obstacle,
@@ -85,6 +85,7 @@ namespace crplan::python
               "Returns one dict per run in index order: index, alpha, beta, lambda, states_leg1, states_leg2, "
               "goal_distance, reached_goal, revalidated, valid, invalid_reason, capsule_invalid_reason, "
               "eta1..eta6, min_clearance (cm, of the capsule body over the path), grazing (valid with "
-              "min_clearance < 1e-6) and time (s). ValueError on bad settings or indices.");
+              "min_clearance < 1e-6) and time_s: runs.csv's columns by the same names, and more. ValueError on bad "
+              "settings or indices.");
     }
 } // namespace crplan::python

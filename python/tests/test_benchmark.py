@@ -1,4 +1,7 @@
 """benchmark(): the runs of a benchmark file, as `crplan benchmark` makes them."""
+import glob
+import re
+
 import pytest
 
 import crplan
@@ -25,6 +28,8 @@ def test_runs_are_rows_with_typed_properties_and_the_log_is_written(tmp_path):
         assert isinstance(run["solved"], bool) and isinstance(run["collision checks"], int)
     rrt = result["runs"][0]
     assert rrt["solved"] and rrt["eta1"] > 0  # RRTConnect solves the planar pipe start -> goal
+    assert rrt["status"] is crplan.PlannerStatus.EXACT_SOLUTION and rrt["status"] == 6
+    assert all(isinstance(run["status"], crplan.PlannerStatus) for run in result["runs"])
     assert [s["done"] for s in seen] == [1, 2, 3, 4] and all(s["total"] == 4 for s in seen)
     log = (tmp_path / "small.log").read_text()
     assert log.startswith("OMPL version") and "RRTConnect" in log
@@ -41,6 +46,19 @@ def test_resume_runs_nothing_twice_and_shards_split_the_runs(tmp_path):
     shard = crplan.benchmark(path, str(tmp_path / "shards"), shard="2/2")
     assert [r["run"] for r in shard["runs"]] == [0]  # the 3 runs split 2 + 1, indexed within the shard's log
     assert shard["journal"].endswith("small.shard2-of-2.journal")
+
+
+def test_planner_statuses_are_the_installed_ompls():
+    # The header's enumerators in order from 0, as OMPL writes them into benchmark logs (CRASH is 7).
+    headers = glob.glob("/usr/include/ompl-*/ompl/base/PlannerStatus.h")
+    if not headers:
+        pytest.skip("OMPL's headers not found")
+    body = re.search(r"enum StatusType\s*\{(.*?)\};", open(headers[0]).read(), re.S).group(1)
+    body = re.sub(r"//[^\n]*|/\*.*?\*/", "", body, flags=re.S)
+    names = [entry.split("=")[0].strip() for entry in body.split(",") if entry.strip()]
+    assert names[-1] == "TYPE_COUNT"
+    assert {s.name: s.value for s in crplan.PlannerStatus} == {name: i for i, name in enumerate(names[:-1])}
+    assert crplan.PlannerStatus.CRASH == 7 and crplan.PlannerStatus.EXACT_SOLUTION == 6
 
 
 def test_bad_configs_raise_value_errors_naming_them(tmp_path):

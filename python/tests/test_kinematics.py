@@ -1,5 +1,7 @@
 """Robot loading, batch forward/inverse kinematics and the Jones limits, against the crplan command."""
 import math
+import os
+import subprocess
 
 import numpy as np
 import pytest
@@ -110,8 +112,36 @@ def test_fk_ik_round_trip(robot):
     np.testing.assert_allclose(np.cos(back[below_a_turn][:, 2] - skp[below_a_turn][:, 2]), 1.0, rtol=0, atol=1e-9)
 
 
-def test_lists_are_accepted(robot):
-    np.testing.assert_array_equal(crplan.fk(robot, STRAIGHT.tolist()), crplan.fk(robot, STRAIGHT))
+EVERY_FUNCTION = (crplan.fk, crplan.actuator_lengths, crplan.kappa_max, crplan.within_limits, crplan.ik)
+
+
+def test_any_array_like_of_real_numbers_is_converted(robot):
+    whole = np.arange(9).reshape(1, 3, 3) + 30  # int64: s 30, 33, 36, bent by kappa 31, 34, 37
+    batch = random_shapes(robot, 6)
+    strided = np.repeat(batch, 2, axis=0)[::2]  # a view, every other configuration
+    assert not strided.flags.c_contiguous
+    fortran = np.asfortranarray(batch)
+    transposed = np.ascontiguousarray(batch.transpose(2, 1, 0)).transpose(2, 1, 0)  # C layout reversed
+    for function in EVERY_FUNCTION[:-1]:
+        np.testing.assert_array_equal(function(robot, whole), function(robot, whole.astype(float)))
+        np.testing.assert_array_equal(function(robot, whole.astype(np.int32)), function(robot, whole.astype(float)))
+        np.testing.assert_array_equal(function(robot, whole.astype(np.uint8)), function(robot, whole.astype(float)))
+        np.testing.assert_array_equal(function(robot, STRAIGHT.tolist()), function(robot, STRAIGHT))
+        np.testing.assert_array_equal(function(robot, [[30, 0, 0], [30, 0, 0], [35, 0, 0]]), function(robot, STRAIGHT))
+        for view in (strided, fortran, transposed):
+            np.testing.assert_array_equal(function(robot, view), function(robot, batch))
+        np.testing.assert_array_equal(function(robot, batch.astype(np.float32)),
+                                      function(robot, batch.astype(np.float32).astype(float)))
+    xyz = crplan.fk(robot, batch)
+    np.testing.assert_array_equal(crplan.ik(robot, np.asfortranarray(xyz)), crplan.ik(robot, xyz))
+    np.testing.assert_array_equal(crplan.ik(robot, xyz.tolist()), crplan.ik(robot, xyz))
+
+
+def test_input_is_not_changed(robot):
+    strided = np.repeat(random_shapes(robot, 4), 2, axis=0)[::2]
+    before = strided.copy()
+    crplan.fk(robot, strided)
+    np.testing.assert_array_equal(strided, before)
 
 
 @pytest.mark.parametrize("bad, message", [
@@ -119,17 +149,41 @@ def test_lists_are_accepted(robot):
     (np.zeros((2, 3)), r"got shape \(2, 3\)"),
     (np.zeros(9), r"got shape \(9,\)"),
     (np.zeros((1, 1, 3, 3)), r"got shape \(1, 1, 3, 3\)"),
-    (STRAIGHT.astype(np.float32), "expected dtype float64, got float32"),
-    (STRAIGHT.astype(np.int64), "expected dtype float64, got int64"),
-    (np.asfortranarray(np.stack([STRAIGHT] * 2)), "C-contiguous"),
-    (np.stack([STRAIGHT] * 4)[::2], "C-contiguous"),
+    (30.0, r"got shape \(\)"),
+    (STRAIGHT.astype(complex), "expected an array of real numbers, got dtype complex128"),
+    (STRAIGHT.tolist() + [[1j, 0, 0]], "expected an array of real numbers, got dtype complex128"),
+    (STRAIGHT.astype(object), "expected an array of real numbers, got dtype object"),
+    ([[30, 0, 0], [30, 0, 0], [35, 0, None]], "expected an array of real numbers, got dtype object"),
+    (STRAIGHT > 0, "expected an array of real numbers, got dtype bool"),
     ("30 0 0", "expected an array of numbers, got str"),
+    ([["30", "0", "0"]] * 3, "expected an array of numbers, got list"),
     ([[1, 2, 3], [4, 5]], "expected an array of numbers, got list"),
 ])
 def test_bad_arrays_are_value_errors(robot, bad, message):
-    for function in (crplan.fk, crplan.actuator_lengths, crplan.kappa_max, crplan.within_limits, crplan.ik):
+    for function in EVERY_FUNCTION:
         with pytest.raises(ValueError, match=message):
             function(robot, bad)
+
+
+def test_one_configuration_gives_scalars_a_batch_arrays(robot):
+    batch = random_shapes(robot, 5)
+    one = crplan.within_limits(robot, batch[2])
+    assert type(one) is bool and one == crplan.within_limits(robot, batch)[2]
+    for function, per_configuration in ((crplan.fk, (3, 3)), (crplan.actuator_lengths, (3, 3)),
+                                        (crplan.kappa_max, (3,))):
+        assert function(robot, batch[2]).shape == per_configuration
+        assert function(robot, batch).shape == (5,) + per_configuration
+        np.testing.assert_array_equal(function(robot, batch[2]), function(robot, batch)[2])
+
+
+def test_shapes_are_refused_as_path_files_refuse_them(robot):
+    # s <= 0 is no arc (s = -5 used to give z = -5); path files refuse it too.
+    for s in (-5.0, 0.0):
+        skp = STRAIGHT.copy()
+        skp[1, 0] = s
+        for function in EVERY_FUNCTION[:-1]:
+            with pytest.raises(ValueError, match=r"skp, section 2: s must be > 0"):
+                function(robot, skp)
 
 
 def test_nan_and_negative_curvature_name_configuration_and_section(robot):
@@ -144,6 +198,35 @@ def test_nan_and_negative_curvature_name_configuration_and_section(robot):
     xyz[0, 2] = np.inf
     with pytest.raises(ValueError, match="xyz, section 1: x, y and z must be finite"):
         crplan.ik(robot, xyz)
+
+
+def test_overflowing_end_points_are_refused_naming_the_section(robot, tmp_path):
+    # s·kappa beyond double's range (issue #26 row 19: the end-point was NaN).
+    bent = np.stack([STRAIGHT] * 2)
+    bent[1, 0] = [1e308, 1e308, 0.0]
+    for function in EVERY_FUNCTION[:-1]:
+        with pytest.raises(ValueError, match=r"skp\[1\], section 1: s times kappa overflows"):
+            function(robot, bent)
+    # Coordinates beyond it: two sections of 1e308 cm stack to inf.
+    long = STRAIGHT.copy()
+    long[0, 0] = long[1, 0] = 1e308
+    with pytest.raises(ValueError, match=r"skp, section 2: the section's end-point is not finite"):
+        crplan.fk(robot, long)
+    with pytest.raises(ValueError, match=r"states\[0\], section 2: the section's end-point is not finite"):
+        crplan.write_path(tmp_path / "p.json", robot, long[None])
+    assert not list(tmp_path.iterdir())
+
+
+def test_the_command_line_refuses_the_same_overflow():
+    exe = os.environ.get("CRPLAN_EXE")
+    if not exe:
+        pytest.skip("CRPLAN_EXE (the crplan command) not set")
+    for skp, row in (("1e308 1e308 0; 30 0 0; 35 0 0", "row 1"), ("1e308 0 0; 1e308 0 0; 35 0 0", "row 2"),
+                     ("30 0 0; -5 0 0; 35 0 0", "row 2: s must be > 0")):
+        done = subprocess.run([exe, "fk", "--robot", str(ROBOT), "--skp", skp, "--json"], capture_output=True,
+                              text=True)
+        assert done.returncode == 2 and done.stdout == "", done
+        assert "--skp: " + row in done.stderr
 
 
 def test_singular_ik_is_a_value_error_naming_the_section(robot):

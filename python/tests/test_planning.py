@@ -46,6 +46,37 @@ def test_same_seed_same_path(pipe):
     np.testing.assert_array_equal(first.path, again.path)
 
 
+def test_a_reported_seed_repeats_the_plan(pipe):
+    # Issue #25: a seed plan() reported (64 bits) was refused ("not in range 0 to 4294967295").
+    first = crplan.plan(pipe, "RRTConnect", time=5.0, waypoints=False)
+    assert isinstance(first.seed, int) and 0 <= first.seed < 2 ** 64
+    again = crplan.plan(pipe, "RRTConnect", time=5.0, waypoints=False, seed=first.seed)
+    assert again.seed == first.seed
+    np.testing.assert_array_equal(again.path, first.path)
+    other = crplan.plan(pipe, "RRTConnect", time=5.0, waypoints=False)
+    assert other.seed != first.seed  # each plan its own seed, not the process's first
+
+
+@pytest.mark.parametrize("seed", [0, 2 ** 32, 2 ** 64 - 1, np.uint64(2 ** 63 + 5), np.int16(9)])
+def test_every_64_bit_seed_is_accepted(pipe, seed):
+    result = crplan.plan(pipe, "RRTConnect", time=5.0, waypoints=False, seed=seed)
+    assert result.seed == int(seed) and result.path.shape[0] >= 2
+
+
+@pytest.mark.parametrize("seed", [-1, 2 ** 64, 1.5, "7", True])
+def test_seeds_outside_64_bits_are_value_errors(pipe, seed):
+    with pytest.raises(ValueError, match=r"seed must be a whole number in \[0, 18446744073709551615\]"):
+        crplan.plan(pipe, "RRTConnect", time=1.0, seed=seed)
+
+
+def test_interpolation_picks_the_motion_model(pipe):
+    assert crplan.plan(pipe, "greedy_potential", seed=3).interpolation == "actuator"
+    bending = crplan.plan(pipe, "greedy_potential", seed=3, interpolation="bending")
+    assert bending.interpolation == "bending" and bending.valid
+    with pytest.raises(ValueError, match="interpolation"):
+        crplan.plan(pipe, "greedy_potential", interpolation="linear")
+
+
 def test_plan_matches_the_command_line_summary(pipe):
     cli = run_cli("plan", str(PIPE), "--planner", "greedy_potential", "--seed", "3")
     ours = crplan.plan(pipe, "greedy_potential", seed=3)

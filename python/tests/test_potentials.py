@@ -67,8 +67,13 @@ def test_contact_is_invalid(pipe):
 
 def test_one_configuration_and_thesis_mode(pipe):
     one = crplan.potentials(pipe, pipe.start_xyz, thesis_compat=True, obstacle="obs2")
-    assert one["valid"].shape == () and bool(one["valid"])
+    assert type(one["valid"]) is bool and one["valid"]
+    for term in ("attractive", "limit", "obstacle", "total"):
+        assert type(one[term]) is float, term
     assert one["skp"].shape == (3, 3)
+    batch = crplan.potentials(pipe, np.stack([pipe.start_xyz] * 2), thesis_compat=True, obstacle="obs2")
+    assert batch["valid"].shape == batch["total"].shape == (2,) and batch["skp"].shape == (2, 3, 3)
+    assert batch["obstacle"][0] == one["obstacle"] and batch["limit"][1] == one["limit"]
 
 
 def test_bad_settings_are_value_errors(pipe):

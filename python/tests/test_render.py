@@ -43,3 +43,30 @@ def test_render_errors_are_value_errors(tmp_path, pipe):
         crplan.render(pipe, str(tmp_path / "scene.png"), path=np.stack([pipe.start, np.full((3, 3), np.nan)]))
     with pytest.raises(ValueError):
         crplan.render(pipe, str(tmp_path / "scene.png"), width=0)
+
+
+@pytest.mark.parametrize("frames", [0, -1, 1001, 10 ** 6])
+def test_frames_in_the_command_lines_range(tmp_path, pipe, frames):
+    # Issue #26 row 18: 1 … 1000, as `crplan render --frames`.
+    out = tmp_path / "scene.png"
+    with pytest.raises(ValueError, match=f"frames {frames}: expected a whole number 1 … 1000"):
+        crplan.render(pipe, out, path=np.stack([pipe.start, pipe.goal]), frames=frames)
+    assert not out.exists()
+
+
+def test_frames_at_the_ends_of_the_range(tmp_path, pipe):
+    for frames in (1, 1000):
+        crplan.render(pipe, tmp_path / f"{frames}.png", path=np.stack([pipe.start, pipe.goal]), frames=frames,
+                      width=200, height=150)
+        assert (tmp_path / f"{frames}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_an_empty_scene_name_is_refused_by_the_command_line(tmp_path):
+    # Issue #26 row 16: "internal error: filesystem error" (exit 1) before.
+    exe = os.environ.get("CRPLAN_EXE")
+    if not exe:
+        pytest.skip("CRPLAN_EXE (the crplan command) not set")
+    done = subprocess.run([exe, "render", "", "-o", str(tmp_path / "e.png")], capture_output=True, text=True)
+    assert done.returncode == 2, done
+    assert "empty file name" in done.stderr and "internal error" not in done.stderr
+    assert not list(tmp_path.iterdir())

@@ -183,3 +183,52 @@ def test_closed_meshes_are_solids_and_open_ones_surfaces(tmp_path):
         assert not surface.check(straight)["collision"]
     with pytest.raises(ValueError, match=r"obstacles\[0\]\.solid.*'cube'.*not closed"):
         around_arm(lidless, solid=True)
+
+
+def test_aliases_that_expand_far_beyond_the_text_are_refused_at_once():
+    # Nine levels of ten aliases under an unknown key took 90 s of CPU before "unknown key".
+    text = "robot: robots/octarm6.yaml\nlaughs:\n  a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n"
+    for level in range(1, 10):
+        text += f"  a{level}: &a{level} [" + ", ".join([f"*a{level - 1}"] * 10) + "]\n"
+    with pytest.raises(ValueError, match="aliases expand it to more than"):
+        crplan.Scene.parse(text, "laughs.yaml", str(ENVIRONMENTS))
+
+
+def test_file_names_are_str_or_path_like(robot):
+    assert crplan.Scene.load(PIPE).obstacles == crplan.Scene.load(str(PIPE)).obstacles
+    assert len(crplan.Robot.load(ENVIRONMENTS / "robots" / "octarm6.yaml")) == len(robot)
+    with pytest.raises(TypeError):
+        crplan.Scene.load(3)
+
+
+def test_empty_file_names_are_value_errors(tmp_path, pipe):
+    # Issue #26 row 16: an empty name was a RuntimeError ("filesystem error").
+    for load in (crplan.Scene.load, crplan.Robot.load):
+        with pytest.raises(ValueError, match="file name '': empty"):
+            load("")
+    with pytest.raises(ValueError, match="file name '': empty"):
+        crplan.Scene.parse(PIPE.read_text(), base_dir="")
+    with pytest.raises(ValueError, match="file name '': empty"):
+        crplan.render(pipe, "")
+
+
+def test_file_names_with_a_nul_are_value_errors(tmp_path, pipe):
+    # Issue #26 row 17: the system's calls read a name up to its NUL, so this loaded the pipe scene.
+    for load in (crplan.Scene.load, crplan.Robot.load):
+        with pytest.raises(ValueError, match=r"octarm6_pipe.yaml\\x00junk': holds a NUL character"):
+            load(str(PIPE) + "\x00junk")
+    out = tmp_path / "scene.png"
+    with pytest.raises(ValueError, match="NUL"):
+        crplan.render(pipe, str(out) + "\x00.svg")
+    with pytest.raises(ValueError, match="NUL"):
+        crplan.view(pipe, str(tmp_path / "page\x00.html"))
+    with pytest.raises(ValueError, match="NUL"):
+        crplan.write_path(str(tmp_path / "p\x00.json"), pipe.robot, pipe.waypoints)
+    assert not list(tmp_path.iterdir())
+
+
+def test_file_names_inside_scene_files_are_checked_as_well(tmp_path):
+    # YAML's "\0" escape puts a NUL into a file name the scene names.
+    text = PIPE.read_text().replace("robot: robots/octarm6.yaml", 'robot: "robots/octarm6.yaml\\0junk"')
+    with pytest.raises(ValueError, match="NUL"):
+        crplan.Scene.parse(text, "nul.yaml")

@@ -28,6 +28,8 @@ def test_sweep_matches_the_command_line(tmp_path):
     ours = crplan.thesis_sweep("planar", weights=[5, 0, 17], threads=2)
     assert [run["index"] for run in ours] == [0, 5, 17] == [int(row["index"]) for row in theirs]
     for mine, row in zip(ours, theirs):
+        assert set(row) <= set(mine)  # runs.csv's columns, by the same names (time_s)
+        assert mine["time_s"] > 0
         assert mine["states_leg1"] == int(row["states_leg1"]) and mine["states_leg2"] == int(row["states_leg2"])
         assert mine["valid"] == (row["valid"] == "1")
         for key in ("alpha", "beta", "lambda", "goal_distance", "eta1", "eta2", "eta3", "eta4", "eta5", "eta6",

@@ -36,11 +36,8 @@ namespace crplan::cli
                                  " sections");
             if (!o.xyz.empty())
                 return inverseKinematics(robot, rows);
-            const Shape shape = toShape(rows);
-            for (std::size_t i = 0; i < shape.size(); ++i)
-                if (shape[i].kappa < 0.0)
-                    throw InputError("--skp: row " + std::to_string(i + 1) +
-                                     ": kappa must be >= 0 (bend the other way with phi + pi)");
+            const Shape shape = toShape(rows, "--skp");
+            finiteEndpoints(robot, shape, "--skp");
             return shape;
         }
 

@@ -51,12 +51,30 @@ namespace crplan::cli
         return rows;
     }
 
-    Shape toShape(const std::vector<Eigen::Vector3d> &rows)
+    Shape toShape(const std::vector<Eigen::Vector3d> &rows, const std::string &option)
     {
         Shape shape;
         for (const auto &r : rows)
+        {
+            const std::string row = option + ": row " + std::to_string(shape.size() + 1);
+            if (!(r[0] > 0.0))
+                throw InputError(row + ": s must be > 0");
+            if (r[1] < 0.0)
+                throw InputError(row + ": kappa must be >= 0 (bend the other way with phi + pi)");
             shape.push_back({r[0], r[1], r[2]});
+        }
         return shape;
+    }
+
+    Points finiteEndpoints(const Robot &robot, const Shape &shape, const std::string &option)
+    {
+        const Points endpoints = forwardKinematics(robot, shape);
+        for (std::size_t i = 0; i < endpoints.size(); ++i)
+            if (!endpoints[i].allFinite())
+                throw InputError(option + ": row " + std::to_string(i + 1) +
+                                 ": the section's end-point is not finite (s times kappa, or the coordinates, "
+                                 "overflow)");
+        return endpoints;
     }
 
     nlohmann::ordered_json sectionsJson(const Robot &robot, const Shape &shape, const Points &endpoints)

@@ -13,7 +13,13 @@ namespace crplan::cli
     /// naming `option` and the bad text.
     std::vector<Eigen::Vector3d> parseRows(const std::string &text, const std::string &option);
 
-    Shape toShape(const std::vector<Eigen::Vector3d> &rows);
+    /// --skp rows as a shape; InputError naming `option` and the row for s <= 0 or kappa < 0 (as path
+    /// files refuse them).
+    Shape toShape(const std::vector<Eigen::Vector3d> &rows, const std::string &option);
+
+    /// Forward kinematics of `shape`; InputError naming `option` and the row whose end-point is not
+    /// finite (s·kappa, or the arm's coordinates, beyond double's range).
+    Points finiteEndpoints(const Robot &robot, const Shape &shape, const std::string &option);
 
     /// {"s","kappa","phi","endpoint","actuator_lengths","kappa_max","within_limits","limits"}
     /// per section.

@@ -29,13 +29,9 @@ namespace crplan::cli
 
         void runFk(const Options &o)
         {
-            const Shape shape = toShape(parseRows(o.rows, "--skp"));
+            const Shape shape = toShape(parseRows(o.rows, "--skp"), "--skp");
             const Robot robot = robotFor(o, shape.size(), "--skp");
-            for (std::size_t i = 0; i < shape.size(); ++i)
-                if (shape[i].kappa < 0.0)
-                    throw InputError("--skp: row " + std::to_string(i + 1) +
-                                     ": kappa must be >= 0 (bend the other way with phi + pi)");
-            const Points endpoints = forwardKinematics(robot, shape);
+            const Points endpoints = finiteEndpoints(robot, shape, "--skp");
             emit(o.json, sectionsJson(robot, shape, endpoints), sectionsTable(robot, shape, endpoints));
         }
 

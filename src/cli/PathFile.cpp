@@ -85,6 +85,34 @@ namespace crplan::cli
                 throw InputError(name + ": not valid JSON (" + e.what() + ")");
             }
         }
+
+        std::vector<Shape> statesOf(const Robot &robot, const nlohmann::json &root, const std::string &name)
+        {
+            if (!root.is_object() || !root.contains("states") || !root["states"].is_array() || root["states"].empty())
+                throw InputError(name + ": expected {\"states\": [...]} with at least one state");
+            std::vector<Shape> states;
+            for (std::size_t i = 0; i < root["states"].size(); ++i)
+                states.push_back(readState(robot, root["states"][i], name + ": states[" + std::to_string(i) + "]"));
+            return states;
+        }
+
+        std::optional<ShapeInterpolation> interpolationOf(const nlohmann::json &root, const std::string &name)
+        {
+            if (!root.is_object() || !root.contains("interpolation"))
+                return std::nullopt;
+            const nlohmann::json &value = root["interpolation"];
+            if (!value.is_string())
+                throw InputError(name + ": interpolation: expected \"actuator\" or \"bending\", got " + value.dump());
+            return parseShapeInterpolation(value.get<std::string>(), name + ": interpolation");
+        }
+
+        nlohmann::ordered_json rowsJson(const std::vector<Eigen::Vector3d> &values)
+        {
+            nlohmann::ordered_json out = nlohmann::ordered_json::array();
+            for (const auto &v : values)
+                out.push_back({v.x(), v.y(), v.z()});
+            return out;
+        }
     } // namespace
 
     std::vector<Shape> readPathFile(const Robot &robot, const std::string &path)
@@ -95,24 +123,32 @@ namespace crplan::cli
 
     std::vector<Shape> parsePathFile(const Robot &robot, const std::string &text, const std::string &name)
     {
-        const nlohmann::json root = parsedJson(text, name);
-        if (!root.is_object() || !root.contains("states") || !root["states"].is_array() || root["states"].empty())
-            throw InputError(name + ": expected {\"states\": [...]} with at least one state");
-        std::vector<Shape> states;
-        for (std::size_t i = 0; i < root["states"].size(); ++i)
-            states.push_back(readState(robot, root["states"][i], name + ": states[" + std::to_string(i) + "]"));
-        return states;
+        return statesOf(robot, parsedJson(text, name), name);
     }
 
     std::optional<ShapeInterpolation> readPathInterpolation(const std::string &path)
     {
         const std::string name = "--path " + path;
+        return interpolationOf(parsedJson(readInputFile(path, name), name), name);
+    }
+
+    PathFileContents readPathFileContents(const Robot &robot, const std::string &path, const std::string &name)
+    {
         const nlohmann::json root = parsedJson(readInputFile(path, name), name);
-        if (!root.is_object() || !root.contains("interpolation"))
-            return std::nullopt;
-        const nlohmann::json &value = root["interpolation"];
-        if (!value.is_string())
-            throw InputError(name + ": interpolation: expected \"actuator\" or \"bending\", got " + value.dump());
-        return parseShapeInterpolation(value.get<std::string>(), name + ": interpolation");
+        return {statesOf(robot, root, name), interpolationOf(root, name)};
+    }
+
+    std::string pathFileText(const Robot &robot, const std::vector<Shape> &path, ShapeInterpolation interpolation)
+    {
+        nlohmann::ordered_json states = nlohmann::ordered_json::array();
+        for (const Shape &shape : path)
+        {
+            std::vector<Eigen::Vector3d> skp;
+            for (const auto &s : shape)
+                skp.emplace_back(s.s, s.kappa, s.phi);
+            states.push_back({{"skp", rowsJson(skp)}, {"xyz", rowsJson(forwardKinematics(robot, shape))}});
+        }
+        const nlohmann::ordered_json file = {{"interpolation", toString(interpolation)}, {"states", states}};
+        return file.dump(1) + "\n";
     }
 } // namespace crplan::cli

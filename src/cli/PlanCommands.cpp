@@ -1,6 +1,7 @@
 // `crplan planners` and `crplan plan`: list the planners, plan a scene.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
+#include "PathFile.hpp"
 
 #include "crplan/base/TimeLimit.hpp"
 #include "crplan/core/Error.hpp"
@@ -55,29 +56,6 @@ namespace crplan::cli
                                      item + "'): give each parameter once");
             }
             return out;
-        }
-
-        nlohmann::ordered_json rows(const std::vector<Eigen::Vector3d> &values)
-        {
-            nlohmann::ordered_json out = nlohmann::ordered_json::array();
-            for (const auto &v : values)
-                out.push_back({v.x(), v.y(), v.z()});
-            return out;
-        }
-
-        /// The path file (PathFile.hpp); `interpolation` is the motion model its motions were certified in.
-        nlohmann::ordered_json pathJson(const Robot &robot, const std::vector<Shape> &path,
-                                        ShapeInterpolation interpolation)
-        {
-            nlohmann::ordered_json states = nlohmann::ordered_json::array();
-            for (const Shape &shape : path)
-            {
-                std::vector<Eigen::Vector3d> skp;
-                for (const auto &s : shape)
-                    skp.emplace_back(s.s, s.kappa, s.phi);
-                states.push_back({{"skp", rows(skp)}, {"xyz", rows(forwardKinematics(robot, shape))}});
-            }
-            return {{"interpolation", toString(interpolation)}, {"states", states}};
         }
 
         nlohmann::ordered_json summaryJson(const PlanResult &r, long seed)
@@ -160,7 +138,7 @@ namespace crplan::cli
             const PlanResult result = planScene(context, request);
             io::OutputSet files; // all of them or none
             if (!o.out.empty() && result.path.size() > 1)
-                files.addBytes(o.out, pathJson(context->scene().robot, result.path, context->scene().interpolation).dump(1) + "\n", "--out");
+                files.addBytes(o.out, pathFileText(context->scene().robot, result.path, context->scene().interpolation), "--out");
             if (!o.render.empty())
             {
                 RenderOptions picture;

@@ -46,9 +46,10 @@ namespace crplan::cli
         std::size_t parseFrames(const std::string &text)
         {
             if (std::regex_match(text, std::regex("[0-9]{1,4}")))
-                if (const int k = std::stoi(text); k >= 1 && k <= 1000)
+                if (const int k = std::stoi(text); k >= 1 && std::size_t(k) <= RenderOptions::maxFrames)
                     return std::size_t(k);
-            throw InputError("--frames '" + text + "': expected a whole number 1 … 1000");
+            throw InputError("--frames '" + text + "': expected a whole number 1 … " +
+                             std::to_string(RenderOptions::maxFrames));
         }
 
         void run(const RenderCliOptions &o)

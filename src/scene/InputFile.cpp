@@ -10,6 +10,17 @@ namespace crplan
 {
     std::string readInputFile(const std::string &path, const std::string &name)
     {
+        // The system reads a name up to its first NUL (one from Python, or a YAML "\0"), and the
+        // file system library throws on an empty one.
+        if (path.empty())
+            throw InputError((name.empty() ? "''" : name) + ": cannot read (an empty file name)");
+        if (path.find('\0') != std::string::npos)
+        {
+            std::string shown; // a message is a C string: it would end at the NUL
+            for (const char c : name)
+                shown += c == '\0' ? std::string("\\x00") : std::string(1, c);
+            throw InputError(shown + ": cannot read (the file name holds a NUL character)");
+        }
         std::error_code error;
         const std::filesystem::file_status status = std::filesystem::status(path, error);
         if (!std::filesystem::exists(status))

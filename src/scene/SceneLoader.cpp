@@ -349,7 +349,9 @@ namespace crplan
 
     Scene loadScene(const std::string &path)
     {
-        return sceneFrom(yaml::loadFile(path), path, fs::absolute(path).parent_path());
+        // Read first: it refuses a name that fs::absolute would throw on (an empty one).
+        const yaml::Field root = yaml::loadFile(path);
+        return sceneFrom(root, path, fs::absolute(path).parent_path());
     }
 
     Scene parseScene(const std::string &text, const std::string &name, const std::string &directory)

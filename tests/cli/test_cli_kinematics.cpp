@@ -163,6 +163,12 @@ namespace crplan
         expectCleanFailure({"fk", "--robot", robotFile, "--skp", " ; "}, {"no rows"});
         expectCleanFailure({"ik", "--robot", robotFile, "--xyz", startXyz + "; 0 0 150"}, {"4 rows"});
         expectCleanFailure({"fk", "--robot", robotFile, "--skp", "30 -0.01 0; 30 0 0; 35 0 0"}, {"row 1", "kappa"});
+        expectCleanFailure({"fk", "--robot", robotFile, "--skp", "30 0 0; -5 0 0; 35 0 0"}, {"row 2", "s must be > 0"});
+        // s·kappa, or the stacked coordinates, beyond double's range: was a null end-point, exit 0.
+        expectCleanFailure({"fk", "--robot", robotFile, "--skp", "1e308 1e308 0; 30 0 0; 35 0 0", "--json"},
+                           {"--skp: row 1", "not finite"});
+        expectCleanFailure({"fk", "--robot", robotFile, "--skp", "1e308 0 0; 1e308 0 0; 35 0 0"},
+                           {"--skp: row 2", "not finite"});
         expectCleanFailure({"ik", "--robot", robotFile, "--xyz", "0 0 0; 0 0 66; 0 0 107"}, {"section 1", "base"});
         expectCleanFailure({"ik", "--robot", robotFile, "--xyz", "0 0 30; 0 0 66; 0 0 60"}, {"section 3", "negative"});
         expectCleanFailure({"fk", "--robot", missing, "--skp", startSkp}, {"missing.yaml"});

@@ -92,6 +92,11 @@ TEST(CliRender, BadOptionsExitWithTwoAndWriteNothing)
     }
     EXPECT_TRUE(nothingAt(out));
     EXPECT_TRUE(nothingAt(dir.file("r.gif")));
+    // An empty scene name: was "internal error: filesystem error", exit 1.
+    const auto empty = runCrplan({"render", "", "-o", out});
+    EXPECT_EQ(empty.exitCode, 2) << empty.describe();
+    EXPECT_NE(empty.err.find("empty file name"), std::string::npos) << empty.describe();
+    EXPECT_TRUE(nothingAt(out));
 }
 
 TEST(CliRender, PlanRendersItsPath)

@@ -34,6 +34,9 @@ namespace crplan
         Framing framing{Framing::Auto};
         int width{1200}, height{900}; ///< pixels (PNG) or points (SVG, PDF)
         std::size_t frames{8};        ///< configurations of the path shown, the last included
+        /// The most frames a picture is asked for (the CLI's --frames, Python's frames): more are
+        /// no longer told apart.
+        static constexpr std::size_t maxFrames = 1000;
         std::string title;            ///< empty: the scene file's name, the view and the path length
     };
 
