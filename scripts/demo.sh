@@ -5,9 +5,10 @@
 # (scripts/update-docs.sh refreshes the README's pictures in docs/ from them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/install-deps.sh"
-"$root/scripts/build.sh" -DCRPLAN_BUILD_TESTS=OFF -DCRPLAN_BUILD_BENCHMARKS=OFF >/dev/null
-crplan="$root/build/release/crplan"
+# Only what the job runs: the packages that build and run crplan, and the crplan command itself.
+"$root/scripts/install-deps.sh" --build
+dir="$("$root/scripts/build.sh" -DCRPLAN_BUILD_TESTS=OFF -DCRPLAN_BUILD_BENCHMARKS=OFF --target crplan_cli | tail -n 1)"
+crplan="$dir/crplan"
 scene="$root/environments/octarm6_pipe.yaml"
 out="$root/out"
 mkdir -p "$out"

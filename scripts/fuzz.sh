@@ -7,9 +7,11 @@
 #                                               # SECONDS each if given
 # TARGETs are names such as fuzz_scene (default: all). The seed corpora in tests/fuzz/corpus/ are
 # copied to a temporary working corpus, so the tracked files are never rewritten; crashing inputs
-# are kept in build/fuzz/artifacts/<target>/, the logs in build/fuzz/logs/.
+# are kept in build/fuzz/artifacts/<target>/, the logs in build/fuzz/logs/. Prints the build's and
+# the runs' times at the end (stderr).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/scripts/phases.sh"
 dir="${CRPLAN_FUZZ_BUILD_DIR:-$root/build/fuzz}"
 
 limit=(-max_total_time=60)
@@ -32,6 +34,7 @@ if [ ${#targets[@]} -eq 0 ]; then
   done
 fi
 
+phase "build the fuzzers"
 CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCRPLAN_BUILD_FUZZERS=ON \
   -DCRPLAN_BUILD_TESTS=OFF -DCRPLAN_BUILD_BENCHMARKS=OFF -DCRPLAN_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$dir" -j"$(nproc)" --target "${targets[@]}" >/dev/null
@@ -41,8 +44,9 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
+phase "run the fuzzers"
 work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+trap 'status=$?; rm -rf "$work"; (exit "$status"); phase_report' EXIT
 mkdir -p "$dir/logs"
 failed=0
 printf '%-26s %12s %9s %9s %8s\n' target executions seconds exec/s crashes

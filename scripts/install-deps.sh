@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Installs crplan's build and test dependencies from Debian's packages. Idempotent: packages
-# already present are skipped, and apt-get is only run when something is missing.
+# Installs crplan's dependencies from Debian's packages:
+#   scripts/install-deps.sh          everything: building, the tests, the fuzzers, the Python module
+#   scripts/install-deps.sh --build  only what building and running the `crplan` command needs (the
+#                                    main job, scripts/demo.sh): about half the packages and the bytes
+# Idempotent: packages already present are skipped, and apt-get is only run when something is missing.
 set -euo pipefail
 
-packages=(
+build=(
   build-essential cmake pkg-config
-  libompl-dev ompl-demos          # planners, state spaces, benchmarking (+ ompl_benchmark_statistics)
-  python3-matplotlib              # ompl_benchmark_statistics --plot (benchmark PDFs); examples/python_workspace.py
+  libompl-dev                     # planners, state spaces, benchmarking
   libfcl-dev libccd-dev           # collision and distance queries
   liboctomap-dev                  # voxel maps
   libdynamicedt3d-dev             # OctoMap's distance transform: the potentials' distance fields
@@ -18,8 +20,12 @@ packages=(
   libcairo2-dev                   # pictures (PNG/SVG/PDF)
   libjs-three                     # three.js r111, inlined into the 3-D viewer pages (crplan view)
   libjs-chart.js                  # Chart.js 3.9, inlined into the benchmark report pages (crplan benchmark)
-  chromium                        # the viewer tests open the pages in headless Chromium (tests/view/)
   libsdl2-dev                     # live joysticks and the live window of crplan teleop
+)
+tests=(
+  ompl-demos                      # ompl_benchmark_statistics: crplan benchmark's Planner Arena database
+  python3-matplotlib              # ompl_benchmark_statistics --plot (benchmark PDFs); examples/python_workspace.py
+  chromium                        # the viewer tests open the pages in headless Chromium (tests/browser/)
   xvfb                            # the live window's test runs under a virtual X server (xvfb-run)
   libgtest-dev libgmock-dev       # unit tests
   libbenchmark-dev                # micro-benchmarks
@@ -32,6 +38,13 @@ packages=(
   python3-mypy                    # the typed example's check (mypy --strict, python/tests/)
   python3-venv python3-pip python3-setuptools python3-wheel  # the `pip install .` test (pyproject.toml)
 )
+
+packages=("${build[@]}")
+case "${1:-}" in
+  --build) ;;
+  "") packages+=("${tests[@]}") ;;
+  *) echo "usage: $0 [--build]" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
