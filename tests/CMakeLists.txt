@@ -50,6 +50,7 @@ crplan_test(base unit/base LINK crplan_base crplan_potential crplan_planners crp
 crplan_test(potential unit/potential LINK crplan_potential crplan_base)
 crplan_test(planners unit/planners LINK crplan_planners crplan_experiment)
 crplan_test(experiment unit/experiment LINK crplan_experiment crplan_cli_commands)
+crplan_test(problems unit/problems LINK crplan_problems crplan_collision)
 crplan_test(render unit/render LINK crplan_render)
 crplan_test(view unit/view LINK crplan_view crplan_collision nlohmann_json::nlohmann_json)
 crplan_test(teleop unit/teleop LINK crplan_teleop crplan_scene crplan_base)

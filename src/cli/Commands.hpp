@@ -17,6 +17,7 @@ namespace crplan::cli
     void addViewCommand(CLI::App &app);         // view
     void addTrajectoryCommand(CLI::App &app);   // trajectory
     void addTeleopCommand(CLI::App &app);       // teleop
+    void addProblemsCommand(CLI::App &app);     // problems generate, problems list
 
     /// Thrown after a command has written its output, to end with a status other than 0 (e.g. a
     /// plan that did not reach its goal).

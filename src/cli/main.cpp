@@ -39,6 +39,7 @@ namespace
         crplan::cli::addViewCommand(app);
         crplan::cli::addTrajectoryCommand(app);
         crplan::cli::addTeleopCommand(app);
+        crplan::cli::addProblemsCommand(app);
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         try
         {
