@@ -1,12 +1,16 @@
 #include "crplan/scene/detail/YamlFields.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputBounds.hpp"
 #include "crplan/scene/detail/InputFile.hpp"
+
+#include <yaml-cpp/eventhandler.h>
 
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <unordered_map>
 
 namespace crplan::yaml
 {
@@ -238,14 +242,98 @@ namespace crplan::yaml
             }
         }
 
-        /// parse() as a Field named `name`, YAML's exceptions as InputError naming it.
-        template <class Parse>
-        Field parsed(const Parse &parse, const std::string &name)
+        /// Counts the nodes of the first document as its readers see it, every alias standing for
+        /// the whole node it names, from the parser's events: one pass over the text, however deep
+        /// the aliases nest. InputError once the count passes `limit` ("billion laughs").
+        class ExpandedSize : public YAML::EventHandler
+        {
+        public:
+            ExpandedSize(std::size_t limit, std::string name)
+                : limit_(limit)
+                , name_(std::move(name))
+            {
+            }
+
+            void OnDocumentStart(const YAML::Mark &) override {}
+            void OnDocumentEnd() override {}
+            void OnNull(const YAML::Mark &mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+            void OnScalar(const YAML::Mark &mark, const std::string &, YAML::anchor_t anchor,
+                          const std::string &) override
+            {
+                leaf(mark, anchor);
+            }
+            void OnAlias(const YAML::Mark &mark, YAML::anchor_t anchor) override
+            {
+                // The parser knows every anchor it is given; one without a size is still open.
+                const auto named = sizes_.find(anchor);
+                if (named == sizes_.end())
+                    throw InputError(name_ + ": line " + std::to_string(mark.line + 1) +
+                                     ": an alias inside the node it names (the document would be infinite)");
+                add(mark, named->second);
+            }
+            void OnSequenceStart(const YAML::Mark &mark, const std::string &, YAML::anchor_t anchor,
+                                 YAML::EmitterStyle::value) override
+            {
+                open(mark, anchor);
+            }
+            void OnSequenceEnd() override { close(); }
+            void OnMapStart(const YAML::Mark &mark, const std::string &, YAML::anchor_t anchor,
+                            YAML::EmitterStyle::value) override
+            {
+                open(mark, anchor);
+            }
+            void OnMapEnd() override { close(); }
+
+        private:
+            void add(const YAML::Mark &mark, std::size_t nodes)
+            {
+                // total_ <= limit_ here, so the sum cannot overflow before the check.
+                if (nodes > limit_ - total_)
+                    throw InputError(name_ + ": line " + std::to_string(mark.line + 1) +
+                                     ": the document's aliases expand it to more than " + std::to_string(limit_) +
+                                     " YAML nodes (" + std::to_string(bounds::yamlNodesPerByte) +
+                                     " per byte of its text); repeat fewer or smaller aliased nodes");
+                total_ += nodes;
+            }
+            void leaf(const YAML::Mark &mark, YAML::anchor_t anchor)
+            {
+                add(mark, 1);
+                if (anchor != YAML::NullAnchor)
+                    sizes_[anchor] = 1;
+            }
+            void open(const YAML::Mark &mark, YAML::anchor_t anchor)
+            {
+                add(mark, 1);
+                open_.push_back({anchor, total_ - 1});
+            }
+            void close()
+            {
+                const auto [anchor, start] = open_.back();
+                open_.pop_back();
+                if (anchor != YAML::NullAnchor)
+                    sizes_[anchor] = total_ - start;
+            }
+
+            std::size_t limit_;
+            std::string name_;
+            std::size_t total_{0};
+            std::vector<std::pair<YAML::anchor_t, std::size_t>> open_; ///< collections open: anchor, total at start
+            std::unordered_map<YAML::anchor_t, std::size_t> sizes_;    ///< expanded size of each anchored node
+        };
+
+        /// `text` as a Field named `name`, YAML's exceptions as InputError naming it. Its expanded
+        /// size is bounded first, so that neither the key check below nor a reader walks more
+        /// nodes than the text has bytes times bounds::yamlNodesPerByte.
+        Field parsed(const std::string &text, const std::string &name)
         {
             YAML::Node root;
             try
             {
-                root = parse();
+                std::istringstream in(text);
+                YAML::Parser parser(in);
+                ExpandedSize size(bounds::yamlNodesPerByte * text.size() + 1024, name);
+                parser.HandleNextDocument(size);
+                root = YAML::Load(text);
             }
             catch (const YAML::Exception &e)
             {
@@ -259,12 +347,11 @@ namespace crplan::yaml
 
     Field loadFile(const std::string &path)
     {
-        const std::string text = readInputFile(path, path);
-        return parsed([&] { return YAML::Load(text); }, path);
+        return parsed(readInputFile(path, path), path);
     }
 
     Field loadText(const std::string &text, const std::string &name)
     {
-        return parsed([&] { return YAML::Load(text); }, name);
+        return parsed(text, name);
     }
 }  // namespace crplan::yaml

@@ -1,5 +1,6 @@
 // Input files read whole and checked against their own structure (environments/README.md): a directory,
 // a key given twice, or a map or mesh cut short is an InputError naming the file, never a silent partial load.
+#include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/detail/MeshLoader.hpp"
 #include "crplan/scene/detail/OctomapLoader.hpp"
 #include "crplan/scene/detail/YamlFields.hpp"
@@ -59,6 +60,44 @@ namespace crplan
         expectInputError([] { yaml::loadText("a:\n  b:\n    runs: 1\n    runs: 1\n", "nested.yaml"); },
                          {"nested.yaml: a.b", "'runs' given twice", "line 3 and line 4"});
         EXPECT_NO_THROW(yaml::loadText("a: {runs: 1}\nb: {runs: 1}\n", "distinct.yaml"));
+    }
+
+    namespace
+    {
+        /// `levels` levels of ten aliases of the level below, the first ten scalars, under the key `laughs`.
+        std::string billionLaughs(int levels)
+        {
+            std::string yaml = "laughs:\n  a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+            for (int level = 1; level <= levels; ++level)
+            {
+                const std::string previous = "*a" + std::to_string(level - 1);
+                yaml += "  a" + std::to_string(level) + ": &a" + std::to_string(level) + " [" + previous;
+                for (int k = 1; k < 10; ++k)
+                    yaml += ", " + previous;
+                yaml += "]\n";
+            }
+            return yaml;
+        }
+    } // namespace
+
+    TEST(StrictReaders, AliasesExpandingFarBeyondTheTextAreRejectedBeforeAnyWalk)
+    {
+        // 10^9 nodes from 800 bytes took 90 s in the key check before "unknown key"; five levels
+        // (10^5 nodes) are already far beyond what the text's size allows.
+        for (const int levels : {5, 9, 30})
+        {
+            const std::string scene = "robot: robots/octarm6.yaml\n" + billionLaughs(levels);
+            expectInputError([&] { parseScene(scene, "laughs.yaml", environmentsDir()); },
+                             {"laughs.yaml: line", "aliases expand it to more than", "YAML nodes"});
+            expectInputError([&] { yaml::loadText(billionLaughs(levels), "laughs.yaml"); },
+                             {"aliases expand it to more than"});
+        }
+        expectInputError([] { yaml::loadText("a: &a [1, *a]\n", "loop.yaml"); },
+                         {"loop.yaml: line 1", "an alias inside the node it names"});
+        // A definition used a few times is what aliases are for.
+        const yaml::Field shared =
+            yaml::loadText("r: &r {type: sphere, radius: 1}\nobstacles: [*r, *r, *r, *r]\n", "shared.yaml");
+        EXPECT_EQ(shared.child("obstacles").item(3).child("radius").toDouble(), 1.0);
     }
 
     TEST(StrictReaders, ADirectoryIsRejectedNamingIt)
