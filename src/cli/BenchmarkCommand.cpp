@@ -6,6 +6,7 @@
 #include "CliSupport.hpp"
 #include "Duration.hpp"
 #include "Commands.hpp"
+#include "OptionRanges.hpp"
 #include "PlannerOutcomes.hpp"
 #include "Subprocess.hpp"
 
@@ -183,7 +184,7 @@ namespace crplan::cli
         cmd->add_option("--shard", o->shard, "run only the K-th of N slices of the runs: K/N")->excludes(slurm);
         cmd->add_flag("--resume", o->resume, "continue the benchmark recorded in DIR's journal")->excludes(slurm);
         cmd->add_option("--merge", o->merge, "combine the journals of shards 1/N … N/N into one log")
-            ->check(CLI::PositiveNumber)
+            ->check(atLeast(1))
             ->excludes(slurm);
         cmd->callback([o] { runBenchmarkCommand(*o); });
     }

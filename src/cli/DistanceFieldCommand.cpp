@@ -3,6 +3,7 @@
 // the cache, with their resolution, bounds, cells, memory and build time.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
+#include "OptionRanges.hpp"
 
 #include "crplan/io/OutputSet.hpp"
 #include "crplan/io/OutputTarget.hpp"
@@ -116,7 +117,7 @@ namespace crplan::cli
         cmd->add_option("scene", o->scene, "scene YAML file")->required()->check(CLI::ExistingFile);
         cmd->add_option("--resolution", o->resolution,
                         "cell edge in scene units (default: the octomap's voxel; meshes: reach / 128)")
-            ->check(CLI::PositiveNumber);
+            ->check(positive());
         cmd->add_option("-o,--output", o->output,
                         "write the field here (several fields: the obstacle's name before the extension)");
         cmd->add_flag("--no-cache", o->noCache, "build even when the cache holds the field, and do not store it");

@@ -2,6 +2,7 @@
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 #include "GreedyStepBench.hpp"
+#include "OptionRanges.hpp"
 #include "ValidityBench.hpp"
 
 #include "crplan/core/Error.hpp"
@@ -127,20 +128,20 @@ namespace crplan::cli
             cmd->add_option("--threads", o->threads,
                             "threads sharing one checker (--kind validity; default 1), evaluating candidates "
                             "(greedy-step; default all cores, as the planner)")
-                ->check(CLI::Range(1u, 256u));
+                ->check(between(1, 256));
         cmd->add_flag("--fcl", o->fcl, "every obstacle through FCL (--kind validity)");
         cmd->add_option("--neighbourhood", o->greedy.neighbourhood,
                         "full | planar_yz | axis | auto (--kind greedy-step; default auto)");
         cmd->add_option("--iterations", o->greedy.iterations, "greedy iterations timed (--kind greedy-step)")
-            ->check(CLI::Range(1u, 100000u));
+            ->check(between(1, 100000));
         cmd->add_flag("--per-candidate", o->greedy.perCandidate,
                       "evaluate every candidate from scratch, not by shared prefixes (--kind greedy-step)");
         cmd->add_option("--robot", o->robot, "robot YAML (default: bundled OctArm VI)")->check(CLI::ExistingFile);
         cmd->add_option("--sections", o->sections, "repeat the robot's sections to this many")
-            ->check(CLI::Range(1u, 1000u));
-        cmd->add_option("--batch", o->batch, "calls per timed repeat")->check(CLI::Range(1u, 10000000u));
+            ->check(between(1, 1000));
+        cmd->add_option("--batch", o->batch, "calls per timed repeat")->check(between(1, 10000000));
         cmd->add_option("--repeats", o->repeats, "timed repeats (the median is reported)")
-            ->check(CLI::Range(1u, 100000u));
+            ->check(between(1, 100000));
         cmd->add_option("--seed", o->seed, "random seed");
         cmd->add_flag("--json", o->json, "print JSON");
         cmd->callback(

@@ -3,6 +3,7 @@
 #include "CliSupport.hpp"
 #include "Duration.hpp"
 #include "Commands.hpp"
+#include "OptionRanges.hpp"
 #include "Subprocess.hpp"
 
 #include "crplan/core/Error.hpp"
@@ -238,7 +239,7 @@ namespace crplan::cli
             command.add_flag("--slurm", options.slurm,
                              "run as a Slurm job array of --shards shards and a merge job (benchmarks/README.md)");
         command.add_option("--shards", options.shards, "with --slurm: how many array tasks (default 4)")
-            ->check(CLI::PositiveNumber)
+            ->check(atLeast(1))
             ->needs(slurm);
         command
             .add_option("--sbatch-arg", options.sbatchArgs,

@@ -4,11 +4,13 @@
 // the wall clock says); a live joystick is read once per tick, paced by the wall clock.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
+#include "OptionRanges.hpp"
 #include "TeleopMapping.hpp"
 #include "TrajectoryCsv.hpp"
 
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputBounds.hpp"
 #include "crplan/io/OutputFile.hpp"
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/io/StandardOutput.hpp"
@@ -22,11 +24,12 @@
 #endif
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <functional>
-#include <thread>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 namespace crplan::cli
 {
@@ -175,10 +178,8 @@ namespace crplan::cli
 
         void run(const TeleopOptions &o)
         {
-            if (!(o.rate > 0.0 && std::isfinite(o.rate)))
-                throw InputError("--rate: must be a positive number of ticks per second");
-            if (!(o.duration >= 0.0 && std::isfinite(o.duration)))
-                throw InputError("--duration: must be a number of seconds >= 0");
+            if (!std::isfinite(o.duration))
+                throw InputError("--duration: must be a finite number of seconds");
             const std::optional<int> joystick = joystickIndex(o.input);
             if (!joystick && !o.record.empty())
                 throw InputError("--record: only live joystick input is recorded");
@@ -264,11 +265,13 @@ namespace crplan::cli
             ->required();
         cmd->add_option("--mapping", o->mapping, "mapping YAML (axes, buttons, calibration, modes, steps)")
             ->check(CLI::ExistingFile);
-        cmd->add_option("--rate", o->rate, "control ticks per second (simulated time; default 100)");
+        cmd->add_option("--rate", o->rate, "control ticks per second (simulated time; default 100)")
+            ->check(between(bounds::lowestRate, bounds::highestRate));
         cmd->add_option("--mode", o->mode, "starting mode: position, independent or coupled");
         cmd->add_option("--out", o->output, "trajectory CSV of the commanded shapes");
         cmd->add_option("--record", o->record, "live joystick: write its raw input as a recorded input CSV");
-        cmd->add_option("--duration", o->duration, "live joystick: stop after this many seconds (default: Ctrl-C)");
+        cmd->add_option("--duration", o->duration, "live joystick: stop after this many seconds (default: Ctrl-C)")
+            ->check(atLeast(0));
         cmd->add_flag("--headless", o->headless, "no window");
         cmd->add_flag("--json-lines", o->jsonLines,
                       "print each tick's sample (the trajectory CSV's columns) as a JSON line on stdout");

@@ -3,6 +3,7 @@
 // the shards (--merge N), or both as Slurm jobs (--slurm, benchmarks/README.md).
 #include "CliSupport.hpp"
 #include "Commands.hpp"
+#include "OptionRanges.hpp"
 #include "SlurmJobs.hpp"
 #include "SweepFiles.hpp"
 
@@ -248,7 +249,7 @@ namespace crplan::cli
             cmd->add_option("--shard", o->shard, "only the K-th of N slices of the weights, into DIR/shardK-of-N: K/N")
                 ->excludes(slurm);
         cmd->add_option("--merge", o->merge, "merge DIR/shard1-of-N … DIR/shardN-of-N into DIR: N")
-            ->check(CLI::PositiveNumber)
+            ->check(atLeast(1))
             ->excludes(slurm)
             ->excludes(shard);
         cmd->callback([o] { runSweepCommand(*o); });

@@ -4,11 +4,13 @@
 // motion model, docs/motion-model.md) before anything is written.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
+#include "OptionRanges.hpp"
 #include "PathFile.hpp"
 #include "TrajectoryCsv.hpp"
 
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputBounds.hpp"
 #include "crplan/io/OutputFile.hpp"
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/scene/SceneLoader.hpp"
@@ -112,9 +114,12 @@ namespace crplan::cli
         cmd->add_option("--interpolation", o->interpolation,
                         "the motion between samples: actuator or bending (default: the path file's, else the "
                         "scene's motion model)");
-        cmd->add_option("--rate", o->rate, "samples per second")->required();
-        cmd->add_option("--max-actuator-speed", o->maxSpeed, "cm/s, every actuator")->required();
-        CLI::Option *accel = cmd->add_option("--max-actuator-accel", o->maxAccel, "cm/s^2, every actuator");
+        cmd->add_option("--rate", o->rate, "samples per second")
+            ->required()
+            ->check(between(bounds::lowestRate, bounds::highestRate));
+        cmd->add_option("--max-actuator-speed", o->maxSpeed, "cm/s, every actuator")->required()->check(positive());
+        CLI::Option *accel =
+            cmd->add_option("--max-actuator-accel", o->maxAccel, "cm/s^2, every actuator")->check(positive());
         cmd->add_option("-o,--out", o->output, "trajectory CSV")->required();
         cmd->callback([o, accel] { run(*o, accel->count() > 0); });
     }

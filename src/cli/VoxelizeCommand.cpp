@@ -2,6 +2,7 @@
 // occupancy map, in the scene's units (use it with `scale: 1`).
 #include "CliSupport.hpp"
 #include "Commands.hpp"
+#include "OptionRanges.hpp"
 
 #include "crplan/core/Error.hpp"
 #include "crplan/io/OutputFile.hpp"
@@ -82,7 +83,7 @@ namespace crplan::cli
         CLI::App *cmd = app.add_subcommand(
             "voxelize", "write a scene's primitive and mesh obstacles as an octomap over the scene's bounds");
         cmd->add_option("scene", o->scene, "scene YAML file")->required()->check(CLI::ExistingFile);
-        cmd->add_option("--resolution", o->resolution, "voxel edge in scene units (cm)")->check(CLI::PositiveNumber);
+        cmd->add_option("--resolution", o->resolution, "voxel edge in scene units (cm)")->check(positive());
         cmd->add_option("-o,--output", o->output, "output map (.bt or .ot)")->required();
         cmd->add_flag("--json", o->json, "print JSON");
         cmd->callback([o] { run(*o); });
