@@ -1,6 +1,7 @@
 #include "TrajectoryFile.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputBounds.hpp"
 #include "crplan/scene/detail/InputFile.hpp"
 
 #include <cmath>
@@ -64,7 +65,7 @@ namespace crplan::cli
             char *end = nullptr;
             const double value = std::strtod(cell.c_str(), &end);
             if (cell.empty() || end != cell.c_str() + cell.size() || !std::isfinite(value))
-                throw InputError(where + ", column " + name + ": '" + cell + "' is not a finite number");
+                throw InputError(where + ", column " + name + ": " + bounds::quoted(cell) + " is not a finite number");
             return value;
         }
     } // namespace
@@ -72,7 +73,12 @@ namespace crplan::cli
     std::vector<Shape> readTrajectoryFile(const Robot &robot, const std::string &path)
     {
         const std::string file = "--trajectory " + path;
-        std::istringstream in(readInputFile(path, file));
+        return parseTrajectoryFile(robot, readInputFile(path, file), file);
+    }
+
+    std::vector<Shape> parseTrajectoryFile(const Robot &robot, const std::string &text, const std::string &file)
+    {
+        std::istringstream in(text);
         std::string line;
         if (!std::getline(in, line))
             throw InputError(file + ": is empty (expected a header line)");
@@ -91,7 +97,7 @@ namespace crplan::cli
             const std::string where = file + ": row " + std::to_string(rowNumber);
             const double t = number(row, columns.at("t"), "t", where);
             if (lastTime && t < *lastTime)
-                throw InputError(where + ": t = " + row[columns.at("t")] + " is before the previous row's");
+                throw InputError(where + ": t = " + bounds::quoted(row[columns.at("t")]) + " is before the previous row's");
             lastTime = t;
             Shape shape;
             for (std::size_t i = 0; i < robot.size(); ++i)
@@ -103,9 +109,14 @@ namespace crplan::cli
                     throw InputError(where + ", section " + name("", i) + ": need s > 0 and kappa >= 0");
                 shape.push_back(q);
             }
+            // Finite s and kappa can still bend by an overflowing angle s·kappa (kappa = 1e308).
+            const Points ends = forwardKinematics(robot, shape);
+            for (std::size_t i = 0; i < robot.size(); ++i)
+                if (!ends[i].allFinite())
+                    throw InputError(where + ", section " + name("", i) +
+                                     ": the section's end-point is not finite (s times kappa overflows)");
             if (withXyz)
             {
-                const Points ends = forwardKinematics(robot, shape);
                 for (std::size_t i = 0; i < robot.size(); ++i)
                 {
                     const auto read = [&](const char *quantity)

@@ -4,6 +4,7 @@
 #include "crplan/core/BackboneSampler.hpp"
 #include "crplan/core/BendingVector.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputBounds.hpp"
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/view/detail/ExposedFaces.hpp"
 
@@ -142,6 +143,10 @@ namespace crplan::view::detail
                                      " needs finite s > 0, kappa >= 0 "
                                      "and phi");
             }
+            // Finite s and kappa can still bend by an overflowing angle s·kappa (kappa = 1e308).
+            for (const Eigen::Vector3d &end : forwardKinematics(robot, shape))
+                if (!end.allFinite())
+                    throw InputError(where + ": an end-point is not finite (s times kappa overflows)");
         }
 
         /// κ/κ_max(s, φ): how much of the Jones limits' curvature a section uses (null where κ_max = 0,
@@ -218,49 +223,137 @@ namespace crplan::view::detail
         /// A path edge is shown in at most this many frames, however long it is.
         constexpr std::size_t maxFramesPerEdge = 200;
 
-        /// Frames between path states a and b (a included, b not): the scene's motion model
-        /// (docs/motion-model.md §1), fine enough that the animation shows the motion that was
-        /// certified, not a blend of distant states' pictures.
-        std::vector<Shape> edgeFrames(const Scene &scene, const Shape &a, const Shape &b)
+        /// Frames from path state a to b (a included, b not) for a step of about frameStep cm.
+        std::size_t edgeFrameCount(const Robot &robot, const Shape &a, const Shape &b)
         {
-            const Robot &robot = scene.robot;
             const Points from = forwardKinematics(robot, a), to = forwardKinematics(robot, b);
             double longest = 0.0;
             for (std::size_t i = 0; i < from.size(); ++i)
                 longest = std::max(longest, (to[i] - from[i]).norm());
-            const std::size_t count =
-                std::clamp<std::size_t>(std::size_t(std::ceil(longest / frameStep)), 1, maxFramesPerEdge);
+            return std::clamp<std::size_t>(std::size_t(std::ceil(longest / frameStep)), 1, maxFramesPerEdge);
+        }
+
+        /// Frames between path states a and b (a included, b not), `count` of them: the scene's
+        /// motion model (docs/motion-model.md §1), fine enough that the animation shows the motion
+        /// that was certified, not a blend of distant states' pictures.
+        std::vector<Shape> edgeFrames(const Scene &scene, const Shape &a, const Shape &b, std::size_t count)
+        {
             std::vector<Shape> frames(count, a);
             for (std::size_t k = 1; k < count; ++k)
                 for (std::size_t i = 0; i < a.size(); ++i)
-                    frames[k][i] = interpolateShape(robot.section(i), scene.motionMode, scene.interpolation, a[i], b[i],
-                                                    double(k) / double(count));
+                    frames[k][i] = interpolateShape(scene.robot.section(i), scene.motionMode, scene.interpolation,
+                                                    a[i], b[i], double(k) / double(count));
             return frames;
         }
 
-        /// A path as the page animates it: "frames" (the states and the shapes between them) and
-        /// "stateFrames", the index of each state's frame.
-        json pathFrames(const Scene &scene, const StateWriter &state, const ViewerPath &path)
+        /// How a page shows its paths within bounds::viewerFrames frames (docs/viewer.md §2): every
+        /// `stride`-th state and the last one, and at most `framesPerEdge` frames from one state to
+        /// the next. Paths of fewer states than the bound keep all their states and lose frames
+        /// between them first; longer ones show every stride-th state only, with no frames in
+        /// between (those states are not neighbours: no motion between them was certified).
+        struct FramePlan
+        {
+            std::size_t stride{1};
+            std::size_t framesPerEdge{maxFramesPerEdge};
+            /// Per path, the uncapped frame count of each edge (with stride 1).
+            std::vector<std::vector<std::size_t>> edgeCounts;
+        };
+
+        std::size_t shownStates(std::size_t states, std::size_t stride)
+        {
+            return states == 0 ? 0 : (states - 1 + stride - 1) / stride + 1;
+        }
+
+        FramePlan framePlan(const Scene &scene, const std::vector<ViewerPath> &paths)
+        {
+            constexpr std::size_t bound = bounds::viewerFrames;
+            if (paths.size() > bound)
+                throw InputError("view: " + std::to_string(paths.size()) + " paths, more than the " +
+                                 std::to_string(bound) + " frames a viewer page may show");
+            FramePlan plan;
+            const auto frames = [&](std::size_t stride)
+            {
+                std::size_t total = 0;
+                for (const ViewerPath &path : paths)
+                    total += shownStates(path.states.size(), stride);
+                return total;
+            };
+            const std::size_t states = frames(1);
+            if (states > bound)
+            {
+                plan.framesPerEdge = 1;
+                plan.stride = states / bound;
+                while (frames(plan.stride) > bound)
+                    ++plan.stride;
+                return plan;
+            }
+            for (const ViewerPath &path : paths)
+            {
+                std::vector<std::size_t> &counts = plan.edgeCounts.emplace_back();
+                for (std::size_t i = 0; i + 1 < path.states.size(); ++i)
+                    counts.push_back(edgeFrameCount(scene.robot, path.states[i], path.states[i + 1]));
+            }
+            // The largest cap on an edge's frames that keeps the page within the bound (1: states only).
+            const auto total = [&](std::size_t cap)
+            {
+                std::size_t sum = states;
+                for (const auto &counts : plan.edgeCounts)
+                    for (const std::size_t count : counts)
+                        sum += std::min(count, cap) - 1;
+                return sum;
+            };
+            if (total(maxFramesPerEdge) > bound)
+            {
+                std::size_t low = 1, high = maxFramesPerEdge;
+                while (low < high)
+                {
+                    const std::size_t middle = (low + high + 1) / 2;
+                    if (total(middle) <= bound)
+                        low = middle;
+                    else
+                        high = middle - 1;
+                }
+                plan.framesPerEdge = low;
+            }
+            return plan;
+        }
+
+        std::string stateName(const ViewerPath &path, std::size_t i)
+        {
+            return "path " + path.label + ": states[" + std::to_string(i) + "]";
+        }
+
+        /// Every state checked before any is measured or shown.
+        void checkPath(const Robot &robot, const ViewerPath &path)
         {
             if (path.states.empty())
                 throw InputError("path " + path.label + ": no states");
-            const auto where = [&path](std::size_t i)
-            { return "path " + path.label + ": states[" + std::to_string(i) + "]"; };
             for (std::size_t i = 0; i < path.states.size(); ++i)
-                checkShape(scene.robot, path.states[i], where(i));
+                checkShape(robot, path.states[i], stateName(path, i));
+        }
+
+        json pathFrames(const Scene &scene, const StateWriter &state, const ViewerPath &path, const FramePlan &plan,
+                        std::size_t index)
+        {
+            const std::size_t last = path.states.size() - 1;
             json frames = json::array(), stateFrames = json::array();
-            for (std::size_t i = 0; i < path.states.size(); ++i)
+            for (std::size_t i = 0;; i = std::min(i + plan.stride, last))
             {
                 stateFrames.push_back(frames.size());
-                frames.push_back(state(path.states[i], where(i)));
-                if (i + 1 == path.states.size())
+                frames.push_back(state(path.states[i], stateName(path, i)));
+                if (i == last)
                     break;
-                const std::vector<Shape> between =
-                    edgeFrames(scene, path.states[i], path.states[i + 1]);
+                if (plan.stride > 1)
+                    continue;
+                const std::size_t count = std::min(plan.edgeCounts[index][i], plan.framesPerEdge);
+                const std::vector<Shape> between = edgeFrames(scene, path.states[i], path.states[i + 1], count);
                 for (std::size_t k = 1; k < between.size(); ++k)
-                    frames.push_back(state(between[k], where(i) + " (interpolated)"));
+                    frames.push_back(state(between[k], stateName(path, i) + " (interpolated)"));
             }
-            return {{"label", path.label}, {"frames", frames}, {"stateFrames", stateFrames}};
+            const std::string label = plan.stride == 1 ? path.label
+                                                       : path.label + ": one state in " + std::to_string(plan.stride) +
+                                                             " of " + std::to_string(path.states.size());
+            return {{"label", label}, {"frames", frames}, {"stateFrames", stateFrames}};
         }
 
         json robotData(const Robot &robot)
@@ -312,9 +405,12 @@ namespace crplan::view::detail
         configurations.push_back(
             {{"label", "goal"}, {"state", state(scene.goal.shape, "goal")}, {"tolerance", scene.goalTolerance}});
 
-        json pathData = json::array();
         for (const ViewerPath &path : paths)
-            pathData.push_back(pathFrames(scene, state, path));
+            checkPath(scene.robot, path);
+        const FramePlan plan = framePlan(scene, paths);
+        json pathData = json::array();
+        for (std::size_t p = 0; p < paths.size(); ++p)
+            pathData.push_back(pathFrames(scene, state, paths[p], plan, p));
 
         const Eigen::AlignedBox3d bounds = scene.bounds();
         json obstacles = json::array();

@@ -181,3 +181,18 @@ TEST(CliView, ShowsATrajectoryAsAPathAndRejectsBadOnes)
         EXPECT_TRUE(nothingAt(out + ".bad.html")) << what;
     }
 }
+
+TEST(CliView, ATrajectoryRowWhoseBendOverflowsIsRefusedAsAPathStateIs)
+{
+    // s1 = kappa1 = 1e308: finite numbers whose arc has no finite end-point (exit 0 before).
+    crplan::test::TempDir dir;
+    const std::string big = dir.write("big.csv", "t,s1,kappa1,phi1,s2,kappa2,phi2,s3,kappa3,phi3\n"
+                                                 "0,30,0,0,30,0,0,35,0,0\n0.1,1e308,1e308,0,30,0,0,35,0,0\n");
+    const std::string out = dir.file("view.html");
+    const auto r = runCrplan({"view", pipeScene, "--trajectory", big, "-o", out});
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("--trajectory " + big + ": row 3, section 1: the section's end-point is not finite"),
+              std::string::npos)
+        << r.err;
+    EXPECT_TRUE(nothingAt(out));
+}

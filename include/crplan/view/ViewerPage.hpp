@@ -15,7 +15,8 @@ namespace crplan
         std::vector<Shape> states;
     };
 
-    /// The page. InputError naming the path's label and state when a state does not have one
-    /// shape per section, or a value is not finite, s <= 0 or kappa < 0.
+    /// The page, of at most bounds::viewerFrames frames (longer paths decimated, docs/viewer.md §2).
+    /// InputError naming the path's label and state when a state does not have one shape per
+    /// section, a value is not finite, s <= 0, kappa < 0 or an end-point is not finite.
     std::string viewerPage(const Scene &scene, const std::vector<ViewerPath> &paths);
 } // namespace crplan

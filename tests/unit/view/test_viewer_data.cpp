@@ -5,6 +5,7 @@
 
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/core/BendingVector.hpp"
+#include "crplan/core/InputBounds.hpp"
 #include "crplan/view/ViewerPage.hpp"
 #include "crplan/view/detail/ExposedFaces.hpp"
 #include "crplan/view/detail/ViewerData.hpp"
@@ -15,6 +16,7 @@
 #include <octomap/OcTree.h>
 
 #include <bitset>
+#include <cstdlib>
 
 using crplan::view::detail::viewerData;
 using nlohmann::json;
@@ -152,6 +154,64 @@ TEST(ViewerData, BadStatesAreInputErrorsNamingThePathAndState)
         }
     }
     EXPECT_THROW(viewerData(scene, {{"empty", {}}}), crplan::InputError);
+}
+
+TEST(ViewerData, StatesWhoseBendOverflowsAreInputErrors)
+{
+    const crplan::Scene &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
+    crplan::Shape overflow = scene.start.shape;
+    overflow[0] = {1e308, 1e308, 0.0};
+    try
+    {
+        viewerData(scene, {{"big", {scene.start.shape, overflow}}});
+        ADD_FAILURE() << "no InputError";
+    }
+    catch (const crplan::InputError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("path big: states[1]: an end-point is not finite"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(ViewerData, LongPathsAreDecimatedToTheFrameBound)
+{
+    if (const char *flag = std::getenv("CRPLAN_SANITIZED"); flag && std::string(flag) == "1")
+        GTEST_SKIP() << "a page of the bound's 20,000 frames takes seconds under the sanitizers";
+    // A 20,000-state path made a page of 995 MB; more states than the bound show every k-th state
+    // and the last, with no frames between states that are not neighbours.
+    const crplan::Scene &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
+    const std::size_t states = crplan::bounds::viewerFrames + crplan::bounds::viewerFrames / 4;
+    std::vector<crplan::Shape> path(states, scene.start.shape);
+    for (std::size_t k = 0; k < states; ++k)
+        path[k][2].kappa = 1e-3 * double(k % 7);
+    const json data = viewerData(scene, {{"long", path}})["paths"][0];
+    EXPECT_LE(data["frames"].size(), crplan::bounds::viewerFrames);
+    EXPECT_EQ(data["frames"].size(), data["stateFrames"].size());
+    EXPECT_EQ(data["label"], "long: one state in 2 of " + std::to_string(states));
+    EXPECT_EQ(data["frames"].back()["skp"][2][1].get<double>(), path.back()[2].kappa);
+    EXPECT_EQ(data["frames"][1]["skp"][2][1].get<double>(), path[2][2].kappa);
+}
+
+TEST(ViewerData, FramesBetweenStatesAreCutToTheFrameBoundFirst)
+{
+    if (const char *flag = std::getenv("CRPLAN_SANITIZED"); flag && std::string(flag) == "1")
+        GTEST_SKIP() << "a page of the bound's 20,000 frames takes seconds under the sanitizers";
+    // Start and goal are far apart: 1,000 of them alternating would be about 36,000 frames.
+    const crplan::Scene &scene = crplan::test::bundledScene("octarm6_pipe.yaml");
+    const std::size_t uncut =
+        viewerData(scene, {{"two", {scene.start.shape, scene.goal.shape}}})["paths"][0]["stateFrames"][1];
+    std::vector<crplan::Shape> path;
+    for (int k = 0; k < 1000; ++k)
+        path.push_back(k % 2 ? scene.goal.shape : scene.start.shape);
+    ASSERT_GT(1000 + 999 * (uncut - 1), crplan::bounds::viewerFrames);
+    const json data = viewerData(scene, {{"far", path}})["paths"][0];
+    EXPECT_LE(data["frames"].size(), crplan::bounds::viewerFrames);
+    // The largest cap that fits: every edge one frame fewer would not use the bound.
+    const std::size_t between = data["stateFrames"][1].get<std::size_t>();
+    EXPECT_GT(1000 + 999 * between, crplan::bounds::viewerFrames);
+    EXPECT_LT(between, uncut);
+    ASSERT_EQ(data["stateFrames"].size(), 1000u);
+    EXPECT_EQ(data["label"], "far");
 }
 
 TEST(ViewerPage, KeepsAnyLabelInsideTheDataElement)
