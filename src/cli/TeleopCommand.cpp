@@ -15,6 +15,7 @@
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/io/StandardOutput.hpp"
 #include "crplan/scene/SceneLoader.hpp"
+#include "crplan/scene/detail/InputFile.hpp"
 #include "crplan/teleop/CertifiedStepGuard.hpp"
 #include "crplan/teleop/RecordedInput.hpp"
 #include "crplan/teleop/TeleopController.hpp"
@@ -25,10 +26,10 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 namespace crplan::cli
@@ -53,11 +54,10 @@ namespace crplan::cli
         /// The next tick's raw input, or none when the input has ended.
         using TickSource = std::function<std::optional<RawTick>()>;
 
+        /// A regular file only, as every input: a device or FIFO could be read forever.
         std::vector<RawTick> recordedTicks(const std::string &path)
         {
-            std::ifstream in(path);
-            if (!in)
-                throw InputError("--input " + path + ": cannot read");
+            std::istringstream in(readInputFile(path, "--input " + path));
             return readRecordedInput(in, path);
         }
 
@@ -231,6 +231,12 @@ namespace crplan::cli
                     if ((o.duration > 0.0 && double(*n) >= o.duration * o.rate) || device->stopRequested() ||
                         (window && window->closeRequested()))
                         return std::nullopt;
+                    if (*n == bounds::trajectorySamples)
+                    {
+                        std::cerr << "crplan: teleop: stopped after " << *n
+                                  << " ticks, the most one trajectory may have\n";
+                        return std::nullopt;
+                    }
                     clock.waitForTick((*n)++);
                     RawTick tick = device->read();
                     recording += recordedInputLine(tick);

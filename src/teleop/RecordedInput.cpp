@@ -1,6 +1,7 @@
 #include "crplan/teleop/RecordedInput.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputBounds.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -27,9 +28,32 @@ namespace crplan
         {
             char *end = nullptr;
             const double value = std::strtod(text.c_str(), &end);
-            if (text.empty() || *end != '\0' || !std::isfinite(value))
-                throw InputError(where + ": '" + text + "' is not a finite number");
+            // To the field's end, not to its first NUL: "5\0garbage" is no number.
+            if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
+                throw InputError(where + ": " + bounds::quoted(text) + " is not a finite number");
             return value;
+        }
+
+        /// The next line without its '\n' (and '\r'); false at the end of the input. InputError
+        /// naming the line (`where`) when it is longer than bounds::csvLineBytes, before reading on.
+        bool readLine(std::istream &in, std::string &line, const std::string &where)
+        {
+            using traits = std::char_traits<char>;
+            std::streambuf &bytes = *in.rdbuf();
+            line.clear();
+            int c = bytes.sbumpc();
+            if (c == traits::eof())
+                return false;
+            for (; c != traits::eof() && c != '\n'; c = bytes.sbumpc())
+            {
+                if (line.size() == bounds::csvLineBytes)
+                    throw InputError(where + ": longer than " + std::to_string(bounds::csvLineBytes) +
+                                     " bytes (it starts " + bounds::quoted(line) + ")");
+                line.push_back(char(c));
+            }
+            if (!line.empty() && line.back() == '\r')
+                line.pop_back();
+            return true;
         }
 
         /// The header's axis and button counts; InputError unless it is exactly the documented form.
@@ -43,7 +67,7 @@ namespace crplan
             while (axes + buttons < fields.size() && fields[axes + buttons] == "button" + std::to_string(buttons))
                 ++buttons;
             if (axes + buttons + 1 != fields.size() || fields.back() != "hat")
-                throw InputError(where + ": expected the header axis0,…,button0,…,hat, got '" + line + "'");
+                throw InputError(where + ": expected the header axis0,…,button0,…,hat, got " + bounds::quoted(line));
             return {axes, buttons};
         }
     } // namespace
@@ -55,11 +79,9 @@ namespace crplan
         std::pair<std::size_t, std::size_t> counts{0, 0};
         bool headerSeen = false;
         std::vector<RawTick> ticks;
-        while (std::getline(in, line))
+        while (readLine(in, line, source + ":" + std::to_string(lineNumber + 1)))
         {
             ++lineNumber;
-            if (!line.empty() && line.back() == '\r')
-                line.pop_back();
             if (line.empty() || line[0] == '#')
                 continue;
             const std::string where = source + ":" + std::to_string(lineNumber);
@@ -81,13 +103,17 @@ namespace crplan
             {
                 const std::string &field = fields[axes + b];
                 if (field != "0" && field != "1")
-                    throw InputError(where + ": button" + std::to_string(b) + ": '" + field + "' is not 0 or 1");
+                    throw InputError(where + ": button" + std::to_string(b) + ": " + bounds::quoted(field) +
+                                     " is not 0 or 1");
                 tick.buttons.push_back(field == "1");
             }
             const double hat = number(fields.back(), where + ": hat");
             if (hat != std::floor(hat) || hat < 0.0 || hat > 15.0)
-                throw InputError(where + ": hat: '" + fields.back() + "' is not a hat bit mask 0-15");
+                throw InputError(where + ": hat: " + bounds::quoted(fields.back()) + " is not a hat bit mask 0-15");
             tick.hatBits = int(hat);
+            if (ticks.size() == bounds::trajectorySamples)
+                throw InputError(where + ": more than " + std::to_string(bounds::trajectorySamples) +
+                                 " ticks, the most one recorded input may have (one trajectory sample each)");
             ticks.push_back(std::move(tick));
         }
         if (!headerSeen)

@@ -257,3 +257,92 @@ TEST(CliTeleop, LiveWindowUnderXvfbShowsTheArmMoving)
     EXPECT_GT(differingPixels(centred, pushed), 500);
     EXPECT_EQ(differingPixels(pushed, again), 0);
 }
+
+namespace
+{
+    const std::string inputHeader = "axis0,axis1,axis2,button0,button1,button2,button3,button4,hat\n";
+
+    crplan::test::CliResult replayInput(const std::string &input, std::vector<std::string> extra = {})
+    {
+        std::vector<std::string> args{"teleop", pipeScene, "--input", input, "--mapping", mapping, "--headless"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return runCrplan(args);
+    }
+} // namespace
+
+TEST(CliTeleop, SpecialInputFilesAreRefusedAndLongLinesQuotedShort)
+{
+    // /dev/zero was read to 4.2 GB before "no header line"; a 10 MB bad header was echoed whole.
+    for (const std::string device : {"/dev/zero", "/dev/null"})
+    {
+        const auto r = replayInput(device);
+        EXPECT_EQ(r.exitCode, 2) << r.describe();
+        EXPECT_NE(r.err.find("--input " + device + ": cannot read (not a regular file)"), std::string::npos) << r.err;
+    }
+    crplan::test::TempDir dir;
+    const auto badHeader = replayInput(dir.write("header.csv", std::string(20000, 'x') + "\n0\n"));
+    EXPECT_EQ(badHeader.exitCode, 2) << badHeader.describe();
+    EXPECT_NE(badHeader.err.find("header.csv:1: expected the header"), std::string::npos) << badHeader.err;
+    EXPECT_LT(badHeader.err.size(), 400u) << badHeader.err;
+    const auto endless = replayInput(dir.write("line.csv", inputHeader + std::string(100000, '0')));
+    EXPECT_EQ(endless.exitCode, 2) << endless.describe();
+    EXPECT_NE(endless.err.find("line.csv:2: longer than 65536 bytes"), std::string::npos) << endless.err;
+    EXPECT_LT(endless.err.size(), 400u) << endless.err;
+}
+
+TEST(CliTeleop, ANulInsideAFieldIsNamedByLineAndField)
+{
+    crplan::test::TempDir dir;
+    const std::string row = std::string("5\0garbage", 9) + ",0,0,0,0,0,0,0,0\n";
+    const auto r = replayInput(dir.write("nul.csv", inputHeader + "0,0,0,0,0,0,0,0,0\n" + row), {"--out", dir.file("o.csv")});
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("nul.csv:3: axis0: '5\\x00garbage' is not a finite number"), std::string::npos) << r.err;
+    EXPECT_TRUE(nothingAt(dir.file("o.csv")));
+    const std::string hat = "0,0,0,0,0,0,0,0," + std::string("1\0", 2) + "\n";
+    const auto h = replayInput(dir.write("hat.csv", inputHeader + hat));
+    EXPECT_EQ(h.exitCode, 2) << h.describe();
+    EXPECT_NE(h.err.find("hat.csv:2: hat"), std::string::npos) << h.err;
+}
+
+TEST(CliTeleop, RatesOutsideTheBoundsAreRefused)
+{
+    // 1e-300 gave a decreasing t column, 5e-324 inf, 1e308 all zeros, each with exit 0.
+    crplan::test::TempDir dir;
+    for (const std::string rate : {"1e-300", "5e-324", "1e308", "0", "-1", "nan", "inf"})
+    {
+        const auto r = replay(dir.file("o.csv"), {"--rate", rate});
+        EXPECT_EQ(r.exitCode, 2) << rate << "\n" << r.describe();
+        EXPECT_NE(r.err.find("--rate: must be between 0.001 and 1000000"), std::string::npos) << rate << "\n" << r.err;
+        EXPECT_TRUE(nothingAt(dir.file("o.csv"))) << rate;
+    }
+    // The bounds themselves give finite, increasing times.
+    for (const std::string rate : {"0.001", "1000000"})
+    {
+        const auto r = replay(dir.file(rate + ".csv"), {"--rate", rate});
+        ASSERT_EQ(r.exitCode, 0) << r.describe();
+        const auto table = rows(readFile(dir.file(rate + ".csv")));
+        const std::size_t t = column(table.front(), "t");
+        for (std::size_t k = 2; k < table.size(); ++k)
+            ASSERT_EQ(std::stod(table[k][t]), double(k - 1) / std::stod(rate)) << rate << " row " << k;
+    }
+}
+
+TEST(CliTeleop, AliasesInAMappingExpandBoundedly)
+{
+    // Nine levels of ten aliases ("billion laughs") under an unknown key took minutes.
+    crplan::test::TempDir dir;
+    std::string yaml = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int level = 1; level <= 9; ++level)
+    {
+        const std::string previous = "*a" + std::to_string(level - 1);
+        yaml += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [" + previous;
+        for (int k = 1; k < 10; ++k)
+            yaml += ", " + previous;
+        yaml += "]\n";
+    }
+    const auto r =
+        runCrplan({"teleop", pipeScene, "--input", session, "--mapping", dir.write("laughs.yaml", yaml), "--headless"});
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("laughs.yaml: line"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("aliases expand it to more than"), std::string::npos) << r.err;
+}
