@@ -2,21 +2,30 @@
 
 #include "crplan/core/ActuatorInterpolation.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputBounds.hpp"
 #include "crplan/core/JonesLimits.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace crplan
 {
     namespace
     {
+        /// A limit or count for a message: "0.001", "1000000", "3.1e+13".
+        std::string text(double value)
+        {
+            char out[32];
+            std::snprintf(out, sizeof out, "%.15g", value);
+            return out;
+        }
+
         void checkPositive(double value, const char *what)
         {
             if (!(value > 0.0 && std::isfinite(value)))
-                throw InputError(std::string("trajectory: ") + what + " must be a positive number, not " +
-                                 std::to_string(value));
+                throw InputError(std::string("trajectory: ") + what + " must be a positive number, not " + text(value));
         }
 
         /// Rest-to-rest motion of a parameter u from 0 to 1 in `duration` seconds: constant speed,
@@ -31,9 +40,11 @@ namespace crplan
             {
                 if (accel_)
                 {
-                    // 1/v + v/a = T, the smaller root: the trapezoid that takes exactly T.
-                    const double a = *accel_, discriminant = std::max(a * a * duration * duration - 4.0 * a, 0.0);
-                    cruise_ = 0.5 * (a * duration - std::sqrt(discriminant));
+                    // 1/v + v/a = T, the smaller root: the trapezoid that takes exactly T. Written
+                    // 2/(T·(1 + sqrt(1 − 4/(aT²)))), not (aT − sqrt(a²T² − 4a))/2, which cancels to
+                    // noise when aT² is large and overflows with a²; aT² < 4 is only rounding.
+                    const double a = *accel_, root = std::sqrt(std::max(1.0 - 4.0 / (a * duration * duration), 0.0));
+                    cruise_ = 2.0 / (duration * (1.0 + root));
                 }
             }
 
@@ -67,6 +78,11 @@ namespace crplan
             return 1.0 / v + v / *a;
         }
 
+        std::string samplesBound()
+        {
+            return std::to_string(bounds::trajectorySamples) + " samples a trajectory may have";
+        }
+
         class SegmentTiming
         {
         public:
@@ -79,21 +95,32 @@ namespace crplan
             {
             }
 
-            /// The samples after `from` up to and including `to`, or none when the actuators do not move.
-            std::vector<Shape> samples(const Shape &from, const Shape &to) const
+            /// Sample periods of the segment from `from` to `to` at its shortest time: 0 when the
+            /// actuators do not move, else at least 1; infinite or NaN when the limits allow no
+            /// representable time. What samples() makes of it unless the bending check slows it.
+            double periods(const Shape &from, const Shape &to) const
+            {
+                const double travel = largestActuatorChange(from, to);
+                if (travel == 0.0)
+                    return 0.0;
+                const auto [v, a] = parameterLimits(travel);
+                return wholePeriods(shortestDuration(v, a));
+            }
+
+            /// The samples after `from` up to and including `to`, or none when the actuators do not
+            /// move; InputError when they would be more than `room`.
+            std::vector<Shape> samples(const Shape &from, const Shape &to, std::size_t room) const
             {
                 const double travel = largestActuatorChange(from, to);
                 if (travel == 0.0)
                     return {};
-                const double v = limits_.maxSpeed / travel;
-                const std::optional<double> a =
-                    limits_.maxAccel ? std::optional<double>(*limits_.maxAccel / travel) : std::nullopt;
+                const auto [v, a] = parameterLimits(travel);
                 // The bending-vector interpolation moves actuators faster than its chord in places:
                 // slow the segment down (speed by k, acceleration by k²) until the samples keep the limits.
                 for (double k = 1.0; k < 1e4; k *= 1.05)
                 {
                     const std::optional<double> slowed = a ? std::optional<double>(*a / (k * k)) : std::nullopt;
-                    const std::vector<Shape> out = sampled(from, to, shortestDuration(v / k, slowed), slowed);
+                    const std::vector<Shape> out = sampled(from, to, shortestDuration(v / k, slowed), slowed, room);
                     if (interpolation_ == ShapeInterpolation::ActuatorLengths || keepsLimits(from, out))
                         return out;
                 }
@@ -101,13 +128,35 @@ namespace crplan
             }
 
         private:
-            std::vector<Shape> sampled(const Shape &from, const Shape &to, double duration,
-                                       std::optional<double> accel) const
+            /// u's speed and acceleration limits on a segment whose largest actuator change is
+            /// `travel`; an acceleration limit too large to hold in a double is none.
+            std::pair<double, std::optional<double>> parameterLimits(double travel) const
             {
-                // A whole number of periods: a little slower than the shortest time, never faster.
-                const auto periods = std::size_t(std::ceil(duration * limits_.rate - 1e-9));
+                std::optional<double> a;
+                if (limits_.maxAccel && std::isfinite(*limits_.maxAccel / travel))
+                    a = *limits_.maxAccel / travel;
+                return {limits_.maxSpeed / travel, a};
+            }
+
+            /// A whole number of periods, at least one: a little slower than `duration`, never
+            /// faster. A NaN stays NaN (std::max returns its first argument when unordered).
+            double wholePeriods(double duration) const
+            {
+                return std::max(std::ceil(duration * limits_.rate - 1e-9), 1.0);
+            }
+
+            std::vector<Shape> sampled(const Shape &from, const Shape &to, double duration,
+                                       std::optional<double> accel, std::size_t room) const
+            {
+                const double whole = wholePeriods(duration);
+                if (!(whole <= double(room)))
+                    throw InputError("trajectory: a segment slowed down to keep the actuator limits (bending "
+                                     "interpolation) takes more than the " +
+                                     samplesBound() + ": lower the rate or raise the limits");
+                const auto periods = std::size_t(whole);
                 const SegmentProfile profile(double(periods) / limits_.rate, accel);
                 std::vector<Shape> out;
+                out.reserve(periods);
                 for (std::size_t k = 1; k <= periods; ++k)
                     out.push_back(interpolate(from, to, k == periods ? 1.0 : profile.at(double(k) / limits_.rate)));
                 return out;
@@ -129,7 +178,8 @@ namespace crplan
                     const JonesLimits limits(robot_.section(i));
                     const auto a = limits.actuatorLengths(from[i]), b = limits.actuatorLengths(to[i]);
                     for (int j = 0; j < 3; ++j)
-                        largest = std::max(largest, std::abs(b[j] - a[j]));
+                        if (!(std::abs(b[j] - a[j]) <= largest)) // a NaN is kept, to be refused
+                            largest = std::abs(b[j] - a[j]);
                 }
                 return largest;
             }
@@ -180,7 +230,9 @@ namespace crplan
     std::vector<TimedShape> timeParameterise(const Robot &robot, MotionMode motion, const std::vector<Shape> &path,
                                              ShapeInterpolation interpolation, const TrajectoryLimits &limits)
     {
-        checkPositive(limits.rate, "rate");
+        if (!(limits.rate >= bounds::lowestRate && limits.rate <= bounds::highestRate))
+            throw InputError("trajectory: the rate must be between " + text(bounds::lowestRate) + " and " +
+                             text(bounds::highestRate) + " samples per second, not " + text(limits.rate));
         checkPositive(limits.maxSpeed, "maximum actuator speed");
         if (limits.maxAccel)
             checkPositive(*limits.maxAccel, "maximum actuator acceleration");
@@ -189,12 +241,22 @@ namespace crplan
         for (const Shape &state : path)
             robot.expectOnePerSection(state.size(), "trajectory: path state");
 
+        // The sample count, bounded before any sample is made (bounds::trajectorySamples).
         const SegmentTiming timing(robot, motion, interpolation, limits);
-        std::vector<TimedShape> out{{0.0, path.front(), 0}};
-        std::size_t tick = 0;
+        double planned = 1.0;
         for (std::size_t segment = 0; segment + 1 < path.size(); ++segment)
-            for (Shape &shape : timing.samples(path[segment], path[segment + 1]))
-                out.push_back({double(++tick) / limits.rate, std::move(shape), segment});
+            planned += timing.periods(path[segment], path[segment + 1]);
+        if (!(planned <= double(bounds::trajectorySamples)))
+            throw InputError("trajectory: at " + text(limits.rate) + " samples per second within these "
+                             "actuator limits the path takes " +
+                             (std::isfinite(planned) ? "at least " + text(planned) : std::string("too many")) +
+                             " samples, more than the " + samplesBound() +
+                             ": lower the rate or raise the maximum actuator speed or acceleration");
+
+        std::vector<TimedShape> out{{0.0, path.front(), 0}};
+        for (std::size_t segment = 0; segment + 1 < path.size(); ++segment)
+            for (Shape &shape : timing.samples(path[segment], path[segment + 1], bounds::trajectorySamples - out.size()))
+                out.push_back({double(out.size()) / limits.rate, std::move(shape), segment});
         return out;
     }
 } // namespace crplan

@@ -258,3 +258,76 @@ TEST(CliTrajectory, CsvRowsOfAwkwardShapesReadBackBitForBit)
     for (std::size_t k = 0; k < shapes.size(); ++k)
         EXPECT_TRUE(sameBits(reread[k], shapes[k])) << text;
 }
+
+namespace
+{
+    /// `trajectory` of the path through the pipe's start, a bent middle section and back (issue 26).
+    crplan::test::CliResult timed(const crplan::test::TempDir &dir, const std::vector<std::string> &limits)
+    {
+        const std::string path = pathFile(dir, straight + R"(, {"skp": [[30, 0, 0], [31, 0.01, 1.5708], [35, 0, 0]]}, )" +
+                                                   straight);
+        std::vector<std::string> args{"trajectory", path, "--scene", pipeScene, "-o", dir.file("traj.csv")};
+        args.insert(args.end(), limits.begin(), limits.end());
+        return runCrplan(args);
+    }
+} // namespace
+
+TEST(CliTrajectory, SampleCountsOverTheBoundAreRefusedUpFront)
+{
+    // 1e12 samples a second, or a speed or acceleration so low that the path takes more than the
+    // bound's samples: exit 2 naming the bound, not std::bad_alloc.
+    crplan::test::TempDir dir;
+    for (const std::vector<std::string> &limits :
+         {std::vector<std::string>{"--rate", "1e6", "--max-actuator-speed", "1e-4"},
+          {"--rate", "100", "--max-actuator-speed", "1e-6"},
+          {"--rate", "100", "--max-actuator-speed", "2", "--max-actuator-accel", "1e-9"},
+          {"--rate", "100", "--max-actuator-speed", "1e-300"}})
+    {
+        const auto r = timed(dir, limits);
+        EXPECT_EQ(r.exitCode, 2) << r.describe();
+        EXPECT_NE(r.err.find("more than the 1000000 samples a trajectory may have"), std::string::npos) << r.err;
+        EXPECT_TRUE(nothingAt(dir.file("traj.csv")));
+    }
+    for (const std::string rate : {"1e12", "1e-10", "5e-324", "0"})
+    {
+        const auto r = timed(dir, {"--rate", rate, "--max-actuator-speed", "2"});
+        EXPECT_EQ(r.exitCode, 2) << r.describe();
+        EXPECT_NE(r.err.find("--rate: must be between 0.001 and 1000000"), std::string::npos) << r.err;
+    }
+}
+
+TEST(CliTrajectory, FastLimitsStillEndAtThePathsLastState)
+{
+    // Segments shorter than one period are one sample each, never none: the last sample is the
+    // last state, whatever the speed or acceleration.
+    crplan::test::TempDir dir;
+    for (const std::vector<std::string> &limits :
+         {std::vector<std::string>{"--rate", "100", "--max-actuator-speed", "1e12"},
+          {"--rate", "0.001", "--max-actuator-speed", "2"},
+          {"--rate", "100", "--max-actuator-speed", "1e308", "--max-actuator-accel", "1e308"}})
+    {
+        const auto r = timed(dir, limits);
+        ASSERT_EQ(r.exitCode, 0) << r.describe();
+        const Csv csv = readCsv(dir.file("traj.csv"));
+        // Three states, two moving segments of one sample each.
+        ASSERT_EQ(csv.rows.size(), 3u) << limits[1] << " " << limits[3];
+        EXPECT_EQ(csv.number(1, "kappa2"), 0.01);
+        EXPECT_EQ(csv.number(2, "s2"), 30.0);
+        EXPECT_EQ(csv.number(2, "kappa2"), 0.0);
+    }
+}
+
+TEST(CliTrajectory, HugeAccelerationLimitsKeepTheSpeedLimit)
+{
+    // The cruise speed of the stretched trapezoid cancelled to noise for large a·T²: 954.9 cm/s
+    // at a limit of 2 with 1e17 cm/s².
+    crplan::test::TempDir dir;
+    for (const std::string accel : {"1e11", "1e13", "1e17", "1e300"})
+    {
+        const auto r = timed(dir, {"--rate", "100", "--max-actuator-speed", "2", "--max-actuator-accel", accel});
+        ASSERT_EQ(r.exitCode, 0) << r.describe();
+        const auto [first, second] = actuatorDifferences(readCsv(dir.file("traj.csv")));
+        EXPECT_LE(first, 2.0 / 100.0 * (1.0 + 1e-9) + 1e-12) << accel;
+        EXPECT_GT(first, 0.9 * 2.0 / 100.0) << accel; // at the speed limit, not far below it
+    }
+}

@@ -26,10 +26,12 @@ namespace crplan
 
     /// Samples 1/rate apart from the path's first state to its last, both included, every path
     /// state itself a sample. Each segment starts and ends at rest and lasts a whole number of
-    /// sample periods; in between its parameter follows a trapezoidal profile (a constant speed
-    /// without an acceleration limit). Between consecutive samples no actuator's length changes by
-    /// more than maxSpeed/rate, and its second difference stays within maxAccel/rate². InputError
-    /// for limits that are not positive and finite, an empty path or one with the wrong section count.
+    /// sample periods, at least one; in between its parameter follows a trapezoidal profile (a
+    /// constant speed without an acceleration limit). Between consecutive samples no actuator's
+    /// length changes by more than maxSpeed/rate, and its second difference stays within
+    /// maxAccel/rate². InputError for a rate outside [bounds::lowestRate, bounds::highestRate],
+    /// limits that are not positive and finite, more than bounds::trajectorySamples samples (counted
+    /// before any is made), an empty path or one with the wrong section count.
     std::vector<TimedShape> timeParameterise(const Robot &robot, MotionMode motion, const std::vector<Shape> &path,
                                              ShapeInterpolation interpolation, const TrajectoryLimits &limits);
 } // namespace crplan
