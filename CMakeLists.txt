@@ -13,6 +13,8 @@ option(CRPLAN_BUILD_TESTS "Build the unit tests" ON)
 option(CRPLAN_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(CRPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CRPLAN_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz/ (Clang; ASan and UBSan everywhere)" OFF)
+option(CRPLAN_UNITY_BUILD "Compile the command-line code a batch of files at a time: a third of the CPU time \
+of a fresh build of it; OFF rebuilds only the edited file" ON)
 
 if(CRPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

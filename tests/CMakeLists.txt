@@ -25,6 +25,9 @@ function(crplan_test name folder)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${target} PRIVATE ${ARG_LINK} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE CRPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The tests' own code at -O2 (the modules under test keep Release's -O3): a fifth less compile time,
+  # and they run as fast (README "Build time").
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O2>)
   if(ARG_CLI)
     target_compile_definitions(${target} PRIVATE CRPLAN_CLI="$<TARGET_FILE:crplan_cli>")
     add_dependencies(${target} crplan_cli)

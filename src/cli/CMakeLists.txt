@@ -22,6 +22,12 @@ add_library(crplan_cli_commands STATIC ${sources})
 target_include_directories(crplan_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crplan_cli_commands PUBLIC crplan crplan_cli_support CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_options(crplan_cli_commands PRIVATE -Wall -Wextra)
+# The commands share CLI11's, nlohmann-json's and OMPL's headers, whose instantiation and optimisation
+# are most of their compile time: 8 to a translation unit, they compile in 69 s of CPU instead of 187 s
+# (README "Build time").
+if(CRPLAN_UNITY_BUILD)
+  set_target_properties(crplan_cli_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
 if(SDL2_FOUND)
   target_link_libraries(crplan_cli_commands PUBLIC SDL2::SDL2)
   target_compile_definitions(crplan_cli_commands PUBLIC CRPLAN_HAVE_SDL2)
