@@ -38,6 +38,7 @@ namespace crplan::cli
             bool resume{false};
             unsigned merge{0};
             SlurmOptions slurm;
+            bool json{false};
         };
 
         constexpr const char *statisticsTool = "ompl_benchmark_statistics";
@@ -130,6 +131,20 @@ namespace crplan::cli
             }
         }
 
+        /// --json: per planner its runs, solved and crashed runs and the solved runs' times; the files written.
+        nlohmann::ordered_json benchmarkJson(const std::vector<PlannerOutcome> &outcomes,
+                                             const std::vector<std::string> &written)
+        {
+            nlohmann::ordered_json planners = nlohmann::ordered_json::array();
+            for (const PlannerOutcome &o : outcomes)
+                planners.push_back({{"planner", o.planner},
+                                    {"runs", o.runs},
+                                    {"solved", o.solved},
+                                    {"crashed", o.crashed},
+                                    {"solve_times_s", o.solveTimes}});
+            return {{"planners", planners}, {"written", written}};
+        }
+
         void runBenchmarkCommand(const BenchmarkOptions &o)
         {
             if (o.slurm.slurm)
@@ -170,7 +185,7 @@ namespace crplan::cli
             text << outcomeSummary(outcomes);
             for (const std::string &file : written)
                 text << "wrote " << file << "\n";
-            emit(false, {}, text.str());
+            emit(o.json, benchmarkJson(outcomes, written), text.str());
         }
     } // namespace
 
@@ -179,7 +194,8 @@ namespace crplan::cli
         auto o = std::make_shared<BenchmarkOptions>();
         CLI::App *cmd = app.add_subcommand("benchmark", "OMPL benchmark of planners on a scene (Planner Arena)");
         cmd->add_option("config", o->config, "benchmark YAML (see benchmarks/README.md)")->required();
-        cmd->add_option("--out", o->out, "output directory")->required();
+        cmd->add_option("-o,--out", o->out, "output directory")->required();
+        cmd->add_flag("--json", o->json, "print the per-planner summary as JSON");
         CLI::Option *slurm = addSlurmOptions(*cmd, o->slurm);
         cmd->add_option("--shard", o->shard, "run only the K-th of N slices of the runs: K/N")->excludes(slurm);
         cmd->add_flag("--resume", o->resume, "continue the benchmark recorded in DIR's journal")->excludes(slurm);

@@ -118,7 +118,7 @@ namespace crplan::cli
         cmd->add_option("--resolution", o->resolution,
                         "cell edge in scene units (default: the octomap's voxel; meshes: reach / 128)")
             ->check(positive());
-        cmd->add_option("-o,--output", o->output,
+        cmd->add_option("-o,--out", o->output,
                         "write the field here (several fields: the obstacle's name before the extension)");
         cmd->add_flag("--no-cache", o->noCache, "build even when the cache holds the field, and do not store it");
         cmd->add_flag("--json", o->json, "print JSON");

@@ -17,6 +17,10 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -31,7 +35,7 @@ namespace crplan::cli
             std::string planner;
             std::vector<std::string> set;
             double time{5.0};
-            long seed{-1};
+            std::optional<std::uint64_t> seed; ///< none: OMPL's own, reported
             std::string objective{"path_length"};
             std::string interpolation; ///< empty: the scene's
             bool noWaypoints{false};
@@ -58,7 +62,7 @@ namespace crplan::cli
             return out;
         }
 
-        nlohmann::ordered_json summaryJson(const PlanResult &r, long seed)
+        nlohmann::ordered_json summaryJson(const PlanResult &r, std::uint64_t seed)
         {
             nlohmann::ordered_json legs = nlohmann::ordered_json::array();
             for (const auto &leg : r.legs)
@@ -87,7 +91,7 @@ namespace crplan::cli
             return out;
         }
 
-        std::string summaryText(const PlanResult &r, long seed)
+        std::string summaryText(const PlanResult &r, std::uint64_t seed)
         {
             std::ostringstream out;
             out << r.planner << ": " << toString(r.status) << ", " << r.path.size() << " states, " << r.time
@@ -107,10 +111,11 @@ namespace crplan::cli
 
         void runPlan(const PlanOptions &o)
         {
-            // OMPL seeds every RNG from this; it must happen before the first RNG is created.
-            const long seed = o.seed >= 0 ? o.seed : long(ompl::RNG::getSeed());
-            if (o.seed >= 0)
-                ompl::RNG::setSeed(std::uint_fast32_t(o.seed));
+            // OMPL seeds every RNG from this; it must happen before the first RNG is created. Reported
+            // is the seed OMPL uses (its own when none is given; 1 for 0), so it repeats the plan.
+            if (o.seed)
+                ompl::RNG::setSeed(*o.seed);
+            const std::uint64_t seed = ompl::RNG::getSeed();
             checkTimeLimit(o.time, "--time");
             if (!o.render.empty())
                 imageFormatOf(o.render); // a bad extension fails before planning
@@ -154,6 +159,42 @@ namespace crplan::cli
                 throw ExitCode{exitCodeOf(result.status)};
         }
 
+        /// --seed's value: OMPL's seeds are std::uint_fast32_t, 64 bits here, and every one of them
+        /// (such as those OMPL draws itself) is accepted. Decimal digits only: no sign, no 0x.
+        std::uint64_t parseSeed(const std::string &text)
+        {
+            static_assert(std::numeric_limits<std::uint_fast32_t>::max() == std::numeric_limits<std::uint64_t>::max(),
+                          "OMPL's seed type is 64 bits");
+            std::uint64_t seed = 0;
+            const char *end = text.data() + text.size();
+            const auto [stop, error] = std::from_chars(text.data(), end, seed);
+            if (text.empty() || text.front() == '+' || error != std::errc() || stop != end)
+                throw InputError("--seed: must be a whole number from 0 to " +
+                                 std::to_string(std::numeric_limits<std::uint64_t>::max()) + " (got '" + text + "')");
+            return seed;
+        }
+
+        /// A parameter's default as JSON of its kind: a number, true or false, else the text (so also
+        /// OMPL's "inf": JSON has no infinity).
+        nlohmann::ordered_json defaultJson(const std::string &value, const ParameterDomain &domain)
+        {
+            const char *end = value.data() + value.size();
+            double number = 0.0;
+            const bool isNumber =
+                !value.empty() && std::from_chars(value.data(), end, number).ptr == end && std::isfinite(number);
+            switch (domain.kind)
+            {
+            case ParameterDomain::Kind::Boolean:
+                return value == "1" || value == "true";
+            case ParameterDomain::Kind::Integer:
+                return isNumber ? nlohmann::ordered_json(static_cast<long long>(number)) : nlohmann::ordered_json(value);
+            case ParameterDomain::Kind::Real:
+                return isNumber ? nlohmann::ordered_json(number) : nlohmann::ordered_json(value);
+            default:
+                return value;
+            }
+        }
+
         void runPlanners(bool json)
         {
             nlohmann::ordered_json list = nlohmann::ordered_json::array();
@@ -162,17 +203,19 @@ namespace crplan::cli
             for (const auto &entry : plannerCatalogue())
             {
                 const auto params = plannerDefaults(entry.name);
+                nlohmann::ordered_json parameters = nlohmann::ordered_json::object();
                 nlohmann::ordered_json allowed = nlohmann::ordered_json::object();
-                text << entry.name << " — " << entry.description << "\n";
+                text << entry.name << " (" << toString(entry.kind) << ") — " << entry.description << "\n";
                 for (const auto &[key, domain] : plannerDomains(entry.name))
                 {
+                    parameters[key] = defaultJson(params.at(key), domain);
                     allowed[key] = domain.describe();
                     text << "    " << key << " = " << params.at(key) << "  (" << domain.describe() << ")\n";
                 }
                 list.push_back({{"name", entry.name},
                                 {"kind", toString(entry.kind)},
                                 {"description", entry.description},
-                                {"parameters", params},
+                                {"parameters", parameters},
                                 {"allowed", allowed}});
             }
             emit(json, {{"planners", list}}, text.str());
@@ -187,7 +230,9 @@ namespace crplan::cli
         plan->add_option("--planner", o->planner, "planner name (see `crplan planners`)")->required();
         plan->add_option("--set", o->set, "planner parameter key=value (repeatable)");
         plan->add_option("--time", o->time, "time limit per leg, seconds (default 5)");
-        plan->add_option("--seed", o->seed, "random seed (same seed, same path)")->check(CLI::Range(0L, 4294967295L));
+        plan->add_option_function<std::string>(
+            "--seed", [o](const std::string &text) { o->seed = parseSeed(text); },
+            "random seed, 0 to 2^64-1 (the same seed gives the same path; a plan reports its seed)");
         plan->add_option("--objective", o->objective,
                          "what optimising planners minimise: path_length (default), workspace_length, "
                          "actuator_change, clearance");
@@ -196,7 +241,7 @@ namespace crplan::cli
                          "interpolation key, else actuator");
         plan->add_flag("--no-waypoints", o->noWaypoints, "plan straight from start to goal");
         plan->add_flag("--no-simplify", o->noSimplify, "keep sampling planners' raw paths");
-        plan->add_option("--out", o->out, "write the path as JSON");
+        plan->add_option("-o,--out", o->out, "write the path as JSON");
         plan->add_option("--render", o->render, "draw the scene and the path (.png, .svg or .pdf; yz view)");
         plan->add_option("--view", o->view, "write the 3-D viewer page of the scene and the path (.html)");
         plan->add_flag("--json", o->json, "print the summary as JSON");

@@ -82,7 +82,7 @@ namespace crplan::cli
                         "as wide; default)");
         cmd->add_option("--frames", o->frames, "configurations of the path shown, equidistant by index (default 8)");
         cmd->add_option("--size", o->size, "WxH pixels (PNG) or points (SVG, PDF), default 1200x900");
-        cmd->add_option("-o,--output", o->output, "output picture: .png, .svg or .pdf")->required();
+        cmd->add_option("-o,--out", o->output, "output picture: .png, .svg or .pdf")->required();
         cmd->callback([o] { run(*o); });
     }
 } // namespace crplan::cli

@@ -1,5 +1,5 @@
 // `crplan teleop SCENE --input joystick[:N]|FILE [--mapping M.yaml] [--rate HZ] [--mode M] [--duration S]
-// [--record IN.csv] [--out TRAJ.csv] [--json-lines] [--headless | --screenshot PNG]`: the teleoperation control loop
+// [--record IN.csv] [-o TRAJ.csv] [--json | --json-lines] [--headless | --screenshot PNG]`: the teleoperation control loop
 // (docs/teleoperation.md). Recorded input runs in simulated time (tick n is at t = n / rate, whatever
 // the wall clock says); a live joystick is read once per tick, paced by the wall clock.
 #include "CliSupport.hpp"
@@ -49,6 +49,7 @@ namespace crplan::cli
             double duration{0.0}; ///< live input: stop after this many seconds; 0: when asked to
             bool headless{false};
             bool jsonLines{false}; ///< each tick's sample as a JSON line on stdout, for a robot driver
+            bool json{false};      ///< the summary as JSON on stdout
         };
 
         /// The next tick's raw input, or none when the input has ended.
@@ -121,8 +122,17 @@ namespace crplan::cli
                 if (observe)
                     observe(controller, result, ticks);
             }
-            (o.jsonLines ? std::cerr : std::cout) << ticks << " ticks (" << double(ticks) / o.rate << " s), " << refused << " refused, " << clamped
-                      << " clamped onto the limits" << (o.output.empty() ? "" : ", written to " + o.output) << "\n";
+            if (o.json)
+                io::writeStandardOutput(nlohmann::ordered_json{{"ticks", ticks},
+                                                               {"duration_s", double(ticks) / o.rate},
+                                                               {"refused", refused},
+                                                               {"clamped", clamped},
+                                                               {"output", o.output}}
+                                            .dump(2) +
+                                        "\n");
+            else
+                (o.jsonLines ? std::cerr : std::cout) << ticks << " ticks (" << double(ticks) / o.rate << " s), " << refused << " refused, " << clamped
+                          << " clamped onto the limits" << (o.output.empty() ? "" : ", written to " + o.output) << "\n";
             return text;
         }
 
@@ -274,13 +284,14 @@ namespace crplan::cli
         cmd->add_option("--rate", o->rate, "control ticks per second (simulated time; default 100)")
             ->check(between(bounds::lowestRate, bounds::highestRate));
         cmd->add_option("--mode", o->mode, "starting mode: position, independent or coupled");
-        cmd->add_option("--out", o->output, "trajectory CSV of the commanded shapes");
+        cmd->add_option("-o,--out", o->output, "trajectory CSV of the commanded shapes");
         cmd->add_option("--record", o->record, "live joystick: write its raw input as a recorded input CSV");
         cmd->add_option("--duration", o->duration, "live joystick: stop after this many seconds (default: Ctrl-C)")
             ->check(atLeast(0));
         cmd->add_flag("--headless", o->headless, "no window");
-        cmd->add_flag("--json-lines", o->jsonLines,
+        CLI::Option *jsonLines = cmd->add_flag("--json-lines", o->jsonLines,
                       "print each tick's sample (the trajectory CSV's columns) as a JSON line on stdout");
+        cmd->add_flag("--json", o->json, "print the summary as JSON")->excludes(jsonLines);
         cmd->add_option("--screenshot", o->screenshot, "window: write its last frame as a PNG at the end");
         cmd->callback([o] { run(*o); });
     }

@@ -202,7 +202,7 @@ namespace crplan::cli
             if (o.thesisCompat)
                 work.command.push_back("--thesis-compat");
             if (o.noWaypoint)
-                work.command.push_back("--no-waypoint");
+                work.command.push_back("--no-waypoints");
             if (o.safetyMargin)
             {
                 work.command.insert(work.command.end(), {"--safety-margin", io::exactDecimal(*o.safetyMargin)});
@@ -238,12 +238,12 @@ namespace crplan::cli
         cmd->add_option("--obstacle", o->obstacle, "obs1 | obs2 (default obs1)");
         cmd->add_option("--step", o->step, "lattice step δ in cm (default 1)");
         cmd->add_flag("--thesis-compat", o->thesisCompat, "the thesis' own body model and obstacle term");
-        cmd->add_flag("--no-waypoint", o->noWaypoint, "plan straight from start to goal");
+        cmd->add_flag("--no-waypoints", o->noWaypoint, "plan straight from start to goal");
         cmd->add_option("--safety-margin", o->safetyMargin,
                         "least clearance (cm) a valid configuration exceeds, instead of the scene's safety_margin");
         cmd->add_option("--threads", o->threads, "runs in parallel (default: hardware concurrency)");
         cmd->add_option("--weights", o->weights, "only these weight indices, e.g. 0,7,63 (default all 64)");
-        cmd->add_option("--out", o->out, "output directory (runs.csv, summary.json, weights.png)")->required();
+        cmd->add_option("-o,--out", o->out, "output directory (runs.csv, summary.json, weights.png)")->required();
         CLI::Option *slurm = addSlurmOptions(*cmd, o->slurm);
         CLI::Option *shard =
             cmd->add_option("--shard", o->shard, "only the K-th of N slices of the weights, into DIR/shardK-of-N: K/N")

@@ -33,6 +33,7 @@ namespace crplan::cli
             double maxSpeed{0.0};
             double maxAccel{0.0}; ///< 0: none given
             std::string output;
+            bool json{false};
         };
 
         /// Why the motion from sample `from` to sample `to` may not be sent to the arm, or empty
@@ -101,7 +102,8 @@ namespace crplan::cli
             io::writeWholeFile(o.output, text, "-o");
             std::ostringstream report;
             report << samples.size() << " samples, " << samples.back().t << " s, written to " << o.output << "\n";
-            emit(false, {}, report.str());
+            emit(o.json, {{"samples", samples.size()}, {"duration_s", samples.back().t}, {"output", o.output}},
+                 report.str());
         }
     } // namespace
 
@@ -121,6 +123,7 @@ namespace crplan::cli
         CLI::Option *accel =
             cmd->add_option("--max-actuator-accel", o->maxAccel, "cm/s^2, every actuator")->check(positive());
         cmd->add_option("-o,--out", o->output, "trajectory CSV")->required();
+        cmd->add_flag("--json", o->json, "print the summary as JSON");
         cmd->callback([o, accel] { run(*o, accel->count() > 0); });
     }
 } // namespace crplan::cli

@@ -48,7 +48,7 @@ namespace crplan::cli
         cmd->add_option("--path", o->paths, "path JSON (as `crplan plan --out` writes it; repeatable, overlaid)");
         cmd->add_option("--trajectory", o->trajectories,
                         "trajectory CSV (t, s1, kappa1, phi1, …; repeatable): its rows shown as a path");
-        cmd->add_option("-o,--output", o->output, "output page (.html), self-contained")->required();
+        cmd->add_option("-o,--out", o->output, "output page (.html), self-contained")->required();
         cmd->callback([o] { run(*o); });
     }
 } // namespace crplan::cli

@@ -84,7 +84,7 @@ namespace crplan::cli
             "voxelize", "write a scene's primitive and mesh obstacles as an octomap over the scene's bounds");
         cmd->add_option("scene", o->scene, "scene YAML file")->required()->check(CLI::ExistingFile);
         cmd->add_option("--resolution", o->resolution, "voxel edge in scene units (cm)")->check(positive());
-        cmd->add_option("-o,--output", o->output, "output map (.bt or .ot)")->required();
+        cmd->add_option("-o,--out", o->output, "output map (.bt or .ot)")->required();
         cmd->add_flag("--json", o->json, "print JSON");
         cmd->callback([o] { run(*o); });
     }

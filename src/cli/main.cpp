@@ -4,6 +4,7 @@
 #include "crplan/core/Error.hpp"
 #include "crplan/io/StandardOutput.hpp"
 
+#include <ompl/config.h>
 #include <ompl/util/Console.h>
 
 #include <iostream>
@@ -20,6 +21,14 @@ namespace
         const std::string word = app.remaining().front();
         std::cerr << "crplan: error: " << (word.rfind('-', 0) == 0 ? "unknown option '" : "unknown subcommand '")
                   << word << "' (subcommands: " << known.str() << "; crplan --help lists them)\n";
+    }
+
+    /// `--version` on `app` and on each of its subcommands, however deep (crplan plan --version too).
+    void addVersionFlag(CLI::App &app, const std::string &version)
+    {
+        app.set_version_flag("--version", version, "print crplan's version and exit");
+        for (CLI::App *command : app.get_subcommands({}))
+            addVersionFlag(*command, version);
     }
 
     /// The command's exit status.
@@ -40,6 +49,8 @@ namespace
         crplan::cli::addTrajectoryCommand(app);
         crplan::cli::addTeleopCommand(app);
         crplan::cli::addProblemsCommand(app);
+        addVersionFlag(app, std::string("crplan ") + CRPLAN_VERSION + " (OMPL " + std::to_string(OMPL_MAJOR_VERSION) +
+                                "." + std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) + ")");
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         try
         {
