@@ -66,7 +66,14 @@ namespace crplan::cli
             const Scene scene = loadScene(o.scene);
             const Eigen::AlignedBox3d region = scene.bounds();
             const std::unique_ptr<octomap::OcTree> tree = voxelize(scene.obstacles, region, o.resolution);
-            if (!(binary ? tree->writeBinary(file.stream()) : tree->write(file.stream())))
+            // As OcTree::writeBinary: the maximum-likelihood map, pruned, then written.
+            if (binary)
+            {
+                tree->toMaxLikelihood();
+                tree->prune();
+                writeOctomapBinary(*tree, file.stream());
+            }
+            if (!(binary ? file.stream().good() : tree->write(file.stream())))
             {
                 file.finish(); // OctoMap only says that the stream failed; this says why (a full disk)
                 throw InputError("-o " + o.output + ": OctoMap could not write the map");

@@ -101,10 +101,19 @@ namespace crplan
             key.add(obstacle.type);
             if (obstacle.type == Obstacle::Type::Octomap)
             {
-                std::ostringstream data;
-                obstacle.octree->writeBinaryConst(data);
-                const std::string bytes = data.str();
-                key.add(bytes.data(), bytes.size());
+                // What the field depends on: the occupied leaves (key and depth) at the map's resolution;
+                // not the map's .bt bytes, whose OctoMap writer prints " done." on stderr.
+                const octomap::OcTree &tree = *obstacle.octree;
+                key.add(tree.getResolution());
+                for (auto leaf = tree.begin_leafs(); leaf != tree.end_leafs(); ++leaf)
+                    if (tree.isNodeOccupied(*leaf))
+                    {
+                        const octomap::OcTreeKey cell = leaf.getKey();
+                        key.add(cell[0]);
+                        key.add(cell[1]);
+                        key.add(cell[2]);
+                        key.add(leaf.getDepth());
+                    }
             }
             else
             {

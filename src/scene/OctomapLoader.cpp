@@ -197,6 +197,14 @@ namespace crplan
         }
     } // namespace
 
+    void writeOctomapBinary(const octomap::OcTree &tree, std::ostream &out)
+    {
+        out << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as it "
+               "is!)\n#\nid "
+            << tree.getTreeType() << "\nsize " << tree.size() << "\nres " << tree.getResolution() << "\ndata\n";
+        tree.writeBinaryData(out);
+    }
+
     std::size_t occupiedLeafCount(const octomap::OcTree &tree)
     {
         std::size_t count = 0;

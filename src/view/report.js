@@ -76,6 +76,7 @@
     // Per path measure: min–max and quartiles as floating bars, the median as a mark.
     const measureNames = [...new Set(planners.flatMap((p) => Object.keys(p.measures)))].sort();
     const measureCharts = document.getElementById('measure-charts');
+    const medians = []; // per measure chart, the median marks drawn (for the browser tests)
     for (const measure of measureNames) {
         const spread = planners.map((p) => {
             const values = [...(p.measures[measure] || [])].sort((a, b) => a - b);
@@ -84,19 +85,23 @@
         const box = document.createElement('div');
         box.className = 'chart';
         measureCharts.appendChild(box);
-        chart(box, measure, {
+        const drawn = chart(box, measure, {
             type: 'bar',
             data: { labels: names, datasets: [
                 { label: 'min–max', data: spread.map((s) => s && [s[0], s[4]]), backgroundColor: colours.range,
                   grouped: false, barPercentage: 0.5 },
                 { label: 'quartiles', data: spread.map((s) => s && [s[1], s[3]]), backgroundColor: colours.quartiles,
                   grouped: false, barPercentage: 0.9 },
-                { label: 'median', type: 'scatter', data: spread.map((s, i) => s && { x: s[2], y: names[i] }),
+                // Points only where a planner solved: Chart.js reads a scatter's data as objects only
+                // when the first is one, and fails on a null after it.
+                { label: 'median', type: 'scatter',
+                  data: spread.flatMap((s, i) => (s ? [{ x: s[2], y: names[i] }] : [])),
                   backgroundColor: colours.median, pointStyle: 'line', pointRadius: 7, rotation: 90,
                   borderColor: colours.median, borderWidth: 2 },
             ] },
             options: { scales: { y: plannerAxis } },
         });
+        medians.push(drawn.getDatasetMeta(2).data.length);
     }
 
     // What the browser tests read: how much the charts hold.
@@ -104,6 +109,6 @@
     probe.id = 'crplan-probe';
     probe.style.display = 'none';
     probe.textContent = JSON.stringify({ planners: names.length, runs: planners.reduce((n, p) => n + p.runs, 0),
-                                         charts: 2 + measureNames.length });
+                                         charts: 2 + measureNames.length, medians });
     document.body.appendChild(probe);
 })();

@@ -18,7 +18,9 @@ using crplan::test::openInBrowser;
 namespace
 {
     /// As many planners as the largest benchmark (benchmarks/README.md), with solved, failed and
-    /// crashed runs, spread times and two path measures; one planner that never solved.
+    /// crashed runs, spread times and two path measures; two planners that never solved, the first and
+    /// one in the middle (Chart.js took a scatter's first point for the data's kind, then failed on the
+    /// missing median after it: issue #25).
     std::vector<crplan::PlannerOutcome> outcomes(std::size_t planners, std::size_t runs)
     {
         std::vector<crplan::PlannerOutcome> all;
@@ -27,7 +29,7 @@ namespace
             crplan::PlannerOutcome o;
             o.planner = "Planner" + std::to_string(p);
             o.runs = runs;
-            o.solved = p == 0 ? 0 : runs - 1 - p % 2;
+            o.solved = p == 0 || p == 13 ? 0 : runs - 1 - p % 2;
             o.crashed = p % 2;
             std::vector<double> eta1, eta2;
             for (std::size_t r = 0; r < o.solved; ++r)
@@ -60,6 +62,7 @@ TEST(ReportBrowser, DrawsEveryPlannerWithoutErrors)
     EXPECT_EQ(drawn["planners"], 28);
     EXPECT_EQ(drawn["runs"], 280);
     EXPECT_EQ(drawn["charts"], 4); // runs, times, eta1, eta2
+    EXPECT_EQ(drawn["medians"], nlohmann::json::array({26, 26})); // every planner that solved, per measure
     // The solved runs' green bars (#2ca02c) are drawn.
     const crplan::test::PngImage image(png);
     std::size_t green = 0;
