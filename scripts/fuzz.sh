@@ -57,7 +57,7 @@ for target in "${targets[@]}"; do
   cp -r "$root/tests/fuzz/corpus/$name/." "$corpus/"
   options=()
   case "$name" in
-    scene | robot | benchmark_config) options=(-dict="$root/tests/fuzz/yaml.dict") ;;
+    scene | robot | benchmark_config | teleop_mapping) options=(-dict="$root/tests/fuzz/yaml.dict") ;;
     path_file) options=(-dict="$root/tests/fuzz/json.dict") ;;
     # Assimp leaks on almost every malformed STL (tests/lsan.supp); a leak check after each such
     # input would cut the target to a few dozen inputs a second.

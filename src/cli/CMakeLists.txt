@@ -2,13 +2,16 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 
-# The helpers that read and write the commands' inputs and outputs (--skp/--xyz rows, path files),
-# apart from the commands so that the fuzzers (tests/fuzz/) link them without every module.
-set(support_sources ${CMAKE_CURRENT_SOURCE_DIR}/CliSupport.cpp ${CMAKE_CURRENT_SOURCE_DIR}/PathFile.cpp)
+# The helpers that read and write the commands' inputs and outputs (--skp/--xyz rows, path files,
+# trajectory CSV files, teleop mappings), apart from the commands so that the fuzzers (tests/fuzz/)
+# link them without every module.
+set(support_sources ${CMAKE_CURRENT_SOURCE_DIR}/CliSupport.cpp ${CMAKE_CURRENT_SOURCE_DIR}/PathFile.cpp
+                    ${CMAKE_CURRENT_SOURCE_DIR}/TrajectoryFile.cpp ${CMAKE_CURRENT_SOURCE_DIR}/TeleopMapping.cpp)
 list(REMOVE_ITEM sources ${support_sources})
 add_library(crplan_cli_support STATIC ${support_sources})
 target_include_directories(crplan_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crplan_cli_support PUBLIC crplan_core nlohmann_json::nlohmann_json PRIVATE crplan_scene crplan_io)
+target_link_libraries(crplan_cli_support PUBLIC crplan_core crplan_teleop nlohmann_json::nlohmann_json
+                                         PRIVATE crplan_scene crplan_io yaml-cpp)
 target_compile_options(crplan_cli_support PRIVATE -Wall -Wextra)
 
 # Live joysticks and the live window of `crplan teleop` (SDL2, Debian's libsdl2-dev); without it the

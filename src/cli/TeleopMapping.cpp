@@ -66,7 +66,7 @@ namespace crplan::cli
         {
             field.expectKeys({"angle_deg", "flip_y"});
             if (field.has("angle_deg"))
-                mounting.angle = field.child("angle_deg").toDouble() * M_PI / 180.0;
+                mounting.angle = field.child("angle_deg").toDouble() * (M_PI / 180.0); // π/180 first: DBL_MAX·π overflows
             if (field.has("flip_y"))
                 mounting.flipY = field.child("flip_y").toBool();
         }
@@ -110,30 +110,39 @@ namespace crplan::cli
             if (settings.pullGain > 0.5)
                 field.child("pull_gain").fail("must be at most 0.5");
         }
+
+        TeleopMapping teleopMappingFrom(const yaml::Field &root)
+        {
+            root.expectKeys({"axes", "calibration", "mounting", "buttons", "hat_modes", "mode", "steps"});
+            TeleopMapping mapping;
+            if (root.has("axes"))
+                readAxes(root.child("axes"), mapping.input);
+            if (root.has("calibration"))
+                readCalibration(root.child("calibration"), mapping.input);
+            if (root.has("mounting"))
+                readMounting(root.child("mounting"), mapping.input.mounting);
+            if (root.has("buttons"))
+                readButtons(root.child("buttons"), mapping.input);
+            if (root.has("hat_modes"))
+                readHatModes(root.child("hat_modes"), mapping.settings);
+            if (root.has("mode"))
+            {
+                const yaml::Field mode = root.child("mode");
+                mapping.settings.mode = parseTeleopMode(mode.toString(), mode.path());
+            }
+            if (root.has("steps"))
+                readSteps(root.child("steps"), mapping.settings);
+            return mapping;
+        }
     } // namespace
 
     TeleopMapping loadTeleopMapping(const std::string &path)
     {
-        const yaml::Field root = yaml::loadFile(path);
-        root.expectKeys({"axes", "calibration", "mounting", "buttons", "hat_modes", "mode", "steps"});
-        TeleopMapping mapping;
-        if (root.has("axes"))
-            readAxes(root.child("axes"), mapping.input);
-        if (root.has("calibration"))
-            readCalibration(root.child("calibration"), mapping.input);
-        if (root.has("mounting"))
-            readMounting(root.child("mounting"), mapping.input.mounting);
-        if (root.has("buttons"))
-            readButtons(root.child("buttons"), mapping.input);
-        if (root.has("hat_modes"))
-            readHatModes(root.child("hat_modes"), mapping.settings);
-        if (root.has("mode"))
-        {
-            const yaml::Field mode = root.child("mode");
-            mapping.settings.mode = parseTeleopMode(mode.toString(), mode.path());
-        }
-        if (root.has("steps"))
-            readSteps(root.child("steps"), mapping.settings);
-        return mapping;
+        return teleopMappingFrom(yaml::loadFile(path));
+    }
+
+    TeleopMapping parseTeleopMapping(const std::string &text, const std::string &name)
+    {
+        return teleopMappingFrom(yaml::loadText(text, name));
     }
 } // namespace crplan::cli

@@ -17,4 +17,7 @@ namespace crplan::cli
     /// Every key is optional and defaults to InputMapping's and TeleopSettings' defaults.
     /// InputError naming the file, the key and the value for unknown keys or bad values.
     TeleopMapping loadTeleopMapping(const std::string &path);
+
+    /// As loadTeleopMapping, from the file's `text`; errors name it `name` as they would the file.
+    TeleopMapping parseTeleopMapping(const std::string &text, const std::string &name);
 } // namespace crplan::cli
