@@ -4,9 +4,10 @@
 pybind11_add_module(_crplan MODULE
   src/Module.cpp src/Errors.cpp src/Arrays.cpp src/KinematicsBindings.cpp src/SceneBindings.cpp
   src/PlanningBindings.cpp src/PotentialBindings.cpp src/SweepBindings.cpp src/BenchmarkBindings.cpp
-  src/RenderBindings.cpp src/ViewBindings.cpp src/FileBindings.cpp src/FilePath.cpp src/PathFileBindings.cpp)
+  src/RenderBindings.cpp src/ViewBindings.cpp src/FileBindings.cpp src/FilePath.cpp src/PathFileBindings.cpp
+  src/ProblemBindings.cpp)
 # crplan_cli_support: the path files' reader and writer, until they move into a library module.
-target_link_libraries(_crplan PRIVATE crplan_experiment crplan_planners crplan_render crplan_view crplan_scene
+target_link_libraries(_crplan PRIVATE crplan_problems crplan_experiment crplan_planners crplan_render crplan_view crplan_scene
   crplan_io crplan_core crplan_cli_support)
 target_compile_options(_crplan PRIVATE -Wall -Wextra)
 
@@ -14,7 +15,7 @@ target_compile_options(_crplan PRIVATE -Wall -Wextra)
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/crplan)
 set_target_properties(_crplan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 set(package_files crplan/__init__.py crplan/__init__.pyi crplan/py.typed crplan/_scene_builder.py crplan/_benchmark.py
-  crplan/_view.py crplan/_status.py)
+  crplan/_view.py crplan/_status.py crplan/_problems.py)
 foreach(file ${package_files})
   configure_file(${file} ${CMAKE_CURRENT_BINARY_DIR}/${file} COPYONLY)
 endforeach()

@@ -18,6 +18,7 @@ from ._benchmark import benchmark
 from ._scene_builder import SceneBuilder
 from ._status import PlannerStatus
 from ._view import view
+from . import _problems as problems  # crplan.problems.generate, crplan.problems.load (docs/problems.md)
 
 __all__ = ["Leg", "PlanResult", "PlannerStatus", "Robot", "Scene", "SceneBuilder", "Section", "actuator_lengths",
            "benchmark", "fk", "ik", "kappa_max", "plan", "planners", "potentials", "read_path", "render",

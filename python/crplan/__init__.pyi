@@ -6,6 +6,8 @@ from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Suppo
 import numpy as np
 import numpy.typing as npt
 
+from . import _problems as problems  # generated problem sets (docs/problems.md)
+
 Array = npt.NDArray[np.float64]
 ArrayLike = npt.ArrayLike  # any array-like of real numbers, converted once
 PathLike = Union[str, "os.PathLike[str]"]

@@ -27,6 +27,8 @@ namespace crplan::python
                 return {name, py::int_(std::stoll(value))};
             if (type == "BOOLEAN")
                 return {name, py::bool_(value != "0")};
+            if (type == "TEXT") // a problem set's "problem" and "family"
+                return {name, py::str(value)};
             return {key, py::str(value)};
         }
 

@@ -17,4 +17,5 @@ namespace crplan::python
     void bindView(py::module_ &module);       ///< _view_page (crplan.view's compiled half)
     void bindFiles(py::module_ &module);      ///< _write_file (files written whole or not at all)
     void bindPathFiles(py::module_ &module);  ///< read_path, write_path (crplan plan --out's files)
+    void bindProblems(py::module_ &module);   ///< _generate_problems, _load_problems (crplan.problems' compiled half)
 } // namespace crplan::python

@@ -19,4 +19,5 @@ PYBIND11_MODULE(_crplan, module)
     crplan::python::bindView(module);
     crplan::python::bindFiles(module);
     crplan::python::bindPathFiles(module);
+    crplan::python::bindProblems(module);
 }

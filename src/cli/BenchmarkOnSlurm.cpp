@@ -14,9 +14,9 @@ namespace crplan::cli
     {
         namespace fs = std::filesystem;
         const BenchmarkConfig config = loadBenchmarkConfig(configFile);
-        if (options.shards > config.runs)
+        if (options.shards > totalRuns(config))
             throw InputError("--shards " + std::to_string(options.shards) + ": " + config.file + " has only " +
-                             std::to_string(config.runs) + " run(s) per planner");
+                             std::to_string(totalRuns(config)) + " run(s) per planner");
         makeOutputDirectory(out);
         SlurmWork work;
         work.name = config.name;
@@ -24,7 +24,7 @@ namespace crplan::cli
         work.command = {runningExecutable(), "benchmark", fs::canonical(configFile).string(), "--out",
                         work.dir.string()};
         work.shardOptions = {"--resume"};
-        work.runs = std::size_t(config.runs) * config.planners.size();
+        work.runs = std::size_t(totalRuns(config)) * config.planners.size();
         work.progress = [config, dir = work.dir](unsigned shard, unsigned shards) {
             return journalProgress((dir / (outputStem(config, {shard, shards}) + ".journal")).string());
         };

@@ -2,6 +2,7 @@
 
 #include "crplan/base/TimeLimit.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/problems/ProblemManifest.hpp"
 #include "crplan/scene/detail/YamlFields.hpp"
 
 #include <cmath>
@@ -88,14 +89,56 @@ namespace crplan
             return static_cast<Integer>(value);
         }
 
+        /// `problems: DIR` or a list of them: each a problem set's folder or manifest, relative to the file.
+        void readProblemSets(const yaml::Field &field, const std::string &directory, BenchmarkConfig &config)
+        {
+            std::vector<yaml::Field> sets;
+            if (field.node.IsSequence())
+                for (std::size_t i = 0; i < field.size(); ++i)
+                    sets.push_back(field.item(i));
+            else
+                sets.push_back(field);
+            if (sets.empty())
+                field.fail("expected a problem set's folder or a list of them");
+            for (const yaml::Field &set : sets)
+            {
+                const fs::path given = set.toString();
+                const fs::path path = given.is_absolute() ? given : fs::path(directory) / given;
+                ProblemManifest manifest;
+                try
+                {
+                    manifest = loadProblemManifest(path.string());
+                }
+                catch (const InputError &e)
+                {
+                    set.fail(e.what());
+                }
+                config.problemSets.push_back((fs::path(manifest.directory) / manifestFileName).string());
+                for (std::size_t i = 0; i < manifest.problems.size(); ++i)
+                {
+                    const BenchmarkProblem problem{manifest.problems[i].name, manifest.family, manifest.scenePath(i)};
+                    for (const BenchmarkProblem &other : config.problems)
+                        if (other.name == problem.name)
+                            set.fail("problem '" + problem.name + "' is in an earlier problem set too");
+                    config.problems.push_back(problem);
+                }
+            }
+            config.scene = config.problems.front().scene;
+        }
+
         BenchmarkConfig configFrom(const yaml::Field &root, const std::string &file, const std::string &directory)
         {
-            root.expectKeys({"name", "scene", "leg", "planners", "runs", "time_limit", "memory_limit", "seed",
+            root.expectKeys({"name", "scene", "problems", "leg", "planners", "runs", "time_limit", "memory_limit", "seed",
                              "objective", "simplify", "interpolation"});
             BenchmarkConfig config;
             config.file = file;
             config.name = readName(root.child("name"));
-            config.scene = root.child("scene").toExistingFile(directory);
+            if (root.has("problems") == root.has("scene"))
+                root.fail("expected either `scene` (one scene) or `problems` (problem sets), not both or neither");
+            if (root.has("scene"))
+                config.scene = root.child("scene").toExistingFile(directory);
+            else
+                readProblemSets(root.child("problems"), directory, config);
             if (root.has("leg"))
                 config.leg = readLeg(root.child("leg"));
             config.planners = readPlanners(root.child("planners"));
@@ -140,6 +183,20 @@ namespace crplan
             return config;
         }
     } // namespace
+
+    std::size_t problemCount(const BenchmarkConfig &config)
+    {
+        return config.problems.empty() ? 1 : config.problems.size();
+    }
+
+    unsigned totalRuns(const BenchmarkConfig &config)
+    {
+        const unsigned long long runs = static_cast<unsigned long long>(config.runs) * problemCount(config);
+        if (runs > std::numeric_limits<unsigned>::max())
+            throw InputError(config.file + ": runs: " + std::to_string(config.runs) + " runs of " +
+                             std::to_string(problemCount(config)) + " problems are too many");
+        return unsigned(runs);
+    }
 
     BenchmarkConfig loadBenchmarkConfig(const std::string &path)
     {

@@ -89,6 +89,11 @@ namespace crplan
                                 RunRange range, unsigned mergedShards)
         {
             benchmark.addExperimentParameter("scene", "TEXT", config.scene);
+            std::string sets;
+            for (const std::string &set : config.problemSets)
+                sets += (sets.empty() ? "" : " ") + set;
+            if (!sets.empty())
+                benchmark.addExperimentParameter("problem sets", "TEXT", sets);
             benchmark.addExperimentParameter("leg", "TEXT", config.leg);
             benchmark.addExperimentParameter("objective", "TEXT", toString(config.objective));
             benchmark.addExperimentParameter("first_run", "INTEGER", std::to_string(range.first));
@@ -159,10 +164,11 @@ namespace crplan
         class BenchmarkSession
         {
         public:
-            BenchmarkSession(const BenchmarkConfig &config, PlannerFactory factory)
+            /// The session of problem `problem` (BenchmarkConfig::problems; 0 for a one-scene benchmark).
+            BenchmarkSession(const BenchmarkConfig &config, std::size_t problem, PlannerFactory factory)
                 : config_(config)
                 , factory_(std::move(factory))
-                , context_(loadContext(config))
+                , context_(loadContext(config, problem))
                 , counter_(std::make_shared<CountingValidityChecker>(
                       requireArmValidityChecker(*context_->spaceInformation(), "benchmark")))
                 , setup_(context_->spaceInformation())
@@ -248,10 +254,10 @@ namespace crplan
             }
 
         private:
-            static std::shared_ptr<const PlanningContext> loadContext(const BenchmarkConfig &config)
+            static std::shared_ptr<const PlanningContext> loadContext(const BenchmarkConfig &config, std::size_t problem)
             {
                 reseedOmpl(config.seed);
-                Scene scene = loadScene(config.scene);
+                Scene scene = loadScene(config.problems.empty() ? config.scene : config.problems.at(problem).scene);
                 if (config.interpolation)
                     scene.interpolation = *config.interpolation;
                 return std::make_shared<const PlanningContext>(std::move(scene));
@@ -262,6 +268,20 @@ namespace crplan
             {
                 setup_.getProblemDefinition() = context_->problem(
                     context_->scene().start.shape, targetOf(config_, context_->scene()).xyz, config_.objective);
+            }
+
+            /// A problem-set run's properties with its problem's name and family (the log's and
+            /// database's, not the journal's: they follow from the run's index).
+            ompl::tools::Benchmark::RunProperties withProblem(ompl::tools::Benchmark::RunProperties properties,
+                                                              unsigned run) const
+            {
+                if (!config_.problems.empty())
+                {
+                    const BenchmarkProblem &problem = config_.problems.at(run / config_.runs);
+                    properties["problem TEXT"] = problem.name;
+                    properties["family TEXT"] = problem.family;
+                }
+                return properties;
             }
 
             /// OMPL's "common" properties: the planner's and the space information's parameters.
@@ -312,7 +332,7 @@ namespace crplan
                     experiment.common = (*finished)->plannerParameters;
                 // No progress series: the planners declare no progress properties (CheckCountingPlanner).
                 for (const RunRecord *record : runs)
-                    experiment.runs.push_back(record->properties);
+                    experiment.runs.push_back(withProblem(record->properties, record->run));
                 return experiment;
             }
 
@@ -354,12 +374,25 @@ namespace crplan
     {
     }
 
+    namespace
+    {
+        /// A problem set's problems in order (empty for one scene), in the journal's identity.
+        nlohmann::ordered_json problemNames(const BenchmarkConfig &config)
+        {
+            nlohmann::ordered_json names = nlohmann::ordered_json::array();
+            for (const BenchmarkProblem &p : config.problems)
+                names.push_back(p.family + "/" + p.name + " " + p.scene);
+            return names;
+        }
+
+    } // namespace
+
     std::string journalIdentity(const BenchmarkConfig &config, Shard shard)
     {
         nlohmann::ordered_json planners = nlohmann::ordered_json::array();
         for (const BenchmarkPlanner &p : config.planners)
             planners.push_back({{"planner", p.planner}, {"label", p.label}, {"parameters", p.parameters}});
-        return nlohmann::ordered_json{{"name", config.name},
+        nlohmann::ordered_json identity{{"name", config.name},
                                       {"scene", config.scene},
                                       {"leg", config.leg},
                                       {"objective", toString(config.objective)},
@@ -369,15 +402,21 @@ namespace crplan
                                       {"seed", config.seed},
                                       {"simplify", config.simplify},
                                       {"planners", planners},
-                                      {"shard", std::to_string(shard.index) + "/" + std::to_string(shard.count)}}
-            .dump();
+                                      {"shard", std::to_string(shard.index) + "/" + std::to_string(shard.count)}};
+        if (!config.problems.empty()) // one-scene journals keep the identity they had
+            identity["problems"] = problemNames(config);
+        return identity.dump();
     }
 
     BenchmarkResult runBenchmark(const BenchmarkConfig &config, Shard shard, const std::string &journalPath,
                                  RunJournal::Mode mode, const ProgressReport &progress, const PlannerFactory &factory)
     {
-        const RunRange range = shardRuns(config.runs, shard);
-        BenchmarkSession session(config, factory);
+        const RunRange range = shardRuns(totalRuns(config), shard);
+        // The first problem's session checks the planners before anything runs; each problem of a
+        // problem set gets its own when its runs come (runs are problem-major: run / runs).
+        const std::size_t firstProblem = range.first / config.runs;
+        auto session = std::make_unique<BenchmarkSession>(config, firstProblem, factory);
+        std::size_t sessionProblem = firstProblem;
         RunJournal journal(journalPath, journalIdentity(config, shard), mode);
         std::set<std::pair<std::string, unsigned>> recorded;
         std::size_t crashes = 0;
@@ -388,18 +427,28 @@ namespace crplan
         }
         const std::size_t total = config.planners.size() * range.count;
         Pace pace;
-        for (std::size_t p = 0; p < config.planners.size(); ++p)
-            for (unsigned run = range.first; run < range.first + range.count; ++run)
+        const unsigned end = range.first + range.count;
+        for (unsigned first = range.first; first < end;)
+        {
+            // One problem's runs in this shard, every planner's.
+            const unsigned last = std::min(end, (first / config.runs + 1) * config.runs);
+            for (std::size_t p = 0; p < config.planners.size(); ++p)
+            for (unsigned run = first; run < last; ++run)
             {
                 if (recorded.count({config.planners[p].label, run}) != 0)
                     continue;
-                const ChildOutcome outcome = runInChild([&] { return session.runHere(p, run); }, childLimits(config));
+                if (run / config.runs != sessionProblem)
+                {
+                    sessionProblem = run / config.runs;
+                    session = std::make_unique<BenchmarkSession>(config, sessionProblem, factory);
+                }
+                const ChildOutcome outcome = runInChild([&] { return session->runHere(p, run); }, childLimits(config));
                 if (outcome.ending == ChildOutcome::Ending::Interrupted)
                     throw BenchmarkInterrupted(
                         describeInterruption(journal.path(), journal.records().size(), outcome.signal), outcome.signal);
                 RunRecord record = outcome.ending == ChildOutcome::Ending::Finished
                                        ? parseRunRecord(outcome.result, "the child of run " + std::to_string(run))
-                                       : session.unfinishedRecord(p, run, outcome);
+                                       : session->unfinishedRecord(p, run, outcome);
                 record.wallTime = outcome.wallTime;
                 journal.append(record);
                 pace.add(outcome.wallTime);
@@ -410,7 +459,9 @@ namespace crplan
                               std::stod(record.properties["time REAL"]), crashes,
                               pace.eta(total - journal.records().size())});
             }
-        return session.log(journal.records(), shard, range, 1, journal.started());
+            first = last;
+        }
+        return session->log(journal.records(), shard, range, 1, journal.started());
     }
 
     BenchmarkResult mergeBenchmark(const BenchmarkConfig &config, unsigned shards,
@@ -418,7 +469,7 @@ namespace crplan
     {
         if (shards == 0)
             throw InputError("--merge 0: expected the number of shards, at least 1");
-        BenchmarkSession session(config, factory);
+        BenchmarkSession session(config, 0, factory);
         std::vector<RunRecord> records;
         auto started = std::chrono::system_clock::time_point::max();
         for (unsigned k = 1; k <= shards; ++k)
@@ -426,7 +477,7 @@ namespace crplan
             const Shard shard{k, shards};
             const std::string path = journalOf(shard);
             JournalContents contents = readJournal(path, journalIdentity(config, shard));
-            const std::size_t expected = config.planners.size() * shardRuns(config.runs, shard).count;
+            const std::size_t expected = config.planners.size() * shardRuns(totalRuns(config), shard).count;
             if (contents.records.size() != expected)
                 throw InputError(path + ": shard " + std::to_string(k) + "/" + std::to_string(shards) + " has " +
                                  std::to_string(contents.records.size()) + " of its " + std::to_string(expected) +
@@ -435,6 +486,6 @@ namespace crplan
             started = std::min(started, contents.started);
             records.insert(records.end(), contents.records.begin(), contents.records.end());
         }
-        return session.log(records, {1, 1}, {0, config.runs}, shards, started);
+        return session.log(records, {1, 1}, {0, totalRuns(config)}, shards, started);
     }
 } // namespace crplan

@@ -28,7 +28,8 @@ namespace crplan
         }
     } // namespace
 
-    std::string benchmarkReport(const std::vector<PlannerOutcome> &outcomes, const std::string &title)
+    std::string benchmarkReport(const std::vector<PlannerOutcome> &outcomes, const std::string &title,
+                                const std::vector<FamilyOutcome> &families)
     {
         namespace page = view::detail;
         nlohmann::json planners = nlohmann::json::array();
@@ -40,7 +41,16 @@ namespace crplan
         }
         const std::string heading =
             title + ": " + std::to_string(outcomes.size()) + " planners, " + std::to_string(runs) + " runs";
-        const std::string data = page::pageData(nlohmann::json{{"title", heading}, {"planners", planners}}.dump());
+        nlohmann::json familyData = nlohmann::json::array();
+        for (const FamilyOutcome &f : families)
+        {
+            nlohmann::json rows = nlohmann::json::array();
+            for (const PlannerOutcome &o : f.planners)
+                rows.push_back(outcomeData(o));
+            familyData.push_back({{"family", f.family}, {"problems", f.problems}, {"planners", rows}});
+        }
+        const std::string data = page::pageData(
+            nlohmann::json{{"title", heading}, {"planners", planners}, {"families", familyData}}.dump());
         return page::assemble(page::reportHtml, {{"@CRPLAN_TITLE@", page::htmlEscaped(heading)},
                                                  {"@CRPLAN_CHART_JS@", page::chartJs},
                                                  {"@CRPLAN_REPORT_JS@", page::reportJs},

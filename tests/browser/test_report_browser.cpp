@@ -74,3 +74,24 @@ TEST(ReportBrowser, DrawsEveryPlannerWithoutErrors)
         }
     EXPECT_GT(green, 1000u);
 }
+
+TEST(ReportBrowser, DrawsATableAndAChartPerFamily)
+{
+    const crplan::test::TempDir dir;
+    std::vector<crplan::FamilyOutcome> families{{"pipes", 10, outcomes(4, 10)}, {"shelf", 10, outcomes(4, 10)}};
+    const std::string page = dir.write("report.html", crplan::benchmarkReport(outcomes(4, 20), "suite: 20 problems", families));
+    const auto run = openInBrowser("file://" + page, 1200, 1400, dir.file("report.png"));
+    EXPECT_EQ(run.result.exitCode, 0) << run.result.describe();
+    EXPECT_EQ(run.elementText("crplan-errors"), "");
+    for (const std::string &message : run.console())
+        ADD_FAILURE() << "console message " << message;
+    const std::string probe = run.elementText("crplan-probe");
+    ASSERT_FALSE(probe.empty()) << "the page's script did not finish\n" << run.dom.substr(0, 2000);
+    const nlohmann::json drawn = nlohmann::json::parse(probe);
+    EXPECT_EQ(drawn["families"], (nlohmann::json{"pipes", "shelf"}));
+    EXPECT_EQ(drawn["charts"], 6); // runs, times, eta1, eta2 and one per family
+    // Each family's table: a header and a row per planner, Planner1 solving 8 of 10 (80 %).
+    EXPECT_NE(run.dom.find("Family pipes (10 problems)"), std::string::npos);
+    EXPECT_NE(run.dom.find("Family shelf (10 problems)"), std::string::npos);
+    EXPECT_NE(run.dom.find("<td>Planner1</td><td>8/10</td><td>80 %</td>"), std::string::npos) << run.dom.substr(0, 4000);
+}

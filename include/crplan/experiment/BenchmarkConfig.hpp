@@ -20,11 +20,23 @@ namespace crplan
         std::string where;                             ///< "file.yaml: planners[2]", for messages
     };
 
+    /// One problem of a problem set (docs/problems.md): its scene, and the names runs record.
+    struct BenchmarkProblem
+    {
+        std::string name;   ///< the run property "problem TEXT"
+        std::string family; ///< the run property "family TEXT"
+        std::string scene;  ///< absolute path
+    };
+
     struct BenchmarkConfig
     {
         std::string file;  ///< the benchmark file itself, for messages
         std::string name;  ///< the experiment's name; output files are DIR/<name>.*
-        std::string scene; ///< absolute path of the scene file
+        std::string scene; ///< absolute path of the scene file (a problem set's: its first problem's)
+        /// `problems:` instead of `scene:`: the problem sets' manifests (absolute) and their problems,
+        /// each benchmarked start → goal with `runs` runs per planner. Empty for one scene.
+        std::vector<std::string> problemSets;
+        std::vector<BenchmarkProblem> problems;
         /// The problem benchmarked: from the scene's start straight to "goal" or to "waypoints[i]".
         std::string leg{"goal"};
         std::vector<BenchmarkPlanner> planners;
@@ -37,6 +49,13 @@ namespace crplan
         /// The motion model (docs/motion-model.md) instead of the scene's.
         std::optional<ShapeInterpolation> interpolation;
     };
+
+    /// The problems benchmarked: the problem sets' or the one scene (name and family empty).
+    std::size_t problemCount(const BenchmarkConfig &config);
+
+    /// Runs per planner over all problems: runs × problemCount. Run r is run r mod runs of
+    /// problem r / runs.
+    unsigned totalRuns(const BenchmarkConfig &config);
 
     /// Reads and checks a benchmark file: unknown keys, wrong types, NaN, runs < 1, limits <= 0,
     /// a missing scene file, an unknown objective or leg syntax, duplicate labels all throw

@@ -45,6 +45,15 @@ namespace crplan
         std::vector<std::pair<std::string, std::vector<double>>> measures; ///< e.g. {"eta1", {...}}
     };
 
+    /// One family of a problem-set benchmark (docs/problems.md): its problems and, per planner, the
+    /// outcomes of its runs on them alone.
+    struct FamilyOutcome
+    {
+        std::string family;
+        std::size_t problems{0};
+        std::vector<PlannerOutcome> planners;
+    };
+
     /// Comparison of planners, a row each (any number stays readable: the picture grows): the runs
     /// solved and crashed as a bar with "k/n, c crashed", each solved run's time on a log axis with
     /// the median, and per path measure min / quartiles / median / max.

@@ -10,5 +10,8 @@
 namespace crplan
 {
     /// The page, titled "<title>: <planners> planners, <runs> runs" (what the browser tests read).
-    std::string benchmarkReport(const std::vector<PlannerOutcome> &outcomes, const std::string &title);
+    /// With `families` (a problem-set benchmark), a section per family follows: a table of each
+    /// planner's runs solved, success rate, median time and median η, and its success-rate chart.
+    std::string benchmarkReport(const std::vector<PlannerOutcome> &outcomes, const std::string &title,
+                                const std::vector<FamilyOutcome> &families = {});
 } // namespace crplan
