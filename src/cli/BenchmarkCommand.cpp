@@ -145,6 +145,39 @@ namespace crplan::cli
             return {{"planners", planners}, {"written", written}};
         }
 
+        /// A problem-set benchmark's results per family: a chart each (PNG and PDF) and the tables of
+        /// all of them in markdown.
+        void addFamilyResults(const std::vector<FamilyOutcome> &families, const std::string &stem, const fs::path &dir,
+                              io::OutputSet &files, std::vector<std::string> &written)
+        {
+            if (families.empty())
+                return;
+            for (const FamilyOutcome &f : families)
+                for (const char *extension : {".png", ".pdf"})
+                {
+                    written.push_back((dir / (stem + ".family-" + f.family + extension)).string());
+                    drawPlannerComparison(f.planners,
+                                          stem + ": family " + f.family + ", " + std::to_string(f.problems) + " problems",
+                                          files.add(written.back(), "--out"));
+                }
+            written.push_back((dir / (stem + ".families.md")).string());
+            files.addBytes(written.back(), familySummary(families, stem), "--out");
+        }
+
+        /// --json: per planner its runs, solved and crashed runs and the solved runs' times; the files written.
+        nlohmann::ordered_json benchmarkJson(const std::vector<PlannerOutcome> &outcomes,
+                                             const std::vector<std::string> &written)
+        {
+            nlohmann::ordered_json planners = nlohmann::ordered_json::array();
+            for (const PlannerOutcome &o : outcomes)
+                planners.push_back({{"planner", o.planner},
+                                    {"runs", o.runs},
+                                    {"solved", o.solved},
+                                    {"crashed", o.crashed},
+                                    {"solve_times_s", o.solveTimes}});
+            return {{"planners", planners}, {"written", written}};
+        }
+
         void runBenchmarkCommand(const BenchmarkOptions &o)
         {
             if (o.slurm.slurm)
@@ -175,11 +208,15 @@ namespace crplan::cli
                           << stem << ".db\n";
 
             const std::vector<PlannerOutcome> outcomes = plannerOutcomes(result.experiment);
-            const std::string title = stem + ": " + fs::path(config.scene).filename().string();
+            const std::string title =
+                stem + ": " + (config.problems.empty() ? fs::path(config.scene).filename().string()
+                                                       : std::to_string(config.problems.size()) + " problems");
             written.push_back((dir / (stem + ".png")).string());
             drawPlannerComparison(outcomes, title, files.add(written.back(), "--out"));
             written.push_back((dir / (stem + ".html")).string());
-            files.addBytes(written.back(), benchmarkReport(outcomes, title), "--out");
+            const std::vector<FamilyOutcome> families = familyOutcomes(result.experiment);
+            files.addBytes(written.back(), benchmarkReport(outcomes, title, families), "--out");
+            addFamilyResults(families, stem, dir, files, written);
             files.commit();
             std::ostringstream text;
             text << outcomeSummary(outcomes);
