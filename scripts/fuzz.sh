@@ -58,7 +58,7 @@ for target in "${targets[@]}"; do
   options=()
   case "$name" in
     scene | robot | benchmark_config | teleop_mapping) options=(-dict="$root/tests/fuzz/yaml.dict") ;;
-    path_file) options=(-dict="$root/tests/fuzz/json.dict") ;;
+    path_file | run_journal) options=(-dict="$root/tests/fuzz/json.dict") ;;
     # Assimp leaks on almost every malformed STL (tests/lsan.supp); a leak check after each such
     # input would cut the target to a few dozen inputs a second.
     mesh) options=(-detect_leaks=0) ;;

@@ -12,6 +12,8 @@
 
 #include "crplan/experiment/BenchmarkRun.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/io/FolderLock.hpp"
+#include "crplan/io/OutputDirectory.hpp"
 #include "crplan/io/OutputSet.hpp"
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/io/ScratchDirectory.hpp"
@@ -61,13 +63,24 @@ namespace crplan::cli
             std::cerr << line.str() << "\n" << std::flush;
         }
 
-        /// Runs the tool on `argv`; returns its exit status and output.
-        std::pair<int, std::string> runTool(const std::vector<std::string> &argv, const fs::path &messages)
+        /// What a failed tool said last: its final lines, at most 2,000 bytes (a Python traceback
+        /// ends with the reason).
+        std::string lastLines(const std::string &output)
         {
-            const int status = runProgram(argv, messages.string());
-            std::string output = readWholeFile(messages.string());
-            fs::remove(messages);
-            return {status, std::move(output)};
+            std::vector<std::string> lines;
+            std::istringstream in(output);
+            for (std::string line; std::getline(in, line);)
+                if (!line.empty())
+                    lines.push_back(line);
+            std::string tail;
+            for (auto line = lines.rbegin(); line != lines.rend() && tail.size() + line->size() < 2000 &&
+                                             line - lines.rbegin() < 6;
+                 ++line)
+                tail = *line + "\n" + tail;
+            if (tail.empty())
+                return "(it printed nothing)";
+            tail.pop_back();
+            return tail;
         }
 
         /// Adds DIR/<stem>.db, which the tool builds from the log, to `files`, and DIR/<stem>.pdf (the
@@ -78,22 +91,22 @@ namespace crplan::cli
         {
             log.finish(); // the tool reads it by name
             const io::ScratchDirectory scratch(dir);
-            const fs::path db = scratch.path() / (stem + ".db"), messages = scratch.path() / "messages.txt";
+            const fs::path db = scratch.path() / (stem + ".db");
             const std::vector<std::string> argv{tool, "-d", db.string(), log.temporary().string()};
             std::vector<std::string> withPlots = argv;
             withPlots.push_back("--plot");
-            auto [status, output] = runTool(withPlots, messages);
+            auto [status, output] = runProgramCapturing(withPlots);
             const bool plotted = status == 0;
             if (!plotted && output.find("unrecognized arguments: --plot") != std::string::npos)
             {
                 std::cerr << "crplan: " << statisticsTool << " cannot plot (python3-matplotlib missing): no "
                           << stem << ".pdf\n";
-                std::tie(status, output) = runTool(argv, messages);
+                std::tie(status, output) = runProgramCapturing(argv);
             }
             if (status != 0)
                 throw InputError(std::string(statisticsTool) + " failed (exit status " + std::to_string(status) +
                                  "), so nothing was written (the runs stay in the journal; --resume writes the "
-                                 "outputs without running them again):\n" + output);
+                                 "outputs without running them again):\n" + lastLines(output));
             std::vector<std::string> written{(dir / (stem + ".db")).string()};
             files.add(written.back(), "--out").adopt(db);
             if (plotted)
@@ -119,16 +132,9 @@ namespace crplan::cli
             const fs::path journal = journalPath(dir, config, shard);
             if (o.resume && fs::exists(journal))
                 std::cerr << "crplan: resuming the runs recorded in " << journal.string() << "\n";
-            try
-            {
-                return runBenchmark(config, shard, journal.string(),
-                                    o.resume ? RunJournal::Mode::Resume : RunJournal::Mode::Create, reportRun);
-            }
-            catch (const BenchmarkInterrupted &e)
-            {
-                std::cerr << "crplan: " << e.what() << "\n" << std::flush;
-                throw ExitCode{128 + e.signal()};
-            }
+            // A signal ends it with BenchmarkInterrupted, which main() reports with its exit status.
+            return runBenchmark(config, shard, journal.string(),
+                                o.resume ? RunJournal::Mode::Resume : RunJournal::Mode::Create, reportRun);
         }
 
         /// --json: per planner its runs, solved and crashed runs and the solved runs' times; the files written.
@@ -192,8 +198,14 @@ namespace crplan::cli
             // planners and parameters are checked too.
             for (const char *extension : {".log", ".db", ".pdf", ".png", ".html"})
                 io::checkOutputTarget(dir / (stem + extension), "--out", true);
+            // One command at a time writes these outputs (shards have stems of their own); DIR goes
+            // again if the planners or parameters turn out wrong before anything is in it.
+            io::OutputDirectory out(dir, "--out");
+            out.create();
+            const io::FolderLock lock(dir, stem, "--out");
 
             const BenchmarkResult result = runOrMerge(o, config, shard);
+            out.keep();
             io::OutputSet files; // all of them or none
             std::vector<std::string> written{(dir / (stem + ".log")).string()};
             io::OutputFile &log = files.add(written.back(), "--out");
@@ -217,12 +229,11 @@ namespace crplan::cli
             const std::vector<FamilyOutcome> families = familyOutcomes(result.experiment);
             files.addBytes(written.back(), benchmarkReport(outcomes, title, families), "--out");
             addFamilyResults(families, stem, dir, files, written);
-            files.commit();
             std::ostringstream text;
             text << outcomeSummary(outcomes);
             for (const std::string &file : written)
                 text << "wrote " << file << "\n";
-            emit(o.json, benchmarkJson(outcomes, written), text.str());
+            files.commit(report(o.json, benchmarkJson(outcomes, written), text.str()));
         }
     } // namespace
 

@@ -116,9 +116,14 @@ namespace crplan::cli
         return out.str();
     }
 
+    std::string report(bool asJson, const nlohmann::ordered_json &json, const std::string &text)
+    {
+        return asJson ? json.dump(2) + "\n" : text;
+    }
+
     void emit(bool asJson, const nlohmann::ordered_json &json, const std::string &text)
     {
-        io::writeStandardOutput(asJson ? json.dump(2) + "\n" : text);
+        io::writeStandardOutput(report(asJson, json, text));
     }
 
     void checkViewerOutput(const std::string &file, const std::string &option)

@@ -32,6 +32,10 @@ namespace crplan::cli
     /// point leaves stdout empty; InputError when stdout cannot take it (io::writeStandardOutput).
     void emit(bool asJson, const nlohmann::ordered_json &json, const std::string &text);
 
+    /// What emit() prints: `json` (pretty) or `text`; for io::OutputSet::commit, which prints it
+    /// before the files appear, so that a failing stdout leaves no new file.
+    std::string report(bool asJson, const nlohmann::ordered_json &json, const std::string &text);
+
     /// InputError naming `option` and `file` unless it names a viewer page (.html or .htm), checked
     /// before any work so that nothing is written for a wrong name.
     void checkViewerOutput(const std::string &file, const std::string &option);

@@ -104,8 +104,7 @@ namespace crplan::cli
                     build.field.writeTo(files.add(output, "-o").stream());
                 result["fields"].push_back(describeField(obstacle, build, output));
             }
-            files.commit();
-            emit(o.json, result, describe(result));
+            files.commit(report(o.json, result, describe(result)));
         }
     } // namespace
 

@@ -153,8 +153,7 @@ namespace crplan::cli
             }
             if (!o.view.empty() && !result.path.empty())
                 files.addBytes(o.view, viewerPage(context->scene(), {{result.planner, result.path}}), "--view");
-            files.commit();
-            emit(o.json, summaryJson(result, seed), summaryText(result, seed));
+            files.commit(report(o.json, summaryJson(result, seed), summaryText(result, seed)));
             if (result.status != PlanStatus::Exact)
                 throw ExitCode{exitCodeOf(result.status)};
         }

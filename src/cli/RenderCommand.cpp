@@ -3,7 +3,7 @@
 #include "Commands.hpp"
 #include "PathFile.hpp"
 
-#include "crplan/io/OutputFile.hpp"
+#include "crplan/io/OutputSet.hpp"
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/render/ImageCanvas.hpp"
@@ -64,9 +64,9 @@ namespace crplan::cli
             options.frames = parseFrames(o.frames);
             const Scene scene = loadScene(o.scene);
             const std::vector<Shape> path = o.path.empty() ? std::vector<Shape>{} : readPathFile(scene.robot, o.path);
-            io::OutputFile file(o.output, "-o");
-            renderScene(scene, path, options, file);
-            file.commit();
+            io::OutputSet files; // committed only if stdout has lost nothing
+            renderScene(scene, path, options, files.add(o.output, "-o"));
+            files.commit();
         }
     } // namespace
 

@@ -51,7 +51,8 @@ namespace crplan::cli
     bool SdlJoystick::stopRequested()
     {
         SDL_PumpEvents();
-        return SDL_HasEvent(SDL_QUIT) == SDL_TRUE || SDL_JoystickGetAttached(joystick_) == SDL_FALSE;
+        return io::pendingInterruption() != 0 || SDL_HasEvent(SDL_QUIT) == SDL_TRUE ||
+               SDL_JoystickGetAttached(joystick_) == SDL_FALSE;
     }
 
     std::size_t SdlJoystick::axisCount() const

@@ -1,6 +1,7 @@
 #pragma once
 // A live joystick or game controller read through SDL2 (docs/teleoperation.md §10), one RawTick per
 // control tick. Only built with SDL2 (CRPLAN_HAVE_SDL2).
+#include "crplan/io/Interruption.hpp"
 #include "crplan/teleop/ControlInput.hpp"
 
 #include <string>
@@ -22,7 +23,8 @@ namespace crplan::cli
 
         /// The device's state now: every axis (−32768 … 32767), every button, the first hat's bits.
         RawTick read();
-        /// The user asked to stop (Ctrl-C, which SDL turns into a quit event) or the device is gone.
+        /// The user asked to stop (Ctrl-C or SIGTERM, deferred while the joystick is open, or SDL's
+        /// quit event) or the device is gone.
         bool stopRequested();
 
         const std::string &name() const { return name_; }
@@ -30,6 +32,8 @@ namespace crplan::cli
         std::size_t buttonCount() const;
 
     private:
+        /// crplan's handlers keep SDL from installing its own: a signal ends the session, not the command.
+        io::DeferredInterruption deferred_;
         _SDL_Joystick *joystick_{nullptr};
         std::string name_;
     };

@@ -2,6 +2,7 @@
 // Running helper programs from the CLI (e.g. ompl_benchmark_statistics) without a shell; the tests
 // run the `crplan` executable through it too.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace crplan::cli
@@ -35,4 +36,8 @@ namespace crplan::cli
     /// Runs argv (argv[0] a path) with stdin from /dev/null and stdout and stderr both into
     /// `outputPath`; returns its exit status (128 + signal when killed, 127 when it cannot start).
     int runProgram(const std::vector<std::string> &argv, const std::string &outputPath);
+
+    /// Runs argv (argv[0] a path) with stdin from /dev/null; its exit status as above and what it
+    /// wrote to stdout and stderr, read through a pipe (so its messages survive a full disk).
+    std::pair<int, std::string> runProgramCapturing(const std::vector<std::string> &argv);
 } // namespace crplan::cli

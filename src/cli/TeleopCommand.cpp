@@ -12,6 +12,7 @@
 #include "crplan/core/Error.hpp"
 #include "crplan/core/InputBounds.hpp"
 #include "crplan/io/OutputFile.hpp"
+#include "crplan/io/OutputSet.hpp"
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/io/StandardOutput.hpp"
 #include "crplan/scene/SceneLoader.hpp"
@@ -265,8 +266,11 @@ namespace crplan::cli
                                  "only recorded input, with --headless");
             const std::string text = controlLoop(o, scene, mapping, recordedSource(recorded, nullptr), {});
 #endif
+            // After the summary on stdout: if that fails, there is no new file.
+            io::OutputSet files;
             if (!o.output.empty())
-                io::writeWholeFile(o.output, text, "--out");
+                files.addBytes(o.output, text, "--out");
+            files.commit();
         }
     } // namespace
 

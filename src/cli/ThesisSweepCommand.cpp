@@ -9,6 +9,7 @@
 
 #include "crplan/core/Error.hpp"
 #include "crplan/io/ExactDecimal.hpp"
+#include "crplan/io/FolderLock.hpp"
 #include "crplan/io/OutputDirectory.hpp"
 #include "crplan/experiment/BenchmarkRun.hpp"
 #include "crplan/experiment/ThesisExperiment.hpp"
@@ -128,8 +129,9 @@ namespace crplan::cli
                 settings.weights = shardWeights(settings, shard);
             io::OutputDirectory out(dir, "--out");
             checkSweepFiles(dir);
+            out.create(); // for the lock; removed again if the sweep fails
+            const io::FolderLock lock(dir, "thesis-sweep", "--out");
             const SweepResult result = runThesisSweep(settings, reportProgress);
-            out.create();
             writeSweepFiles(settings, result, dir);
             out.keep();
             reportTotals(result);
@@ -142,6 +144,8 @@ namespace crplan::cli
             const SweepSettings settings = settingsOf(o);
             io::OutputDirectory out(o.out, "--out");
             checkSweepFiles(o.out);
+            out.create();
+            const io::FolderLock lock(o.out, "thesis-sweep", "--out");
             SweepResult merged;
             for (unsigned k = 1; k <= o.merge; ++k)
             {
@@ -166,7 +170,6 @@ namespace crplan::cli
                 merged.runs.insert(merged.runs.end(), part.runs.begin(), part.runs.end());
                 merged.time += part.time;
             }
-            out.create();
             writeSweepFiles(settings, merged, o.out);
             out.keep();
             reportTotals(merged);

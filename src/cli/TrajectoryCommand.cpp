@@ -11,7 +11,7 @@
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/core/InputBounds.hpp"
-#include "crplan/io/OutputFile.hpp"
+#include "crplan/io/OutputSet.hpp"
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/teleop/ActuatorTrajectory.hpp"
@@ -99,11 +99,12 @@ namespace crplan::cli
                 status.clearance = world.clearance(sample.shape.data());
                 text += csv.row(sample.t, sample.shape, status);
             }
-            io::writeWholeFile(o.output, text, "-o");
-            std::ostringstream report;
-            report << samples.size() << " samples, " << samples.back().t << " s, written to " << o.output << "\n";
-            emit(o.json, {{"samples", samples.size()}, {"duration_s", samples.back().t}, {"output", o.output}},
-                 report.str());
+            std::ostringstream summary;
+            summary << samples.size() << " samples, " << samples.back().t << " s, written to " << o.output << "\n";
+            io::OutputSet files;
+            files.addBytes(o.output, text, "-o");
+            files.commit(report(o.json, {{"samples", samples.size()}, {"duration_s", samples.back().t}, {"output", o.output}},
+                                summary.str()));
         }
     } // namespace
 

@@ -6,7 +6,7 @@
 #include "TrajectoryFile.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/io/OutputFile.hpp"
+#include "crplan/io/OutputSet.hpp"
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/view/ViewerPage.hpp"
@@ -36,7 +36,9 @@ namespace crplan::cli
                 paths.push_back({std::filesystem::path(file).stem().string(), readPathFile(scene.robot, file)});
             for (const std::string &file : o.trajectories)
                 paths.push_back({std::filesystem::path(file).stem().string(), readTrajectoryFile(scene.robot, file)});
-            io::writeWholeFile(o.output, viewerPage(scene, paths), "-o");
+            io::OutputSet files; // committed only if stdout has lost nothing
+            files.addBytes(o.output, viewerPage(scene, paths), "-o");
+            files.commit();
         }
     } // namespace
 

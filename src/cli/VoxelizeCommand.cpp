@@ -5,13 +5,14 @@
 #include "OptionRanges.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/io/OutputFile.hpp"
+#include "crplan/io/OutputSet.hpp"
 #include "crplan/scene/detail/OctomapLoader.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/collision/Voxelizer.hpp"
 
 #include <octomap/OcTree.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -38,7 +39,7 @@ namespace crplan::cli
         }
 
         nlohmann::ordered_json summary(const VoxelizeOptions &o, const Eigen::AlignedBox3d &region,
-                                       const octomap::OcTree &tree)
+                                       const octomap::OcTree &tree, std::uintmax_t bytes)
         {
             const auto vector = [](const Eigen::Vector3d &v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
             return {{"scene", o.scene},
@@ -46,7 +47,7 @@ namespace crplan::cli
                     {"resolution", tree.getResolution()},
                     {"region", {{"min", vector(region.min())}, {"max", vector(region.max())}}},
                     {"occupied_leaves", occupiedLeafCount(tree)},
-                    {"bytes", std::filesystem::file_size(o.output)}};
+                    {"bytes", bytes}};
         }
 
         std::string describe(const nlohmann::ordered_json &s)
@@ -62,7 +63,8 @@ namespace crplan::cli
         void run(const VoxelizeOptions &o)
         {
             const bool binary = isBinaryOutput(o.output);
-            io::OutputFile file(o.output, "-o");
+            io::OutputSet files;
+            io::OutputFile &file = files.add(o.output, "-o");
             const Scene scene = loadScene(o.scene);
             const Eigen::AlignedBox3d region = scene.bounds();
             const std::unique_ptr<octomap::OcTree> tree = voxelize(scene.obstacles, region, o.resolution);
@@ -78,9 +80,9 @@ namespace crplan::cli
                 file.finish(); // OctoMap only says that the stream failed; this says why (a full disk)
                 throw InputError("-o " + o.output + ": OctoMap could not write the map");
             }
-            file.commit();
-            const nlohmann::ordered_json result = summary(o, region, *tree);
-            emit(o.json, result, describe(result));
+            file.finish(); // written whole: its size is the output's
+            const nlohmann::ordered_json result = summary(o, region, *tree, std::filesystem::file_size(file.temporary()));
+            files.commit(report(o.json, result, describe(result)));
         }
     } // namespace
 

@@ -2,6 +2,7 @@
 #include "Commands.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/Interruption.hpp"
 #include "crplan/io/StandardOutput.hpp"
 
 #include <ompl/config.h>
@@ -70,6 +71,11 @@ namespace
             }
             return app.exit(e) == 0 ? 0 : 2;
         }
+        catch (const crplan::io::Interrupted &e)
+        {
+            std::cerr << "crplan: " << e.what() << "\n";
+            return 128 + e.signal();
+        }
         catch (const crplan::InputError &e)
         {
             std::cerr << "crplan: error: " << e.what() << "\n";
@@ -91,6 +97,8 @@ namespace
 
 int main(int argc, char **argv)
 {
+    // SIGINT, SIGTERM and SIGHUP leave no temporaries, staging folders or helper programs behind.
+    crplan::io::handleInterruptions();
     const int status = run(argc, argv);
     // Output that never arrived (a full disk, /dev/full) makes a command that ended well fail; one
     // that failed has said why already.

@@ -8,13 +8,16 @@
 #include "crplan/io/OutputFile.hpp"
 #include "crplan/scene/ObstacleGeometry.hpp"
 
+#include <boost/crc.hpp>
 #include <octomap/OcTree.h>
 
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <cstring>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 
@@ -22,7 +25,8 @@ namespace crplan
 {
     namespace
     {
-        constexpr char kMagic[8] = {'C', 'R', 'P', 'D', 'F', 'L', 'D', '2'}; // 2: with its FieldErrors
+        // 2: with its FieldErrors; 3: with the source key and a CRC-32.
+        constexpr char kMagic[8] = {'C', 'R', 'P', 'D', 'F', 'L', 'D', '3'};
         constexpr double kBandCells = 32.0; ///< cells of the grid around the obstacle and the reach box
 
         /// FNV-1a over byte strings: a stable key for the cache (std::hash may change between builds).
@@ -36,12 +40,7 @@ namespace crplan
                     hash_ = (hash_ ^ bytes[i]) * 1099511628211ull;
             }
             template <class T> void add(const T &value) { add(&value, sizeof value); }
-            std::string hex() const
-            {
-                std::ostringstream out;
-                out << std::hex << hash_;
-                return out.str();
-            }
+            std::uint64_t value() const { return hash_; }
 
         private:
             std::uint64_t hash_{14695981039346656037ull};
@@ -94,7 +93,7 @@ namespace crplan
             return double(grid.n.x()) * double(grid.n.y()) * double(grid.n.z());
         }
 
-        std::string cacheKey(const Obstacle &obstacle, const OccupancyGrid &grid)
+        std::uint64_t cacheKey(const Obstacle &obstacle, const OccupancyGrid &grid)
         {
             ContentKey key;
             key.add(kMagic, sizeof kMagic);
@@ -126,7 +125,14 @@ namespace crplan
             key.add(grid.origin.data(), 3 * sizeof(double));
             key.add(grid.h);
             key.add(grid.n.data(), 3 * sizeof(int));
-            return key.hex();
+            return key.value();
+        }
+
+        std::string hex(std::uint64_t key)
+        {
+            std::ostringstream out;
+            out << std::hex << key;
+            return out.str();
         }
 
         /// docs/potentials.md §4.4 "Error bound", with ρ = √3·h/2 (half a cell diagonal). At a centre
@@ -171,15 +177,48 @@ namespace crplan
             return {grid.origin, grid.h, grid.n, std::move(values), errors};
         }
 
-        template <class T> void write(std::ostream &out, const T &value)
+        /// The file's fixed part before the values.
+        struct FieldHeader
         {
-            out.write(reinterpret_cast<const char *>(&value), sizeof value);
+            char magic[sizeof kMagic];
+            std::uint64_t source;
+            double origin[3];
+            double h;
+            std::int32_t n[3];
+            std::int32_t reserved; ///< 0; no padding, so every byte is written
+            double over, under, band;
+        };
+        static_assert(sizeof(FieldHeader) == 88, "the file layout");
+
+        /// The regular file's bytes; InputError naming it otherwise (a FIFO would block the read).
+        std::string readFieldFile(const std::string &path)
+        {
+            std::error_code error;
+            const std::filesystem::file_status status = std::filesystem::status(path, error);
+            if (!std::filesystem::is_regular_file(status))
+                throw InputError("distance field '" + path + "': " +
+                                 (std::filesystem::exists(status) ? "not a regular file" : "no such file"));
+            std::ifstream in(path, std::ios::binary);
+            std::ostringstream bytes;
+            if (in)
+                bytes << in.rdbuf();
+            if (!in)
+                throw InputError("distance field '" + path + "': cannot read");
+            return bytes.str();
         }
-        template <class T> void read(std::istream &in, T &value)
+
+        std::uint32_t checksum(const char *data, std::size_t size)
         {
-            in.read(reinterpret_cast<char *>(&value), sizeof value);
+            boost::crc_32_type crc;
+            crc.process_bytes(data, size);
+            return crc.checksum();
         }
     } // namespace
+
+    void DistanceFieldOptions::reportOnStandardError(const std::string &message)
+    {
+        std::cerr << "crplan: warning: " << message << "\n";
+    }
 
     std::string defaultCacheDirectory()
     {
@@ -215,49 +254,71 @@ namespace crplan
         return values_.empty() ? std::numeric_limits<double>::infinity() : distanceAt(px, py, pz);
     }
 
-    void DistanceField::save(const std::string &path) const
+    void DistanceField::save(const std::string &path, std::uint64_t source) const
     {
         // Each writer has its own temporary, so concurrent builds of one field (parallel tests)
         // never mix and a reader never sees half a file.
         io::OutputFile file(path, "distance field");
-        writeTo(file.stream());
+        writeTo(file.stream(), source);
         file.commit();
     }
 
-    void DistanceField::writeTo(std::ostream &out) const
+    void DistanceField::writeTo(std::ostream &out, std::uint64_t source) const
     {
-        out.write(kMagic, sizeof kMagic);
-        write(out, origin_);
-        write(out, h_);
-        write(out, n_);
-        write(out, errors_);
-        out.write(reinterpret_cast<const char *>(values_.data()), std::streamsize(bytes()));
+        FieldHeader header{};
+        std::copy(kMagic, kMagic + sizeof kMagic, header.magic);
+        header.source = source;
+        for (int r = 0; r < 3; ++r)
+        {
+            header.origin[r] = origin_[r];
+            header.n[r] = n_[r];
+        }
+        header.h = h_;
+        header.over = errors_.over;
+        header.under = errors_.under;
+        header.band = errors_.band;
+        const char *values = reinterpret_cast<const char *>(values_.data());
+        boost::crc_32_type crc;
+        crc.process_bytes(&header, sizeof header);
+        crc.process_bytes(values, bytes());
+        const std::uint32_t sum = crc.checksum();
+        out.write(reinterpret_cast<const char *>(&header), sizeof header);
+        out.write(values, std::streamsize(bytes()));
+        out.write(reinterpret_cast<const char *>(&sum), sizeof sum);
     }
 
-    DistanceField DistanceField::load(const std::string &path)
+    DistanceField DistanceField::load(const std::string &path, std::uint64_t source)
     {
-        std::ifstream in(path, std::ios::binary);
-        char magic[sizeof kMagic]{};
-        in.read(magic, sizeof magic);
-        if (!in || !std::equal(magic, magic + sizeof magic, kMagic))
-            throw InputError("distance field '" + path + "': not a crplan distance field");
-        Eigen::Vector3d origin;
-        double h = 0.0;
-        Eigen::Vector3i n;
-        FieldErrors errors;
-        read(in, origin);
-        read(in, h);
-        read(in, n);
-        read(in, errors);
+        const std::string bytes = readFieldFile(path);
+        const std::string name = "distance field '" + path + "': ";
+        FieldHeader header{};
+        if (bytes.size() < sizeof header || !std::equal(kMagic, kMagic + sizeof kMagic, bytes.data()))
+            throw InputError(name + "not a crplan distance field (of this version)");
+        std::memcpy(&header, bytes.data(), sizeof header);
+        const Eigen::Vector3d origin(header.origin[0], header.origin[1], header.origin[2]);
+        const Eigen::Vector3i n(header.n[0], header.n[1], header.n[2]);
+        const FieldErrors errors{header.over, header.under, header.band};
         const double cells = double(n.x()) * n.y() * n.z();
-        if (!in || !(h > 0.0) || n.minCoeff() < 2 || cells > 64 * DistanceFieldOptions::kMaxCells ||
-            !(errors.over >= 0.0) || !(errors.under >= 0.0) || !(errors.band >= 0.0))
-            throw InputError("distance field '" + path + "': malformed header");
-        std::vector<float> values(std::size_t(n.x()) * std::size_t(n.y()) * std::size_t(n.z()));
-        in.read(reinterpret_cast<char *>(values.data()), std::streamsize(values.size() * sizeof(float)));
-        if (!in || in.peek() != std::ifstream::traits_type::eof())
-            throw InputError("distance field '" + path + "': truncated or overlong");
-        return {origin, h, n, std::move(values), errors};
+        if (!origin.allFinite() || !std::isfinite(header.h) || !(header.h > 0.0) || n.minCoeff() < 2 ||
+            cells > 64 * DistanceFieldOptions::kMaxCells || !(errors.over >= 0.0) || !(errors.under >= 0.0) ||
+            !(errors.band >= 0.0))
+            throw InputError(name + "malformed header");
+        const std::size_t count = std::size_t(n.x()) * std::size_t(n.y()) * std::size_t(n.z());
+        const std::size_t size = sizeof header + count * sizeof(float) + sizeof(std::uint32_t);
+        if (bytes.size() != size)
+            throw InputError(name + std::to_string(bytes.size()) + " bytes, " +
+                             (bytes.size() < size ? "truncated" : "overlong") + " (its grid needs " +
+                             std::to_string(size) + ")");
+        std::uint32_t stored = 0;
+        std::memcpy(&stored, bytes.data() + size - sizeof stored, sizeof stored);
+        if (stored != checksum(bytes.data(), size - sizeof stored))
+            throw InputError(name + "its checksum does not match its contents (corrupt)");
+        if (source != 0 && header.source != source)
+            throw InputError(name + "built from another obstacle, pose, scale or grid (source key " +
+                             hex(header.source) + ", expected " + hex(source) + ")");
+        std::vector<float> values(count);
+        std::memcpy(values.data(), bytes.data() + sizeof header, count * sizeof(float));
+        return {origin, header.h, n, std::move(values), errors};
     }
 
     bool hasDistanceField(Obstacle::Type type)
@@ -291,14 +352,31 @@ namespace crplan
             h *= 2.0; // doubling keeps an octomap's coarser cells on its voxel boundaries
             grid = gridAt(occupied, reach, gridAnchor(obstacle), h);
         }
+        const std::uint64_t key = cacheKey(obstacle, grid);
         if (!options.cacheDirectory.empty())
-            build.cacheFile = options.cacheDirectory + "/" + cacheKey(obstacle, grid) + ".field";
-        if (!build.cacheFile.empty() && std::filesystem::exists(build.cacheFile))
+            build.cacheFile = options.cacheDirectory + "/" + hex(key) + ".field";
+        std::error_code missing;
+        if (!build.cacheFile.empty() && std::filesystem::symlink_status(build.cacheFile, missing).type() !=
+                                            std::filesystem::file_type::not_found)
         {
-            build.field = DistanceField::load(build.cacheFile);
-            build.fromCache = true;
-            build.seconds = seconds();
-            return build;
+            try
+            {
+                build.field = DistanceField::load(build.cacheFile, key);
+                if (build.field.bounds().min() != grid.origin || build.field.resolution() != grid.h ||
+                    build.field.cells() != grid.n)
+                    throw InputError("distance field '" + build.cacheFile + "': not on the grid its name says");
+                build.fromCache = true;
+                build.seconds = seconds();
+                return build;
+            }
+            catch (const InputError &e)
+            {
+                // Never used; replaced below, so reported once.
+                if (options.report)
+                    options.report(std::string(e.what()) + "; building the field anew");
+                std::error_code ignored;
+                std::filesystem::remove(build.cacheFile, ignored);
+            }
         }
         build.field = computeField(obstacle, std::move(grid));
         build.seconds = seconds();
@@ -309,7 +387,7 @@ namespace crplan
             std::filesystem::create_directories(options.cacheDirectory, error);
             try
             {
-                build.field.save(build.cacheFile);
+                build.field.save(build.cacheFile, key);
             }
             catch (const InputError &)
             {

@@ -368,12 +368,6 @@ namespace crplan
         }
     } // namespace
 
-    BenchmarkInterrupted::BenchmarkInterrupted(const std::string &message, int signal)
-        : std::runtime_error(message)
-        , signal_(signal)
-    {
-    }
-
     namespace
     {
         /// A problem set's problems in order (empty for one scene), in the journal's identity.
@@ -408,6 +402,15 @@ namespace crplan
         return identity.dump();
     }
 
+    JournalPlan journalPlan(const BenchmarkConfig &config, Shard shard)
+    {
+        const RunRange range = shardRuns(totalRuns(config), shard);
+        JournalPlan plan{journalIdentity(config, shard), {}, range.first, range.count};
+        for (const BenchmarkPlanner &p : config.planners)
+            plan.planners.push_back(p.label);
+        return plan;
+    }
+
     BenchmarkResult runBenchmark(const BenchmarkConfig &config, Shard shard, const std::string &journalPath,
                                  RunJournal::Mode mode, const ProgressReport &progress, const PlannerFactory &factory)
     {
@@ -417,7 +420,15 @@ namespace crplan
         const std::size_t firstProblem = range.first / config.runs;
         auto session = std::make_unique<BenchmarkSession>(config, firstProblem, factory);
         std::size_t sessionProblem = firstProblem;
-        RunJournal journal(journalPath, journalIdentity(config, shard), mode);
+        // From here a signal stops the benchmark between runs, with the journal whole.
+        const io::DeferredInterruption deferred;
+        RunJournal journal(journalPath, journalPlan(config, shard), mode);
+        const auto stopIfInterrupted = [&]
+        {
+            if (const int signal = io::pendingInterruption())
+                throw BenchmarkInterrupted(describeInterruption(journal.path(), journal.records().size(), signal),
+                                           signal);
+        };
         std::set<std::pair<std::string, unsigned>> recorded;
         std::size_t crashes = 0;
         for (const RunRecord &record : journal.records())
@@ -442,6 +453,7 @@ namespace crplan
                     sessionProblem = run / config.runs;
                     session = std::make_unique<BenchmarkSession>(config, sessionProblem, factory);
                 }
+                stopIfInterrupted();
                 const ChildOutcome outcome = runInChild([&] { return session->runHere(p, run); }, childLimits(config));
                 if (outcome.ending == ChildOutcome::Ending::Interrupted)
                     throw BenchmarkInterrupted(
@@ -461,6 +473,7 @@ namespace crplan
             }
             first = last;
         }
+        stopIfInterrupted();
         return session->log(journal.records(), shard, range, 1, journal.started());
     }
 
@@ -476,7 +489,7 @@ namespace crplan
         {
             const Shard shard{k, shards};
             const std::string path = journalOf(shard);
-            JournalContents contents = readJournal(path, journalIdentity(config, shard));
+            JournalContents contents = readJournal(path, journalPlan(config, shard));
             const std::size_t expected = config.planners.size() * shardRuns(totalRuns(config), shard).count;
             if (contents.records.size() != expected)
                 throw InputError(path + ": shard " + std::to_string(k) + "/" + std::to_string(shards) + " has " +

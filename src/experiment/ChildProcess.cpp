@@ -1,5 +1,7 @@
 #include "crplan/experiment/detail/ChildProcess.hpp"
 
+#include "crplan/io/Interruption.hpp"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/prctl.h>
@@ -114,7 +116,15 @@ namespace crplan
         const double baselineMB = residentMB(::getpid());
         std::fflush(nullptr); // or the child would write the parent's buffered output once more
         const Clock::time_point start = Clock::now();
-        const pid_t pid = ::fork();
+        pid_t pid = -1;
+        {
+            // The child must never run the parent's signal cleanup (it would remove the parent's
+            // files): signals wait until it has the default handling back.
+            const io::HeldInterruptions held;
+            pid = ::fork();
+            if (pid == 0)
+                io::resetInterruptionHandling();
+        }
         if (pid < 0)
             throw std::runtime_error(std::string("cannot fork a child process: ") + std::strerror(errno));
         if (pid == 0)

@@ -30,6 +30,12 @@ namespace crplan::io
         }
     }
 
+    void OutputDirectory::keep()
+    {
+        made_.clear();
+        cleanup_.clear();
+    }
+
     void OutputDirectory::create()
     {
         std::vector<fs::path> missing;
@@ -43,8 +49,12 @@ namespace crplan::io
         for (const fs::path &folder : missing)
         {
             std::error_code error;
+            const HeldInterruptions held;
             if (fs::create_directory(folder, error))
+            {
                 made_.push_back(folder);
+                cleanup_.push_back(std::make_unique<CleanupOnSignal>(CleanupOnSignal::Kind::EmptyFolder, folder));
+            }
             else if (!fs::is_directory(folder)) // made meanwhile by someone else is fine
                 throw InputError(describeOutput(dir_, option_) + ": cannot create the folder " + folder.string() +
                                  " (" + error.message() + ")");

@@ -1,6 +1,7 @@
 #include "crplan/io/OutputFile.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/Interruption.hpp"
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/io/detail/DescriptorBuffer.hpp"
 
@@ -21,8 +22,10 @@ namespace crplan::io
         std::string reason(int error) { return std::strerror(error != 0 ? error : EIO); }
 
         /// A hidden name beside `destination` that keeps its extension (tools derive names from
-        /// it), created exclusively with the mode a new file gets (0666 less the umask).
-        int createTemporary(const fs::path &destination, fs::path &temporary, const std::string &name)
+        /// it), created exclusively with the mode a new file gets (0666 less the umask) and
+        /// registered for removal on a signal.
+        int createTemporary(const fs::path &destination, fs::path &temporary, const std::string &name,
+                            std::unique_ptr<CleanupOnSignal> &cleanup)
         {
             static constexpr char letters[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
             std::random_device device;
@@ -34,9 +37,13 @@ namespace crplan::io
                     c = letters[pick(device)];
                 temporary = destination.parent_path() /
                             ("." + destination.filename().string() + ".crplan-" + unique + destination.extension().string());
+                const HeldInterruptions held;
                 const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
                 if (fd >= 0)
+                {
+                    cleanup = std::make_unique<CleanupOnSignal>(CleanupOnSignal::Kind::File, temporary);
                     return fd;
+                }
                 if (errno != EEXIST)
                     throw InputError(name + ": cannot create a file in " + destination.parent_path().string() + " (" +
                                      reason(errno) + ")");
@@ -68,6 +75,7 @@ namespace crplan::io
         std::ostream stream{&buffer};
         bool finished{false};
         bool committed{false};
+        std::unique_ptr<CleanupOnSignal> cleanup; ///< the temporary's
 
         [[noreturn]] void fail(const std::string &what, int error) const
         {
@@ -97,7 +105,7 @@ namespace crplan::io
         s.target = target;
         s.name = describeOutput(target, option);
         s.destination = checkOutputTarget(target, option);
-        s.fd = createTemporary(s.destination, s.temporary, s.name);
+        s.fd = createTemporary(s.destination, s.temporary, s.name, s.cleanup);
         s.buffer.setDescriptor(s.fd);
         // A replaced file keeps its permissions.
         struct stat existing{};
@@ -156,9 +164,13 @@ namespace crplan::io
         State &s = *state_;
         if (s.committed)
             return;
-        if (::rename(s.temporary.c_str(), s.destination.c_str()) != 0)
-            s.fail("replace " + s.destination.string(), errno);
-        s.committed = true;
+        {
+            const HeldInterruptions held; // renamed and no longer a temporary in one step
+            if (::rename(s.temporary.c_str(), s.destination.c_str()) != 0)
+                s.fail("replace " + s.destination.string(), errno);
+            s.committed = true;
+            s.cleanup.reset();
+        }
         syncFolder(s.destination.parent_path());
     }
 

@@ -1,5 +1,8 @@
 #include "crplan/io/OutputSet.hpp"
 
+#include "crplan/io/Interruption.hpp"
+#include "crplan/io/StandardOutput.hpp"
+
 namespace crplan::io
 {
     OutputFile &OutputSet::add(const std::filesystem::path &target, const std::string &option)
@@ -12,10 +15,12 @@ namespace crplan::io
         add(target, option).write(bytes);
     }
 
-    void OutputSet::commit()
+    void OutputSet::commit(std::string_view report)
     {
         for (OutputFile &file : files_)
             file.finish();
+        writeStandardOutput(report);
+        const UninterruptedStep whole; // a signal now waits until every file is renamed
         for (OutputFile &file : files_)
             file.commit();
     }

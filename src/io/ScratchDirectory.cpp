@@ -1,6 +1,7 @@
 #include "crplan/io/ScratchDirectory.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/Interruption.hpp"
 
 #include <cerrno>
 #include <cstdlib>
@@ -11,9 +12,11 @@ namespace crplan::io
     ScratchDirectory::ScratchDirectory(const std::filesystem::path &folder)
     {
         std::string pattern = (folder / ".crplan-XXXXXX").string();
+        const HeldInterruptions held;
         if (!::mkdtemp(pattern.data()))
             throw InputError(folder.string() + ": cannot create a scratch folder (" + std::strerror(errno) + ")");
         path_ = pattern;
+        cleanup_ = std::make_unique<CleanupOnSignal>(CleanupOnSignal::Kind::Folder, path_);
     }
 
     ScratchDirectory::~ScratchDirectory()

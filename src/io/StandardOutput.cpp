@@ -20,7 +20,9 @@ namespace crplan::io
     void writeStandardOutput(std::string_view text)
     {
         errno = 0;
-        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+        // std::cout writes through stdout (synchronised with stdio): what it lost shows here too.
+        if (!std::cout.flush() || std::fwrite(text.data(), 1, text.size(), stdout) != text.size() ||
+            std::fflush(stdout) != 0 || std::ferror(stdout))
             fail(errno);
     }
 

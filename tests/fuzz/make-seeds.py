@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Writes the binary seeds of corpus/ that no bundled file provides: the smallest valid OctoMap
-files (.bt and .ot), a binary STL and the planner-parameter inputs (fuzz_planner_parameters.cpp's
-format). Run from anywhere; the files are committed, so this is only needed to change them."""
+files (.bt and .ot), a binary STL, the planner-parameter inputs (fuzz_planner_parameters.cpp's
+format) and small distance fields (DistanceField.cpp's format). Run from anywhere; the files are committed, so this is only needed to change them."""
 import pathlib
 import struct
+import zlib
 
 corpus = pathlib.Path(__file__).resolve().parent / "corpus"
 
@@ -41,6 +42,16 @@ def planner_parameters():
     }
 
 
+def distance_field(cells, source, values=None):
+    """Magic, source key, origin, cell edge, cell counts, a reserved 0, the error bounds (over, under,
+    band), the float values x fastest, then the CRC-32 of all that (zlib's is boost::crc_32_type's)."""
+    count = cells[0] * cells[1] * cells[2]
+    values = values or [float(i % 7) for i in range(count)]
+    body = (b"CRPDFLD3" + struct.pack("<Q4d3ii3d", source, -10.0, 0.0, 5.0, 2.5, *cells, 0, 3.1, 4.4, 77.5) +
+            struct.pack("<%df" % count, *values))
+    return body + struct.pack("<I", zlib.crc32(body))
+
+
 def write(relative, data):
     path = corpus / relative
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -52,3 +63,6 @@ write("octomap/tiny.ot", octomap(binary=False))
 write("mesh/triangle_binary.stl", binary_stl())
 for name, data in planner_parameters().items():
     write(f"planner_parameters/{name}", data)
+write("distance_field/cube.field", distance_field((2, 2, 2), 0x5EED))
+write("distance_field/unkeyed.field", distance_field((3, 4, 5), 0))
+write("distance_field/far.field", distance_field((2, 3, 2), 0x5EED, [float("inf")] * 12))

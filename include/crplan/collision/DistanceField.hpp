@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <limits>
 #include <string>
@@ -26,6 +28,11 @@ namespace crplan
         double resolution{0.0};
         /// Where built fields are kept between runs (never in the repository); empty = no cache.
         std::string cacheDirectory{defaultCacheDirectory()};
+        /// Told, once per entry, that a cache entry was unreadable, corrupt or another source's and
+        /// is being built anew; by default a warning on stderr.
+        std::function<void(const std::string &)> report{reportOnStandardError};
+
+        static void reportOnStandardError(const std::string &message);
 
         static constexpr double kMaxCells = 16e6;
     };
@@ -71,13 +78,17 @@ namespace crplan
         /// The same for `double` or for four points at once (Lanes4); defined in detail/FieldLookup.hpp.
         template <class T> T distanceAt(const T &px, const T &py, const T &pz) const;
 
-        /// Writes the field in a binary form that load() reads, whole or not at all (crplan/io);
-        /// throws InputError naming the file on I/O failure.
-        void save(const std::string &path) const;
+        /// Writes the field in a binary form that load() reads, whole or not at all (crplan/io):
+        /// a header with `source`, the key of what it was built from (0: unknown), the grid and the
+        /// error bounds, then the values, then a CRC-32 of all that. InputError naming the file on
+        /// I/O failure.
+        void save(const std::string &path, std::uint64_t source = 0) const;
         /// The same bytes into `out` (e.g. an io::OutputFile's stream, committed with other files).
-        void writeTo(std::ostream &out) const;
-        /// The field save() wrote; throws InputError naming the file when it is not one.
-        static DistanceField load(const std::string &path);
+        void writeTo(std::ostream &out, std::uint64_t source = 0) const;
+        /// The field save() wrote; InputError naming the file when it is not a regular file or not
+        /// a field, is truncated or overlong, fails its checksum, or (`source` not 0) was saved
+        /// with another source key.
+        static DistanceField load(const std::string &path, std::uint64_t source = 0);
 
     private:
         std::size_t index(int x, int y, int z) const
@@ -106,7 +117,9 @@ namespace crplan
     /// reach (Scene::bounds()' reach box) near the obstacle: its occupied bounds grown by 32 cells,
     /// within the reach box grown by 32 cells. Octomaps count their occupied leaves, meshes are
     /// voxelised (Voxelizer.hpp). Reads and writes the cache of `options` when it names one (keyed
-    /// by the obstacle's contents, pose, scale, the region and the resolution). Throws InputError
+    /// by the obstacle's contents, pose, scale, the region and the resolution: the key names the
+    /// file and is kept in it). Every entry read is checked (its key, grid and checksum); one that
+    /// fails is reported (options.report), removed and built anew, never used. Throws InputError
     /// for other obstacle types or a non-positive resolution.
     DistanceFieldBuild buildDistanceField(const Obstacle &obstacle, const Robot &robot,
                                           const DistanceFieldOptions &options);

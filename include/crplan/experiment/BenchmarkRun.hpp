@@ -4,6 +4,7 @@
 // each run in a child process, kept in a journal (benchmarks/README.md, "Crashes, hangs and resuming").
 #include "crplan/experiment/BenchmarkConfig.hpp"
 #include "crplan/experiment/RunJournal.hpp"
+#include "crplan/io/Interruption.hpp"
 
 #include <ompl/tools/benchmark/Benchmark.h>
 
@@ -40,6 +41,9 @@ namespace crplan
     /// the runs are (scene, leg, objective, planners and parameters, runs, limits, seed, simplify).
     std::string journalIdentity(const BenchmarkConfig &config, Shard shard);
 
+    /// The journal of this benchmark and shard: its identity, planner labels and runs.
+    JournalPlan journalPlan(const BenchmarkConfig &config, Shard shard);
+
     /// After each run: what it was, how it ended, and where the benchmark stands.
     struct RunReport
     {
@@ -67,14 +71,10 @@ namespace crplan
         std::function<ompl::base::PlannerPtr(const std::string &name, const ompl::base::SpaceInformationPtr &si)>;
 
     /// Stopped by SIGINT, SIGTERM or SIGHUP: the runs finished before it are in the journal.
-    class BenchmarkInterrupted : public std::runtime_error
+    class BenchmarkInterrupted : public io::Interrupted
     {
     public:
-        BenchmarkInterrupted(const std::string &message, int signal);
-        int signal() const { return signal_; }
-
-    private:
-        int signal_;
+        using io::Interrupted::Interrupted;
     };
 
     /// Runs the benchmark (or one shard of it): every run of every planner not yet in the journal at
@@ -93,7 +93,9 @@ namespace crplan
     /// Every run starts from the same state, seeded with runSeed(seed, run): its result does not
     /// depend on which runs came before, in this process, a resumed one or another shard.
     /// Unknown planner names, leg targets and parameter names or values throw InputError naming the
-    /// file and key, before anything runs; SIGINT/SIGTERM/SIGHUP throw BenchmarkInterrupted.
+    /// file and key, before anything runs. SIGINT, SIGTERM or SIGHUP (io/Interruption.hpp: the
+    /// benchmark defers them) stop it after the run in flight, which the signal may have ended too,
+    /// with BenchmarkInterrupted.
     BenchmarkResult runBenchmark(const BenchmarkConfig &config, Shard shard, const std::string &journalPath,
                                  RunJournal::Mode mode, const ProgressReport &progress = {},
                                  const PlannerFactory &factory = {});

@@ -1,8 +1,12 @@
 #pragma once
 // A folder a command writes its outputs into (--out DIR): checked at once, made only when the
 // command is about to write, and removed again if the command fails before keep(), as far as the
-// command made it (folders that were missing and are still empty; never anything else).
+// command made it (folders that were missing and are still empty; never anything else), also when
+// a signal ends the command.
+#include "crplan/io/Interruption.hpp"
+
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,11 +25,12 @@ namespace crplan::io
         /// Makes the missing folders; InputError naming the folder if that fails.
         void create();
         /// The command succeeded: the folders stay.
-        void keep() { made_.clear(); }
+        void keep();
 
     private:
         std::filesystem::path dir_;
         std::string option_;
         std::vector<std::filesystem::path> made_; ///< innermost last
+        std::vector<std::unique_ptr<CleanupOnSignal>> cleanup_; ///< removes them on a signal while empty
     };
 } // namespace crplan::io

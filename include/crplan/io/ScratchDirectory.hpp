@@ -1,8 +1,12 @@
 #pragma once
 // A private folder with a hidden, unique name beside a command's outputs, for a tool that writes
 // files of its own (a database and its journal, plots): the command moves what it keeps into its
-// outputs (OutputFile::adopt, same file system), and the folder goes with whatever is left in it.
+// outputs (OutputFile::adopt, same file system), and the folder goes with whatever is left in it,
+// also when a signal ends the command.
+#include "crplan/io/Interruption.hpp"
+
 #include <filesystem>
+#include <memory>
 
 namespace crplan::io
 {
@@ -19,5 +23,6 @@ namespace crplan::io
 
     private:
         std::filesystem::path path_;
+        std::unique_ptr<CleanupOnSignal> cleanup_; ///< removes it on a signal (Interruption.hpp)
     };
 } // namespace crplan::io

@@ -5,7 +5,8 @@
 
 namespace crplan::io
 {
-    /// Writes `text` to stdout and flushes it; InputError "cannot write standard output: <reason>".
+    /// Writes `text` to stdout and flushes it; InputError "cannot write standard output: <reason>",
+    /// also when anything written to stdout or std::cout before was lost.
     void writeStandardOutput(std::string_view text);
 
     /// Flushes std::cout and stdout and closes stdout, at the end of a program; the same InputError

@@ -19,11 +19,15 @@
 #include <gtest/gtest.h>
 
 #include <octomap/OcTree.h>
+#include <sys/stat.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
 #include <limits>
 
 namespace crplan
@@ -136,6 +140,70 @@ namespace crplan
         // Another resolution is another field.
         options.resolution = 10.0;
         EXPECT_FALSE(buildDistanceField(cube, test::octArm(), options).fromCache);
+    }
+
+    /// Every cache entry read is checked (issue #26, row 15): a corrupt byte anywhere, a cut-short
+    /// file, another source's entry under this key's name and a FIFO are each reported once, never
+    /// used, and replaced by the field built anew; the next build reads the replacement silently.
+    TEST(DistanceField, ABadCacheEntryIsReportedOnceRebuiltAndNeverUsed)
+    {
+        const test::TempDir dir;
+        std::vector<std::string> reports;
+        DistanceFieldOptions options = uncached();
+        options.cacheDirectory = dir.file("fields");
+        options.report = [&](const std::string &message) { reports.push_back(message); };
+        const Obstacle cube = test::octomapObstacle(test::voxelCube(), 100.0);
+        const DistanceFieldBuild built = buildDistanceField(cube, test::octArm(), options);
+        ASSERT_FALSE(built.cacheFile.empty());
+        const std::string good = test::readFile(built.cacheFile);
+        // The same obstacle moved: a valid entry of another source.
+        Obstacle moved = cube;
+        moved.pose.translation().x() += 5.0;
+        const std::string foreign = test::readFile(buildDistanceField(moved, test::octArm(), options).cacheFile);
+        ASSERT_TRUE(reports.empty());
+
+        const auto flipped = [&](std::size_t at)
+        {
+            std::string bytes = good;
+            bytes[at] = char(bytes[at] ^ 0x40);
+            return bytes;
+        };
+        const struct
+        {
+            std::string name, bytes, reason;
+        } bad[] = {{"a value", flipped(good.size() / 2), "checksum"},
+                   {"the cell counts", flipped(50), "distance field"},
+                   {"an error bound", flipped(70), "checksum"},
+                   {"the origin", flipped(20), "checksum"},
+                   {"the checksum", flipped(good.size() - 1), "checksum"},
+                   {"cut short", good.substr(0, good.size() - 100), "truncated"},
+                   {"overlong", good + "x", "overlong"},
+                   {"empty", "", "not a crplan distance field"},
+                   {"another source's", foreign, "built from another obstacle"}};
+        for (const auto &c : bad)
+        {
+            SCOPED_TRACE(c.name);
+            reports.clear();
+            dir.write("fields/" + std::filesystem::path(built.cacheFile).filename().string(), c.bytes);
+            const DistanceFieldBuild rebuilt = buildDistanceField(cube, test::octArm(), options);
+            EXPECT_FALSE(rebuilt.fromCache);
+            ASSERT_EQ(reports.size(), 1u);
+            EXPECT_NE(reports[0].find(built.cacheFile), std::string::npos) << reports[0];
+            EXPECT_NE(reports[0].find(c.reason), std::string::npos) << reports[0];
+            EXPECT_EQ(rebuilt.field.distance(31.0, 4.0, 47.0), built.field.distance(31.0, 4.0, 47.0));
+            EXPECT_EQ(test::readFile(built.cacheFile), good); // replaced
+            EXPECT_TRUE(buildDistanceField(cube, test::octArm(), options).fromCache);
+            EXPECT_EQ(reports.size(), 1u); // once
+        }
+
+        // A FIFO would block the read: refused unopened.
+        reports.clear();
+        std::filesystem::remove(built.cacheFile);
+        ASSERT_EQ(::mkfifo(built.cacheFile.c_str(), 0600), 0);
+        EXPECT_FALSE(buildDistanceField(cube, test::octArm(), options).fromCache);
+        ASSERT_EQ(reports.size(), 1u);
+        EXPECT_NE(reports[0].find("not a regular file"), std::string::npos) << reports[0];
+        EXPECT_TRUE(std::filesystem::is_regular_file(built.cacheFile));
     }
 
     TEST(DistanceField, PrimitivesAndBadResolutionsAreInputErrors)

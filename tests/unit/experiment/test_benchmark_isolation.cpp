@@ -217,7 +217,7 @@ TEST(BenchmarkIsolation, AnInterruptionKeepsTheFinishedRunsAndResumeCompletesThe
         EXPECT_NE(std::string(e.what()).find(journal), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("--resume"), std::string::npos) << e.what();
     }
-    EXPECT_EQ(readJournal(journal, journalIdentity(c, {})).records.size(), 4u); // both runs of the first two
+    EXPECT_EQ(readJournal(journal, journalPlan(c, {})).records.size(), 4u); // both runs of the first two
 }
 
 TEST(BenchmarkIsolation, AResumedJournalGivesTheRunsOfAnUninterruptedRun)
