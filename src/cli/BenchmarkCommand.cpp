@@ -137,20 +137,6 @@ namespace crplan::cli
                                 o.resume ? RunJournal::Mode::Resume : RunJournal::Mode::Create, reportRun);
         }
 
-        /// --json: per planner its runs, solved and crashed runs and the solved runs' times; the files written.
-        nlohmann::ordered_json benchmarkJson(const std::vector<PlannerOutcome> &outcomes,
-                                             const std::vector<std::string> &written)
-        {
-            nlohmann::ordered_json planners = nlohmann::ordered_json::array();
-            for (const PlannerOutcome &o : outcomes)
-                planners.push_back({{"planner", o.planner},
-                                    {"runs", o.runs},
-                                    {"solved", o.solved},
-                                    {"crashed", o.crashed},
-                                    {"solve_times_s", o.solveTimes}});
-            return {{"planners", planners}, {"written", written}};
-        }
-
         /// A problem-set benchmark's results per family: a chart each (PNG and PDF) and the tables of
         /// all of them in markdown.
         void addFamilyResults(const std::vector<FamilyOutcome> &families, const std::string &stem, const fs::path &dir,
