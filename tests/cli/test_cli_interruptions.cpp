@@ -91,15 +91,15 @@ TEST(CliInterruptions, ASignalAtAnyMomentLeavesNoTemporary)
             else
             {
                 EXPECT_EQ(status, 128 + signal);
-                // The plan's outputs are committed together: none or all three.
                 for (const std::string &name : left)
+                {
                     EXPECT_EQ(name.find(".crplan-"), std::string::npos) << name;
-                for (const std::string &name : left)
                     EXPECT_EQ(name.find(".lock"), std::string::npos) << name;
-                if (command == "thesis-sweep")
-                    EXPECT_TRUE(left.empty() || left.size() == 4u) << left.size(); // the folder and its 3 files
-                if (command == "plan")
-                    EXPECT_TRUE(left.empty() || left.size() == 3u) << left.size();
+                }
+                // Outputs committed together are there all or none: the plan's three, the sweep's
+                // folder and its three files.
+                const std::size_t whole = command == "plan" ? 3u : command == "thesis-sweep" ? 4u : 1u;
+                EXPECT_TRUE(left.empty() || left.size() == whole) << left.size();
             }
             fs::remove_all(out);
         }
