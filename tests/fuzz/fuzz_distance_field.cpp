@@ -22,8 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         if (n.minCoeff() < 2 || field.cellCount() != std::size_t(n.x()) * std::size_t(n.y()) * std::size_t(n.z()))
             std::abort();
         const Eigen::AlignedBox3d box = field.bounds();
-        for (const Eigen::Vector3d &p : {box.min(), box.max(), box.center(), Eigen::Vector3d(box.center() * 3.0),
-                                         Eigen::Vector3d(1e300, -1e300, 0.0)})
+        const Eigen::Vector3d centre = box.center();
+        const Eigen::Vector3d points[] = {box.min(), box.max(), centre, 3.0 * centre, {1e300, -1e300, 0.0}};
+        for (const Eigen::Vector3d &p : points)
             static_cast<void>(field.distance(p));
     }
     return 0;
