@@ -145,3 +145,33 @@ TEST(CliBenchmark, AKilledBenchmarkResumesToTheRunsOfAnUninterruptedOne)
     EXPECT_NE(again.err.find("--resume"), std::string::npos) << again.err;
     EXPECT_EQ(test::readFile(journal), before);
 }
+
+// Issue #26, rows 12 and 14: a journal line repeated, or one with a field OMPL's log cannot carry,
+// is refused by --resume and --merge naming the file and line, instead of a log of runs that never ran.
+TEST(CliBenchmark, ARepeatedOrMalformedJournalLineIsRefusedNamingIt)
+{
+    const TempDir dir;
+    const std::string config = dir.write("j.yaml", "name: j\nscene: " + pipeScene +
+                                                       "\nplanners: [{planner: RRTConnect}]\nruns: 2\ntime_limit: 0.2\n");
+    const std::string out = dir.file("out"), journal = out + "/j.journal";
+    const auto first = test::runCommand({"env", "PATH=" + dir.file("nothing"), CRPLAN_CLI, "benchmark", config, "--shard",
+                                         "1/1", "--out", out});
+    ASSERT_EQ(first.exitCode, 0) << first.describe();
+    const std::string text = test::readFile(journal);
+    const std::string header = text.substr(0, text.find('\n') + 1);
+    const std::string run0 = text.substr(header.size(), text.find('\n', header.size()) + 1 - header.size());
+
+    dir.write("out/j.journal", header + run0 + run0); // run 0 twice, run 1 missing
+    const auto twice = test::runCrplan({"benchmark", config, "--out", out, "--resume"});
+    EXPECT_EQ(twice.exitCode, 2) << twice.describe();
+    EXPECT_NE(twice.err.find(journal + ":3: run 0 of \"RRTConnect\" again (first on line 2)"), std::string::npos)
+        << twice.err;
+
+    std::string semicolon = run0;
+    semicolon.replace(semicolon.find("\"time REAL\":\"") + 13, 0, "1; ");
+    dir.write("out/j.journal", header + semicolon);
+    const auto broken = test::runCrplan({"benchmark", config, "--out", out, "--resume"});
+    EXPECT_EQ(broken.exitCode, 2) << broken.describe();
+    EXPECT_NE(broken.err.find(journal + ":2: properties[\"time REAL\"]"), std::string::npos) << broken.err;
+    EXPECT_EQ(broken.err.find("internal error"), std::string::npos) << broken.err;
+}
