@@ -3,6 +3,7 @@
 #include "crplan/core/Error.hpp"
 
 #include <cmath>
+#include <new>
 #include <sstream>
 
 namespace crplan::python
@@ -54,7 +55,10 @@ namespace crplan::python
         /// One conversion to C-contiguous float64, none for an array that already is one.
         py::array asFloat64(const py::array &array)
         {
-            return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
+            auto converted = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
+            if (!converted) // NumPy could not allocate the copy
+                throw std::bad_alloc();
+            return std::move(converted);
         }
     } // namespace
 

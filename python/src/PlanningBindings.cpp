@@ -15,8 +15,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <optional>
 #include <random>
+#include <tuple>
 
 namespace crplan::python
 {
@@ -132,22 +134,48 @@ namespace crplan::python
             return pointsArray(points, o.robot.size());
         }
 
+        /// A parameter's default as a value of its kind: bool, int or float (OMPL's "inf" as
+        /// math.inf), else the text.
+        py::object typedDefault(const std::string &value, const ParameterDomain &domain)
+        {
+            char *end = nullptr;
+            const double number = value.empty() ? 0.0 : std::strtod(value.c_str(), &end);
+            const bool isNumber = end == value.c_str() + value.size() && !value.empty();
+            switch (domain.kind)
+            {
+            case ParameterDomain::Kind::Boolean:
+                return py::bool_(value == "1" || value == "true");
+            case ParameterDomain::Kind::Integer:
+                return isNumber && std::isfinite(number) ? py::object(py::int_((long long)number)) : py::str(value);
+            case ParameterDomain::Kind::Real:
+                return isNumber ? py::object(py::float_(number)) : py::str(value);
+            default:
+                return py::str(value);
+            }
+        }
+
         py::list planners()
         {
             py::list out;
-            std::vector<std::pair<PlannerEntry, std::map<std::string, std::string>>> entries;
+            std::vector<std::tuple<PlannerEntry, std::map<std::string, std::string>,
+                                   std::map<std::string, ParameterDomain>>> entries;
             {
                 py::gil_scoped_release release;
                 const auto level = ompl::msg::getLogLevel();
                 ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); // reading some defaults warns of no-op options
                 for (const auto &entry : plannerCatalogue())
-                    entries.emplace_back(entry, plannerDefaults(entry.name));
+                    entries.emplace_back(entry, plannerDefaults(entry.name), plannerDomains(entry.name));
                 ompl::msg::setLogLevel(level);
             }
-            for (const auto &[entry, parameters] : entries)
+            for (const auto &[entry, defaults, domains] : entries)
+            {
+                py::dict parameters;
+                for (const auto &[key, domain] : domains)
+                    parameters[py::str(key)] = typedDefault(defaults.at(key), domain);
                 out.append(py::dict(py::arg("name") = entry.name, py::arg("kind") = toString(entry.kind),
                                     py::arg("description") = entry.description,
                                     py::arg("parameters") = parameters));
+            }
             return out;
         }
     } // namespace
@@ -215,6 +243,6 @@ namespace crplan::python
               "several threads plan at once.");
         m.def("planners", &planners,
               "Every planner: list of dicts with name, kind (\"potential\" or \"sampling\"), description and "
-              "parameters (name -> default, as strings).");
+              "parameters (name -> default, as its kind: bool, int, float (OMPL's inf as math.inf) or str).");
     }
 } // namespace crplan::python

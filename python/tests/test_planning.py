@@ -15,9 +15,15 @@ def test_planners_list_matches_the_command_line():
     assert [p["name"] for p in ours] == [p["name"] for p in cli]
     for mine, theirs in zip(ours, cli):
         assert mine["kind"] == theirs["kind"]
-        assert mine["parameters"] == theirs["parameters"]
+        assert mine["parameters"].keys() == theirs["parameters"].keys()
+        for key, value in mine["parameters"].items():
+            # Numbers as numbers (JSON writes OMPL's inf as "inf"); bools are 1 and 0 to OMPL.
+            other = theirs["parameters"][key]
+            assert (value == other) if isinstance(value, str) else (float(value) == float(other)), key
     rrt = next(p for p in ours if p["name"] == "RRTConnect")
-    assert rrt["kind"] == "sampling" and "range" in rrt["parameters"]
+    assert rrt["kind"] == "sampling" and type(rrt["parameters"]["range"]) is float
+    greedy = next(p for p in ours if p["name"] == "greedy_potential")["parameters"]
+    assert {type(v) for v in greedy.values()} >= {bool, int, float}
 
 
 def test_plan_pipe_scene(pipe):
