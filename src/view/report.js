@@ -104,11 +104,49 @@
         medians.push(drawn.getDatasetMeta(2).data.length);
     }
 
+    // Per family of a problem-set benchmark: a table of the planners' results and their success rates.
+    const median = (values) => values.length === 0 ? null : quantile([...values].sort((a, b) => a - b), 0.5);
+    const fixed = (value, digits) => value === null ? '–' : value.toFixed(digits);
+    const families = data.families || [];
+    const familySection = document.getElementById('families');
+    for (const family of families) {
+        const heading = document.createElement('h2');
+        heading.textContent = 'Family ' + family.family + ' (' + family.problems + ' problems)';
+        familySection.appendChild(heading);
+        const table = document.createElement('table');
+        table.className = 'family';
+        table.dataset.family = family.family;
+        const header = table.insertRow();
+        for (const text of ['planner', 'solved', 'success', 'median time (s)', 'median η1', 'median η4'])
+            header.appendChild(Object.assign(document.createElement('th'), { textContent: text }));
+        for (const p of family.planners) {
+            const row = table.insertRow();
+            const t = median(p.solveTimes);
+            for (const text of [p.planner, p.solved + '/' + p.runs, fixed(p.runs ? 100 * p.solved / p.runs : null, 0) + ' %',
+                                fixed(t, 3), fixed(median(p.measures.eta1 || []), 1), fixed(median(p.measures.eta4 || []), 1)])
+                row.insertCell().textContent = text;
+        }
+        familySection.appendChild(table);
+        const box = document.createElement('div');
+        box.className = 'chart';
+        familySection.appendChild(box);
+        chart(box, family.family + ': share of runs solved', {
+            type: 'bar',
+            data: { labels: names, datasets: [
+                { label: 'solved', backgroundColor: colours.solved,
+                  data: names.map((n) => { const p = family.planners.find((q) => q.planner === n);
+                                           return p && p.runs ? p.solved / p.runs : 0; }) },
+            ] },
+            options: { scales: { x: { min: 0, max: 1, title: { display: true, text: 'share solved' } }, y: plannerAxis } },
+        });
+    }
+
     // What the browser tests read: how much the charts hold.
     const probe = document.createElement('pre');
     probe.id = 'crplan-probe';
     probe.style.display = 'none';
     probe.textContent = JSON.stringify({ planners: names.length, runs: planners.reduce((n, p) => n + p.runs, 0),
-                                         charts: 2 + measureNames.length, medians });
+                                         charts: 2 + measureNames.length + families.length, medians,
+                                         families: families.map((f) => f.family) });
     document.body.appendChild(probe);
 })();
