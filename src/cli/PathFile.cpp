@@ -1,6 +1,7 @@
 #include "PathFile.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/core/InputBounds.hpp"
 #include "crplan/scene/detail/InputFile.hpp"
 
 #include <nlohmann/json.hpp>
@@ -24,7 +25,8 @@ namespace crplan::cli
             {
                 const auto &v = value[std::size_t(i)];
                 if (!v.is_number() || !std::isfinite(v.get<double>()))
-                    throw InputError(where + "[" + std::to_string(i) + "]: " + v.dump() + " is not a finite number");
+                    throw InputError(where + "[" + std::to_string(i) + "]: " + bounds::quoted(v.dump()) +
+                                     " is not a finite number");
                 out[i] = v.get<double>();
             }
             return out;
@@ -102,7 +104,8 @@ namespace crplan::cli
                 return std::nullopt;
             const nlohmann::json &value = root["interpolation"];
             if (!value.is_string())
-                throw InputError(name + ": interpolation: expected \"actuator\" or \"bending\", got " + value.dump());
+                throw InputError(name + ": interpolation: expected \"actuator\" or \"bending\", got " +
+                                 bounds::quoted(value.dump()));
             return parseShapeInterpolation(value.get<std::string>(), name + ": interpolation");
         }
 

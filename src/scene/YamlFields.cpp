@@ -35,7 +35,7 @@ namespace crplan::yaml
             if (node.IsNull())
                 return "nothing";
             if (node.IsScalar())
-                return "'" + node.Scalar() + "'";
+                return bounds::quoted(node.Scalar());
             return (node.IsSequence() ? "a sequence " : "a mapping ") + flow(node);
         }
 
@@ -108,7 +108,7 @@ namespace crplan::yaml
                 std::ostringstream list;
                 for (const char *a : allowed)
                     list << (list.tellp() > 0 ? ", " : "") << a;
-                throw InputError(path() + ": unknown key '" + name + "' (allowed: " + list.str() + ")");
+                throw InputError(path() + ": unknown key " + bounds::quoted(name) + " (allowed: " + list.str() + ")");
             }
         }
     }
@@ -236,7 +236,7 @@ namespace crplan::yaml
                 const std::string name = entry.first.Scalar();
                 const auto [first, inserted] = seen.emplace(name, entry.first);
                 if (!inserted)
-                    throw InputError(where + ": key '" + name + "' given twice (" +
+                    throw InputError(where + ": key " + bounds::quoted(name) + " given twice (" +
                                      placesOf(first->second.Mark(), entry.first.Mark()) + ")");
                 expectUniqueKeys(entry.second, file, key.empty() ? name : key + "." + name);
             }

@@ -92,6 +92,16 @@ namespace crplan
             expectInputError([&] { yaml::loadText(billionLaughs(levels), "laughs.yaml"); },
                              {"aliases expand it to more than"});
         }
+        // A value of megabytes is quoted by its start only.
+        try
+        {
+            yaml::loadText("goal: " + std::string(1'000'000, 'g') + "\n", "long.yaml").child("goal").toDouble();
+            ADD_FAILURE() << "no InputError";
+        }
+        catch (const InputError &e)
+        {
+            EXPECT_LT(std::string(e.what()).size(), 200u);
+        }
         expectInputError([] { yaml::loadText("a: &a [1, *a]\n", "loop.yaml"); },
                          {"loop.yaml: line 1", "an alias inside the node it names"});
         // A definition used a few times is what aliases are for.
