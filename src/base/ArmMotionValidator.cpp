@@ -5,17 +5,8 @@
 
 #include <ompl/base/ScopedState.h>
 
-#include <cmath>
-#include <queue>
-
 namespace crplan
 {
-    namespace
-    {
-        /// Spacing of the states a motion is first sampled at, as a fraction of the space's extent.
-        constexpr double kRejectionStep = 0.01;
-    } // namespace
-
     ArmMotionValidator::ArmMotionValidator(const ompl::base::SpaceInformationPtr &si, CertificationSettings settings)
         : ompl::base::MotionValidator(si)
         , space_(requireShapeStateSpace(*si->getStateSpace(), "arm motion validator"))
@@ -37,35 +28,11 @@ namespace crplan
                 checker.world().options().samplesPerSection, std::move(excess), settings_};
     }
 
-    bool ArmMotionValidator::sampledStatesValid(const ompl::base::State *s1, const ompl::base::State *s2) const
-    {
-        const double step = kRejectionStep * si_->getMaximumExtent();
-        const auto n = unsigned(std::min(std::ceil(si_->distance(s1, s2) / step), 1e6));
-        if (n < 2)
-            return true;
-        ompl::base::ScopedState<> test(si_->getStateSpace());
-        // Breadth-first bisection of the inner indices 1 … n−1: coarse first, each checked once.
-        std::queue<std::pair<unsigned, unsigned>> ranges;
-        ranges.emplace(1, n - 1);
-        while (!ranges.empty())
-        {
-            const auto [lo, hi] = ranges.front();
-            ranges.pop();
-            const unsigned mid = (lo + hi) / 2;
-            space_.interpolate(s1, s2, double(mid) / n, test.get());
-            if (!si_->isValid(test.get()))
-                return false;
-            if (lo < mid)
-                ranges.emplace(lo, mid - 1);
-            if (mid < hi)
-                ranges.emplace(mid + 1, hi);
-        }
-        return true;
-    }
-
     bool ArmMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
     {
-        if (!si_->isValid(s2) || !sampledStatesValid(s1, s2))
+        // No sampled pre-check: certification examines the motion coarse first, so a contact
+        // ends it about as early, and a valid motion is not checked twice (benchmarks/README.md).
+        if (!si_->isValid(s2))
             return false;
         const Shape a = space_.toShape(s1), b = space_.toShape(s2);
         return certifier().certifies(a.data(), b.data());

@@ -15,6 +15,7 @@
 #include <iterator>
 #include <limits>
 #include <mutex>
+#include <optional>
 
 namespace crplan
 {
@@ -25,6 +26,11 @@ namespace crplan
         /// from obstacles a search that may stop within 1/(1 + this) of the answer is much cheaper,
         /// and a certificate loses little (docs/motion-model.md §4).
         constexpr double kCertificationTolerance = 0.25;
+        /// The same for the distance fields' bound (BodyOptions::fieldBounds): it may fall short of
+        /// their upper bound by 3/4 of the excess and still answer for them. Reading it costs about as
+        /// much as a touch test, a search near a map ten times more; a looser bound only adds a few
+        /// halvings to a certificate (docs/motion-model.md §4, benchmarks/README.md).
+        constexpr double kFieldTolerance = 3.0;
 
         /// Calls visit(k, l) for every pair of capsules of sections at least two apart, until it
         /// returns true.
@@ -84,9 +90,13 @@ namespace crplan
                     viaFcl.push_back(i);
             }
             // Cheapest first, so that inCollision() stops early.
+            fieldCovered.assign(models.size(), false);
+            fieldCovered.resize(models.size() + voxels.size(), true);
             std::move(voxels.begin(), voxels.end(), std::back_inserter(models));
             if (!viaFcl.empty())
             {
+                fieldCovered.push_back(std::all_of(viaFcl.begin(), viaFcl.end(), [&](std::size_t i)
+                                                   { return hasDistanceField(scene.obstacles[i].type); }));
                 const Eigen::AlignedBox3d bounds = scene.bounds();
                 const Eigen::Vector3d margin = Eigen::Vector3d::Constant(exact.robot.reach());
                 models.push_back(std::make_unique<FclObstacles>(
@@ -176,12 +186,30 @@ namespace crplan
         }
 
         /// The least of the models' (and, when enabled, the self) clearances, exact below `bound`
-        /// (or a lower bound within `tolerance`: ObstacleModel::lowerClearance).
-        double clearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance = {}) const
+        /// (or a lower bound within `tolerance`: ObstacleModel::lowerClearance). `fields`, when
+        /// given, answer for the models they cover where their proven lower bound is within
+        /// kFieldTolerance of their upper one (or of what the other models leave).
+        double clearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance = {},
+                         const FieldClearances *fields = nullptr) const
         {
             double best = bound;
-            for (const auto &model : models)
-                best = std::min(best, model->lowerClearance(query, best, tolerance));
+            std::optional<bool> settled; // by the fields, asked once: after the cheaper models
+            for (std::size_t i = 0; i < models.size(); ++i)
+            {
+                if (fields && fieldCovered[i])
+                {
+                    if (!settled)
+                    {
+                        const FieldClearances::Bounds b = fields->bodyBounds(query.body);
+                        settled = b.lower >= ClearanceTolerance{tolerance.floor, kFieldTolerance}.cut(std::min(b.upper, best));
+                        if (*settled)
+                            best = std::min(best, b.lower);
+                    }
+                    if (*settled)
+                        continue;
+                }
+                best = std::min(best, models[i]->lowerClearance(query, best, tolerance));
+            }
             return options.selfCollision ? selfClearance(query.body, best) : best;
         }
 
@@ -202,6 +230,7 @@ namespace crplan
         BodyModel exact; ///< the robot's own capsules: clearances
         BodyModel grown; ///< the capsules grown by the safety margin: contact
         std::vector<std::unique_ptr<ObstacleModel>> models;
+        std::vector<bool> fieldCovered; ///< per model: all of its obstacles have distance fields
         mutable std::mutex poolMutex;
         mutable std::once_flag fieldsBuilt;
         mutable std::shared_ptr<const FieldClearances> fields;
@@ -210,6 +239,8 @@ namespace crplan
     CollisionWorld::CollisionWorld(const Scene &scene, BodyOptions options)
         : impl_(std::make_unique<Impl>(scene, options))
     {
+        if (options.fieldBounds)
+            distanceFields(); // now: marginExcess reads impl_->fields, which never changes after
     }
 
     CollisionWorld::~CollisionWorld() = default;
@@ -278,7 +309,9 @@ namespace crplan
             return -infinity;
         const double margin = impl_->safetyMargin;
         const Impl::Lease lease(*impl_, impl_->exact, shape);
-        return impl_->clearance(*lease, margin + enough, {margin, kCertificationTolerance}) - margin;
+        // fields never changes once the constructor has built them (options().fieldBounds).
+        const FieldClearances *fields = impl_->options.fieldBounds ? impl_->fields.get() : nullptr;
+        return impl_->clearance(*lease, margin + enough, {margin, kCertificationTolerance}, fields) - margin;
     }
 
     void CollisionWorld::obstacleClearances(const SectionShape *shape, double *out) const

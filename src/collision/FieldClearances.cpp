@@ -1,5 +1,6 @@
 #include "crplan/collision/FieldClearances.hpp"
 
+#include "crplan/collision/detail/CapsuleChain.hpp"
 #include "crplan/collision/detail/FieldLookup.hpp"
 #include "crplan/collision/detail/PrimitiveObstacle.hpp"
 #include "crplan/core/detail/HotLoop.hpp"
@@ -164,6 +165,42 @@ namespace crplan
                                                              distanceBound(field->distance(b), field->errors()),
                                                              (b - a).norm()));
         return least;
+    }
+
+    FieldClearances::Bounds FieldClearances::bodyBounds(const CapsuleChain &body) const
+    {
+        const auto &points = body.backbone().points;
+        Bounds bounds;
+        for (const auto &field : fields_)
+        {
+            if (!field || field->cellCount() == 0)
+                continue;
+            const FieldErrors &errors = field->errors();
+            const Eigen::AlignedBox3d grid = field->bounds();
+            // A point's distance to the obstacle is at least its value less `over` from the parts
+            // the grid holds, and from those it leaves out (outside the grid's box) at least `band`
+            // and at least the point's depth inside the box (docs/potentials.md §4.4 "Error bound").
+            const auto lowerAt = [&](const Eigen::Vector3d &p, double value)
+            {
+                const double depth = std::min((p - grid.min()).minCoeff(), (grid.max() - p).minCoeff());
+                return std::max(0.0, std::min(value - errors.over, std::max(errors.band, depth)));
+            };
+            // Each point read once: consecutive capsules share their joint. A capsule is at most
+            // its ends' distances (value + under) less its radius from the obstacle.
+            double atStart = field->distance(points[0]), lowerStart = lowerAt(points[0], atStart);
+            for (std::size_t k = 0; k < body.size(); ++k)
+            {
+                const double atEnd = field->distance(points[k + 1]), lowerEnd = lowerAt(points[k + 1], atEnd);
+                const double r = body.radius(k);
+                bounds.lower = std::min(bounds.lower,
+                                        segmentDistanceBound(lowerStart, lowerEnd, (points[k + 1] - points[k]).norm()) - r);
+                bounds.upper = std::min(bounds.upper, std::max(0.0, std::min(atStart, atEnd) + errors.under - r));
+                atStart = atEnd;
+                lowerStart = lowerEnd;
+            }
+        }
+        bounds.lower = std::max(bounds.lower, 0.0); // a clearance is never negative
+        return bounds;
     }
 
     bool FieldClearances::touchWitness(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double r) const

@@ -21,9 +21,8 @@ namespace crplan
     public:
         explicit ArmMotionValidator(const ompl::base::SpaceInformationPtr &si, CertificationSettings settings = {});
 
-        /// s2 valid and the motion certified (MotionCertifier::certifies). Most motions a planner
-        /// asks about are invalid: states 1% of the extent apart are checked first, coarse first
-        /// (cheap touch tests find a contact early), and only a motion they all pass is certified.
+        /// s2 valid and the motion certified (MotionCertifier::certifies): stretches are examined
+        /// coarse first, so the invalid motions a planner mostly asks about end early.
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
         /// The same, certifying from s1 on: on failure lastValid.second is the fraction t* of the
         /// longest certified prefix (0: s1; the motion up to it is valid, and so is its state) and
@@ -36,8 +35,6 @@ namespace crplan
     private:
         /// A certifier measuring through the SpaceInformation's current ArmValidityChecker.
         MotionCertifier certifier() const;
-        /// The motion's states 1% of the space's extent apart, in breadth-first bisection order.
-        bool sampledStatesValid(const ompl::base::State *s1, const ompl::base::State *s2) const;
 
         const ShapeStateSpace &space_;
         CertificationSettings settings_;

@@ -16,9 +16,18 @@ namespace crplan
 {
     struct PlanningOptions
     {
-        BodyOptions body;
+        /// The body; by default with its distance fields' bounds, which spare the motion validator
+        /// most clearance searches far from octomaps and meshes (BodyOptions::fieldBounds).
+        BodyOptions body{withFieldBounds()};
         /// How the motion validator certifies motions (docs/motion-model.md §4).
         CertificationSettings certification;
+
+        static BodyOptions withFieldBounds()
+        {
+            BodyOptions options;
+            options.fieldBounds = true;
+            return options;
+        }
     };
 
     class PlanningContext

@@ -23,6 +23,10 @@ namespace crplan
         /// Closed-form segment distances for primitives and octomap voxels (exact, fast); false
         /// sends every obstacle through FCL. Meshes always go through FCL.
         bool analyticDistances{true};
+        /// Build the octomaps' and meshes' distance fields with the world (distanceFields(), from
+        /// the cache where it holds them), so that marginExcess() settles far-away configurations
+        /// with their proven bounds instead of searching (docs/motion-model.md §4).
+        bool fieldBounds{false};
     };
 
     /// All const queries are thread-safe (planners and benchmarks call them concurrently).
@@ -74,7 +78,9 @@ namespace crplan
         /// A lower bound on clearance − safetyMargin() for a shape within the Jones limits (−inf
         /// outside them) that is > 0 ⇔ the shape is valid, and at least 1/1.25 of the true excess
         /// (or of `enough`, when that is less): the search stops early far from obstacles (a
-        /// ShapeExcess for MotionCertifier, docs/motion-model.md §4).
+        /// ShapeExcess for MotionCertifier, docs/motion-model.md §4). With options().fieldBounds,
+        /// the fields' bound answers for the octomaps and meshes where it is within 1/4 of their
+        /// excess (or of `enough`), so the bound is then at least 1/4 of the true excess.
         double marginExcess(const SectionShape *shape, double enough) const;
 
         /// Per-obstacle clearance (`out` has obstacleCount() entries), for eq. 56's per-obstacle terms.

@@ -5,6 +5,7 @@
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/collision/DistanceField.hpp"
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -17,6 +18,7 @@ namespace crplan
 {
     class SampleBatch; ///< core/detail: a batch of sibling sections' samples, lane by lane
     class PrimitiveObstacle;
+    class CapsuleChain; ///< collision/detail: the body as capsules
 
     /// Const queries are thread-safe.
     class FieldClearances
@@ -52,6 +54,15 @@ namespace crplan
         /// A proven lower bound on the distance from the segment a–b (in the reach box) to every
         /// octomap and mesh obstacle, from their fields (+inf without any): docs/potentials.md §4.4 "Contact".
         double segmentBound(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
+        /// Proven bounds on the clearance of `body`'s capsules (segments grown by their radii) from
+        /// the octomaps and meshes, from their fields: what CollisionWorld::marginExcess needs far
+        /// from them (docs/motion-model.md §4).
+        struct Bounds
+        {
+            double lower{std::numeric_limits<double>::infinity()}; ///< +inf without fields
+            double upper{std::numeric_limits<double>::infinity()};
+        };
+        Bounds bodyBounds(const CapsuleChain &body) const;
 
         /// Whether the capsule a–b of radius r provably touches an octomap obstacle: a point of an
         /// occupied leaf within r of its segment, sought from its ends and middle towards lower
