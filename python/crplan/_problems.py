@@ -11,7 +11,7 @@ def generate(family, out, robot="octarm6", count=10, seed=1, params=None, feasib
     defaults. Returns the problems' Scenes, in order. ValueError naming the bad input."""
     given = {str(k): repr(float(v)) if not isinstance(v, str) else v for k, v in (params or {}).items()}
     manifest = _generate_problems(family, out, robot, count, seed, given, feasibility)
-    return [Scene(p["scene"]) for p in manifest["problems"]]
+    return [Scene.load(p["scene"]) for p in manifest["problems"]]
 
 
 def load(path):
