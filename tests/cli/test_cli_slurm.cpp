@@ -140,7 +140,7 @@ TEST(CliSlurmProgress, CountsCompleteRunLinesAndTheCrashedOnes)
     {
         RunRecord record;
         record.planner = "RRT";
-        record.properties["status ENUM"] = status;
+        record.properties = {{"status ENUM", status}, {"time REAL", "0.5"}, {"solved BOOLEAN", "0"}}; // as every run has
         journal += toJsonLine(record) + "\n";
     }
     journal += toJsonLine(RunRecord{}).substr(0, 20); // a line still being written
