@@ -57,9 +57,11 @@ namespace crplan
         /// Why property `key` = `value` cannot be in OMPL's log, or empty when it can.
         std::string propertyProblem(const std::string &key, const std::string &value)
         {
-            const std::string type = propertyType(key);
-            if (type != "REAL" && type != "INTEGER" && type != "BOOLEAN" && type != "ENUM")
-                return "is not \"name TYPE\" with TYPE one of REAL, INTEGER, BOOLEAN, ENUM";
+            // OMPL's planners also write DOUBLE (BIT*'s "best cost DOUBLE"), a problem set TEXT
+            // (docs/problems.md); the statistics tool stores either as its column's type.
+            const std::string type = propertyType(key) == "DOUBLE" ? "REAL" : propertyType(key);
+            if (type != "REAL" && type != "INTEGER" && type != "BOOLEAN" && type != "ENUM" && type != "TEXT")
+                return "is not \"name TYPE\" with TYPE one of REAL, DOUBLE, INTEGER, BOOLEAN, ENUM, TEXT";
             if (value.empty())
                 return {}; // the tool stores it as NULL
             if (!fitsOneLogField(value))

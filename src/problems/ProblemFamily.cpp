@@ -77,8 +77,9 @@ namespace crplan
         FamilyParameters values;
         for (const FamilyParameter &p : family.parameters)
             values[p.name] = p.value;
-        for (const auto &[name, text] : given)
+        for (const auto &entry : given)
         {
+            const std::string &name = entry.first, &text = entry.second; // a lambda below names it: C++17 lambdas cannot capture bindings
             const auto spec = std::find_if(family.parameters.begin(), family.parameters.end(),
                                            [&](const FamilyParameter &p) { return p.name == name; });
             if (spec == family.parameters.end())
