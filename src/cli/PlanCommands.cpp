@@ -4,6 +4,7 @@
 #include "PathFile.hpp"
 
 #include "crplan/base/TimeLimit.hpp"
+#include "crplan/collision/FieldClearances.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/io/OutputSet.hpp"
 #include "crplan/io/OutputTarget.hpp"
@@ -91,6 +92,22 @@ namespace crplan::cli
             return out;
         }
 
+        /// The distance fields the planning context built with its world, before any timer
+        /// (docs/motion-model.md §4): how long they took and whether the cache held them all.
+        nlohmann::ordered_json fieldsJson(const CollisionWorld &world)
+        {
+            double seconds = 0.0;
+            bool cached = true;
+            if (const auto fields = world.distanceFields())
+                for (std::size_t o = 0; o < fields->obstacleCount(); ++o)
+                    if (fields->field(o) != nullptr)
+                    {
+                        seconds += fields->builds()[o].seconds;
+                        cached = cached && fields->builds()[o].fromCache;
+                    }
+            return {{"fields_s", seconds}, {"fields_from_cache", cached}};
+        }
+
         std::string summaryText(const PlanResult &r, std::uint64_t seed)
         {
             std::ostringstream out;
@@ -153,7 +170,9 @@ namespace crplan::cli
             }
             if (!o.view.empty() && !result.path.empty())
                 files.addBytes(o.view, viewerPage(context->scene(), {{result.planner, result.path}}), "--view");
-            files.commit(report(o.json, summaryJson(result, seed), summaryText(result, seed)));
+            nlohmann::ordered_json summary = summaryJson(result, seed);
+            summary.update(fieldsJson(context->world()));
+            files.commit(report(o.json, summary, summaryText(result, seed)));
             if (result.status != PlanStatus::Exact)
                 throw ExitCode{exitCodeOf(result.status)};
         }

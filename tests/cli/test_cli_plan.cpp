@@ -275,7 +275,10 @@ TEST(CliPlan, DistanceFieldsAreBuiltBeforeTheTimeLimitSoTheCacheChangesNothing)
     ASSERT_TRUE(cold.exitCode == 0 || cold.exitCode == 3) << cold.describe();
     EXPECT_EQ(readFile(dir.file("cold.json")), readFile(dir.file("warm.json")));
     const auto coldSummary = nlohmann::json::parse(cold.out), warmSummary = nlohmann::json::parse(warm.out);
-    EXPECT_GT(coldSummary["setup_s"].get<double>(), warmSummary["setup_s"].get<double>());
+    // Built with the planning context, before the planner's set-up and any leg's timer.
+    EXPECT_FALSE(coldSummary["fields_from_cache"].get<bool>()) << coldSummary;
+    EXPECT_TRUE(warmSummary["fields_from_cache"].get<bool>()) << warmSummary;
+    EXPECT_GT(coldSummary["fields_s"].get<double>(), 0.0) << coldSummary;
     for (const auto *summary : {&coldSummary, &warmSummary})
     {
         EXPECT_EQ((*summary)["legs"][0]["stop"], "iteration cap") << *summary;
