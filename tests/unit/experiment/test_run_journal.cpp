@@ -172,7 +172,7 @@ TEST(RunJournal, EveryLineIsCheckedAgainstTheHeader)
         {"integer", propertiesWith(0, "graph states INTEGER", "12.5"), {":2", "graph states INTEGER", "integer"}},
         {"boolean", propertiesWith(0, "solved BOOLEAN", "yes"), {":2", "solved BOOLEAN", "0 or 1"}},
         {"status", propertiesWith(0, "status ENUM", "99"), {":2", "status ENUM", "planner statuses"}},
-        {"type", propertiesWith(0, "memory TEXT", "1"), {":2", "memory TEXT", "TYPE one of"}},
+        {"type", propertiesWith(0, "memory BLOB", "1"), {":2", "memory BLOB", "TYPE one of"}},
         {"column", propertiesWith(0, "a); DROP TABLE runs; -- REAL", "1"), {":2", "DROP TABLE"}},
     };
     for (const auto &c : bad)
