@@ -16,24 +16,13 @@
 namespace fs = std::filesystem;
 using crplan::bundledFile;
 using crplan::test::CliResult;
-using crplan::test::runCommand;
 using crplan::test::runCrplan;
+using crplan::test::runInShell;
 using crplan::test::TempDir;
 
 namespace
 {
     const std::string pipeScene = bundledFile("octarm6_pipe.yaml");
-
-    /// `crplan arguments…` run by bash after `setup`, stdout sent to `stdoutFile` when given.
-    CliResult runInShell(const std::string &setup, const std::vector<std::string> &arguments,
-                         const std::string &stdoutFile = "")
-    {
-        std::vector<std::string> argv{"bash", "-c",
-                                      setup + "; exec \"$0\" \"$@\"" + (stdoutFile.empty() ? "" : " > " + stdoutFile),
-                                      CRPLAN_CLI};
-        argv.insert(argv.end(), arguments.begin(), arguments.end());
-        return runCommand(argv);
-    }
 
     /// Everything in `dir`, sorted, hidden files included.
     std::vector<std::string> entries(const fs::path &dir)

@@ -16,25 +16,14 @@
 namespace fs = std::filesystem;
 using crplan::bundledFile;
 using crplan::test::CliResult;
-using crplan::test::runCommand;
 using crplan::test::runCrplan;
+using crplan::test::runInShell;
 using crplan::test::TempDir;
 using crplan::test::temporaryFilesIn;
 
 namespace
 {
     const std::string planarPipe = bundledFile("octarm6_pipe_planar.yaml");
-
-    /// `crplan arguments…` run by bash after `setup` (e.g. "ulimit -f 4"), with stdout sent to
-    /// `stdoutFile` when given.
-    CliResult runInShell(const std::string &setup, const std::vector<std::string> &arguments,
-                         const std::string &stdoutFile = "")
-    {
-        std::vector<std::string> argv{"bash", "-c", setup + "; exec \"$0\" \"$@\"" + (stdoutFile.empty() ? "" : " > " + stdoutFile),
-                                      CRPLAN_CLI};
-        argv.insert(argv.end(), arguments.begin(), arguments.end());
-        return runCommand(argv);
-    }
 
     /// Names of everything in `dir`, sorted.
     std::vector<std::string> entries(const fs::path &dir)

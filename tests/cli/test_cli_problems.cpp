@@ -23,14 +23,6 @@ namespace
 {
     namespace fs = std::filesystem;
 
-    std::string contents(const fs::path &file)
-    {
-        std::ifstream in(file, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str();
-    }
-
     std::string skpRows(const crplan::Shape &shape)
     {
         std::string rows;
@@ -63,7 +55,7 @@ TEST(CliProblems, GenerateIsDeterministicAndEveryStartAndGoalPassesCheck)
         ASSERT_EQ(a.exitCode, 0) << a.describe();
         ASSERT_EQ(b.exitCode, 0) << b.describe();
         for (const auto &entry : fs::directory_iterator(dir.file(std::string("a_") + robot)))
-            EXPECT_EQ(contents(entry.path()), contents(fs::path(dir.file(std::string("b_") + robot)) / entry.path().filename()))
+            EXPECT_EQ(crplan::test::readFile(entry.path()), crplan::test::readFile(fs::path(dir.file(std::string("b_") + robot)) / entry.path().filename()))
                 << entry.path();
         const auto list = runCrplan({"problems", "list", dir.file(std::string("a_") + robot), "--json"});
         ASSERT_EQ(list.exitCode, 0) << list.describe();
@@ -95,10 +87,10 @@ TEST(CliProblems, ShortenedSuiteBenchmarkRecordsProblemAndFamilyAndShards)
                                          "/benchmarks/problems/shelf]\nruns: 1\ntime_limit: 0.5\nplanners:\n  - {planner: RRTConnect}\n");
     const auto whole = runCrplan({"benchmark", config, "--out", dir.file("whole")});
     ASSERT_EQ(whole.exitCode, 0) << whole.describe();
-    const std::string log = contents(dir.file("whole/suite.log"));
+    const std::string log = crplan::test::readFile(dir.file("whole/suite.log"));
     EXPECT_EQ(count(log, "; pipes_"), 10u) << log.substr(0, 3000);
     EXPECT_EQ(count(log, "; shelf_"), 10u);
-    const std::string md = contents(dir.file("whole/suite.families.md"));
+    const std::string md = crplan::test::readFile(dir.file("whole/suite.families.md"));
     EXPECT_NE(md.find("## pipes (10 problems)"), std::string::npos) << md;
     EXPECT_NE(md.find("## shelf (10 problems)"), std::string::npos) << md;
     for (const char *file : {"suite.family-pipes.png", "suite.family-shelf.pdf", "suite.html"})
@@ -111,10 +103,10 @@ TEST(CliProblems, ShortenedSuiteBenchmarkRecordsProblemAndFamilyAndShards)
     }
     const auto merged = runCrplan({"benchmark", config, "--out", dir.file("sharded"), "--merge", "3"});
     ASSERT_EQ(merged.exitCode, 0) << merged.describe();
-    const std::string mergedLog = contents(dir.file("sharded/suite.log"));
+    const std::string mergedLog = crplan::test::readFile(dir.file("sharded/suite.log"));
     EXPECT_EQ(count(mergedLog, "; pipes_"), 10u);
     EXPECT_EQ(count(mergedLog, "; shelf_"), 10u);
-    EXPECT_EQ(contents(dir.file("sharded/suite.families.md")).substr(0, 40), md.substr(0, 40));
+    EXPECT_EQ(crplan::test::readFile(dir.file("sharded/suite.families.md")).substr(0, 40), md.substr(0, 40));
     // `scene` and `problems` together is refused.
     const std::string both = dir.write("both.yaml", "name: both\nscene: suite.yaml\nproblems: " CRPLAN_SOURCE_DIR
                                                     "/benchmarks/problems/pipes\nplanners: [{planner: RRT}]\n");

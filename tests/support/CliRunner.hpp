@@ -62,5 +62,17 @@ namespace crplan::test
         argv.insert(argv.end(), arguments.begin(), arguments.end());
         return runCommand(argv, input);
     }
+
+    /// `crplan arguments…` run by bash after `setup` (e.g. "ulimit -f 4"), with stdout sent to
+    /// `stdoutFile` when given.
+    inline CliResult runInShell(const std::string &setup, const std::vector<std::string> &arguments,
+                                const std::string &stdoutFile = "")
+    {
+        std::vector<std::string> argv{"bash", "-c",
+                                      setup + "; exec \"$0\" \"$@\"" + (stdoutFile.empty() ? "" : " > " + stdoutFile),
+                                      CRPLAN_CLI};
+        argv.insert(argv.end(), arguments.begin(), arguments.end());
+        return runCommand(argv);
+    }
 #endif
 } // namespace crplan::test

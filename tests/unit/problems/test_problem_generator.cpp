@@ -20,14 +20,6 @@ namespace
 {
     namespace fs = std::filesystem;
 
-    std::string contents(const fs::path &file)
-    {
-        std::ifstream in(file, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str();
-    }
-
     crplan::GenerationRequest request(const std::string &family, unsigned count, const std::string &robot = "octarm6")
     {
         crplan::GenerationRequest r;
@@ -69,7 +61,7 @@ TEST(ProblemGenerator, SameRequestGivesByteIdenticalFiles)
             ++files;
             const fs::path other = fs::path(b.file("set")) / entry.path().filename();
             ASSERT_TRUE(fs::exists(other)) << other;
-            EXPECT_EQ(contents(entry.path()), contents(other)) << family << ": " << entry.path().filename();
+            EXPECT_EQ(crplan::test::readFile(entry.path()), crplan::test::readFile(other)) << family << ": " << entry.path().filename();
         }
         EXPECT_GE(files, 3u) << family; // two scenes and the manifest (and scan's maps)
         EXPECT_EQ(first.problems.size(), 2u);
@@ -78,7 +70,7 @@ TEST(ProblemGenerator, SameRequestGivesByteIdenticalFiles)
         reseeded.seed = 8;
         const crplan::test::TempDir c;
         const auto other = crplan::generateProblemSet(reseeded, c.file("set"));
-        EXPECT_NE(contents(other.scenePath(0)), contents(first.scenePath(0))) << family;
+        EXPECT_NE(crplan::test::readFile(other.scenePath(0)), crplan::test::readFile(first.scenePath(0))) << family;
     }
 }
 
@@ -132,8 +124,8 @@ TEST(ProblemGenerator, FeasibilityIsTriedAndRecorded)
     }
     // The manifests differ in the measured times alone.
     const std::regex times("time_s: [^}]*");
-    EXPECT_EQ(std::regex_replace(contents(fs::path(a.file("set")) / "manifest.yaml"), times, ""),
-              std::regex_replace(contents(fs::path(b.file("set")) / "manifest.yaml"), times, ""));
+    EXPECT_EQ(std::regex_replace(crplan::test::readFile(fs::path(a.file("set")) / "manifest.yaml"), times, ""),
+              std::regex_replace(crplan::test::readFile(fs::path(b.file("set")) / "manifest.yaml"), times, ""));
 }
 
 TEST(ProblemGenerator, BadRequestsNameTheirInput)
