@@ -21,7 +21,8 @@ namespace crplan::io
     {
         errno = 0;
         // std::cout writes through stdout (synchronised with stdio): what it lost shows here too.
-        if (!std::cout.flush() || std::fwrite(text.data(), 1, text.size(), stdout) != text.size() ||
+        // An empty view may hold a null pointer, which fwrite must not be given.
+        if (!std::cout.flush() || (!text.empty() && std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) ||
             std::fflush(stdout) != 0 || std::ferror(stdout))
             fail(errno);
     }
