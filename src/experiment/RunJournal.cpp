@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <limits>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
@@ -116,7 +117,14 @@ namespace crplan
                 throw InputError(path + ": the runs of another benchmark (its file, shard or settings "
                                         "differ); remove it or choose another --out");
             const Json started = header.value("started_us", Json());
-            if (!started.is_number_integer() || started.get<std::int64_t>() < 0)
+            // At most what Clock's time_point (64-bit nanoseconds) holds; a value past INT64_MAX
+            // parses as unsigned.
+            constexpr std::uint64_t latest = std::uint64_t(std::numeric_limits<std::int64_t>::max() / 1000);
+            const bool isTime = started.is_number_unsigned()  ? started.get<std::uint64_t>() <= latest
+                                : started.is_number_integer() ? started.get<std::int64_t>() >= 0 &&
+                                                                    std::uint64_t(started.get<std::int64_t>()) <= latest
+                                                              : false;
+            if (!isTime)
                 throw InputError(where + ": started_us " + started.dump() +
                                  " is not a time (microseconds since 1970, an integer)");
             return Clock::time_point(std::chrono::microseconds(started.get<std::int64_t>()));

@@ -203,6 +203,11 @@ TEST(RunJournal, EveryLineIsCheckedAgainstTheHeader)
     h["started_us"] = "yesterday";
     const std::string yesterday = dir.write("yesterday.journal", h.dump() + "\n" + first);
     test::expectInputError([&] { readJournal(yesterday, plan("id")); }, {yesterday + ":1", "started_us \"yesterday\""});
+    // Past what the clock's 64-bit nanoseconds hold (signed overflow, found by fuzz_run_journal).
+    h = nlohmann::json::parse(header);
+    h["started_us"] = std::uint64_t(176653534400000000);
+    const std::string far = dir.write("far.journal", h.dump() + "\n" + first);
+    test::expectInputError([&] { readJournal(far, plan("id")); }, {far + ":1", "started_us 176653534400000000"});
     h = nlohmann::json::parse(header);
     h["crplan_run_journal"] = 2;
     const std::string later = dir.write("later.journal", h.dump() + "\n");
