@@ -16,6 +16,7 @@
 namespace fs = std::filesystem;
 using crplan::bundledFile;
 using crplan::test::CliResult;
+using crplan::test::entries;
 using crplan::test::runCrplan;
 using crplan::test::runInShell;
 using crplan::test::TempDir;
@@ -23,16 +24,6 @@ using crplan::test::TempDir;
 namespace
 {
     const std::string pipeScene = bundledFile("octarm6_pipe.yaml");
-
-    /// Everything in `dir`, sorted, hidden files included.
-    std::vector<std::string> entries(const fs::path &dir)
-    {
-        std::vector<std::string> names;
-        for (const auto &entry : fs::directory_iterator(dir))
-            names.push_back(entry.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
 
     void expectUserError(const CliResult &r, const std::vector<std::string> &parts)
     {

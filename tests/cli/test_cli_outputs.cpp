@@ -16,6 +16,7 @@
 namespace fs = std::filesystem;
 using crplan::bundledFile;
 using crplan::test::CliResult;
+using crplan::test::entries;
 using crplan::test::runCrplan;
 using crplan::test::runInShell;
 using crplan::test::TempDir;
@@ -24,16 +25,6 @@ using crplan::test::temporaryFilesIn;
 namespace
 {
     const std::string planarPipe = bundledFile("octarm6_pipe_planar.yaml");
-
-    /// Names of everything in `dir`, sorted.
-    std::vector<std::string> entries(const fs::path &dir)
-    {
-        std::vector<std::string> names;
-        for (const auto &entry : fs::directory_iterator(dir))
-            names.push_back(entry.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
 
     /// Exit 2 with an error that names `path`.
     void expectRefused(const CliResult &r, const std::string &path)

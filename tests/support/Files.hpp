@@ -1,6 +1,7 @@
 #pragma once
 // Files of a test: a scratch directory, removed with everything in it when the object goes away;
 // reading a file back; checking that a failed output left nothing behind.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -48,6 +49,16 @@ namespace crplan::test
     private:
         std::filesystem::path path_;
     };
+
+    /// The names of everything in `dir`, hidden files included, sorted.
+    inline std::vector<std::string> entries(const std::filesystem::path &dir)
+    {
+        std::vector<std::string> names;
+        for (const auto &entry : std::filesystem::directory_iterator(dir))
+            names.push_back(entry.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
 
     /// Every byte of the file at `path` (empty if it cannot be read).
     inline std::string readFile(const std::string &path)
