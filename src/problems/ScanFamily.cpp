@@ -5,6 +5,7 @@
 
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
+#include "crplan/scene/detail/OctomapLoader.hpp"
 
 #include "crplan/core/Error.hpp"
 
@@ -15,20 +16,16 @@ namespace crplan::detail
 {
     namespace
     {
-        /// OctoMap's binary format through a stream (its by-name writer reports on stderr).
+        /// The .bt file loadOctomap reads, pruned at its maximum likelihood as OcTree::writeBinary
+        /// writes it, through crplan's writer (OctoMap's own prints " done." on stderr).
         void writeMap(octomap::OcTree &map, const std::filesystem::path &path)
         {
+            map.toMaxLikelihood();
+            map.prune();
             std::ofstream out(path, std::ios::binary);
-            if (!map.writeBinary(out) || !out.flush())
+            writeOctomapBinary(map, out);
+            if (!out.flush())
                 throw InputError("cannot write " + path.string());
-        }
-
-        std::size_t occupiedLeaves(const octomap::OcTree &map)
-        {
-            std::size_t n = 0;
-            for (auto it = map.begin_leafs(), end = map.end_leafs(); it != end; ++it)
-                n += map.isNodeOccupied(*it);
-            return n;
         }
 
         /// A crop of the building map (metres) around a base 20 cm above the floor at a random spot.
@@ -42,7 +39,7 @@ namespace crplan::detail
             const double half = draw.parameter("crop") * draw.robot().reach() / 100.0;
             const auto crop = cropOccupied(geb079, base - Eigen::Vector3d(half, half, 0.3),
                                            base + Eigen::Vector3d(half, half, half));
-            if (occupiedLeaves(*crop) < std::size_t(draw.parameter("min_voxels")))
+            if (occupiedLeafCount(*crop) < std::size_t(draw.parameter("min_voxels")))
                 return false;
             writeMap(*crop, draw.directory() / file);
             return draw.tryAdd(octomapText("geb079_crop", file, -100.0 * base, 100.0));

@@ -72,6 +72,16 @@ TEST(CliProblems, GenerateIsDeterministicAndEveryStartAndGoalPassesCheck)
             }
         }
     }
+    // The scan family's maps are written without OctoMap's " done." on stderr.
+    for (const char *share : {"0", "1"})
+    {
+        const auto scan = runCrplan({"problems", "generate", "scan", "--count", "1", "--param",
+                                     std::string("sensor_share=") + share, "--no-feasibility", "-o",
+                                     dir.file(std::string("scan") + share)});
+        ASSERT_EQ(scan.exitCode, 0) << scan.describe();
+        EXPECT_EQ(scan.err, "") << share;
+        EXPECT_TRUE(fs::exists(dir.file(std::string("scan") + share + "/scan_000.bt"))) << share;
+    }
     const auto bad = runCrplan({"problems", "generate", "pipes", "--param", "radius_min", "-o", dir.file("bad")});
     EXPECT_EQ(bad.exitCode, 2) << bad.describe();
     EXPECT_NE(bad.err.find("--param 'radius_min': expected key=value"), std::string::npos) << bad.err;
@@ -84,7 +94,7 @@ TEST(CliProblems, ShortenedSuiteBenchmarkRecordsProblemAndFamilyAndShards)
     // Two families of the bundled suite, the fastest planner, one run per problem.
     const std::string config = dir.write("suite.yaml",
                                          "name: suite\nproblems: [" CRPLAN_SOURCE_DIR "/benchmarks/problems/pipes, " CRPLAN_SOURCE_DIR
-                                         "/benchmarks/problems/shelf]\nruns: 1\ntime_limit: 0.5\nplanners:\n  - {planner: RRTConnect}\n");
+                                         "/benchmarks/problems/shelf]\nruns: 1\ntime_limit: 0.2\nplanners:\n  - {planner: RRTConnect}\n");
     const auto whole = runCrplan({"benchmark", config, "--out", dir.file("whole")});
     ASSERT_EQ(whole.exitCode, 0) << whole.describe();
     const std::string log = crplan::test::readFile(dir.file("whole/suite.log"));
@@ -96,12 +106,12 @@ TEST(CliProblems, ShortenedSuiteBenchmarkRecordsProblemAndFamilyAndShards)
     for (const char *file : {"suite.family-pipes.png", "suite.family-shelf.pdf", "suite.html"})
         EXPECT_TRUE(fs::exists(dir.file(std::string("whole/") + file))) << file;
     // Sharded across the problems, then merged: the same runs.
-    for (const char *shard : {"1/3", "2/3", "3/3"})
+    for (const char *shard : {"1/2", "2/2"})
     {
         const auto part = runCrplan({"benchmark", config, "--out", dir.file("sharded"), "--shard", shard});
         ASSERT_EQ(part.exitCode, 0) << part.describe();
     }
-    const auto merged = runCrplan({"benchmark", config, "--out", dir.file("sharded"), "--merge", "3"});
+    const auto merged = runCrplan({"benchmark", config, "--out", dir.file("sharded"), "--merge", "2"});
     ASSERT_EQ(merged.exitCode, 0) << merged.describe();
     const std::string mergedLog = crplan::test::readFile(dir.file("sharded/suite.log"));
     EXPECT_EQ(count(mergedLog, "; pipes_"), 10u);

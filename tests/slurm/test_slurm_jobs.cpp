@@ -134,6 +134,45 @@ TEST(SlurmBenchmark, TwoShardsGiveTheRunsOfALocalRun)
     EXPECT_NE(slurm.out.find("best_first: 3/3 solved"), std::string::npos) << slurm.out;
 }
 
+TEST(SlurmBenchmark, AProblemSetShardsByProblemAndKeepsEachRunsProblemAndFamily)
+{
+    ASSERT_NE(std::getenv("SLURM_CONF"), nullptr) << "run through ctest, whose fixture starts the cluster";
+    const TempDir dir;
+    // Two families of the bundled suite (benchmarks/problems/), one RRTConnect run per problem.
+    const std::string config = dir.write("suite.yaml", "name: suite\nproblems: [" CRPLAN_SOURCE_DIR
+                                                       "/benchmarks/problems/pipes, " CRPLAN_SOURCE_DIR
+                                                       "/benchmarks/problems/opening]\nruns: 1\ntime_limit: 1\n"
+                                                       "planners:\n  - {planner: RRTConnect}\n");
+    const auto local = runCrplan({"benchmark", config, "--out", dir.file("local")});
+    ASSERT_EQ(local.exitCode, 0) << local.describe();
+    const auto slurm = runCrplan({"benchmark", config, "--out", dir.file("slurm"), "--slurm", "--shards", "3"});
+    ASSERT_EQ(slurm.exitCode, 0) << slurm.describe();
+    EXPECT_NE(slurm.err.find("[Slurm] submitted the shards as job array "), std::string::npos) << slurm.err;
+    for (unsigned k = 1; k <= 3; ++k)
+        EXPECT_TRUE(std::filesystem::exists(dir.file("slurm/suite.shard" + std::to_string(k) + "-of-3.log"))) << k;
+
+    // Every run in order with its problem and family, as the local run has them.
+    const auto problems = [](const std::string &db)
+    {
+        const auto r = test::runCommand({"python3", "-c",
+                                         "import sqlite3, sys\n"
+                                         "for family, problem in sqlite3.connect(sys.argv[1]).execute(\n"
+                                         "        'SELECT family, problem FROM runs ORDER BY id'):\n"
+                                         "    print(family, problem)\n",
+                                         db});
+        EXPECT_EQ(r.exitCode, 0) << r.describe();
+        return r.out;
+    };
+    const std::string expected = problems(dir.file("local/suite.db"));
+    EXPECT_EQ(std::count(expected.begin(), expected.end(), '\n'), 20) << expected;
+    EXPECT_NE(expected.find("pipes pipes_000\n"), std::string::npos) << expected;
+    EXPECT_NE(expected.find("opening opening_009\n"), std::string::npos) << expected;
+    EXPECT_EQ(problems(dir.file("slurm/suite.db")), expected);
+    const std::string md = readFile(dir.file("slurm/suite.families.md"));
+    EXPECT_NE(md.find("## pipes (10 problems)"), std::string::npos) << md;
+    EXPECT_NE(md.find("## opening (10 problems)"), std::string::npos) << md;
+}
+
 TEST(SlurmBenchmark, AFailedShardFailsTheMergeAndIsNamed)
 {
     ASSERT_NE(std::getenv("SLURM_CONF"), nullptr) << "run through ctest, whose fixture starts the cluster";
