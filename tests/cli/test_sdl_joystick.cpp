@@ -1,19 +1,31 @@
 // The live joystick path of `crplan teleop` (SdlJoystick) driven by SDL's virtual joystick, so that
 // the real SDL input code runs without hardware (SDL's dummy video driver, no display needed).
+#include "CliRunner.hpp"
+#include "Files.hpp"
 #include "InputErrors.hpp"
 
 #include <gtest/gtest.h>
 
 #ifdef CRPLAN_HAVE_SDL2
+#include "Commands.hpp"
 #include "SdlJoystick.hpp"
 
+#include "crplan/io/Interruption.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/RobotLoader.hpp"
 #include "crplan/teleop/TeleopController.hpp"
 
 #include <SDL.h>
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
+#include <iostream>
+#include <iterator>
+#include <thread>
 
 namespace
 {
@@ -88,6 +100,63 @@ TEST(SdlJoystick, MissingDeviceIsAnInputError)
 {
     const VirtualJoystick device;
     crplan::test::expectInputError([] { crplan::cli::SdlJoystick joystick(99); }, {"joystick:99", "no such joystick"});
+}
+
+namespace
+{
+    /// `crplan teleop SCENE --input joystick:N --headless --out OUT --record RECORD` on a virtual
+    /// joystick with crplan's handlers installed, as main() installs them: once the command has
+    /// opened the joystick, the stick is pushed and Ctrl-C comes a while later. The exit status:
+    /// 0 when the command ended normally, 2 when it failed (the reason on stderr).
+    int interruptedLiveSession(const std::string &scene, const std::string &out, const std::string &record)
+    {
+        crplan::io::handleInterruptions();
+        const VirtualJoystick device;
+        std::thread user(
+            [&device]
+            {
+                for (int wait = 0; !device.handle() && wait < 1000; ++wait)
+                    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+                SDL_JoystickSetVirtualAxis(device.handle(), 1, 20000);
+                std::this_thread::sleep_for(std::chrono::milliseconds(300));
+                ::kill(::getpid(), SIGINT);
+            });
+        CLI::App app;
+        crplan::cli::addTeleopCommand(app);
+        const std::string input = "joystick:" + std::to_string(device.index());
+        const char *argv[] = {"crplan",     "teleop", scene.c_str(), "--input",  input.c_str(),
+                              "--headless", "--out",  out.c_str(),   "--record", record.c_str()};
+        try
+        {
+            app.parse(int(std::size(argv)), argv);
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << e.what() << "\n";
+            std::_Exit(2); // the user thread may still wait
+        }
+        user.join();
+        return 0;
+    }
+} // namespace
+
+TEST(SdlJoystick, CtrlCEndsALiveSessionWhoseOutputsAreThenWritten)
+{
+    // A live session defers the signal while its joystick is open (docs/architecture.md, Signals):
+    // Ctrl-C ends the session, not the command, and the trajectory and the recording are written.
+    // Without the deferral the signal would end the (forked) child.
+    const crplan::test::TempDir dir;
+    const std::string scene = crplan::bundledFile("octarm6_pipe.yaml");
+    const std::string out = dir.file("live.csv"), record = dir.file("input.csv");
+    EXPECT_EXIT(std::exit(interruptedLiveSession(scene, out, record)), testing::ExitedWithCode(0), "");
+    EXPECT_EQ(crplan::test::entries(dir.path()), (std::vector<std::string>{"input.csv", "live.csv"}));
+    // The recording replays to the session's trajectory: the session's outputs are whole.
+    const std::string replay = dir.file("replay.csv");
+    const auto r = crplan::test::runCrplan({"teleop", scene, "--input", record, "--headless", "--out", replay});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const std::string trajectory = crplan::test::readFile(out);
+    EXPECT_EQ(crplan::test::readFile(replay), trajectory);
+    EXPECT_GT(std::count(trajectory.begin(), trajectory.end(), '\n'), 3) << trajectory;
 }
 #else
 TEST(SdlJoystick, NeedsSdl2)
