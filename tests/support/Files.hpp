@@ -60,6 +60,18 @@ namespace crplan::test
         return names;
     }
 
+    /// Everything under `dir` at any depth (hidden files too) as paths relative to it, sorted;
+    /// empty when `dir` is missing.
+    inline std::vector<std::string> allEntries(const std::filesystem::path &dir)
+    {
+        std::vector<std::string> names;
+        if (std::filesystem::exists(dir))
+            for (const auto &entry : std::filesystem::recursive_directory_iterator(dir))
+                names.push_back(entry.path().lexically_relative(dir).string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+
     /// Every byte of the file at `path` (empty if it cannot be read).
     inline std::string readFile(const std::string &path)
     {

@@ -51,15 +51,6 @@ namespace
         ::waitpid(pid, &status, 0);
         return WIFSIGNALED(status) ? WTERMSIG(status) : 1000 + WEXITSTATUS(status);
     }
-
-    std::vector<std::string> entries(const fs::path &dir)
-    {
-        std::vector<std::string> names;
-        for (const auto &entry : fs::recursive_directory_iterator(dir))
-            names.push_back(entry.path().lexically_relative(dir).string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
 } // namespace
 
 TEST(Interruption, ASignalLeavesNothingTheCommandMadeAndEndsItsHelpers)
@@ -94,7 +85,7 @@ TEST(Interruption, ASignalLeavesNothingTheCommandMadeAndEndsItsHelpers)
                 return 0; // not reached
             });
         EXPECT_EQ(ended, signal); // ends by the signal, as without the handlers
-        EXPECT_EQ(entries(dir.path()), (std::vector<std::string>{"helper.pid", "mine.txt"}));
+        EXPECT_EQ(crplan::test::allEntries(dir.path()), (std::vector<std::string>{"helper.pid", "mine.txt"}));
         pid_t helper = 0;
         std::ifstream(pidFile) >> helper;
         ASSERT_GT(helper, 0);
@@ -127,7 +118,7 @@ TEST(Interruption, ADeferredSignalStopsAtTheNextSafePointAndASecondOneAtOnce)
             return 3;
         });
     EXPECT_EQ(stopped, 1042);
-    EXPECT_TRUE(entries(dir.path()).empty()); // the temporary went with the unwinding
+    EXPECT_TRUE(crplan::test::allEntries(dir.path()).empty()); // the temporary went with the unwinding
 
     const int twice = inChild(
         [&]
@@ -139,7 +130,7 @@ TEST(Interruption, ADeferredSignalStopsAtTheNextSafePointAndASecondOneAtOnce)
             return 0;
         });
     EXPECT_EQ(twice, SIGINT);
-    EXPECT_TRUE(entries(dir.path()).empty());
+    EXPECT_TRUE(crplan::test::allEntries(dir.path()).empty());
 }
 
 TEST(Interruption, ASignalWaitsForAnUninterruptedStep)
@@ -157,7 +148,7 @@ TEST(Interruption, ASignalWaitsForAnUninterruptedStep)
             return 0;
         });
     EXPECT_EQ(ended, SIGTERM);
-    EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"whole"});
+    EXPECT_EQ(crplan::test::allEntries(dir.path()), std::vector<std::string>{"whole"});
 }
 
 TEST(FolderLock, ASecondWriterIsRefusedNamingTheFirst)
@@ -183,12 +174,12 @@ TEST(FolderLock, ASecondWriterIsRefusedNamingTheFirst)
         }
         const FolderLock other(dir.path(), "other", "--out"); // other outputs in the same folder
     }
-    EXPECT_TRUE(entries(dir.path()).empty()); // the lock files go with the locks
+    EXPECT_TRUE(crplan::test::allEntries(dir.path()).empty()); // the lock files go with the locks
 
     // A lock file left by a killed holder is no lock.
     dir.write(".bench.lock", "pid 1: long gone\n");
     {
         const FolderLock taken(dir.path(), "bench", "--out");
     }
-    EXPECT_TRUE(entries(dir.path()).empty());
+    EXPECT_TRUE(crplan::test::allEntries(dir.path()).empty());
 }
