@@ -28,17 +28,6 @@ namespace
 {
     const std::string pipeScene = bundledFile("octarm6_pipe.yaml");
 
-    /// Everything under `dir` (hidden files too), sorted; empty when `dir` is missing.
-    std::vector<std::string> entries(const fs::path &dir)
-    {
-        std::vector<std::string> names;
-        if (fs::exists(dir))
-            for (const auto &entry : fs::recursive_directory_iterator(dir))
-                names.push_back(entry.path().lexically_relative(dir).string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
-
     /// `sh -c script crplan args…`: the script runs crplan as "$0" "$@" (or "$0" … with its own
     /// arguments) and prints what the test checks.
     CliResult shell(const std::string &script, const std::vector<std::string> &arguments)
@@ -85,7 +74,7 @@ TEST(CliInterruptions, ASignalAtAnyMomentLeavesNoTemporary)
             const double delay = std::uniform_real_distribution<double>(0.0, 0.6)(random);
             SCOPED_TRACE(command + " signal " + std::to_string(signal) + " after " + std::to_string(delay) + " s");
             const int status = interrupted(arguments, signal, delay);
-            const std::vector<std::string> left = entries(out);
+            const std::vector<std::string> left = crplan::test::allEntries(out);
             if (status == 0) // done before the signal: every output whole
                 EXPECT_FALSE(left.empty());
             else
@@ -127,7 +116,7 @@ TEST(CliInterruptions, ABenchmarkSignalledInItsOutputPhaseEndsTheToolAndLeavesOn
                                   "sleep 0.1; kill -0 $(cat \"$4\") 2>/dev/null && echo orphan || echo ended",
                                   {dir.file("tools"), config, out, dir.file("tool.pid")});
         EXPECT_EQ(r.out, std::to_string(128 + signal) + "\nended\n") << r.describe();
-        EXPECT_EQ(entries(out), std::vector<std::string>{"b.journal"});
+        EXPECT_EQ(crplan::test::allEntries(out), std::vector<std::string>{"b.journal"});
     }
 }
 
@@ -170,5 +159,5 @@ TEST(CliInterruptions, ASecondWriterIsRefusedAndCtrlCKeepsTheFinishedRuns)
                          journal + "; run the same command with --resume to continue"),
               std::string::npos)
         << first;
-    EXPECT_EQ(entries(out), std::vector<std::string>{"b.journal"});
+    EXPECT_EQ(crplan::test::allEntries(out), std::vector<std::string>{"b.journal"});
 }
