@@ -44,6 +44,9 @@ def scene_and_plan(out: pathlib.Path) -> Tuple[crplan.Scene, crplan.PlanResult]:
     legs: List[crplan.Leg] = result.legs
     print(f"{result.planner}: {result.status}, {len(result.path)} states over {[leg.target for leg in legs]}, "
           f"repeated: {np.array_equal(again.path, result.path)}, measures {result.measures}")
+    profile: Dict[str, Any] = crplan.perf_plan(scene, "RRTConnect", runs=2, seed=1)
+    print(f"RRTConnect start to goal: median {profile['median_ms']:.2f} ms over {profile['runs']} runs, "
+          f"success {profile['success_rate']}")
     file = out / "pipe.json"
     crplan.write_path(file, scene.robot, result.path, result.interpolation)
     states, interpolation = crplan.read_path(file, scene.robot)

@@ -11,8 +11,8 @@ Scene.clearance, Scene.in_collision, potentials' terms) returns a Python bool or
 an array (N,). Files are str or os.PathLike. Batch calls release the GIL. Bad input raises
 ValueError with crplan's message; other failures RuntimeError.
 """
-from ._crplan import (Leg, PlanResult, Robot, Scene, Section, actuator_lengths, fk, ik, kappa_max, plan,
-                      planners, potentials, read_path, render, thesis_sweep, thesis_weights, within_limits,
+from ._crplan import (Leg, PlanResult, Robot, Scene, Section, actuator_lengths, fk, ik, kappa_max, perf_plan,
+                      plan, planners, potentials, read_path, render, thesis_sweep, thesis_weights, within_limits,
                       write_path)
 from ._benchmark import benchmark
 from ._scene_builder import SceneBuilder
@@ -21,5 +21,5 @@ from ._view import view
 from . import _problems as problems  # crplan.problems.generate, crplan.problems.load (docs/problems.md)
 
 __all__ = ["Leg", "PlanResult", "PlannerStatus", "Robot", "Scene", "SceneBuilder", "Section", "actuator_lengths",
-           "benchmark", "fk", "ik", "kappa_max", "plan", "planners", "potentials", "read_path", "render",
+           "benchmark", "fk", "ik", "kappa_max", "perf_plan", "plan", "planners", "potentials", "read_path", "render",
            "thesis_sweep", "thesis_weights", "view", "within_limits", "write_path"]

@@ -5,6 +5,7 @@
 
 #include "crplan/core/Error.hpp"
 #include "crplan/experiment/PathMeasures.hpp"
+#include "crplan/experiment/PlanProfile.hpp"
 #include "crplan/experiment/PlanRunner.hpp"
 #include "crplan/planners/PlannerRegistry.hpp"
 
@@ -115,6 +116,37 @@ namespace crplan::python
                 outcome.measures = measurePath(h.scene->robot, outcome.result.path,
                                                *makeClearancePotential(context->world(), ObstacleVariant::Obs1));
             return outcome;
+        }
+
+        /// The library's plan profile as the dict of `crplan perf --kind plan --json`, with the seed.
+        py::dict perfPlan(const SceneHandle &h, const std::string &planner, long long runs, const py::dict &params,
+                          double time, const py::object &seedGiven, bool waypoints, bool simplify,
+                          const std::string &objective)
+        {
+            if (!(time > 0.0) || !std::isfinite(time))
+                throw InputError("time must be a finite number of seconds > 0");
+            if (runs < 1 || runs > 100000)
+                throw InputError("runs must be between 1 and 100000 (got " + std::to_string(runs) + ")");
+            const std::optional<std::uint64_t> seed = seedOf(seedGiven);
+            PlanProfileSettings settings;
+            settings.request.planner = planner;
+            settings.request.parameters = parameterStrings(params);
+            settings.request.timePerLeg = time;
+            settings.request.waypoints = waypoints;
+            settings.request.simplify = simplify;
+            settings.request.objective = parsePathObjective(objective);
+            settings.runs = unsigned(runs);
+            std::string json;
+            std::uint64_t used = 0;
+            {
+                py::gil_scoped_release release;
+                used = seed ? *seed : freshSeed();
+                seedOmpl(used);
+                json = planProfileJson(profilePlan(*h.scene, settings));
+            }
+            py::dict out = py::module_::import("json").attr("loads")(json);
+            out["seed"] = used;
+            return out;
         }
 
         py::object measures(const PlanOutcome &o)
@@ -241,6 +273,15 @@ namespace crplan::python
               "parameter or value, or a start, waypoint or goal in contact.\n\n"
               "OMPL's seed is process-wide: seeded plans repeat when run one after the other, not when "
               "several threads plan at once.");
+        m.def("perf_plan", &perfPlan, py::arg("scene"), py::arg("planner") = "RRTConnect", py::arg("runs") = 20,
+              py::arg("params") = py::dict(), py::arg("time") = 5.0, py::arg("seed") = py::none(),
+              py::arg("waypoints") = false, py::arg("simplify") = true, py::arg("objective") = "path_length",
+              "Plans the scene `runs` times in this process after one set-up (as `crplan perf --kind plan`), "
+              "without the GIL, and says where the time goes: a dict of the median, p95 and mean total "
+              "(milliseconds), success_rate, the same of each phase (setup, goal_sampling, state_checks, "
+              "motion_checks, search, simplification, revalidation, other), the mean checks per stage, "
+              "per_run (every run) and seed. Start to goal unless waypoints; the other arguments as plan()'s. "
+              "ValueError on runs outside 1 … 100000, an unknown planner or bad parameters.");
         m.def("planners", &planners,
               "Every planner: list of dicts with name, kind (\"potential\" or \"sampling\"), description and "
               "parameters (name -> default, as its kind: bool, int, float (OMPL's inf as math.inf) or str).");

@@ -154,3 +154,28 @@ def test_start_in_contact_is_a_value_error(tmp_path):
     assert scene.check(scene.start)["collision"]
     with pytest.raises(ValueError, match="start"):
         crplan.plan(scene, "RRTConnect", time=1.0)
+
+
+def test_perf_plan_reports_every_run_as_the_command_line(pipe):
+    ours = crplan.perf_plan(pipe, "RRTConnect", runs=3, seed=4)
+    cli = run_cli("perf", "--kind", "plan", str(ENVIRONMENTS / "octarm6_pipe.yaml"), "--planner", "RRTConnect",
+                  "--runs", "3", "--seed", "4")
+    # The command line adds what it was asked (kind, scene, seed, waypoints, time limit).
+    assert set(ours) <= set(cli) and ours["seed"] == 4
+    assert ours["runs"] == 3 and len(ours["per_run"]) == 3 and ours["success_rate"] == 1.0
+    assert list(ours["phases"]) == list(cli["phases"])
+    for run in ours["per_run"]:
+        assert run["status"] == "exact" and run["valid"]
+        assert all(ms >= 0 for ms in run["phases_ms"].values())
+        assert sum(run["phases_ms"].values()) <= run["total_ms"] * (1 + 1e-12)
+        assert run["checks"]["revalidation"]["motion_checks"] == run["states"] - 1
+    # Same seed, same plans: the clock changes nothing of what is planned.
+    again = crplan.perf_plan(pipe, "RRTConnect", runs=3, seed=4)
+    assert [r["states"] for r in again["per_run"]] == [r["states"] for r in ours["per_run"]]
+
+
+@pytest.mark.parametrize("arguments, message", [({"runs": 0}, "runs"), ({"planner": "RRTWarp"}, "RRTWarp"),
+                                                 ({"time": 0.0}, "time")])
+def test_perf_plan_bad_input_is_a_value_error(pipe, arguments, message):
+    with pytest.raises(ValueError, match=message):
+        crplan.perf_plan(pipe, **arguments)

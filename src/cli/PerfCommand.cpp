@@ -5,10 +5,16 @@
 #include "OptionRanges.hpp"
 #include "ValidityBench.hpp"
 
+#include "crplan/base/TimeLimit.hpp"
 #include "crplan/core/Error.hpp"
+#include "crplan/experiment/PlanProfile.hpp"
+#include "crplan/planners/PlannerRegistry.hpp"
+#include "crplan/scene/SceneLoader.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/RobotLoader.hpp"
 #include "crplan/base/ShapeSampling.hpp"
+
+#include <ompl/util/RandomNumbers.h>
 
 #include <time.h>
 
@@ -30,7 +36,11 @@ namespace crplan::cli
             unsigned repeats{25};
             unsigned seed{1};
             bool json{false};
-            std::string scene;   ///< validity and greedy-step only
+            std::string scene;   ///< validity, greedy-step and plan only
+            std::string planner; ///< plan only, as the runs below
+            unsigned runs{20};
+            double time{5.0};
+            bool waypoints{false};
             unsigned threads{1}; ///< validity; greedy-step when given (else all cores)
             bool fcl{false};     ///< validity only
             GreedyStepBenchOptions greedy; ///< greedy-step only (scene and threads from above)
@@ -106,6 +116,29 @@ namespace crplan::cli
                     {"checksum", sink}};
         }
 
+        /// The library's plan profile (experiment/PlanProfile.hpp) behind the options' name for it.
+        nlohmann::ordered_json benchPlan(const BenchOptions &o)
+        {
+            ompl::RNG::setSeed(o.seed); // before the first RNG: the same runs each time
+            PlanProfileSettings settings;
+            try
+            {
+                settings.request.planner = plannerEntry(o.planner).name;
+            }
+            catch (const InputError &e)
+            {
+                throw InputError(std::string("--planner: ") + e.what());
+            }
+            checkTimeLimit(o.time, "--time");
+            settings.request.timePerLeg = o.time;
+            settings.request.waypoints = o.waypoints;
+            settings.runs = o.runs;
+            nlohmann::ordered_json out = {{"kind", "plan"}, {"scene", o.scene}, {"seed", o.seed},
+                                          {"waypoints", o.waypoints}, {"time_limit_s", o.time}};
+            out.update(nlohmann::ordered_json::parse(planProfileJson(profilePlan(loadScene(o.scene), settings))));
+            return out;
+        }
+
         std::string describe(const nlohmann::ordered_json &result)
         {
             std::ostringstream out;
@@ -118,12 +151,17 @@ namespace crplan::cli
     void addPerfCommand(CLI::App &app)
     {
         auto o = std::make_shared<BenchOptions>();
-        CLI::App *cmd = app.add_subcommand("perf", "measure the median cost of kinematics, validity checks and greedy iterations (benchmark runs OMPL benchmarks)");
+        CLI::App *cmd = app.add_subcommand("perf", "measure the median cost of kinematics, validity checks, greedy iterations and whole plans (benchmark runs OMPL benchmarks)");
         cmd->add_option("--kind", o->kind, "what to measure")
             ->required()
-            ->check(CLI::IsMember({"fk", "ik", "validity", "greedy-step"}));
+            ->check(CLI::IsMember({"fk", "ik", "validity", "greedy-step", "plan"}));
         // No ExistingFile check: loadScene names a missing file as bad input (exit 2).
-        cmd->add_option("scene", o->scene, "scene file (--kind validity, greedy-step)");
+        cmd->add_option("scene", o->scene, "scene file (--kind validity, greedy-step, plan)");
+        cmd->add_option("--planner", o->planner, "planner name (--kind plan; see `crplan planners`)");
+        cmd->add_option("--runs", o->runs, "plans timed after one set-up (--kind plan; default 20)")
+            ->check(between(1, 100000));
+        cmd->add_option("--time", o->time, "time limit of each plan's legs, seconds (--kind plan; default 5)");
+        cmd->add_flag("--waypoints", o->waypoints, "plan through the scene's waypoints (--kind plan; default start to goal)");
         const CLI::Option *threads =
             cmd->add_option("--threads", o->threads,
                             "threads sharing one checker (--kind validity; default 1), evaluating candidates "
@@ -147,10 +185,20 @@ namespace crplan::cli
         cmd->callback(
             [o, threads]
             {
-                const bool needsScene = o->kind == "validity" || o->kind == "greedy-step";
+                const bool needsScene = o->kind == "validity" || o->kind == "greedy-step" || o->kind == "plan";
                 if (needsScene == o->scene.empty())
-                    throw InputError("perf: a SCENE file is needed by, and only by, --kind validity and greedy-step");
+                    throw InputError("perf: a SCENE file is needed by, and only by, --kind validity, greedy-step and plan");
+                if ((o->kind == "plan") == o->planner.empty())
+                    throw InputError("perf: --planner is needed by, and only by, --kind plan");
                 nlohmann::ordered_json result;
+                if (o->kind == "plan")
+                {
+                    result = benchPlan(*o);
+                    nlohmann::ordered_json summary = result;
+                    summary.erase("per_run"); // the text is the summary; --json has every run
+                    emit(o->json, result, describe(summary));
+                    return;
+                }
                 if (o->kind == "validity")
                     result = benchValidity({o->scene, o->batch, o->repeats, o->seed, o->threads, o->fcl});
                 else if (o->kind == "greedy-step")

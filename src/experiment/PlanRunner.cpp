@@ -82,8 +82,14 @@ namespace crplan
         return {};
     }
 
-    PlanResult planScene(const PlanningContextPtr &context, const PlanRequest &request)
+    PlanResult planScene(const PlanningContextPtr &context, const PlanRequest &request, PlanObserver *observer)
     {
+        const auto enter = [observer](PlanStage stage)
+        {
+            if (observer != nullptr)
+                observer->enter(stage);
+        };
+        enter(PlanStage::Setup);
         checkTimeLimit(request.timePerLeg, "time per leg");
         const Scene &scene = context->scene();
         const auto &si = context->spaceInformation();
@@ -97,9 +103,12 @@ namespace crplan
         bool setUp = false;
         for (const Target &target : targetsOf(scene, request.waypoints))
         {
+            enter(PlanStage::Setup);
             LegResult leg;
             leg.target = target.name;
             const ompl::base::ProblemDefinitionPtr pdef = context->problem(result.path.back(), target.config->xyz, request.objective);
+            if (observer != nullptr)
+                observer->problemMade(*pdef);
             planner->clear();
             planner->setProblemDefinition(pdef);
             if (!setUp)
@@ -110,9 +119,11 @@ namespace crplan
                 result.setupTime = ompl::time::seconds(ompl::time::now() - setupStart);
                 setUp = true;
             }
+            enter(PlanStage::Solve);
             const ompl::time::point legStart = ompl::time::now();
             const ompl::base::PlannerStatus status = planner->solve(request.timePerLeg);
             leg.time = ompl::time::seconds(ompl::time::now() - legStart);
+            enter(PlanStage::Other);
             leg.iterations = iterationsOf(*planner);
             if (const auto *potential = dynamic_cast<const PotentialPlanner *>(planner.get()))
                 leg.stop = potential->stopReason();
@@ -125,7 +136,11 @@ namespace crplan
                 break;
             }
             if (request.simplify && plannerEntry(request.planner).kind == PlannerKind::Sampling)
+            {
+                enter(PlanStage::Simplify);
                 ompl::geometric::PathSimplifier(si, pdef->getGoal()).simplifyMax(*path);
+                enter(PlanStage::Other);
+            }
             leg.states = path->getStateCount();
             for (std::size_t i = 1; i < path->getStateCount(); ++i)
                 result.path.push_back(context->space()->toShape(path->getState(i)));
@@ -135,7 +150,9 @@ namespace crplan
         }
         result.time = ompl::time::seconds(ompl::time::now() - started);
         result.goalDistance = goalDistanceOf(scene, result.path.back(), scene.goal.xyz);
+        enter(PlanStage::Revalidate);
         result.invalidReason = revalidate(*context, result.path);
+        enter(PlanStage::Other);
         result.valid = result.invalidReason.empty();
         const bool finished = result.legs.size() == targetsOf(scene, request.waypoints).size() &&
                               result.legs.back().status != PlanStatus::Failed;

@@ -53,9 +53,31 @@ namespace crplan
         std::string invalidReason;
     };
 
+    /// The stages of planScene, in the order a leg passes them; Other is the glue between them.
+    enum class PlanStage
+    {
+        Setup,      ///< making the planner, each leg's problem and the planner's set-up
+        Solve,      ///< the planner's solve()
+        Simplify,   ///< shortcutting a sampling planner's path
+        Revalidate, ///< re-validating the whole path
+        Other
+    };
+
+    /// Told by planScene what it is doing, on the thread that plans (experiment/PlanProfile's
+    /// phase clock). A stage lasts from its enter() to the next.
+    class PlanObserver
+    {
+    public:
+        virtual ~PlanObserver() = default;
+        virtual void enter(PlanStage stage) = 0;
+        /// Each leg's problem, before the planner sees it (the observer may replace its goal).
+        virtual void problemMade(ompl::base::ProblemDefinition &problem) = 0;
+    };
+
     /// Plans `context`'s scene. Legs: greedy-style planners start each leg wherever the previous one
     /// stopped; a leg without any path ends the plan (status Failed).
-    PlanResult planScene(const PlanningContextPtr &context, const PlanRequest &request);
+    PlanResult planScene(const PlanningContextPtr &context, const PlanRequest &request,
+                         PlanObserver *observer = nullptr);
 
     /// Re-validates a path: every state valid, every consecutive motion valid. Returns an empty
     /// string when valid, else what failed.

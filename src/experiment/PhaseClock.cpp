@@ -1,0 +1,84 @@
+#include "crplan/experiment/detail/PhaseClock.hpp"
+
+#include <time.h>
+
+namespace crplan
+{
+    namespace
+    {
+        thread_local PhaseClock *activeClock = nullptr;
+
+        std::int64_t threadCpuNanoseconds()
+        {
+            timespec t{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+            return std::int64_t(t.tv_sec) * 1000000000 + t.tv_nsec;
+        }
+
+        std::int64_t nanoseconds(PhaseClock::Clock::duration d)
+        {
+            return std::chrono::duration_cast<std::chrono::nanoseconds>(d).count();
+        }
+    } // namespace
+
+    PhaseClock::Activation::Activation(PhaseClock &clock)
+        : previous_(activeClock)
+    {
+        activeClock = &clock;
+    }
+
+    PhaseClock::Activation::~Activation() { activeClock = previous_; }
+
+    PhaseClock::Timed::Timed(CheckPhase phase)
+        : clock_(activeClock)
+        , phase_(phase)
+    {
+        if (clock_ == nullptr)
+            return;
+        auto &tallies = clock_->tallies_[index(clock_->stage_)];
+        if (clock_->depth_++ == 0)
+        {
+            clock_->outer_ = phase;
+            ++tallies[std::size_t(phase)].calls;
+            start_ = Clock::now();
+        }
+        // A state check (or margin evaluation) is one of the outermost call it is part of.
+        if (phase == CheckPhase::StateCheck)
+            ++tallies[std::size_t(clock_->outer_)].evaluations;
+    }
+
+    PhaseClock::Timed::~Timed()
+    {
+        if (clock_ == nullptr || --clock_->depth_ > 0)
+            return;
+        clock_->tallies_[index(clock_->stage_)][std::size_t(phase_)].nanoseconds += nanoseconds(Clock::now() - start_);
+    }
+
+    void PhaseClock::start()
+    {
+        *this = PhaseClock();
+        started_ = since_ = Clock::now();
+        cpuStarted_ = threadCpuNanoseconds();
+    }
+
+    void PhaseClock::lap(Clock::time_point now)
+    {
+        stages_[index(stage_)] += nanoseconds(now - since_);
+        since_ = now;
+    }
+
+    void PhaseClock::enter(PlanStage stage)
+    {
+        lap(Clock::now());
+        stage_ = stage;
+    }
+
+    void PhaseClock::stop()
+    {
+        const Clock::time_point now = Clock::now();
+        lap(now);
+        total_ = nanoseconds(now - started_);
+        cpu_ = threadCpuNanoseconds() - cpuStarted_;
+        stage_ = PlanStage::Other;
+    }
+} // namespace crplan
