@@ -42,4 +42,15 @@ namespace crplan
         EXPECT_TRUE(badOutput.out.empty());
         EXPECT_NE(test::runCrplan({"voxelize", scenePath, "--resolution", "-1", "-o", out}).exitCode, 0);
     }
+
+    TEST(CliVoxelize, AResolutionWithTooManyVoxelsIsRefusedUpFront)
+    {
+        const test::TempDir dir;
+        const test::CliResult run = test::runCrplan(
+            {"voxelize", bundledFile("octarm6_pipe.yaml"), "--resolution", "0.1", "-o", dir.file("pipe.bt")});
+        EXPECT_EQ(run.exitCode, 2) << run.describe();
+        EXPECT_NE(run.err.find("more than the bound of 1000000000"), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find("coarser resolution"), std::string::npos) << run.err;
+        EXPECT_TRUE(test::allEntries(dir.path()).empty());
+    }
 } // namespace crplan

@@ -1,5 +1,6 @@
 #pragma once
 // Turning primitive and mesh obstacles into an occupancy octree (`crplan voxelize`).
+#include "crplan/core/InputBounds.hpp"
 #include "crplan/scene/Scene.hpp"
 
 #include <memory>
@@ -17,7 +18,9 @@ namespace crplan
     /// surface (signedDistance <= √3/2·resolution): every voxel the obstacle touches is occupied,
     /// so the map never under-approximates. Only voxels meeting `region` are considered; infinite
     /// cylinders are clipped to it. Other voxels stay unknown. Octomap obstacles, a non-positive resolution or a region past the tree's
-    /// key range throw InputError.
+    /// key range throw InputError, and so do more voxels to test than bounds::voxelizedVoxels (counted
+    /// before any is tested) or more than `maxOccupied` marked occupied (the tree's memory).
     std::unique_ptr<octomap::OcTree> voxelize(const std::vector<Obstacle> &obstacles, const Eigen::AlignedBox3d &region,
-                                              double resolution);
+                                              double resolution,
+                                              std::size_t maxOccupied = bounds::voxelizedOccupied);
 } // namespace crplan

@@ -21,6 +21,13 @@ namespace crplan::bounds
     /// so a page of about 30 MB): longer paths are shown decimated (docs/viewer.md §2).
     constexpr std::size_t viewerFrames = 20'000;
 
+    /// Voxels `crplan voxelize` tests (the obstacles' padded bounds at the resolution, summed), each
+    /// a signed-distance query: the pipe scene at 0.5 cm tests 2.4e8 in seconds, at 0.1 cm 3e10.
+    constexpr std::size_t voxelizedVoxels = 1'000'000'000;
+    /// Voxels `crplan voxelize` marks occupied before the map is pruned, each a leaf of about 25
+    /// bytes: a map of at most about 1.3 GB while it is built.
+    constexpr std::size_t voxelizedOccupied = 50'000'000;
+
     /// YAML nodes a document may expand to through its aliases, per byte of its text (plus a
     /// kilobyte's worth): an alias may repeat a definition a few times, never "billion laughs".
     constexpr std::size_t yamlNodesPerByte = 16;

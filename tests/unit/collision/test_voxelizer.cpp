@@ -124,4 +124,34 @@ namespace crplan
         // 1 mm voxels over ±155 cm exceed the 65 536-voxel key range per axis.
         EXPECT_THROW(voxelize(pipe.obstacles, pipe.bounds(), 0.001), InputError);
     }
+
+    TEST(Voxelizer, VoxelsToTestAndVoxelsOccupiedAreBounded)
+    {
+        // The pipe scene's infinite cylinders cross the ±155 cm region: at 0.1 cm that is about
+        // 3e10 voxels to test (the marking took minutes and gigabytes); at 1 cm about 3e7.
+        const Scene pipe = loadScene(bundledFile("octarm6_pipe.yaml"));
+        const auto refusal = [](const std::vector<Obstacle> &obstacles, const Eigen::AlignedBox3d &region, double h,
+                                std::size_t maxOccupied = bounds::voxelizedOccupied)
+        {
+            try
+            {
+                voxelize(obstacles, region, h, maxOccupied);
+            }
+            catch (const InputError &e)
+            {
+                return std::string(e.what());
+            }
+            return std::string("accepted");
+        };
+        EXPECT_NE(refusal(pipe.obstacles, pipe.bounds(), 0.1).find("more than the bound of 1000000000"),
+                  std::string::npos);
+        EXPECT_GT(occupiedLeaves(*voxelize(pipe.obstacles, pipe.bounds(), 2.0)).size(), 0u);
+        // A solid box fills its inside: 41³ = 68,921 voxels occupied at 1 cm, over a bound of 50,000.
+        Obstacle box;
+        box.type = Obstacle::Type::Box;
+        box.size = Eigen::Vector3d(40.0, 40.0, 40.0);
+        const Eigen::AlignedBox3d region(Eigen::Vector3d::Constant(-20.0), Eigen::Vector3d::Constant(20.0));
+        EXPECT_NE(refusal({box}, region, 1.0, 50'000).find("more than 50000 occupied voxels"), std::string::npos);
+        EXPECT_EQ(refusal({box}, region, 1.0, 70'000), "accepted");
+    }
 } // namespace crplan
