@@ -90,6 +90,8 @@ TEST(CliFullDisk, AFailingStandardOutputLeavesNoNewFile)
         {"trajectory", dir.file("p.json"), "--scene", pipeScene, "--rate", "10", "--max-actuator-speed", "20", "-o",
          out + "t.csv"},
         {"voxelize", pipeScene, "--resolution", "4", "-o", out + "v.bt"},
+        {"teleop", pipeScene, "--input", CRPLAN_SOURCE_DIR "/examples/teleop_session.csv", "--headless", "--out",
+         out + "o.csv"},
         {"distance-field", bundledFile("octarm6_pipe_octomap.yaml"), "--no-cache", "-o", out + "f.field"},
         {"benchmark", dir.write("b.yaml", "name: b\nscene: " + pipeScene +
                                               "\nplanners: [{planner: RRTConnect}]\nruns: 1\ntime_limit: 0.2\n"),
