@@ -189,8 +189,8 @@ namespace crplan
         /// (or a lower bound within `tolerance`: ObstacleModel::lowerClearance). `fields`, when
         /// given, answer for the models they cover where their proven lower bound is within
         /// kFieldTolerance of their upper one (or of what the other models leave).
-        double clearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance = {},
-                         const FieldClearances *fields = nullptr) const
+        double obstacleClearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance = {},
+                                 const FieldClearances *fields = nullptr) const
         {
             double best = bound;
             std::optional<bool> settled; // by the fields, asked once: after the cheaper models
@@ -210,6 +210,13 @@ namespace crplan
                 }
                 best = std::min(best, models[i]->lowerClearance(query, best, tolerance));
             }
+            return best;
+        }
+
+        /// The obstacles' and, when enabled, the self clearance, exact below `bound`.
+        double clearance(BodyQuery &query, double bound) const
+        {
+            const double best = obstacleClearance(query, bound);
             return options.selfCollision ? selfClearance(query.body, best) : best;
         }
 
@@ -311,7 +318,14 @@ namespace crplan
         const Impl::Lease lease(*impl_, impl_->exact, shape);
         // fields never changes once the constructor has built them (options().fieldBounds).
         const FieldClearances *fields = impl_->options.fieldBounds ? impl_->fields.get() : nullptr;
-        return impl_->clearance(*lease, margin + enough, {margin, kCertificationTolerance}, fields) - margin;
+        const double obstacles =
+            impl_->obstacleClearance(*lease, margin + enough, {margin, kCertificationTolerance}, fields) - margin;
+        if (!impl_->options.selfCollision || !(obstacles > 0.0))
+            return obstacles;
+        // Both capsules of a pair move, so their gap may close twice as fast as MotionBound's
+        // clearance rate (docs/motion-model.md §3): half the pair's excess keeps that rate.
+        const double wanted = std::min(enough, obstacles);
+        return std::min(obstacles, 0.5 * (impl_->selfClearance((*lease).body, margin + 2.0 * wanted) - margin));
     }
 
     void CollisionWorld::obstacleClearances(const SectionShape *shape, double *out) const

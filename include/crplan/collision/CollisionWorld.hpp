@@ -80,7 +80,8 @@ namespace crplan
         /// (or of `enough`, when that is less): the search stops early far from obstacles (a
         /// ShapeExcess for MotionCertifier, docs/motion-model.md §4). With options().fieldBounds,
         /// the fields' bound answers for the octomaps and meshes where it is within 1/4 of their
-        /// excess (or of `enough`), so the bound is then at least 1/4 of the true excess.
+        /// excess (or of `enough`), so the bound is then at least 1/4 of the true excess. With
+        /// options().selfCollision, the self gap counts by half its excess (two moving capsules).
         double marginExcess(const SectionShape *shape, double enough) const;
 
         /// Per-obstacle clearance (`out` has obstacleCount() entries), for eq. 56's per-obstacle terms.

@@ -639,6 +639,30 @@ namespace crplan
         }
     }
 
+    TEST(CollisionWorld, TheSelfGapCountsByHalfItsExcessInCertificates)
+    {
+        // Both capsules of a self pair move, so their gap may change at twice the rate MotionBound
+        // bounds for the body against fixed obstacles (docs/motion-model.md §4): marginExcess
+        // reports half the pair's excess, which changes no faster than an obstacle's.
+        // The open U of SelfCollisionOfNonAdjacentSections, on an arm whose actuators sit 0.5 cm off
+        // the backbone so that the U is within its Jones limits.
+        const Robot bendy("bendy", {{28, 42, 0.5, 6, 4.5}, {24, 36, 0.5, 6, 4.5}, {28, 42, 0.5, 6, 4.5}});
+        const Shape open{{30, 0, 0}, {30, pi / 30, 0}, {35, 0, 0}};
+        const double gap = 2 * 30 / pi - 9;
+        Scene scene = sceneWith({}, bendy);
+        scene.safetyMargin = 1.0;
+        const CollisionWorld on(scene, BodyOptions{16, true, true}), off(scene);
+        EXPECT_NEAR(on.marginExcess(open.data(), inf), 0.5 * (gap - 1.0), 1e-9);
+        EXPECT_GE(on.marginExcess(open.data(), 1.0), 1.0); // enough asked: any value past it
+        EXPECT_EQ(off.marginExcess(open.data(), inf), inf);
+        // The obstacles' excess when it is the smaller: a sphere 2.5 cm off the base section's side.
+        Scene near = sceneWith({sphere({8.0, 0.0, 15.0}, 1.0)}, bendy);
+        near.safetyMargin = 1.0;
+        const CollisionWorld both(near, BodyOptions{16, true, true});
+        EXPECT_NEAR(both.marginExcess(open.data(), inf), both.clearance(open.data()) - 1.0, 1e-9);
+        EXPECT_LT(both.clearance(open.data()) - 1.0, 0.5 * (gap - 1.0));
+    }
+
     TEST(CollisionWorld, RejectsABadSafetyMargin)
     {
         for (const double margin : {-0.5, std::nan(""), inf})
