@@ -29,7 +29,10 @@ namespace
         {
             Scene scene = loadScene(bundledFile(file));
             scene.interpolation = interpolation;
-            context = std::make_shared<PlanningContext>(std::move(scene));
+            // Certification itself: the memo would answer the cycle's repeats (the same 512 motions).
+            PlanningOptions options;
+            options.rememberMotions = false;
+            context = std::make_shared<PlanningContext>(std::move(scene), options);
             const auto &si = context->spaceInformation();
             const auto sampler = si->allocStateSampler();
             const double range = 0.2 * si->getMaximumExtent();

@@ -20,7 +20,7 @@ namespace crplan
         requireCollisionFree(scene_, [this](const Shape &shape) { return world_->inCollision(shape.data()); });
         space_->setInterpolation(scene_.interpolation);
         si_->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si_, world_));
-        si_->setMotionValidator(std::make_shared<ArmMotionValidator>(si_, options.certification));
+        si_->setMotionValidator(std::make_shared<ArmMotionValidator>(si_, options.certification, options.rememberMotions));
         si_->setup();
     }
 

@@ -8,18 +8,23 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include <cstdint>
+
 namespace crplan
 {
     class ShapeStateSpace;
 
-    /// Thread-safe: no state is kept between calls. OMPL's valid/invalid motion counters are left
-    /// at 0 (plain integers: updating them from several threads would be a data race). Needs a
-    /// ShapeStateSpace and, when checking, an ArmValidityChecker on the SpaceInformation
-    /// (InputError otherwise).
+    /// Thread-safe: what is kept between calls is per thread (the last verdicts, MotionMemo). OMPL's
+    /// valid/invalid motion counters are left at 0 (plain integers: updating them from several
+    /// threads would be a data race). Needs a ShapeStateSpace and, when checking, an
+    /// ArmValidityChecker on the SpaceInformation (InputError otherwise).
     class ArmMotionValidator : public ompl::base::MotionValidator
     {
     public:
-        explicit ArmMotionValidator(const ompl::base::SpaceInformationPtr &si, CertificationSettings settings = {});
+        /// `remember`: answer a motion asked about again (same states, bit for bit, same checker)
+        /// from the thread's last verdicts instead of certifying it again (detail/MotionMemo.hpp).
+        explicit ArmMotionValidator(const ompl::base::SpaceInformationPtr &si, CertificationSettings settings = {},
+                                    bool remember = true);
 
         /// s2 valid and the motion certified (MotionCertifier::certifies): stretches are examined
         /// coarse first, so the invalid motions a planner mostly asks about end early.
@@ -38,5 +43,7 @@ namespace crplan
 
         const ShapeStateSpace &space_;
         CertificationSettings settings_;
+        bool remember_;
+        std::uint64_t serial_; ///< this validator among all: the key of its verdicts
     };
 } // namespace crplan

@@ -21,6 +21,9 @@ namespace crplan
         BodyOptions body{withFieldBounds()};
         /// How the motion validator certifies motions (docs/motion-model.md §4).
         CertificationSettings certification;
+        /// Whether the motion validator answers a motion asked about again from its last verdicts
+        /// (the same answers; off only to measure what that saves, benchmarks/README.md).
+        bool rememberMotions{true};
 
         static BodyOptions withFieldBounds()
         {

@@ -50,11 +50,12 @@ TEST(PlanProfile, PhasesPartitionEachRunAndRevalidationChecksThePath)
         EXPECT_NEAR(phaseSum(p), run.total, 1e-12);
         EXPECT_GT(p.setup, 0.0);
         EXPECT_GT(p.motionChecks, 0.0); // RRTConnect connects its trees by motions
-        // Re-validation checks every state once and every motion between two once.
+        // Re-validation checks every state once and asks about every motion between two once (the
+        // motion validator answers most from its memo: the simplifier certified them).
         EXPECT_EQ(run.revalidation.stateChecks, run.states);
         EXPECT_EQ(run.revalidation.motionChecks, run.states - 1);
         EXPECT_EQ(run.revalidation.goalSamples, 0u);
-        EXPECT_GE(run.revalidation.evaluations, run.states + run.states - 1);
+        EXPECT_GE(run.revalidation.evaluations, run.states);
         EXPECT_GE(run.solve.goalSamples, 1u); // the reference search at least
         EXPECT_GE(run.solve.motionChecks, 1u);
     }
