@@ -39,21 +39,22 @@ namespace
                                           timeLimit + "\nseed: 3\n");
     }
 
-    /// Per planner (by name), its runs' solved flags in run order ("1001"), read from a Planner Arena
-    /// database with python3's sqlite3.
-    std::string solvedFlags(const std::string &db)
+    /// What `script` prints, run by python3 with `c` a sqlite3 connection to the database `db`.
+    std::string queried(const std::string &db, const std::string &script)
     {
-        const auto r = test::runCommand(
-            {"python3", "-c",
-             "import sqlite3, sys\n"
-             "c = sqlite3.connect(sys.argv[1])\n"
-             "for name, in c.execute('SELECT name FROM plannerConfigs ORDER BY name').fetchall():\n"
-             "    flags = c.execute('SELECT r.solved FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id '\n"
-             "                      'WHERE p.name = ? ORDER BY r.id', (name,)).fetchall()\n"
-             "    print(name, ''.join(str(f) for f, in flags))\n",
-             db});
+        const auto r = test::runCommand({"python3", "-c", "import sqlite3, sys\nc = sqlite3.connect(sys.argv[1])\n" + script, db});
         EXPECT_EQ(r.exitCode, 0) << r.describe();
         return r.out;
+    }
+
+    /// Per planner (by name), its runs' solved flags in run order ("1001"), read from a Planner Arena
+    /// database.
+    std::string solvedFlags(const std::string &db)
+    {
+        return queried(db, "for name, in c.execute('SELECT name FROM plannerConfigs ORDER BY name').fetchall():\n"
+                           "    flags = c.execute('SELECT r.solved FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id '\n"
+                           "                      'WHERE p.name = ? ORDER BY r.id', (name,)).fetchall()\n"
+                           "    print(name, ''.join(str(f) for f, in flags))\n");
     }
 
     /// "name flags" lines, keeping the flags of the planners in `deterministic` and only the run count of the others.
@@ -153,16 +154,8 @@ TEST(SlurmBenchmark, AProblemSetShardsByProblemAndKeepsEachRunsProblemAndFamily)
 
     // Every run in order with its problem and family, as the local run has them.
     const auto problems = [](const std::string &db)
-    {
-        const auto r = test::runCommand({"python3", "-c",
-                                         "import sqlite3, sys\n"
-                                         "for family, problem in sqlite3.connect(sys.argv[1]).execute(\n"
-                                         "        'SELECT family, problem FROM runs ORDER BY id'):\n"
-                                         "    print(family, problem)\n",
-                                         db});
-        EXPECT_EQ(r.exitCode, 0) << r.describe();
-        return r.out;
-    };
+    { return queried(db, "for family, problem in c.execute('SELECT family, problem FROM runs ORDER BY id'):\n"
+                         "    print(family, problem)\n"); };
     const std::string expected = problems(dir.file("local/suite.db"));
     EXPECT_EQ(std::count(expected.begin(), expected.end(), '\n'), 20) << expected;
     EXPECT_NE(expected.find("pipes pipes_000\n"), std::string::npos) << expected;
