@@ -8,6 +8,7 @@
 #include "crplan/potential/Potentials.hpp"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -121,7 +122,11 @@ namespace crplan
             }
             enter(PlanStage::Solve);
             const ompl::time::point legStart = ompl::time::now();
-            const ompl::base::PlannerStatus status = planner->solve(request.timePerLeg);
+            // Not solve(seconds): from 1 s on, OMPL polls the clock on a thread of its own, which is
+            // started for every leg and joined only when its 1 ms sleep ends (up to 1 ms of wall clock
+            // per leg, issue #27). Reading the clock at each check costs tens of nanoseconds.
+            const ompl::base::PlannerStatus status =
+                planner->solve(ompl::base::timedPlannerTerminationCondition(request.timePerLeg));
             leg.time = ompl::time::seconds(ompl::time::now() - legStart);
             enter(PlanStage::Other);
             leg.iterations = iterationsOf(*planner);
