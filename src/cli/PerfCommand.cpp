@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <iomanip>
 #include <memory>
 #include <sstream>
 
@@ -139,6 +140,22 @@ namespace crplan::cli
             return out;
         }
 
+        /// The plan profile's figures, then a line per phase (perf --kind plan without --json).
+        std::string describePlan(const nlohmann::ordered_json &r)
+        {
+            std::ostringstream out;
+            out << std::fixed << std::setprecision(3) << r["planner"].get<std::string>() << " on "
+                << r["scene"].get<std::string>() << ": " << r["runs"] << " runs, success rate "
+                << r["success_rate"].get<double>() << ", median " << r["median_ms"].get<double>() << " ms, p95 "
+                << r["p95_ms"].get<double>() << " ms, mean " << r["mean_ms"].get<double>() << " ms (median CPU "
+                << r["median_cpu_ms"].get<double>() << " ms); set-up once " << r["context_setup_ms"].get<double>()
+                << " ms\n";
+            for (const auto &[phase, ms] : r["phases"].items())
+                out << "  " << phase << ": mean " << ms["mean_ms"].get<double>() << " ms, median "
+                    << ms["median_ms"].get<double>() << " ms, p95 " << ms["p95_ms"].get<double>() << " ms\n";
+            return out.str();
+        }
+
         std::string describe(const nlohmann::ordered_json &result)
         {
             std::ostringstream out;
@@ -194,9 +211,7 @@ namespace crplan::cli
                 if (o->kind == "plan")
                 {
                     result = benchPlan(*o);
-                    nlohmann::ordered_json summary = result;
-                    summary.erase("per_run"); // the text is the summary; --json has every run
-                    emit(o->json, result, describe(summary));
+                    emit(o->json, result, describePlan(result)); // --json has every run too
                     return;
                 }
                 if (o->kind == "validity")
