@@ -2,7 +2,7 @@
 
 #include "crplan/core/Error.hpp"
 #include "crplan/core/InputBounds.hpp"
-#include "crplan/scene/detail/InputFile.hpp"
+#include "crplan/io/InputFile.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -121,7 +121,7 @@ namespace crplan::cli
     std::vector<Shape> readPathFile(const Robot &robot, const std::string &path)
     {
         const std::string name = "--path " + path;
-        return parsePathFile(robot, readInputFile(path, name), name);
+        return parsePathFile(robot, io::readInputFile(path, name), name);
     }
 
     std::vector<Shape> parsePathFile(const Robot &robot, const std::string &text, const std::string &name)
@@ -132,12 +132,12 @@ namespace crplan::cli
     std::optional<ShapeInterpolation> readPathInterpolation(const std::string &path)
     {
         const std::string name = "--path " + path;
-        return interpolationOf(parsedJson(readInputFile(path, name), name), name);
+        return interpolationOf(parsedJson(io::readInputFile(path, name), name), name);
     }
 
     PathFileContents readPathFileContents(const Robot &robot, const std::string &path, const std::string &name)
     {
-        const nlohmann::json root = parsedJson(readInputFile(path, name), name);
+        const nlohmann::json root = parsedJson(io::readInputFile(path, name), name);
         return {statesOf(robot, root, name), interpolationOf(root, name)};
     }
 

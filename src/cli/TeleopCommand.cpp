@@ -16,7 +16,7 @@
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/io/StandardOutput.hpp"
 #include "crplan/scene/SceneLoader.hpp"
-#include "crplan/scene/detail/InputFile.hpp"
+#include "crplan/io/InputFile.hpp"
 #include "crplan/teleop/CertifiedStepGuard.hpp"
 #include "crplan/teleop/RecordedInput.hpp"
 #include "crplan/teleop/TeleopController.hpp"
@@ -59,7 +59,7 @@ namespace crplan::cli
         /// A regular file only, as every input: a device or FIFO could be read forever.
         std::vector<RawTick> recordedTicks(const std::string &path)
         {
-            std::istringstream in(readInputFile(path, "--input " + path));
+            std::istringstream in(io::readInputFile(path, "--input " + path));
             return readRecordedInput(in, path);
         }
 

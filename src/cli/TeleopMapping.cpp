@@ -1,6 +1,6 @@
 #include "TeleopMapping.hpp"
 
-#include "crplan/scene/detail/YamlFields.hpp"
+#include "crplan/io/YamlFields.hpp"
 
 #include <cmath>
 

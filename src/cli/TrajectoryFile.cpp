@@ -2,7 +2,7 @@
 
 #include "crplan/core/Error.hpp"
 #include "crplan/core/InputBounds.hpp"
-#include "crplan/scene/detail/InputFile.hpp"
+#include "crplan/io/InputFile.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -73,7 +73,7 @@ namespace crplan::cli
     std::vector<Shape> readTrajectoryFile(const Robot &robot, const std::string &path)
     {
         const std::string file = "--trajectory " + path;
-        return parseTrajectoryFile(robot, readInputFile(path, file), file);
+        return parseTrajectoryFile(robot, io::readInputFile(path, file), file);
     }
 
     std::vector<Shape> parseTrajectoryFile(const Robot &robot, const std::string &text, const std::string &file)

@@ -6,7 +6,7 @@
 
 #include "crplan/core/Error.hpp"
 #include "crplan/io/OutputSet.hpp"
-#include "crplan/scene/detail/OctomapLoader.hpp"
+#include "crplan/scene/OctomapLoader.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/collision/Voxelizer.hpp"
 

@@ -3,7 +3,7 @@
 #include "crplan/base/TimeLimit.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/problems/ProblemManifest.hpp"
-#include "crplan/scene/detail/YamlFields.hpp"
+#include "crplan/io/YamlFields.hpp"
 
 #include <cmath>
 #include <filesystem>

@@ -2,7 +2,7 @@
 #include "crplan/core/ConfigurationDistances.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/potential/detail/LatticeKey.hpp"
+#include "crplan/potential/LatticeKey.hpp"
 
 #include <cmath>
 #include <functional>

@@ -1,6 +1,6 @@
 #include "crplan/planners/GreedyWalk.hpp"
 
-#include "crplan/potential/detail/LatticeKey.hpp"
+#include "crplan/potential/LatticeKey.hpp"
 #include "crplan/planners/detail/PrefixTreeEvaluator.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "crplan/potential/detail/LatticeKey.hpp"
+#include "crplan/potential/LatticeKey.hpp"
 
 #include <boost/container_hash/hash.hpp>
 

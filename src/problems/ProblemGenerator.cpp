@@ -8,7 +8,7 @@
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/RobotLoader.hpp"
 #include "crplan/scene/SceneLoader.hpp"
-#include "crplan/scene/detail/OctomapLoader.hpp"
+#include "crplan/scene/OctomapLoader.hpp"
 
 #include <octomap/OcTree.h>
 

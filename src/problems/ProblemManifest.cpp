@@ -2,7 +2,7 @@
 
 #include "crplan/core/Error.hpp"
 #include "crplan/io/ExactDecimal.hpp"
-#include "crplan/scene/detail/YamlFields.hpp"
+#include "crplan/io/YamlFields.hpp"
 
 #include <nlohmann/json.hpp>
 

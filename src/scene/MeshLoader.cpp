@@ -1,7 +1,7 @@
 #include "crplan/scene/detail/MeshLoader.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/scene/detail/InputFile.hpp"
+#include "crplan/io/InputFile.hpp"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -61,7 +61,7 @@ namespace crplan
         /// Assimp reads an ASCII STL cut short without complaint, keeping the facets before the cut.
         void expectCompleteStl(const std::string &path)
         {
-            const std::string bytes = readInputFile(path, "mesh '" + path + "'");
+            const std::string bytes = io::readInputFile(path, "mesh '" + path + "'");
             if (bytes.compare(0, 5, "solid") != 0 || isBinaryStl(bytes))
                 return;
             const std::size_t lastCharacter = bytes.find_last_not_of(" \t\r\n");

@@ -1,7 +1,7 @@
-#include "crplan/scene/detail/OctomapLoader.hpp"
+#include "crplan/scene/OctomapLoader.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/scene/detail/InputFile.hpp"
+#include "crplan/io/InputFile.hpp"
 
 #include <octomap/OcTree.h>
 
@@ -172,7 +172,7 @@ namespace crplan
 
         std::unique_ptr<octomap::OcTree> readTree(const std::string &path, Encoding encoding)
         {
-            const std::string bytes = readInputFile(path, "octomap '" + path + "'");
+            const std::string bytes = io::readInputFile(path, "octomap '" + path + "'");
             const Header header = readHeader(bytes, encoding, path);
             if (header.treeType != "OcTree")
                 reject(path, "holds a '" + header.treeType + "', expected an OcTree");

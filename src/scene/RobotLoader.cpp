@@ -1,7 +1,7 @@
 #include "crplan/scene/RobotLoader.hpp"
 #include "crplan/scene/detail/RobotParser.hpp"
 
-#include "crplan/scene/detail/YamlFields.hpp"
+#include "crplan/io/YamlFields.hpp"
 
 namespace crplan
 {

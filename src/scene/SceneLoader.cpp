@@ -5,10 +5,10 @@
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/scene/ObstacleGeometry.hpp"
 #include "crplan/scene/detail/MeshLoader.hpp"
-#include "crplan/scene/detail/OctomapLoader.hpp"
+#include "crplan/scene/OctomapLoader.hpp"
 #include "crplan/scene/RobotLoader.hpp"
 #include "crplan/scene/detail/RobotParser.hpp"
-#include "crplan/scene/detail/YamlFields.hpp"
+#include "crplan/io/YamlFields.hpp"
 
 #include <cmath>
 #include <filesystem>

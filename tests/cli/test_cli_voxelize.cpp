@@ -6,7 +6,7 @@
 #include "crplan/collision/Voxelizer.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
-#include "crplan/scene/detail/OctomapLoader.hpp"
+#include "crplan/scene/OctomapLoader.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 // a binary file are read as a .bt, the others as an .ot (the loader picks the encoding by extension).
 #include "FuzzInput.hpp"
 
-#include "crplan/scene/detail/OctomapLoader.hpp"
+#include "crplan/scene/OctomapLoader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {

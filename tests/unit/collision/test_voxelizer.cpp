@@ -1,6 +1,6 @@
 // Voxelising obstacles into octrees (Voxelizer.hpp); `crplan voxelize` is tested in tests/cli/test_cli_voxelize.cpp.
 #include "crplan/collision/PointObstacleDistance.hpp"
-#include "crplan/scene/detail/OctomapLoader.hpp"
+#include "crplan/scene/OctomapLoader.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 #include "crplan/collision/Voxelizer.hpp"

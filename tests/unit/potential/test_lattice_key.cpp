@@ -1,6 +1,6 @@
 // A configuration's lattice coordinates as one key (detail/LatticeKey.hpp), as the potential planners' visited
 // sets compare, order and hash them.
-#include "crplan/potential/detail/LatticeKey.hpp"
+#include "crplan/potential/LatticeKey.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 #include "crplan/core/BendingVector.hpp"
 #include "crplan/collision/BodyClearance.hpp"
 #include "crplan/core/JonesLimits.hpp"
-#include "crplan/scene/detail/OctomapLoader.hpp"
+#include "crplan/scene/OctomapLoader.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 

@@ -2,8 +2,8 @@
 // a key given twice, or a map or mesh cut short is an InputError naming the file, never a silent partial load.
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/detail/MeshLoader.hpp"
-#include "crplan/scene/detail/OctomapLoader.hpp"
-#include "crplan/scene/detail/YamlFields.hpp"
+#include "crplan/scene/OctomapLoader.hpp"
+#include "crplan/io/YamlFields.hpp"
 #include "crplan/scene/SceneLoader.hpp"
 
 #include "Files.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // The robot mapping of a robot file's root or a scene's inline `robot:` (environments/README.md).
 #include "crplan/core/Robot.hpp"
-#include "crplan/scene/detail/YamlFields.hpp"
+#include "crplan/io/YamlFields.hpp"
 
 namespace crplan
 {

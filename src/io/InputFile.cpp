@@ -1,4 +1,4 @@
-#include "crplan/scene/detail/InputFile.hpp"
+#include "crplan/io/InputFile.hpp"
 
 #include "crplan/core/Error.hpp"
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace crplan
+namespace crplan::io
 {
     std::string readInputFile(const std::string &path, const std::string &name)
     {
@@ -40,4 +40,4 @@ namespace crplan
             throw InputError(name + ": cannot read");
         return text;
     }
-}  // namespace crplan
+}  // namespace crplan::io

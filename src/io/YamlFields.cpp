@@ -1,8 +1,8 @@
-#include "crplan/scene/detail/YamlFields.hpp"
+#include "crplan/io/YamlFields.hpp"
 
 #include "crplan/core/Error.hpp"
 #include "crplan/core/InputBounds.hpp"
-#include "crplan/scene/detail/InputFile.hpp"
+#include "crplan/io/InputFile.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 
@@ -347,7 +347,7 @@ namespace crplan::yaml
 
     Field loadFile(const std::string &path)
     {
-        return parsed(readInputFile(path, path), path);
+        return parsed(io::readInputFile(path, path), path);
     }
 
     Field loadText(const std::string &text, const std::string &name)

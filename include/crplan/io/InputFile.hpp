@@ -3,10 +3,10 @@
 // directory, a missing file or a failed read is an InputError naming the file, never a stream error.
 #include <string>
 
-namespace crplan
+namespace crplan::io
 {
     /// The bytes of the regular file `path`; throws InputError starting with `name` (e.g. "--path p.json")
     /// when it is missing, not a regular file (a directory, a device) or cannot be read to its end, or
     /// the name is empty or holds a NUL character.
     std::string readInputFile(const std::string &path, const std::string &name);
-}  // namespace crplan
+}  // namespace crplan::io
