@@ -6,9 +6,8 @@ pybind11_add_module(_crplan MODULE
   src/PlanningBindings.cpp src/PotentialBindings.cpp src/SweepBindings.cpp src/BenchmarkBindings.cpp
   src/RenderBindings.cpp src/ViewBindings.cpp src/FileBindings.cpp src/FilePath.cpp src/PathFileBindings.cpp
   src/ProblemBindings.cpp)
-# crplan_cli_support: the path files' reader and writer, until they move into a library module.
 target_link_libraries(_crplan PRIVATE crplan_problems crplan_experiment crplan_planners crplan_render crplan_view crplan_scene
-  crplan_io crplan_core crplan_cli_support)
+  crplan_io crplan_core)
 target_compile_options(_crplan PRIVATE -Wall -Wextra)
 
 # The package in the build tree: the extension next to the pure-Python files.

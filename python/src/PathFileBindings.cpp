@@ -4,7 +4,7 @@
 #include "Bindings.hpp"
 #include "FilePath.hpp"
 
-#include "PathFile.hpp"
+#include "crplan/experiment/PathFile.hpp"
 #include "crplan/io/OutputFile.hpp"
 
 #include <pybind11/stl.h>
@@ -15,10 +15,10 @@ namespace crplan::python
     {
         py::tuple readPath(const FilePath &file, const Robot &robot)
         {
-            cli::PathFileContents contents;
+            PathFileContents contents;
             {
                 py::gil_scoped_release release;
-                contents = cli::readPathFileContents(robot, file.value, file.value);
+                contents = readPathFileContents(robot, file.value, file.value);
             }
             const py::object interpolation =
                 contents.interpolation ? py::object(py::str(toString(*contents.interpolation))) : py::none();
@@ -42,7 +42,7 @@ namespace crplan::python
                              path[i] = shape;
                          });
             py::gil_scoped_release release;
-            io::writeWholeFile(file.value, cli::pathFileText(robot, path, model));
+            io::writeWholeFile(file.value, pathFileText(robot, path, model));
         }
     } // namespace
 

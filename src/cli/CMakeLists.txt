@@ -2,18 +2,6 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 
-# The helpers that read and write the commands' inputs and outputs (--skp/--xyz rows, path files,
-# trajectory CSV files, teleop mappings), apart from the commands so that the fuzzers (tests/fuzz/)
-# link them without every module.
-set(support_sources ${CMAKE_CURRENT_SOURCE_DIR}/CliSupport.cpp ${CMAKE_CURRENT_SOURCE_DIR}/PathFile.cpp
-                    ${CMAKE_CURRENT_SOURCE_DIR}/TrajectoryFile.cpp ${CMAKE_CURRENT_SOURCE_DIR}/TeleopMapping.cpp)
-list(REMOVE_ITEM sources ${support_sources})
-add_library(crplan_cli_support STATIC ${support_sources})
-target_include_directories(crplan_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crplan_cli_support PUBLIC crplan_core crplan_teleop nlohmann_json::nlohmann_json
-                                         PRIVATE crplan_scene crplan_io yaml-cpp)
-target_compile_options(crplan_cli_support PRIVATE -Wall -Wextra)
-
 # Live joysticks and the live window of `crplan teleop` (SDL2, Debian's libsdl2-dev); without it the
 # command replays recorded input headless only.
 find_package(SDL2 CONFIG QUIET)
@@ -23,7 +11,7 @@ if(NOT SDL2_FOUND)
 endif()
 add_library(crplan_cli_commands STATIC ${sources})
 target_include_directories(crplan_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crplan_cli_commands PUBLIC crplan crplan_cli_support CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+target_link_libraries(crplan_cli_commands PUBLIC crplan CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(crplan_cli_commands PRIVATE -Wall -Wextra)
 # The commands share CLI11's, nlohmann-json's and OMPL's headers, whose instantiation and optimisation
 # are most of their compile time: 8 to a translation unit, they compile in 69 s of CPU instead of 187 s

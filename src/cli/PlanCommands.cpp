@@ -1,7 +1,7 @@
 // `crplan planners` and `crplan plan`: list the planners, plan a scene.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
-#include "PathFile.hpp"
+#include "crplan/experiment/PathFile.hpp"
 
 #include "crplan/base/TimeLimit.hpp"
 #include "crplan/collision/FieldClearances.hpp"

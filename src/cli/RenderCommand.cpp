@@ -1,7 +1,7 @@
 // `crplan render SCENE [--path PATH.json] [--view yz|xz|xy|iso] [--frame scene|reach|auto] [--frames K] [--size WxH] -o OUT`:
 // a picture of a scene and, optionally, a planned path.
 #include "Commands.hpp"
-#include "PathFile.hpp"
+#include "crplan/experiment/PathFile.hpp"
 
 #include "crplan/io/OutputSet.hpp"
 #include "crplan/io/OutputTarget.hpp"

@@ -5,8 +5,8 @@
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 #include "OptionRanges.hpp"
-#include "TeleopMapping.hpp"
-#include "TrajectoryCsv.hpp"
+#include "crplan/teleop/TeleopMapping.hpp"
+#include "crplan/teleop/TrajectoryCsv.hpp"
 
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/core/Error.hpp"

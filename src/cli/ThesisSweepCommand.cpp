@@ -64,7 +64,7 @@ namespace crplan::cli
             }
         }
 
-        void reportProgress(const SweepRun &r, std::size_t done, std::size_t total)
+        void reportSweepRun(const SweepRun &r, std::size_t done, std::size_t total)
         {
             std::ostringstream line;
             line.precision(4);
@@ -131,7 +131,7 @@ namespace crplan::cli
             checkSweepFiles(dir);
             out.create(); // for the lock; removed again if the sweep fails
             const io::FolderLock lock(dir, "thesis-sweep", "--out");
-            const SweepResult result = runThesisSweep(settings, reportProgress);
+            const SweepResult result = runThesisSweep(settings, reportSweepRun);
             writeSweepFiles(settings, result, dir);
             out.keep();
             reportTotals(result);
@@ -175,7 +175,7 @@ namespace crplan::cli
             reportTotals(merged);
         }
 
-        /// How many runs shard K has reported in its Slurm error file (reportProgress' "[done/total]").
+        /// How many runs shard K has reported in its Slurm error file (reportSweepRun's "[done/total]").
         ShardProgress reportedProgress(const fs::path &errors)
         {
             static const std::regex reported(R"(^\[([0-9]+)/[0-9]+\] weight )");

@@ -2,8 +2,8 @@
 // page (docs/viewer.md).
 #include "CliSupport.hpp"
 #include "Commands.hpp"
-#include "PathFile.hpp"
-#include "TrajectoryFile.hpp"
+#include "crplan/experiment/PathFile.hpp"
+#include "crplan/teleop/TrajectoryFile.hpp"
 
 #include "crplan/core/Error.hpp"
 #include "crplan/io/OutputSet.hpp"

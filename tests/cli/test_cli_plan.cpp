@@ -2,7 +2,7 @@
 // determinism for a fixed seed, bad input.
 #include "CliRunner.hpp"
 #include "Files.hpp"
-#include "PathFile.hpp"
+#include "crplan/experiment/PathFile.hpp"
 
 #include "crplan/experiment/PlanRunner.hpp"
 #include "crplan/scene/DataDirectories.hpp"
@@ -223,7 +223,7 @@ TEST(CliPlan, PathFileReReadsToTheStatesThatWereChecked)
     const std::string out = dir.file("path.json");
     ASSERT_EQ(runCrplan({"plan", pipeScene, "--planner", "RRTConnect", "--seed", "3", "--out", out}).exitCode, 0);
     const crplan::Scene scene = crplan::loadScene(pipeScene);
-    const std::vector<crplan::Shape> path = crplan::cli::readPathFile(scene.robot, out);
+    const std::vector<crplan::Shape> path = crplan::readPathFile(scene.robot, out);
     const auto file = nlohmann::json::parse(readFile(out));
     ASSERT_EQ(path.size(), file["states"].size());
     for (std::size_t k = 0; k < path.size(); ++k)

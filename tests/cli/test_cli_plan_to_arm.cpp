@@ -4,7 +4,7 @@
 // its planner sampled motions at 1% of the extent and stepped over a thin contact.
 #include "CliRunner.hpp"
 #include "Files.hpp"
-#include "TrajectoryFile.hpp"
+#include "crplan/teleop/TrajectoryFile.hpp"
 
 #include "crplan/collision/CollisionWorld.hpp"
 #include "crplan/core/JonesLimits.hpp"
@@ -32,7 +32,7 @@ namespace
         ASSERT_EQ(converted.exitCode, 0) << sceneName << " " << planner << ": " << converted.describe();
         const crplan::Scene loaded = crplan::loadScene(scene);
         const crplan::CollisionWorld world(loaded);
-        const std::vector<crplan::Shape> samples = crplan::cli::readTrajectoryFile(loaded.robot, trajectory);
+        const std::vector<crplan::Shape> samples = crplan::readTrajectoryFile(loaded.robot, trajectory);
         ASSERT_GT(samples.size(), 1u);
         for (std::size_t k = 0; k < samples.size(); ++k)
         {

@@ -4,7 +4,7 @@
 #include "CliRunner.hpp"
 #include "Files.hpp"
 #include "PngImage.hpp"
-#include "TrajectoryFile.hpp"
+#include "crplan/teleop/TrajectoryFile.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/scene/DataDirectories.hpp"
@@ -104,7 +104,7 @@ TEST(CliTeleop, EveryReplayedRowReReadsWithinTheJonesLimits)
     ASSERT_EQ(r.exitCode, 0) << r.describe();
     ASSERT_NE(r.out.find("clamped"), std::string::npos) << r.out;
     const crplan::Robot robot = crplan::loadScene(pipeScene).robot;
-    const std::vector<crplan::Shape> shapes = crplan::cli::readTrajectoryFile(robot, out);
+    const std::vector<crplan::Shape> shapes = crplan::readTrajectoryFile(robot, out);
     const auto table = rows(readFile(out));
     ASSERT_EQ(shapes.size() + 1, table.size());
     std::size_t onTheLimit = 0;

@@ -3,9 +3,9 @@
 // the limits or touches an obstacle is reported by segment, with nothing written.
 #include "CliRunner.hpp"
 #include "Files.hpp"
-#include "PathFile.hpp"
-#include "TrajectoryCsv.hpp"
-#include "TrajectoryFile.hpp"
+#include "crplan/experiment/PathFile.hpp"
+#include "crplan/teleop/TrajectoryCsv.hpp"
+#include "crplan/teleop/TrajectoryFile.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/scene/DataDirectories.hpp"
@@ -227,9 +227,9 @@ TEST(CliTrajectory, CsvReReadsBitIdenticallyToTheSamples)
                               "--max-actuator-speed", "5", "-o", out});
     ASSERT_EQ(r.exitCode, 0) << r.describe();
     const crplan::Scene scene = crplan::loadScene(pipeScene);
-    const auto samples = crplan::timeParameterise(scene.robot, scene.motionMode, crplan::cli::readPathFile(scene.robot, path),
+    const auto samples = crplan::timeParameterise(scene.robot, scene.motionMode, crplan::readPathFile(scene.robot, path),
                                                   crplan::ShapeInterpolation::ActuatorLengths, {100.0, 5.0, std::nullopt});
-    const std::vector<crplan::Shape> reread = crplan::cli::readTrajectoryFile(scene.robot, out);
+    const std::vector<crplan::Shape> reread = crplan::readTrajectoryFile(scene.robot, out);
     ASSERT_EQ(reread.size(), samples.size());
     const Csv csv = readCsv(out);
     for (std::size_t k = 0; k < samples.size(); ++k)
@@ -248,12 +248,12 @@ TEST(CliTrajectory, CsvRowsOfAwkwardShapesReadBackBitForBit)
     const std::vector<crplan::Shape> shapes{
         {{31.0 / 3.0 + 20.0, onLimit, 1.0 / 3.0}, {30.1, 0.1, -0.0}, {35.0, std::numeric_limits<double>::denorm_min(), -2.0}},
         {{29.999999999999996, 1e-300, 3.141592653589793}, {30.0, 0.0, 0.0}, {33.3, 1.0 / 30.0, -1.0 / 7.0}}};
-    const crplan::cli::TrajectoryCsv csv(robot);
+    const crplan::TrajectoryCsv csv(robot);
     std::string text = csv.header();
     for (std::size_t k = 0; k < shapes.size(); ++k)
         text += csv.row(0.1 * double(k), shapes[k], {"trajectory", "1-3"});
     crplan::test::TempDir dir;
-    const auto reread = crplan::cli::readTrajectoryFile(robot, dir.write("awkward.csv", text));
+    const auto reread = crplan::readTrajectoryFile(robot, dir.write("awkward.csv", text));
     ASSERT_EQ(reread.size(), shapes.size());
     for (std::size_t k = 0; k < shapes.size(); ++k)
         EXPECT_TRUE(sameBits(reread[k], shapes[k])) << text;

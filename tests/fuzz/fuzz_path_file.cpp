@@ -1,7 +1,7 @@
 // Path files (`crplan plan --out`, read by render, view and trajectory) for the bundled OctArm VI.
 #include "FuzzInput.hpp"
 
-#include "PathFile.hpp"
+#include "crplan/experiment/PathFile.hpp"
 
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/RobotLoader.hpp"
@@ -10,6 +10,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 {
     static const crplan::Robot robot = crplan::loadRobot(crplan::bundledFile("robots/octarm6.yaml"));
     crplan::fuzz::accepts([&]
-                          { crplan::cli::parsePathFile(robot, crplan::fuzz::text(data, size), "--path fuzz.json"); });
+                          { crplan::parsePathFile(robot, crplan::fuzz::text(data, size), "--path fuzz.json"); });
     return 0;
 }

@@ -2,7 +2,7 @@
 // of as many axes and buttons as it needs.
 #include "FuzzInput.hpp"
 
-#include "TeleopMapping.hpp"
+#include "crplan/teleop/TeleopMapping.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -12,8 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     crplan::fuzz::accepts(
         [&]
         {
-            const crplan::cli::TeleopMapping mapping =
-                crplan::cli::parseTeleopMapping(crplan::fuzz::text(data, size), "fuzz.yaml");
+            const crplan::TeleopMapping mapping =
+                crplan::parseTeleopMapping(crplan::fuzz::text(data, size), "fuzz.yaml");
             crplan::RawTick tick;
             tick.axes.assign(mapping.input.axesNeeded(), 0.0);
             tick.buttons.assign(mapping.input.buttonsNeeded(), false);

@@ -2,7 +2,7 @@
 // for the bundled OctArm VI; every accepted row's end-points are finite.
 #include "FuzzInput.hpp"
 
-#include "TrajectoryFile.hpp"
+#include "crplan/teleop/TrajectoryFile.hpp"
 
 #include "crplan/scene/DataDirectories.hpp"
 #include "crplan/scene/RobotLoader.hpp"
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         [&]
         {
             for (const crplan::Shape &shape :
-                 crplan::cli::parseTrajectoryFile(robot, crplan::fuzz::text(data, size), "--trajectory fuzz.csv"))
+                 crplan::parseTrajectoryFile(robot, crplan::fuzz::text(data, size), "--trajectory fuzz.csv"))
                 for (const Eigen::Vector3d &end : crplan::forwardKinematics(robot, shape))
                     if (!end.allFinite())
                         std::abort();

@@ -1,4 +1,4 @@
-#include "PathFile.hpp"
+#include "crplan/experiment/PathFile.hpp"
 
 #include "crplan/core/Error.hpp"
 #include "crplan/core/InputBounds.hpp"
@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-namespace crplan::cli
+namespace crplan
 {
     namespace
     {
@@ -154,4 +154,4 @@ namespace crplan::cli
         const nlohmann::ordered_json file = {{"interpolation", toString(interpolation)}, {"states", states}};
         return file.dump(1) + "\n";
     }
-} // namespace crplan::cli
+} // namespace crplan

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace crplan::cli
+namespace crplan
 {
     /// Every state's shape. InputError naming the file and the entry (states[i].skp[j]) when the
     /// file is unreadable or not JSON, a state has the wrong section count, a value is not a
@@ -38,4 +38,4 @@ namespace crplan::cli
     /// The file's text for `path` on `robot` (every state's skp and, for readers that check the robot,
     /// its xyz; every double exactly), its motions certified in `interpolation`.
     std::string pathFileText(const Robot &robot, const std::vector<Shape> &path, ShapeInterpolation interpolation);
-} // namespace crplan::cli
+} // namespace crplan

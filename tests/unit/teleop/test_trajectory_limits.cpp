@@ -7,7 +7,7 @@
 // 10,000 locally; 60 by default, 6 under the sanitizers).
 #include "Randomized.hpp"
 #include "Robots.hpp"
-#include "TrajectoryCsv.hpp"
+#include "crplan/teleop/TrajectoryCsv.hpp"
 
 #include "crplan/base/ShapeSampling.hpp"
 #include "crplan/core/Error.hpp"
@@ -264,9 +264,9 @@ namespace crplan
 
         std::string csvOf(const Robot &robot, const std::vector<TimedShape> &samples)
         {
-            const cli::TrajectoryCsv csv(robot);
+            const TrajectoryCsv csv(robot);
             std::string text = csv.header();
-            const cli::SampleStatus status{"trajectory", cli::sectionRange(0, robot.size())};
+            const SampleStatus status{"trajectory", sectionRange(0, robot.size())};
             for (const TimedShape &sample : samples)
                 text += csv.row(sample.t, sample.shape, status);
             return text;

@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace crplan::cli
+namespace crplan
 {
     /// What a row says about its sample besides the shape.
     struct SampleStatus
@@ -41,4 +41,4 @@ namespace crplan::cli
 
     /// "first-last" of a run of sections given 0-based.
     std::string sectionRange(std::size_t first, std::size_t count);
-} // namespace crplan::cli
+} // namespace crplan

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace crplan::cli
+namespace crplan
 {
     /// Every row's shape, in file order. Sections are numbered from 1, or from 0 when the header
     /// has s0. InputError naming the file, row and column when the file is unreadable, a needed
@@ -19,4 +19,4 @@ namespace crplan::cli
 
     /// As readTrajectoryFile, from the file's `text`; errors begin with `name` (e.g. "--trajectory t.csv").
     std::vector<Shape> parseTrajectoryFile(const Robot &robot, const std::string &text, const std::string &name);
-} // namespace crplan::cli
+} // namespace crplan

@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace crplan::cli
+namespace crplan
 {
     struct TeleopMapping
     {
@@ -20,4 +20,4 @@ namespace crplan::cli
 
     /// As loadTeleopMapping, from the file's `text`; errors name it `name` as they would the file.
     TeleopMapping parseTeleopMapping(const std::string &text, const std::string &name);
-} // namespace crplan::cli
+} // namespace crplan

@@ -1,10 +1,10 @@
-#include "TeleopMapping.hpp"
+#include "crplan/teleop/TeleopMapping.hpp"
 
 #include "crplan/io/YamlFields.hpp"
 
 #include <cmath>
 
-namespace crplan::cli
+namespace crplan
 {
     namespace
     {
@@ -145,4 +145,4 @@ namespace crplan::cli
     {
         return teleopMappingFrom(yaml::loadText(text, name));
     }
-} // namespace crplan::cli
+} // namespace crplan

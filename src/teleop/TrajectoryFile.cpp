@@ -1,4 +1,4 @@
-#include "TrajectoryFile.hpp"
+#include "crplan/teleop/TrajectoryFile.hpp"
 
 #include "crplan/core/Error.hpp"
 #include "crplan/core/InputBounds.hpp"
@@ -10,7 +10,7 @@
 #include <optional>
 #include <sstream>
 
-namespace crplan::cli
+namespace crplan
 {
     namespace
     {
@@ -137,4 +137,4 @@ namespace crplan::cli
                              std::to_string(robot.size()) + " sections");
         return states;
     }
-} // namespace crplan::cli
+} // namespace crplan

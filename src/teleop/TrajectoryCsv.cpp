@@ -1,4 +1,4 @@
-#include "TrajectoryCsv.hpp"
+#include "crplan/teleop/TrajectoryCsv.hpp"
 
 #include "crplan/core/JonesLimits.hpp"
 #include "crplan/io/ExactDecimal.hpp"
@@ -9,7 +9,7 @@
 #include <sstream>
 #include <vector>
 
-namespace crplan::cli
+namespace crplan
 {
     namespace
     {
@@ -83,4 +83,4 @@ namespace crplan::cli
     {
         return std::to_string(first + 1) + "-" + std::to_string(first + count);
     }
-} // namespace crplan::cli
+} // namespace crplan
