@@ -4,11 +4,11 @@
 // runs the shards and their merge as Slurm jobs (BenchmarkOnSlurm.hpp).
 #include "BenchmarkOnSlurm.hpp"
 #include "CliSupport.hpp"
-#include "Duration.hpp"
+#include "crplan/io/Duration.hpp"
 #include "Commands.hpp"
 #include "OptionRanges.hpp"
 #include "PlannerOutcomes.hpp"
-#include "Subprocess.hpp"
+#include "crplan/io/Subprocess.hpp"
 
 #include "crplan/experiment/BenchmarkRun.hpp"
 #include "crplan/core/Error.hpp"
@@ -59,7 +59,7 @@ namespace crplan::cli
                 line << (r.solved ? "solved" : "not solved") << " in " << r.time << " s";
             line << " · " << r.crashes << " crashed so far";
             if (r.eta >= 0.0)
-                line << " · ETA " << compactDuration(r.eta);
+                line << " · ETA " << io::compactDuration(r.eta);
             std::cerr << line.str() << "\n" << std::flush;
         }
 
@@ -95,13 +95,13 @@ namespace crplan::cli
             const std::vector<std::string> argv{tool, "-d", db.string(), log.temporary().string()};
             std::vector<std::string> withPlots = argv;
             withPlots.push_back("--plot");
-            auto [status, output] = runProgramCapturing(withPlots);
+            auto [status, output] = io::runProgramCapturing(withPlots);
             const bool plotted = status == 0;
             if (!plotted && output.find("unrecognized arguments: --plot") != std::string::npos)
             {
                 std::cerr << "crplan: " << statisticsTool << " cannot plot (python3-matplotlib missing): no "
                           << stem << ".pdf\n";
-                std::tie(status, output) = runProgramCapturing(argv);
+                std::tie(status, output) = io::runProgramCapturing(argv);
             }
             if (status != 0)
                 throw InputError(std::string(statisticsTool) + " failed (exit status " + std::to_string(status) +
@@ -196,7 +196,7 @@ namespace crplan::cli
             std::vector<std::string> written{(dir / (stem + ".log")).string()};
             io::OutputFile &log = files.add(written.back(), "--out");
             log.write(result.log);
-            if (const std::string tool = findOnPath(statisticsTool); !tool.empty())
+            if (const std::string tool = io::findOnPath(statisticsTool); !tool.empty())
             {
                 const auto more = addDatabase(tool, log, files, dir, stem);
                 written.insert(written.end(), more.begin(), more.end());

@@ -4,6 +4,7 @@
 #include "JournalProgress.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputDirectory.hpp"
 #include "crplan/experiment/BenchmarkRun.hpp"
 
 #include <filesystem>
@@ -17,7 +18,7 @@ namespace crplan::cli
         if (options.shards > totalRuns(config))
             throw InputError("--shards " + std::to_string(options.shards) + ": " + config.file + " has only " +
                              std::to_string(totalRuns(config)) + " run(s) per planner");
-        makeOutputDirectory(out);
+        io::makeOutputDirectory(out, "--out");
         SlurmWork work;
         work.name = config.name;
         work.dir = fs::canonical(out);

@@ -1,12 +1,10 @@
 #include "CliSupport.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/io/OutputDirectory.hpp"
 #include "crplan/io/StandardOutput.hpp"
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -131,20 +129,5 @@ namespace crplan::cli
         const std::string extension = std::filesystem::path(file).extension().string();
         if (extension != ".html" && extension != ".htm")
             throw InputError(option + " " + file + ": expected a .html file");
-    }
-
-    std::string readWholeFile(const std::string &path)
-    {
-        std::ifstream in(path, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str();
-    }
-
-    void makeOutputDirectory(const std::string &dir)
-    {
-        io::OutputDirectory out(dir, "--out");
-        out.create();
-        out.keep();
     }
 }  // namespace crplan::cli

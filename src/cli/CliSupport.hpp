@@ -40,10 +40,4 @@ namespace crplan::cli
     /// before any work so that nothing is written for a wrong name.
     void checkViewerOutput(const std::string &file, const std::string &option);
 
-    /// Every byte of the file at `path`; empty when it is missing or unreadable.
-    std::string readWholeFile(const std::string &path);
-
-    /// Makes the folder `dir` (given as --out) for jobs that write into it later (Slurm), and
-    /// keeps it; InputError naming it when it cannot be one.
-    void makeOutputDirectory(const std::string &dir);
 }  // namespace crplan::cli

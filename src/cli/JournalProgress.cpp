@@ -3,6 +3,7 @@
 #include "CliSupport.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/InputFile.hpp"
 #include "crplan/experiment/RunRecord.hpp"
 
 #include <sstream>
@@ -11,7 +12,7 @@ namespace crplan::cli
 {
     ShardProgress journalProgress(const std::string &path)
     {
-        const std::string text = readWholeFile(path);
+        const std::string text = io::readWholeFile(path);
         ShardProgress progress;
         std::istringstream lines(text.substr(0, text.rfind('\n') + 1));
         std::string line;

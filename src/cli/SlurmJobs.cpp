@@ -1,12 +1,13 @@
 #include "SlurmJobs.hpp"
 
 #include "CliSupport.hpp"
-#include "Duration.hpp"
+#include "crplan/io/Duration.hpp"
 #include "Commands.hpp"
 #include "OptionRanges.hpp"
-#include "Subprocess.hpp"
+#include "crplan/io/Subprocess.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/InputFile.hpp"
 #include "crplan/io/OutputFile.hpp"
 
 #include <algorithm>
@@ -89,7 +90,7 @@ namespace crplan::cli
 
         std::string toolPath(const std::string &name)
         {
-            const std::string path = findOnPath(name);
+            const std::string path = io::findOnPath(name);
             if (path.empty())
                 throw InputError("--slurm: " + name +
                                  " is not on PATH (install Slurm's client commands, e.g. "
@@ -102,10 +103,10 @@ namespace crplan::cli
         {
             std::vector<std::string> argv{toolPath(name)};
             argv.insert(argv.end(), args.begin(), args.end());
-            const ProgramFiles files{"/dev/null", (slurmDir(dir) / ".tool.out").string(),
+            const io::ProgramFiles files{"/dev/null", (slurmDir(dir) / ".tool.out").string(),
                                      (slurmDir(dir) / ".tool.err").string()};
-            const ProgramExit exit = runProgram(argv, files);
-            ToolResult result{exit.shellStatus(), readWholeFile(files.output), readWholeFile(files.error)};
+            const io::ProgramExit exit = io::runProgram(argv, files);
+            ToolResult result{exit.shellStatus(), io::readWholeFile(files.output), io::readWholeFile(files.error)};
             fs::remove(files.output);
             fs::remove(files.error);
             return result;
@@ -186,8 +187,8 @@ namespace crplan::cli
         {
             std::cerr << "[Slurm] " << p.done << "/" << work.runs << " runs done, " << p.crashes << " crashed";
             if (p.done > 0 && p.done < work.runs)
-                std::cerr << ", ETA " << compactDuration(elapsed * double(work.runs - p.done) / double(p.done));
-            std::cerr << " (" << compactDuration(elapsed) << " so far)\n";
+                std::cerr << ", ETA " << io::compactDuration(elapsed * double(work.runs - p.done) / double(p.done));
+            std::cerr << " (" << io::compactDuration(elapsed) << " so far)\n";
         }
 
         /// Why the merge failed: its state, the shards that did not complete, the merge's messages.
@@ -207,7 +208,7 @@ namespace crplan::cli
                         s << ": see " << shardErrors(work.dir, unsigned(std::stoul(k))).string();
                 }
             const fs::path errors = slurmDir(work.dir) / "merge.err";
-            s << "\nthe merge's messages (" << errors.string() << "):\n" << readWholeFile(errors.string());
+            s << "\nthe merge's messages (" << errors.string() << "):\n" << io::readWholeFile(errors.string());
             return s.str();
         }
 
@@ -323,7 +324,7 @@ namespace crplan::cli
             std::cerr << "crplan: --slurm: " << failureReport(work, options.shards, arrayId, mergeId, state);
             throw ExitCode{1};
         }
-        std::cerr << readWholeFile((slurmDir(work.dir) / "merge.err").string());
-        emit(false, {}, readWholeFile((slurmDir(work.dir) / "merge.out").string()));
+        std::cerr << io::readWholeFile((slurmDir(work.dir) / "merge.err").string());
+        emit(false, {}, io::readWholeFile((slurmDir(work.dir) / "merge.out").string()));
     }
 } // namespace crplan::cli

@@ -3,6 +3,7 @@
 #include "CliSupport.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/InputFile.hpp"
 #include "crplan/io/ExactDecimal.hpp"
 #include "crplan/io/OutputSet.hpp"
 #include "crplan/io/OutputTarget.hpp"
@@ -114,7 +115,7 @@ namespace crplan::cli
             if (!fs::exists(file))
                 throw InputError(file.string() + ": missing");
             const nlohmann::ordered_json summary =
-                nlohmann::ordered_json::parse(readWholeFile(file.string()), nullptr, false);
+                nlohmann::ordered_json::parse(io::readWholeFile(file.string()), nullptr, false);
             if (!summary.is_object() || !summary.contains("runs") || !summary["runs"].is_array() ||
                 !summary.contains("time_s") || !summary["time_s"].is_number())
                 throw InputError(file.string() + ": not a thesis-sweep summary");
@@ -197,7 +198,7 @@ namespace crplan::cli
     {
         const fs::path summaryFile = dir / "summary.json", csvFile = dir / "runs.csv";
         const nlohmann::ordered_json summary = readSummary(settings, summaryFile);
-        std::istringstream csv(readWholeFile(csvFile.string()));
+        std::istringstream csv(io::readWholeFile(csvFile.string()));
         std::string line;
         if (!std::getline(csv, line) || line != csvHeader)
             throw InputError(csvFile.string() + ": missing, or not a thesis-sweep runs.csv");

@@ -8,6 +8,7 @@
 #include "SweepFiles.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/InputFile.hpp"
 #include "crplan/io/ExactDecimal.hpp"
 #include "crplan/io/FolderLock.hpp"
 #include "crplan/io/OutputDirectory.hpp"
@@ -179,7 +180,7 @@ namespace crplan::cli
         ShardProgress reportedProgress(const fs::path &errors)
         {
             static const std::regex reported(R"(^\[([0-9]+)/[0-9]+\] weight )");
-            std::istringstream lines(readWholeFile(errors.string()));
+            std::istringstream lines(io::readWholeFile(errors.string()));
             ShardProgress progress;
             std::smatch m;
             for (std::string line; std::getline(lines, line);)
@@ -196,7 +197,7 @@ namespace crplan::cli
             if (o.slurm.shards > runs)
                 throw InputError("--shards " + std::to_string(o.slurm.shards) + ": the sweep has only " +
                                  std::to_string(runs) + " weight vector(s)");
-            makeOutputDirectory(o.out);
+            io::makeOutputDirectory(o.out, "--out");
             SlurmWork work;
             work.name = "thesis-sweep";
             work.dir = fs::canonical(o.out);

@@ -40,4 +40,12 @@ namespace crplan::io
             throw InputError(name + ": cannot read");
         return text;
     }
+
+    std::string readWholeFile(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
 }  // namespace crplan::io

@@ -60,4 +60,11 @@ namespace crplan::io
                                  " (" + error.message() + ")");
         }
     }
+
+    void makeOutputDirectory(const std::filesystem::path &dir, const std::string &option)
+    {
+        OutputDirectory out(dir, option);
+        out.create();
+        out.keep();
+    }
 } // namespace crplan::io

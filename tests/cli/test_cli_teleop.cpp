@@ -234,7 +234,7 @@ TEST(CliTeleop, LiveWindowUnderXvfbShowsTheArmMoving)
 #ifndef CRPLAN_HAVE_SDL2
     GTEST_SKIP() << "built without SDL2";
 #endif
-    if (crplan::cli::findOnPath("xvfb-run").empty())
+    if (crplan::io::findOnPath("xvfb-run").empty())
         GTEST_SKIP() << "xvfb-run not found (Debian's xvfb)";
     crplan::test::TempDir dir;
     const auto shoot = [&](const std::string &name, int x, int y)

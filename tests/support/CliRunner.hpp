@@ -7,7 +7,7 @@
 //     EXPECT_EQ(r.exitCode, 0) << r.describe();
 #include "Files.hpp"
 
-#include "Subprocess.hpp"
+#include "crplan/io/Subprocess.hpp"
 
 #include <cstring>
 #include <stdexcept>
@@ -38,11 +38,11 @@ namespace crplan::test
         if (argv.empty())
             throw std::invalid_argument("runCommand: empty command line");
         std::vector<std::string> resolved = argv;
-        if (argv[0].find('/') == std::string::npos && (resolved[0] = cli::findOnPath(argv[0])).empty())
+        if (argv[0].find('/') == std::string::npos && (resolved[0] = io::findOnPath(argv[0])).empty())
             throw std::runtime_error("cannot start " + argv[0] + ": not found on PATH");
         const TempDir scratch;
-        const cli::ProgramFiles files{scratch.write("stdin", input), scratch.file("stdout"), scratch.file("stderr")};
-        const cli::ProgramExit exit = cli::runProgram(resolved, files);
+        const io::ProgramFiles files{scratch.write("stdin", input), scratch.file("stdout"), scratch.file("stderr")};
+        const io::ProgramExit exit = io::runProgram(resolved, files);
         if (exit.error != 0)
             throw std::runtime_error("cannot run " + argv[0] + ": " + std::strerror(exit.error));
 

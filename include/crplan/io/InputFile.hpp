@@ -9,4 +9,8 @@ namespace crplan::io
     /// when it is missing, not a regular file (a directory, a device) or cannot be read to its end, or
     /// the name is empty or holds a NUL character.
     std::string readInputFile(const std::string &path, const std::string &name);
+
+    /// Every byte of the file at `path`; empty when it is missing or unreadable (a file another
+    /// process may not have written yet: a job's output, a shard's results).
+    std::string readWholeFile(const std::string &path);
 }  // namespace crplan::io

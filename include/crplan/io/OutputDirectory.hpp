@@ -33,4 +33,8 @@ namespace crplan::io
         std::vector<std::filesystem::path> made_; ///< innermost last
         std::vector<std::unique_ptr<CleanupOnSignal>> cleanup_; ///< removes them on a signal while empty
     };
+
+    /// Makes the folder `dir` (given as `option`) for jobs that write into it later (Slurm), and
+    /// keeps it; InputError naming it when it cannot be one.
+    void makeOutputDirectory(const std::filesystem::path &dir, const std::string &option);
 } // namespace crplan::io

@@ -1,4 +1,4 @@
-#include "Subprocess.hpp"
+#include "crplan/io/Subprocess.hpp"
 
 #include "crplan/io/Interruption.hpp"
 
@@ -17,7 +17,7 @@
 
 extern char **environ;
 
-namespace crplan::cli
+namespace crplan::io
 {
     namespace
     {
@@ -151,4 +151,4 @@ namespace crplan::cli
     {
         return runProgram(argv, ProgramFiles{"/dev/null", outputPath, ""}).shellStatus();
     }
-} // namespace crplan::cli
+} // namespace crplan::io

@@ -1,10 +1,10 @@
-#include "Duration.hpp"
+#include "crplan/io/Duration.hpp"
 
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
-namespace crplan::cli
+namespace crplan::io
 {
     std::string compactDuration(double seconds)
     {
@@ -19,4 +19,4 @@ namespace crplan::cli
             text << whole << "s";
         return text.str();
     }
-} // namespace crplan::cli
+} // namespace crplan::io

@@ -1,11 +1,11 @@
 #pragma once
-// Running helper programs from the CLI (e.g. ompl_benchmark_statistics) without a shell; the tests
+// Running helper programs (ompl_benchmark_statistics, the Slurm commands) without a shell; the tests
 // run the `crplan` executable through it too.
 #include <string>
 #include <utility>
 #include <vector>
 
-namespace crplan::cli
+namespace crplan::io
 {
     /// The program's full path when `name` is found on PATH, else empty.
     std::string findOnPath(const std::string &name);
@@ -40,4 +40,4 @@ namespace crplan::cli
     /// Runs argv (argv[0] a path) with stdin from /dev/null; its exit status as above and what it
     /// wrote to stdout and stderr, read through a pipe (so its messages survive a full disk).
     std::pair<int, std::string> runProgramCapturing(const std::vector<std::string> &argv);
-} // namespace crplan::cli
+} // namespace crplan::io

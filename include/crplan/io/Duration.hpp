@@ -1,9 +1,9 @@
 #pragma once
-// How the CLI's progress lines write a time span (benchmark and Slurm ETAs).
+// How progress lines write a time span (the benchmark's and Slurm's ETAs).
 #include <string>
 
-namespace crplan::cli
+namespace crplan::io
 {
     /// Whole seconds, compact: "42s", "3m07s", "2h05m" (minutes dropped from hours on).
     std::string compactDuration(double seconds);
-} // namespace crplan::cli
+} // namespace crplan::io
