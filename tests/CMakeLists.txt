@@ -44,7 +44,7 @@ target_link_libraries(crplan_test_ompl INTERFACE ${OMPL_LIBRARIES})
 # What each folder's tests use besides the module they test: the bundled robot (scene) and the shape
 # sampler (base) as inputs, independent computations as references (e.g. signed distances for
 # bounds, path measures for objectives, FCL for the analytic distances), planners run through
-# PlanRunner (experiment), and for the experiment tests the CLI's subprocess runner and chart data.
+# PlanRunner (experiment), and for the experiment tests the chart data of a real benchmark (results).
 crplan_test(core unit/core LINK crplan_core crplan_scene crplan_base)
 crplan_test(io unit/io LINK crplan_io)
 crplan_test(scene unit/scene LINK crplan_scene crplan_collision crplan_test_ompl)
@@ -52,11 +52,13 @@ crplan_test(collision unit/collision LINK crplan_collision crplan_base fcl)
 crplan_test(base unit/base LINK crplan_base crplan_potential crplan_planners crplan_experiment)
 crplan_test(potential unit/potential LINK crplan_potential crplan_base)
 crplan_test(planners unit/planners LINK crplan_planners crplan_experiment)
-crplan_test(experiment unit/experiment LINK crplan_experiment crplan_cli_commands)
+crplan_test(experiment unit/experiment LINK crplan_experiment crplan_results)
 crplan_test(problems unit/problems LINK crplan_problems crplan_collision)
 crplan_test(render unit/render LINK crplan_render)
 crplan_test(view unit/view LINK crplan_view crplan_collision nlohmann_json::nlohmann_json)
 crplan_test(teleop unit/teleop LINK crplan_teleop crplan_scene crplan_base)
+crplan_test(results unit/results LINK crplan_results)
+crplan_test(cluster unit/cluster LINK crplan_cluster)
 crplan_test(cli cli LINK crplan_cli_commands CLI)
 
 # browser/: the viewer pages opened in headless Chromium (Debian's chromium; software WebGL).

@@ -2,14 +2,15 @@
 // benchmark of a scene's planners, each run in a child process and kept in DIR/<stem>.journal as it ends,
 // written as OMPL's log and (with ompl_benchmark_statistics installed) a Planner Arena database; --slurm
 // runs the shards and their merge as Slurm jobs (BenchmarkOnSlurm.hpp).
-#include "BenchmarkOnSlurm.hpp"
 #include "CliSupport.hpp"
 #include "crplan/io/Duration.hpp"
 #include "Commands.hpp"
 #include "OptionRanges.hpp"
-#include "PlannerOutcomes.hpp"
+#include "SlurmOptions.hpp"
+#include "crplan/results/PlannerOutcomes.hpp"
 #include "crplan/io/Subprocess.hpp"
 
+#include "crplan/cluster/BenchmarkOnSlurm.hpp"
 #include "crplan/experiment/BenchmarkRun.hpp"
 #include "crplan/core/Error.hpp"
 #include "crplan/io/FolderLock.hpp"
@@ -173,7 +174,11 @@ namespace crplan::cli
         void runBenchmarkCommand(const BenchmarkOptions &o)
         {
             if (o.slurm.slurm)
-                return runBenchmarkOnSlurm(o.config, o.out, o.slurm);
+            {
+                if (!runBenchmarkOnSlurm(o.config, o.out, o.slurm))
+                    throw ExitCode{1};
+                return;
+            }
             const Shard shard = parseShard(o.shard);
             if (o.merge > 0 && shard.count != 1)
                 throw InputError("--merge and --shard: a merge combines all shards; give --merge N alone");

@@ -57,7 +57,7 @@ namespace crplan::cli
                     {"output", output}};
         }
 
-        std::string describe(const nlohmann::ordered_json &s)
+        std::string describeFields(const nlohmann::ordered_json &s)
         {
             std::ostringstream out;
             for (const auto &f : s["fields"])
@@ -104,7 +104,7 @@ namespace crplan::cli
                     build.field.writeTo(files.add(output, "-o").stream());
                 result["fields"].push_back(describeField(obstacle, build, output));
             }
-            files.commit(report(o.json, result, describe(result)));
+            files.commit(report(o.json, result, describeFields(result)));
         }
     } // namespace
 

@@ -156,7 +156,7 @@ namespace crplan::cli
             return out.str();
         }
 
-        std::string describe(const nlohmann::ordered_json &result)
+        std::string describeMeasurement(const nlohmann::ordered_json &result)
         {
             std::ostringstream out;
             for (const auto &[key, value] : result.items())
@@ -224,7 +224,7 @@ namespace crplan::cli
                 }
                 else
                     result = benchKinematics(*o);
-                emit(o->json, result, describe(result));
+                emit(o->json, result, describeMeasurement(result));
             });
     }
 }  // namespace crplan::cli

@@ -4,8 +4,8 @@
 #include "CliSupport.hpp"
 #include "Commands.hpp"
 #include "OptionRanges.hpp"
-#include "SlurmJobs.hpp"
-#include "SweepFiles.hpp"
+#include "SlurmOptions.hpp"
+#include "crplan/results/SweepFiles.hpp"
 
 #include "crplan/core/Error.hpp"
 #include "crplan/io/InputFile.hpp"
@@ -219,7 +219,8 @@ namespace crplan::cli
             work.runs = runs;
             work.progress = [dir = work.dir](unsigned shard, unsigned)
             { return reportedProgress(shardErrors(dir, shard)); };
-            runOnSlurm(work, o.slurm);
+            if (!runOnSlurm(work, o.slurm))
+                throw ExitCode{1};
         }
 
         void runSweepCommand(const SweepOptions &o)

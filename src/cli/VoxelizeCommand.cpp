@@ -50,7 +50,7 @@ namespace crplan::cli
                     {"bytes", bytes}};
         }
 
-        std::string describe(const nlohmann::ordered_json &s)
+        std::string describeMap(const nlohmann::ordered_json &s)
         {
             std::ostringstream out;
             out << "voxelized " << s["scene"].get<std::string>() << " at resolution " << s["resolution"] << " over "
@@ -82,7 +82,7 @@ namespace crplan::cli
             }
             file.finish(); // written whole: its size is the output's
             const nlohmann::ordered_json result = summary(o, region, *tree, std::filesystem::file_size(file.temporary()));
-            files.commit(report(o.json, result, describe(result)));
+            files.commit(report(o.json, result, describeMap(result)));
         }
     } // namespace
 

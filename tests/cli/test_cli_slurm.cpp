@@ -1,13 +1,9 @@
-// `crplan … --slurm` without a cluster: the generated job scripts (run through bash with a stand-in
-// for crplan, so that the quoting is proven, not just looked at), the journal progress count, and
-// the errors for a missing or refusing sbatch. tests/slurm/ runs the jobs on a real cluster.
+// `crplan … --slurm` without a cluster: the errors for a missing or refusing sbatch and for options that
+// cannot be run (tests/unit/cluster has the job scripts and the progress count; tests/slurm/ runs the
+// jobs on a real cluster).
 #include "CliRunner.hpp"
 #include "Files.hpp"
 
-#include "JournalProgress.hpp"
-#include "SlurmJobs.hpp"
-#include "crplan/core/Error.hpp"
-#include "crplan/experiment/RunRecord.hpp"
 #include "crplan/scene/DataDirectories.hpp"
 
 #include <gtest/gtest.h>
@@ -21,35 +17,6 @@ using crplan::test::TempDir;
 
 namespace
 {
-    /// Work whose "crplan" is printf, so that running a script prints the words it passes.
-    cli::SlurmWork printingWork(const std::string &dir)
-    {
-        cli::SlurmWork work;
-        work.name = "demo";
-        work.dir = dir;
-        work.command = {"/usr/bin/printf", "[%s]", "it's", "a b", "$HOME", "--out", dir};
-        return work;
-    }
-
-    cli::SlurmOptions threeShards(std::vector<std::string> sbatchArgs = {})
-    {
-        cli::SlurmOptions options;
-        options.slurm = true;
-        options.shards = 3;
-        options.sbatchArgs = std::move(sbatchArgs);
-        return options;
-    }
-
-    /// Runs `script` with bash, with `environment` ("NAME=value" words) added.
-    test::CliResult runScript(const TempDir &dir, const std::string &script,
-                              const std::vector<std::string> &environment)
-    {
-        std::vector<std::string> argv{"env"};
-        argv.insert(argv.end(), environment.begin(), environment.end());
-        argv.insert(argv.end(), {"bash", dir.write("job.sbatch", script)});
-        return test::runCommand(argv);
-    }
-
     std::string cheapConfig(const TempDir &dir)
     {
         return dir.write("cheap.yaml", "name: cheap\nscene: " + bundledFile("octarm6_pipe.yaml") +
@@ -66,88 +33,6 @@ namespace
         return dir.file("bin");
     }
 } // namespace
-
-TEST(CliSlurmScripts, TaskKRunsTheCommandWordForWordWithShardKOfN)
-{
-    const TempDir dir;
-    cli::SlurmWork work = printingWork(dir.path().string());
-    work.shardOptions = {"--resume", "x y"};
-    const cli::SlurmScripts scripts = cli::slurmScripts(work, threeShards());
-    const auto r = runScript(dir, scripts.shards, {"SLURM_ARRAY_TASK_ID=2"});
-    ASSERT_EQ(r.exitCode, 0) << r.describe();
-    EXPECT_EQ(r.out, "[it's][a b][$HOME][--out][" + dir.path().string() + "][--shard][2/3][--resume][x y]");
-    const auto merge = runScript(dir, scripts.merge, {});
-    EXPECT_EQ(merge.out.find("--resume"), std::string::npos) << merge.out; // the merge runs nothing
-}
-
-TEST(CliSlurmScripts, TheMergeRunsTheCommandWithMergeN)
-{
-    const TempDir dir;
-    const cli::SlurmScripts scripts = cli::slurmScripts(printingWork(dir.path().string()), threeShards());
-    const auto r = runScript(dir, scripts.merge, {});
-    ASSERT_EQ(r.exitCode, 0) << r.describe();
-    EXPECT_EQ(r.out, "[it's][a b][$HOME][--out][" + dir.path().string() + "][--merge][3]");
-}
-
-TEST(CliSlurmScripts, TheShardScriptOutsideAJobArrayFailsSayingHowToSubmitIt)
-{
-    const TempDir dir;
-    const cli::SlurmScripts scripts = cli::slurmScripts(printingWork(dir.path().string()), threeShards());
-    const auto r = runScript(dir, scripts.shards, {"-u", "SLURM_ARRAY_TASK_ID"});
-    EXPECT_NE(r.exitCode, 0) << r.describe();
-    EXPECT_EQ(r.out, "");
-    EXPECT_NE(r.err.find("sbatch --array=1-3"), std::string::npos) << r.err;
-}
-
-TEST(CliSlurmScripts, DirectivesNameTheJobsAndOutputsAndEndWithTheUsersOptions)
-{
-    const cli::SlurmScripts scripts =
-        cli::slurmScripts(printingWork("/data/out"), threeShards({"--partition=short", "--time=00:10:00"}));
-    const std::string shardLines = "#SBATCH --job-name=crplan-demo\n"
-                                   "#SBATCH --output=/data/out/slurm/shard-%a.out\n"
-                                   "#SBATCH --error=/data/out/slurm/shard-%a.err\n"
-                                   "#SBATCH --partition=short\n"
-                                   "#SBATCH --time=00:10:00\n"
-                                   "set -eu\n"; // sbatch reads directives up to the first command only
-    EXPECT_NE(scripts.shards.find(shardLines), std::string::npos) << scripts.shards;
-    const std::string mergeLines = "#SBATCH --job-name=crplan-demo-merge\n"
-                                   "#SBATCH --output=/data/out/slurm/merge.out\n"
-                                   "#SBATCH --error=/data/out/slurm/merge.err\n"
-                                   "#SBATCH --partition=short\n"
-                                   "#SBATCH --time=00:10:00\n"
-                                   "set -eu\n";
-    EXPECT_NE(scripts.merge.find(mergeLines), std::string::npos) << scripts.merge;
-    EXPECT_EQ(cli::shardErrors("/data/out", 2), "/data/out/slurm/shard-2.err");
-}
-
-TEST(CliSlurmScripts, SbatchArgumentsThatNoDirectiveCanHoldAreRejected)
-{
-    const cli::SlurmWork work = printingWork("/data/out");
-    EXPECT_THROW(cli::slurmScripts(work, threeShards({"partition=short"})), InputError);
-    EXPECT_THROW(cli::slurmScripts(work, threeShards({"--comment=two words"})), InputError);
-    EXPECT_THROW(cli::slurmScripts(printingWork("/data/my out"), threeShards()), InputError);
-    cli::SlurmOptions none = threeShards();
-    none.shards = 0;
-    EXPECT_THROW(cli::slurmScripts(work, none), InputError);
-}
-
-TEST(CliSlurmProgress, CountsCompleteRunLinesAndTheCrashedOnes)
-{
-    const TempDir dir;
-    EXPECT_EQ(cli::journalProgress(dir.file("none.journal")).done, 0u);
-    std::string journal = "{\"crplan_run_journal\": 1, \"identity\": \"cheap\"}\n";
-    for (const char *status : {"6", "7", "4"})
-    {
-        RunRecord record;
-        record.planner = "RRT";
-        record.properties = {{"status ENUM", status}, {"time REAL", "0.5"}, {"solved BOOLEAN", "0"}}; // as every run has
-        journal += toJsonLine(record) + "\n";
-    }
-    journal += toJsonLine(RunRecord{}).substr(0, 20); // a line still being written
-    const cli::ShardProgress p = cli::journalProgress(dir.write("cheap.shard1-of-2.journal", journal));
-    EXPECT_EQ(p.done, 3u);
-    EXPECT_EQ(p.crashes, 1u);
-}
 
 TEST(CliSlurm, MissingSbatchIsAnInputErrorAndSubmitsNothing)
 {

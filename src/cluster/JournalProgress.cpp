@@ -1,14 +1,12 @@
-#include "JournalProgress.hpp"
-
-#include "CliSupport.hpp"
+#include "crplan/cluster/JournalProgress.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/io/InputFile.hpp"
 #include "crplan/experiment/RunRecord.hpp"
+#include "crplan/io/InputFile.hpp"
 
 #include <sstream>
 
-namespace crplan::cli
+namespace crplan
 {
     ShardProgress journalProgress(const std::string &path)
     {
@@ -30,4 +28,4 @@ namespace crplan::cli
             }
         return progress;
     }
-} // namespace crplan::cli
+} // namespace crplan

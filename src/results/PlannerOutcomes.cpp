@@ -1,4 +1,4 @@
-#include "PlannerOutcomes.hpp"
+#include "crplan/results/PlannerOutcomes.hpp"
 
 #include <ompl/base/PlannerStatus.h>
 
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-namespace crplan::cli
+namespace crplan
 {
     namespace
     {
@@ -151,4 +151,4 @@ namespace crplan::cli
         }
         return out.str();
     }
-} // namespace crplan::cli
+} // namespace crplan

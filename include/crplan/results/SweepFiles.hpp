@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-namespace crplan::cli
+namespace crplan
 {
     /// InputError naming the first of the files writeSweepFiles writes into `dir` (which need not
     /// exist yet) that cannot be written there, checked before the sweep runs.
@@ -19,4 +19,4 @@ namespace crplan::cli
     /// from their index, the numbers as runs.csv printed them) and the sweep's time. InputError
     /// naming the file when one is missing or malformed, or was written for other settings.
     SweepResult readSweepFiles(const SweepSettings &settings, const std::filesystem::path &dir);
-} // namespace crplan::cli
+} // namespace crplan

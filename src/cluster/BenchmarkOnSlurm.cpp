@@ -1,17 +1,15 @@
-#include "BenchmarkOnSlurm.hpp"
+#include "crplan/cluster/BenchmarkOnSlurm.hpp"
 
-#include "CliSupport.hpp"
-#include "JournalProgress.hpp"
-
+#include "crplan/cluster/JournalProgress.hpp"
 #include "crplan/core/Error.hpp"
-#include "crplan/io/OutputDirectory.hpp"
 #include "crplan/experiment/BenchmarkRun.hpp"
+#include "crplan/io/OutputDirectory.hpp"
 
 #include <filesystem>
 
-namespace crplan::cli
+namespace crplan
 {
-    void runBenchmarkOnSlurm(const std::string &configFile, const std::string &out, const SlurmOptions &options)
+    bool runBenchmarkOnSlurm(const std::string &configFile, const std::string &out, const SlurmOptions &options)
     {
         namespace fs = std::filesystem;
         const BenchmarkConfig config = loadBenchmarkConfig(configFile);
@@ -29,6 +27,6 @@ namespace crplan::cli
         work.progress = [config, dir = work.dir](unsigned shard, unsigned shards) {
             return journalProgress((dir / (outputStem(config, {shard, shards}) + ".journal")).string());
         };
-        runOnSlurm(work, options);
+        return runOnSlurm(work, options);
     }
-} // namespace crplan::cli
+} // namespace crplan

@@ -3,15 +3,13 @@
 // task K runs the command with `--shard K/N`, and a merge job, run once every shard has ended, that runs
 // it with `--merge N`. The scripts are written to DIR/slurm/ so that they can be read and resubmitted;
 // the Slurm commands (sbatch, scontrol, sacct, scancel) are the cluster's own, found on PATH.
-#include <CLI/CLI.hpp>
-
 #include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
 
-namespace crplan::cli
+namespace crplan
 {
     struct SlurmOptions
     {
@@ -20,9 +18,6 @@ namespace crplan::cli
         std::vector<std::string> sbatchArgs; ///< each written to both scripts as an #SBATCH line
         bool detach{false};                  ///< submit, print the job ids, do not follow
     };
-
-    /// --slurm, --shards N, --sbatch-arg ARG (repeatable), --detach; returns --slurm.
-    CLI::Option *addSlurmOptions(CLI::App &command, SlurmOptions &options);
 
     /// What one shard has finished so far, as read from its files.
     struct ShardProgress
@@ -65,6 +60,6 @@ namespace crplan::cli
     /// Writes the scripts, submits the array and the merge job, then (unless detached) reports
     /// progress on stderr until the merge job has ended and passes on the merge's own stdout and stderr.
     /// InputError when sbatch is not on PATH or refuses a job. When the merge job fails: names the
-    /// shards that did not complete and quotes the merge's messages on stderr, then throws ExitCode 1.
-    void runOnSlurm(const SlurmWork &work, const SlurmOptions &options);
-} // namespace crplan::cli
+    /// shards that did not complete and quotes the merge's messages on stderr, and returns false.
+    [[nodiscard]] bool runOnSlurm(const SlurmWork &work, const SlurmOptions &options);
+} // namespace crplan

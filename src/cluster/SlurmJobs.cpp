@@ -1,14 +1,11 @@
-#include "SlurmJobs.hpp"
-
-#include "CliSupport.hpp"
-#include "crplan/io/Duration.hpp"
-#include "Commands.hpp"
-#include "OptionRanges.hpp"
-#include "crplan/io/Subprocess.hpp"
+#include "crplan/cluster/SlurmJobs.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/Duration.hpp"
 #include "crplan/io/InputFile.hpp"
 #include "crplan/io/OutputFile.hpp"
+#include "crplan/io/StandardOutput.hpp"
+#include "crplan/io/Subprocess.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -17,7 +14,7 @@
 #include <sstream>
 #include <thread>
 
-namespace crplan::cli
+namespace crplan
 {
     namespace
     {
@@ -234,24 +231,6 @@ namespace crplan::cli
         }
     } // namespace
 
-    CLI::Option *addSlurmOptions(CLI::App &command, SlurmOptions &options)
-    {
-        CLI::Option *slurm =
-            command.add_flag("--slurm", options.slurm,
-                             "run as a Slurm job array of --shards shards and a merge job (benchmarks/README.md)");
-        command.add_option("--shards", options.shards, "with --slurm: how many array tasks (default 4)")
-            ->check(atLeast(1))
-            ->needs(slurm);
-        command
-            .add_option("--sbatch-arg", options.sbatchArgs,
-                        "with --slurm: an sbatch option for both jobs, e.g. --sbatch-arg=--partition=short "
-                        "(repeatable)")
-            ->needs(slurm);
-        command.add_flag("--detach", options.detach, "with --slurm: submit, print the job ids and return")
-            ->needs(slurm);
-        return slurm;
-    }
-
     SlurmScripts slurmScripts(const SlurmWork &work, const SlurmOptions &options)
     {
         if (options.shards == 0)
@@ -286,7 +265,7 @@ namespace crplan::cli
         return fs::read_symlink("/proc/self/exe").string();
     }
 
-    void runOnSlurm(const SlurmWork &work, const SlurmOptions &options)
+    bool runOnSlurm(const SlurmWork &work, const SlurmOptions &options)
     {
         const SlurmScripts scripts = slurmScripts(work, options);
         toolPath("sbatch");
@@ -313,8 +292,8 @@ namespace crplan::cli
                   << slurmDir(work.dir).string() << "\n";
         if (options.detach)
         {
-            emit(false, {}, "shards job " + arrayId + "\nmerge job " + mergeId + "\n");
-            return;
+            io::writeStandardOutput("shards job " + arrayId + "\nmerge job " + mergeId + "\n");
+            return true;
         }
         const std::string state = follow(work, options.shards, mergeId);
         if (state != "COMPLETED")
@@ -322,9 +301,10 @@ namespace crplan::cli
             if (!finished(state.substr(0, state.find(' '))))
                 runTool(work.dir, "scancel", {mergeId}); // a merge that can never start
             std::cerr << "crplan: --slurm: " << failureReport(work, options.shards, arrayId, mergeId, state);
-            throw ExitCode{1};
+            return false;
         }
         std::cerr << io::readWholeFile((slurmDir(work.dir) / "merge.err").string());
-        emit(false, {}, io::readWholeFile((slurmDir(work.dir) / "merge.out").string()));
+        io::writeStandardOutput(io::readWholeFile((slurmDir(work.dir) / "merge.out").string()));
+        return true;
     }
-} // namespace crplan::cli
+} // namespace crplan

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace crplan::cli
+namespace crplan
 {
     /// Per planner (named without OMPL's "geometric_" prefix): runs, crashed runs ("status ENUM" CRASH),
     /// solved runs ("solved BOOLEAN" 1 and not crashed: a path found by a planner that then overran
@@ -27,4 +27,4 @@ namespace crplan::cli
     /// One line per planner, as `crplan benchmark` prints them:
     /// "<planner>: k/n solved[, c crashed][, median time t s]".
     std::string outcomeSummary(const std::vector<PlannerOutcome> &outcomes);
-} // namespace crplan::cli
+} // namespace crplan

@@ -1,10 +1,8 @@
-#include "SweepFiles.hpp"
-
-#include "CliSupport.hpp"
+#include "crplan/results/SweepFiles.hpp"
 
 #include "crplan/core/Error.hpp"
-#include "crplan/io/InputFile.hpp"
 #include "crplan/io/ExactDecimal.hpp"
+#include "crplan/io/InputFile.hpp"
 #include "crplan/io/OutputSet.hpp"
 #include "crplan/io/OutputTarget.hpp"
 #include "crplan/render/Charts.hpp"
@@ -13,7 +11,7 @@
 
 #include <sstream>
 
-namespace crplan::cli
+namespace crplan
 {
     namespace
     {
@@ -215,4 +213,4 @@ namespace crplan::cli
             throw InputError(csvFile.string() + ": more rows than " + summaryFile.string() + " has runs");
         return result;
     }
-} // namespace crplan::cli
+} // namespace crplan

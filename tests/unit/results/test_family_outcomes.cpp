@@ -1,13 +1,13 @@
-// A problem-set benchmark's results per family (src/cli/PlannerOutcomes.cpp) from a small known
+// A problem-set benchmark's results per family (src/results/PlannerOutcomes.cpp) from a small known
 // experiment: which runs each family holds, what each planner solved there, and the markdown tables.
-#include "PlannerOutcomes.hpp"
+#include "crplan/results/PlannerOutcomes.hpp"
 
 #include <gtest/gtest.h>
 
 #include <ompl/base/PlannerStatus.h>
 
-using crplan::cli::familyOutcomes;
-using crplan::cli::familySummary;
+using crplan::familyOutcomes;
+using crplan::familySummary;
 
 namespace
 {
