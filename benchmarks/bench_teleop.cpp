@@ -38,8 +38,7 @@ namespace
         const auto check = static_cast<Check>(state.range(0));
         const Scene scene = pipeScene();
         const CollisionWorld world(scene);
-        const CertifiedStepGuard guard(scene.robot, scene.motionMode, scene.interpolation,
-                                       world.options().samplesPerSection, marginExcessOf(world));
+        const CertifiedStepGuard guard(sceneCertifier(scene, world, scene.interpolation));
         const Shape start{{30.0, 0.0, 0.0}, {30.0, 0.0, 0.0}, {35.0, 0.0, 0.0}};
         TeleopController controller(scene.robot, MotionMode::Spatial, start, {},
                                     check == Check::None ? nullptr : &guard);

@@ -85,8 +85,7 @@ namespace crplan::cli
                                 const TickSource &next, const TickObserver &observe)
         {
             const CollisionWorld world(scene);
-            const CertifiedStepGuard guard(scene.robot, scene.motionMode, scene.interpolation,
-                                           world.options().samplesPerSection, marginExcessOf(world));
+            const CertifiedStepGuard guard(sceneCertifier(scene, world, scene.interpolation));
             TeleopController controller(scene.robot, scene.motionMode, scene.start.shape, mapping.settings, &guard);
             const TrajectoryCsv csv(scene.robot);
             std::string text = csv.header();

@@ -76,8 +76,7 @@ namespace crplan::cli
             const auto samples =
                 timeParameterise(scene.robot, scene.motionMode, path, interpolation, {o.rate, o.maxSpeed, accel});
             const CollisionWorld world(scene);
-            const MotionCertifier certifier(scene.robot, scene.motionMode, interpolation,
-                                            world.options().samplesPerSection, marginExcessOf(world));
+            const MotionCertifier certifier = sceneCertifier(scene, world, interpolation);
             const TrajectoryCsv csv(scene.robot);
             std::string text = csv.header();
             const SampleStatus base{"trajectory", sectionRange(0, scene.robot.size())};

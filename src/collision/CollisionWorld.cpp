@@ -368,4 +368,10 @@ namespace crplan
     {
         return [&world](const SectionShape *shape, double enough) { return world.marginExcess(shape, enough); };
     }
+
+    MotionCertifier sceneCertifier(const Scene &scene, const CollisionWorld &world, ShapeInterpolation interpolation)
+    {
+        return MotionCertifier(scene.robot, scene.motionMode, interpolation, world.options().samplesPerSection,
+                               marginExcessOf(world));
+    }
 } // namespace crplan

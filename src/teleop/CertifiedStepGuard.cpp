@@ -2,9 +2,8 @@
 
 namespace crplan
 {
-    CertifiedStepGuard::CertifiedStepGuard(const Robot &robot, MotionMode motion, ShapeInterpolation interpolation,
-                                           unsigned samplesPerSection, ShapeExcess excess)
-        : certifier_(robot, motion, interpolation, samplesPerSection, std::move(excess))
+    CertifiedStepGuard::CertifiedStepGuard(MotionCertifier certifier)
+        : certifier_(std::move(certifier))
     {
     }
 

@@ -114,4 +114,9 @@ namespace crplan
 
     /// `world`'s marginExcess as a ShapeExcess for MotionCertifier (`world` must outlive it).
     ShapeExcess marginExcessOf(const CollisionWorld &world);
+
+    /// The certifier of `scene`'s motions under `interpolation` against `world` (built from `scene`),
+    /// its body sampled as `world`'s: what teleoperation's step guard and `crplan trajectory` certify
+    /// with (docs/motion-model.md §4). `scene` and `world` must outlive it.
+    MotionCertifier sceneCertifier(const Scene &scene, const CollisionWorld &world, ShapeInterpolation interpolation);
 }  // namespace crplan

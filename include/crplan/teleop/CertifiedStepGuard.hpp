@@ -7,12 +7,11 @@
 
 namespace crplan
 {
-    /// `robot` must outlive the guard; `excess` measures one shape (e.g. CollisionWorld::marginExcess).
+    /// What `certifier` refers to must outlive the guard (a scene's: collision's sceneCertifier).
     class CertifiedStepGuard : public StepGuard
     {
     public:
-        CertifiedStepGuard(const Robot &robot, MotionMode motion, ShapeInterpolation interpolation,
-                           unsigned samplesPerSection, ShapeExcess excess);
+        explicit CertifiedStepGuard(MotionCertifier certifier);
 
         bool accepts(const Shape &from, const Shape &to) const override;
 
