@@ -1,9 +1,9 @@
 // `crplan perf --kind K`: median cost of the library's hot operations, measured in-process.
 #include "CliSupport.hpp"
 #include "Commands.hpp"
-#include "GreedyStepBench.hpp"
+#include "crplan/experiment/GreedyStepBench.hpp"
 #include "OptionRanges.hpp"
-#include "ValidityBench.hpp"
+#include "crplan/experiment/ValidityBench.hpp"
 
 #include "crplan/base/TimeLimit.hpp"
 #include "crplan/core/Error.hpp"

@@ -1,5 +1,5 @@
-# Planning runs, path measures, OMPL benchmarks and the thesis sweep.
-crplan_module(experiment PUBLIC crplan_planners crplan_io PRIVATE yaml-cpp Boost::headers Threads::Threads
-               nlohmann_json::nlohmann_json)
+# Planning runs, path measures, path files, OMPL benchmarks, the thesis sweep and the perf measurements.
+crplan_module(experiment PUBLIC crplan_planners crplan_io nlohmann_json::nlohmann_json PRIVATE yaml-cpp Boost::headers
+               Threads::Threads)
 
 target_link_libraries(crplan_experiment PRIVATE crplan_problems)  # problem sets in benchmark files

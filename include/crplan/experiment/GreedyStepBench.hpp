@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace crplan::cli
+namespace crplan
 {
     struct GreedyStepBenchOptions
     {
@@ -17,4 +17,4 @@ namespace crplan::cli
     };
 
     nlohmann::ordered_json benchGreedyStep(const GreedyStepBenchOptions &options);
-} // namespace crplan::cli
+} // namespace crplan

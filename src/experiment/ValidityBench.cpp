@@ -1,4 +1,4 @@
-#include "ValidityBench.hpp"
+#include "crplan/experiment/ValidityBench.hpp"
 
 #include "crplan/base/ArmValidityChecker.hpp"
 #include "crplan/scene/SceneLoader.hpp"
@@ -11,7 +11,7 @@
 #include <chrono>
 #include <thread>
 
-namespace crplan::cli
+namespace crplan
 {
     namespace
     {
@@ -96,4 +96,4 @@ namespace crplan::cli
                 {"checks_per_cpu_second", checks * o.repeats / cpuTotal},
                 {"valid_fraction", double(validTotal) / (checks * o.repeats)}};
     }
-} // namespace crplan::cli
+} // namespace crplan

@@ -1,4 +1,4 @@
-#include "GreedyStepBench.hpp"
+#include "crplan/experiment/GreedyStepBench.hpp"
 
 #include "crplan/base/PlanningContext.hpp"
 #include "crplan/scene/SceneLoader.hpp"
@@ -11,7 +11,7 @@
 #include <chrono>
 #include <cmath>
 
-namespace crplan::cli
+namespace crplan
 {
     namespace
     {
@@ -114,4 +114,4 @@ namespace crplan::cli
                 {"median_cpu_ms", 1e3 * medianInterval(cpu)},
                 {"mean_overlap_with_previous", overlap}};
     }
-} // namespace crplan::cli
+} // namespace crplan

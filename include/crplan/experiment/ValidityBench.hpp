@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace crplan::cli
+namespace crplan
 {
     struct ValidityBenchOptions
     {
@@ -18,4 +18,4 @@ namespace crplan::cli
     };
 
     nlohmann::ordered_json benchValidity(const ValidityBenchOptions &options);
-} // namespace crplan::cli
+} // namespace crplan
