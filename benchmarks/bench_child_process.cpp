@@ -16,7 +16,7 @@ namespace
     {
         const PlanningContext context(loadScene(bundledFile(file)));
         for (auto _ : loop)
-            benchmark::DoNotOptimize(runInChild([] { return std::string("done"); }, {10.0, 1024.0}));
+            benchmark::DoNotOptimize(detail::runInChild([] { return std::string("done"); }, {10.0, 1024.0}));
     }
     BENCHMARK_CAPTURE(ChildRoundTrip, pipe, "octarm6_pipe.yaml")->Unit(benchmark::kMillisecond);
     BENCHMARK_CAPTURE(ChildRoundTrip, geb079, "octarm6_geb079.yaml")->Unit(benchmark::kMillisecond);

@@ -72,7 +72,7 @@ namespace
         const auto interpolation = static_cast<ShapeInterpolation>(state.range(1));
         const Motions &m = motions(int(state.range(0)), interpolation);
         const auto &si = m.context->spaceInformation();
-        auto counter = std::make_shared<CountingValidityChecker>(requireArmValidityChecker(*si, "bench"));
+        auto counter = std::make_shared<detail::CountingValidityChecker>(requireArmValidityChecker(*si, "bench"));
         si->setStateValidityChecker(counter);
         std::size_t i = 0, valid = 0, checked = 0;
         for (auto _ : state)

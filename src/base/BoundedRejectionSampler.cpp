@@ -6,9 +6,9 @@
 
 namespace crplan
 {
-    ompl::base::InformedSamplerPtr allocBoundedRejectionSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
+    ompl::base::InformedSamplerPtr detail::allocBoundedRejectionSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
                                                                 unsigned int maxNumberCalls)
     {
-        return std::make_shared<ompl::base::RejectionInfSampler>(probDefn, std::min(maxNumberCalls, kInformedDraws));
+        return std::make_shared<ompl::base::RejectionInfSampler>(probDefn, std::min(maxNumberCalls, detail::kInformedDraws));
     }
 } // namespace crplan

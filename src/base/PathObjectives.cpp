@@ -52,11 +52,11 @@ namespace crplan
         switch (objective)
         {
         case PathObjective::PathLength:
-            return std::make_shared<ShapePathLength>(si);
+            return std::make_shared<detail::ShapePathLength>(si);
         case PathObjective::WorkspaceLength:
-            return std::make_shared<ShapeStepObjective>(si, "Workspace path length (eta1)", workspaceStep);
+            return std::make_shared<detail::ShapeStepObjective>(si, "Workspace path length (eta1)", workspaceStep);
         case PathObjective::ActuatorChange:
-            return std::make_shared<ShapeStepObjective>(si, "Actuator-length change (eta4)", actuatorStep);
+            return std::make_shared<detail::ShapeStepObjective>(si, "Actuator-length change (eta4)", actuatorStep);
         case PathObjective::Clearance:
             // The checker's clearance() is the body's exact clearance (ArmValidityChecker).
             return std::make_shared<ompl::base::MaximizeMinClearanceObjective>(si);

@@ -9,11 +9,11 @@
 
 namespace crplan
 {
-    ShapePathLength::ShapePathLength(const ompl::base::SpaceInformationPtr &si)
+    detail::ShapePathLength::ShapePathLength(const ompl::base::SpaceInformationPtr &si)
         : ompl::base::PathLengthOptimizationObjective(si)
     {
         const double lipschitz =
-            endpointSumLipschitz(requireShapeStateSpace(*si->getStateSpace(), "path length objective"));
+            detail::endpointSumLipschitz(requireShapeStateSpace(*si->getStateSpace(), "path length objective"));
         setCostToGoHeuristic([lipschitz](const ompl::base::State *state, const ompl::base::Goal *goal)
                              {
                                  const auto *endpoints = dynamic_cast<const EndpointGoal *>(goal);
@@ -24,20 +24,20 @@ namespace crplan
                              });
     }
 
-    ompl::base::Cost ShapePathLength::motionCostHeuristic(const ompl::base::State *s1,
+    ompl::base::Cost detail::ShapePathLength::motionCostHeuristic(const ompl::base::State *s1,
                                                           const ompl::base::State *s2) const
     {
-        return ompl::base::Cost(strictlyBelow(motionCost(s1, s2).value()));
+        return ompl::base::Cost(detail::strictlyBelow(motionCost(s1, s2).value()));
     }
 
     ompl::base::InformedSamplerPtr
-    ShapePathLength::allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
+    detail::ShapePathLength::allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
                                                unsigned int maxNumberCalls) const
     {
-        return allocBoundedRejectionSampler(probDefn, maxNumberCalls);
+        return detail::allocBoundedRejectionSampler(probDefn, maxNumberCalls);
     }
 
-    double endpointSumLipschitz(const ShapeStateSpace &space)
+    double detail::endpointSumLipschitz(const ShapeStateSpace &space)
     {
         // Moving section j alone at metric speed 1 (ṡ² + ‖w·ḃ‖² = 1, b the bending vector): its arc end
         // e_j = ∫_0^s R(σ·(−b_y, b_x, 0))·z dσ moves at most |ṡ| + (s²/2)·‖ḃ‖ (the rotation vector

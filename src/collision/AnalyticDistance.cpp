@@ -29,7 +29,7 @@ namespace crplan
         }
     } // namespace
 
-    double segmentPointDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p)
+    double detail::segmentPointDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p)
     {
         const Eigen::Vector3d u = b - a;
         const double uu = u.squaredNorm();
@@ -39,7 +39,7 @@ namespace crplan
         return (a + t * u - p).norm();
     }
 
-    double segmentSegmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c,
+    double detail::segmentSegmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c,
                                   const Eigen::Vector3d &d)
     {
         // Minimise |a + s·u − c − t·v|² over the unit square: the unconstrained optimum for s,
@@ -48,9 +48,9 @@ namespace crplan
         const double uu = u.squaredNorm(), vv = v.squaredNorm(), uv = u.dot(v);
         const double uw = u.dot(w), vw = v.dot(w);
         if (uu == 0.0)
-            return segmentPointDistance(c, d, a);
+            return detail::segmentPointDistance(c, d, a);
         if (vv == 0.0)
-            return segmentPointDistance(a, b, c);
+            return detail::segmentPointDistance(a, b, c);
         const double denominator = uu * vv - uv * uv;
         // Parallel (to rounding): every s gives the same distance once t is fitted.
         double s = denominator > 1e-14 * uu * vv ? clamp01((uv * vw - vv * uw) / denominator) : 0.0;
@@ -63,7 +63,7 @@ namespace crplan
         return (w + s * u - t * v).norm();
     }
 
-    double segmentBoxDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &half)
+    double detail::segmentBoxDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &half)
     {
         // The squared distance is a sum of per-axis terms max(0, |x_i(t)| − h_i)², quadratic in t
         // between the (at most six) parameters where the segment crosses a face plane: minimise
@@ -109,7 +109,7 @@ namespace crplan
         return std::sqrt(best);
     }
 
-    double segmentCylinderDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius, double halfLength)
+    double detail::segmentCylinderDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius, double halfLength)
     {
         // The squared distance to a convex solid is convex and C¹ along the segment, its derivative
         // 2·excess(t)·u monotone: bisect on the derivative's sign (the rim makes the optimum a

@@ -2,7 +2,7 @@
 
 namespace crplan
 {
-    CapsuleChain::CapsuleChain(const Robot &robot, unsigned samplesPerSection)
+    detail::CapsuleChain::CapsuleChain(const Robot &robot, unsigned samplesPerSection)
         : sampler_(samplesPerSection)
     {
         for (std::size_t i = 0; i < robot.size(); ++i)
@@ -12,7 +12,7 @@ namespace crplan
         boxes_.resize(segments);
     }
 
-    void CapsuleChain::update(const Robot &robot, const SectionShape *shape)
+    void detail::CapsuleChain::update(const Robot &robot, const SectionShape *shape)
     {
         sampler_.sample(robot, shape, backbone_);
         const unsigned perSection = sampler_.pointsPerSection(), m = sampler_.samplesPerSection();

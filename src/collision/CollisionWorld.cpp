@@ -34,7 +34,7 @@ namespace crplan
 
         /// Calls visit(k, l) for every pair of capsules of sections at least two apart, until it
         /// returns true.
-        template <typename Visit> bool forNonAdjacentPairs(const CapsuleChain &body, unsigned perSection, Visit visit)
+        template <typename Visit> bool forNonAdjacentPairs(const detail::CapsuleChain &body, unsigned perSection, Visit visit)
         {
             for (std::size_t k = 0; k < body.size(); ++k)
                 for (std::size_t l = (body.section(k) + 2) * std::size_t(perSection); l < body.size(); ++l)
@@ -44,13 +44,13 @@ namespace crplan
         }
 
         /// The signed gap between capsules k and l: negative where they overlap.
-        double pairGap(const CapsuleChain &body, std::size_t k, std::size_t l)
+        double pairGap(const detail::CapsuleChain &body, std::size_t k, std::size_t l)
         {
-            const double d = segmentSegmentDistance(body.start(k), body.end(k), body.start(l), body.end(l));
+            const double d = detail::segmentSegmentDistance(body.start(k), body.end(k), body.start(l), body.end(l));
             return d - body.radius(k) - body.radius(l);
         }
 
-        double pairClearance(const CapsuleChain &body, std::size_t k, std::size_t l)
+        double pairClearance(const detail::CapsuleChain &body, std::size_t k, std::size_t l)
         {
             return std::max(0.0, pairGap(body, k, l));
         }
@@ -75,17 +75,17 @@ namespace crplan
             , grown{grownBy(scene.robot, safetyMargin), {}}
         {
             // The first working state, built now so that a bad option is reported here.
-            exact.pool.push_back(std::make_unique<BodyQuery>(exact.robot, options.samplesPerSection));
-            std::vector<std::unique_ptr<ObstacleModel>> voxels;
+            exact.pool.push_back(std::make_unique<detail::BodyQuery>(exact.robot, options.samplesPerSection));
+            std::vector<std::unique_ptr<detail::ObstacleModel>> voxels;
             std::vector<std::size_t> viaFcl;
             for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
             {
                 const Obstacle &o = scene.obstacles[i];
                 validateObstacle(o);
-                if (options.analyticDistances && PrimitiveObstacle::handles(o.type))
-                    models.push_back(std::make_unique<PrimitiveObstacle>(o, i));
+                if (options.analyticDistances && detail::PrimitiveObstacle::handles(o.type))
+                    models.push_back(std::make_unique<detail::PrimitiveObstacle>(o, i));
                 else if (options.analyticDistances && o.type == Obstacle::Type::Octomap)
-                    voxels.push_back(std::make_unique<VoxelObstacle>(o, i));
+                    voxels.push_back(std::make_unique<detail::VoxelObstacle>(o, i));
                 else
                     viaFcl.push_back(i);
             }
@@ -99,7 +99,7 @@ namespace crplan
                                                    { return hasDistanceField(scene.obstacles[i].type); }));
                 const Eigen::AlignedBox3d bounds = scene.bounds();
                 const Eigen::Vector3d margin = Eigen::Vector3d::Constant(exact.robot.reach());
-                models.push_back(std::make_unique<FclObstacles>(
+                models.push_back(std::make_unique<detail::FclObstacles>(
                     scene, viaFcl, Eigen::AlignedBox3d(bounds.min() - margin, bounds.max() + margin)));
             }
         }
@@ -116,7 +116,7 @@ namespace crplan
         struct BodyModel
         {
             Robot robot;
-            mutable std::vector<std::unique_ptr<BodyQuery>> pool; ///< one per thread that ever queried
+            mutable std::vector<std::unique_ptr<detail::BodyQuery>> pool; ///< one per thread that ever queried
         };
 
         /// A BodyQuery of `model` borrowed from its pool for one call, holding the body of `shape`.
@@ -140,7 +140,7 @@ namespace crplan
                     }
                 }
                 if (!query_)
-                    query_ = std::make_unique<BodyQuery>(model.robot, impl.options.samplesPerSection);
+                    query_ = std::make_unique<detail::BodyQuery>(model.robot, impl.options.samplesPerSection);
                 query_->update(model.robot, shape);
             }
             Lease(const Lease &) = delete;
@@ -150,19 +150,19 @@ namespace crplan
                 const std::lock_guard<std::mutex> lock(impl_.poolMutex);
                 model_.pool.push_back(std::move(query_));
             }
-            BodyQuery &operator*() const { return *query_; }
+            detail::BodyQuery &operator*() const { return *query_; }
 
         private:
             const Impl &impl_;
             const BodyModel &model_;
-            std::unique_ptr<BodyQuery> query_;
+            std::unique_ptr<detail::BodyQuery> query_;
         };
 
         unsigned perSection() const { return options.samplesPerSection + 2; }
 
         /// Two non-adjacent capsules of `body`, whose radii are grown by `growth`, within `growth` of
         /// each other (their true radii's gap at most `growth`).
-        bool selfTouches(const CapsuleChain &body, double growth) const
+        bool selfTouches(const detail::CapsuleChain &body, double growth) const
         {
             return forNonAdjacentPairs(body, perSection(),
                                        [&](std::size_t k, std::size_t l) {
@@ -171,7 +171,7 @@ namespace crplan
                                        });
         }
 
-        double selfClearance(const CapsuleChain &body, double bound) const
+        double selfClearance(const detail::CapsuleChain &body, double bound) const
         {
             double best = bound;
             forNonAdjacentPairs(body, perSection(),
@@ -189,7 +189,8 @@ namespace crplan
         /// (or a lower bound within `tolerance`: ObstacleModel::lowerClearance). `fields`, when
         /// given, answer for the models they cover where their proven lower bound is within
         /// kFieldTolerance of their upper one (or of what the other models leave).
-        double obstacleClearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance = {},
+        double obstacleClearance(detail::BodyQuery &query, double bound,
+                                 const detail::ClearanceTolerance &tolerance = {},
                                  const FieldClearances *fields = nullptr) const
         {
             double best = bound;
@@ -201,7 +202,7 @@ namespace crplan
                     if (!settled)
                     {
                         const FieldClearances::Bounds b = fields->bodyBounds(query.body);
-                        settled = b.lower >= ClearanceTolerance{tolerance.floor, kFieldTolerance}.cut(std::min(b.upper, best));
+                        settled = b.lower >= detail::ClearanceTolerance{tolerance.floor, kFieldTolerance}.cut(std::min(b.upper, best));
                         if (*settled)
                             best = std::min(best, b.lower);
                     }
@@ -214,7 +215,7 @@ namespace crplan
         }
 
         /// The obstacles' and, when enabled, the self clearance, exact below `bound`.
-        double clearance(BodyQuery &query, double bound) const
+        double clearance(detail::BodyQuery &query, double bound) const
         {
             const double best = obstacleClearance(query, bound);
             return options.selfCollision ? selfClearance(query.body, best) : best;
@@ -223,7 +224,7 @@ namespace crplan
         /// Contact of the grown body: every model's touch test on capsules grown by the margin is
         /// the test "clearance ≤ margin", at the cost of the margin-free one. `listed`: the capsules
         /// not in grownQuery.listed are known clear of the octomaps and meshes.
-        bool touches(BodyQuery &grownQuery, bool listed = false) const
+        bool touches(detail::BodyQuery &grownQuery, bool listed = false) const
         {
             for (const auto &model : models)
                 if (listed ? model->touchesAmong(grownQuery, grownQuery.listed) : model->touches(grownQuery))
@@ -236,7 +237,7 @@ namespace crplan
         double safetyMargin;
         BodyModel exact; ///< the robot's own capsules: clearances
         BodyModel grown; ///< the capsules grown by the safety margin: contact
-        std::vector<std::unique_ptr<ObstacleModel>> models;
+        std::vector<std::unique_ptr<detail::ObstacleModel>> models;
         std::vector<bool> fieldCovered; ///< per model: all of its obstacles have distance fields
         mutable std::mutex poolMutex;
         mutable std::once_flag fieldsBuilt;
@@ -283,7 +284,7 @@ namespace crplan
     bool CollisionWorld::inCollision(const SectionShape *shape, const CapsuleFilter &known) const
     {
         const Impl::Lease lease(*impl_, impl_->grown, shape);
-        BodyQuery &query = *lease;
+        detail::BodyQuery &query = *lease;
         query.listed.clear();
         for (std::size_t k = 0; k < query.body.size(); ++k)
             switch (known(query.body.start(k), query.body.end(k), query.body.radius(k)))

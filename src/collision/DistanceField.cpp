@@ -58,7 +58,7 @@ namespace crplan
         {
             if (obstacle.type == Obstacle::Type::Mesh)
                 return obstacle.bounds();
-            const Eigen::AlignedBox3d local = occupiedBounds(*obstacle.octree);
+            const Eigen::AlignedBox3d local = detail::occupiedBounds(*obstacle.octree);
             if (local.isEmpty())
                 return local;
             return transformedBox({obstacle.scale * local.min(), obstacle.scale * local.max()}, obstacle.pose);
@@ -76,7 +76,7 @@ namespace crplan
         }
 
         /// The grid at resolution h: origin on the anchor's lattice, at least two cells per axis.
-        OccupancyGrid gridAt(const Eigen::AlignedBox3d &occupied, const Eigen::AlignedBox3d &reach,
+        detail::OccupancyGrid gridAt(const Eigen::AlignedBox3d &occupied, const Eigen::AlignedBox3d &reach,
                              const Eigen::Vector3d &anchor, double h)
         {
             const Eigen::AlignedBox3d region =
@@ -88,12 +88,12 @@ namespace crplan
             return {origin, h, n};
         }
 
-        double cellCount(const OccupancyGrid &grid)
+        double cellCount(const detail::OccupancyGrid &grid)
         {
             return double(grid.n.x()) * double(grid.n.y()) * double(grid.n.z());
         }
 
-        std::uint64_t cacheKey(const Obstacle &obstacle, const OccupancyGrid &grid)
+        std::uint64_t cacheKey(const Obstacle &obstacle, const detail::OccupancyGrid &grid)
         {
             ContentKey key;
             key.add(kMagic, sizeof kMagic);
@@ -144,7 +144,7 @@ namespace crplan
         ///   (V = Σ w_i |c_i − p|² ≤ 3h²/4 = ρ²);
         /// under: value ≥ Σ w_i (D(c_i) − ρ0) ≥ D − Σ w_i |c_i − p| − ρ0 ≥ D − ρ − ρ0.
         /// Both grow by the placement's displacement and by the float values' rounding.
-        FieldErrors fieldErrors(const OccupancyGrid &grid, const LeafMarking &marking, const std::vector<float> &values)
+        FieldErrors fieldErrors(const detail::OccupancyGrid &grid, const detail::LeafMarking &marking, const std::vector<float> &values)
         {
             const double rho = 0.5 * std::sqrt(3.0) * grid.h;
             float largest = 0.0f;
@@ -162,17 +162,17 @@ namespace crplan
             return errors;
         }
 
-        DistanceField computeField(const Obstacle &obstacle, OccupancyGrid grid)
+        DistanceField computeField(const Obstacle &obstacle, detail::OccupancyGrid grid)
         {
             // Meshes: world-unit voxels on the grid's own cells (the grid's origin is on the voxel
             // lattice); a voxel's centre is marked within ρ of the mesh, so not onCells.
-            const LeafMarking marking =
+            const detail::LeafMarking marking =
                 obstacle.type == Obstacle::Type::Octomap
-                    ? markOccupiedLeaves(*obstacle.octree, obstacle.pose, obstacle.scale, grid)
-                    : LeafMarking{false, markOccupiedLeaves(*voxelize({obstacle}, grid.bounds(), grid.h),
+                    ? detail::markOccupiedLeaves(*obstacle.octree, obstacle.pose, obstacle.scale, grid)
+                    : detail::LeafMarking{false, detail::markOccupiedLeaves(*voxelize({obstacle}, grid.bounds(), grid.h),
                                                             Eigen::Isometry3d::Identity(), 1.0, grid)
                                              .displacement};
-            std::vector<float> values = euclideanDistances(grid);
+            std::vector<float> values = detail::euclideanDistances(grid);
             const FieldErrors errors = fieldErrors(grid, marking, values);
             return {grid.origin, grid.h, grid.n, std::move(values), errors};
         }
@@ -346,7 +346,7 @@ namespace crplan
         const Eigen::Vector3d base = robot.base().translation();
         const Eigen::AlignedBox3d reach(base - Eigen::Vector3d::Constant(robot.reach()),
                                         base + Eigen::Vector3d::Constant(robot.reach()));
-        OccupancyGrid grid = gridAt(occupied, reach, gridAnchor(obstacle), h);
+        detail::OccupancyGrid grid = gridAt(occupied, reach, gridAnchor(obstacle), h);
         while (cellCount(grid) > DistanceFieldOptions::kMaxCells)
         {
             h *= 2.0; // doubling keeps an octomap's coarser cells on its voxel boundaries

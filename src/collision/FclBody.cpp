@@ -2,7 +2,7 @@
 
 namespace crplan
 {
-    FclBody::FclBody(const CapsuleChain &body)
+    detail::FclBody::FclBody(const detail::CapsuleChain &body)
     {
         for (std::size_t k = 0; k < body.size(); ++k)
         {
@@ -11,7 +11,7 @@ namespace crplan
         }
     }
 
-    void FclBody::sync(const CapsuleChain &body)
+    void detail::FclBody::sync(const detail::CapsuleChain &body)
     {
         if (current_)
             return;

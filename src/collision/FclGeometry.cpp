@@ -62,8 +62,8 @@ namespace crplan
 
         Object octree(const Obstacle &o)
         {
-            std::shared_ptr<const octomap::OcTree> scaled = scaledOctree(*o.octree, o.scale);
-            const Eigen::AlignedBox3d content = occupiedBounds(*scaled);
+            std::shared_ptr<const octomap::OcTree> scaled = detail::scaledOctree(*o.octree, o.scale);
+            const Eigen::AlignedBox3d content = detail::occupiedBounds(*scaled);
             if (content.isEmpty())
                 return nullptr; // nothing to hit (and FCL's distance would walk a null root)
             auto geometry = std::make_shared<fcl::OcTreed>(scaled);
@@ -82,7 +82,7 @@ namespace crplan
         }
     } // namespace
 
-    std::unique_ptr<fcl::CollisionObjectd> fclObject(const Obstacle &o, const Eigen::AlignedBox3d &clip)
+    std::unique_ptr<fcl::CollisionObjectd> detail::fclObject(const Obstacle &o, const Eigen::AlignedBox3d &clip)
     {
         switch (o.type)
         {
@@ -102,7 +102,7 @@ namespace crplan
         return nullptr;
     }
 
-    bool fclCollide(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b)
+    bool detail::fclCollide(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b)
     {
         fcl::CollisionRequestd request;
         request.gjk_solver_type = fcl::GST_LIBCCD;
@@ -111,7 +111,7 @@ namespace crplan
         return result.isCollision();
     }
 
-    double fclDistance(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b, double relativeError)
+    double detail::fclDistance(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b, double relativeError)
     {
         // Unsigned distance with libccd: GST_INDEP's signed variant aborts on penetrating capsules.
         fcl::DistanceRequestd request;

@@ -19,7 +19,7 @@ namespace crplan
         bool collideCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *data)
         {
             bool &hit = *static_cast<bool *>(data);
-            hit = hit || fclCollide(*a, *b);
+            hit = hit || detail::fclCollide(*a, *b);
             return hit;
         }
 
@@ -27,7 +27,7 @@ namespace crplan
         struct Nearest
         {
             double best;
-            ClearanceTolerance tolerance;
+            detail::ClearanceTolerance tolerance;
         };
 
         /// Handing tolerance.cut(best) back as `dist` lets the broad phase prune candidates farther
@@ -36,18 +36,18 @@ namespace crplan
         {
             Nearest &nearest = *static_cast<Nearest *>(data);
             if (boxGap(box(*a), box(*b)) < nearest.tolerance.cut(nearest.best))
-                nearest.best = std::min(nearest.best, fclDistance(*a, *b, nearest.tolerance.relative));
+                nearest.best = std::min(nearest.best, detail::fclDistance(*a, *b, nearest.tolerance.relative));
             dist = nearest.tolerance.cut(nearest.best);
             return nearest.best <= 0.0;
         }
     } // namespace
 
-    FclObstacles::FclObstacles(const Scene &scene, const std::vector<std::size_t> &sceneIndices,
+    detail::FclObstacles::FclObstacles(const Scene &scene, const std::vector<std::size_t> &sceneIndices,
                                const Eigen::AlignedBox3d &clip)
     {
         for (const std::size_t i : sceneIndices)
         {
-            auto object = fclObject(scene.obstacles[i], clip);
+            auto object = detail::fclObject(scene.obstacles[i], clip);
             if (!object)
             {
                 absent_.push_back(i);
@@ -57,13 +57,13 @@ namespace crplan
             objects_.push_back(std::move(object));
             sceneIndex_.push_back(i);
             // Every body starts at the base origin (CapsuleChain): the one point to test.
-            if (insideSolidMesh(scene.obstacles[i], scene.robot.base().translation()))
+            if (detail::insideSolidMesh(scene.obstacles[i], scene.robot.base().translation()))
                 holdingBase_.push_back(i);
         }
         manager_.setup();
     }
 
-    bool FclObstacles::touches(BodyQuery &query) const
+    bool detail::FclObstacles::touches(detail::BodyQuery &query) const
     {
         if (!holdingBase_.empty())
             return true; // every body starts inside a solid
@@ -74,19 +74,19 @@ namespace crplan
         return hit;
     }
 
-    double FclObstacles::clearance(BodyQuery &query, double bound) const
+    double detail::FclObstacles::clearance(detail::BodyQuery &query, double bound) const
     {
         return lowerClearance(query, bound, {});
     }
 
-    double FclObstacles::lowerClearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance) const
+    double detail::FclObstacles::lowerClearance(detail::BodyQuery &query, double bound, const detail::ClearanceTolerance &tolerance) const
     {
         if (!holdingBase_.empty())
             return 0.0;
         query.fcl.sync(query.body);
         // FCL approximates a BVH distance from above, within its relative error: that keeps the
         // sign only against a floor of 0, so with a margin the search is exact.
-        const ClearanceTolerance usable{tolerance.floor, tolerance.floor == 0.0 ? tolerance.relative : 0.0};
+        const detail::ClearanceTolerance usable{tolerance.floor, tolerance.floor == 0.0 ? tolerance.relative : 0.0};
         Nearest nearest{bound, usable};
         for (std::size_t k = 0; k < query.fcl.size() && nearest.best > 0.0; ++k)
             manager_.distance(&query.fcl.capsule(k), &nearest, distanceCallback);
@@ -94,7 +94,7 @@ namespace crplan
         return std::min(nearest.best, usable.cut(nearest.best));
     }
 
-    void FclObstacles::clearances(BodyQuery &query, double *out) const
+    void detail::FclObstacles::clearances(detail::BodyQuery &query, double *out) const
     {
         query.fcl.sync(query.body);
         for (std::size_t i = 0; i < objects_.size(); ++i)
@@ -103,7 +103,7 @@ namespace crplan
             double best = std::numeric_limits<double>::infinity();
             for (std::size_t k = 0; k < query.fcl.size() && best > 0.0; ++k)
                 if (boxGap(box(query.fcl.capsule(k)), obstacle) < best)
-                    best = std::min(best, fclDistance(query.fcl.capsule(k), *objects_[i]));
+                    best = std::min(best, detail::fclDistance(query.fcl.capsule(k), *objects_[i]));
             out[sceneIndex_[i]] = best;
         }
         for (const std::size_t i : holdingBase_)

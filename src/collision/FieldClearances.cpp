@@ -31,7 +31,7 @@ namespace crplan
             const T length = lanesMax(chord, zero + 1e-12); // a longer segment only lowers the bound
             const T t = lanesMin(lanesMax((da * da - db * db + length * length) / (2.0 * length), zero), length);
             const T u = length - t;
-            const T across = field_lookup::root(lanesMax(lanesMax(da * da - t * t, db * db - u * u), zero));
+            const T across = detail::field_lookup::root(lanesMax(lanesMax(da * da - t * t, db * db - u * u), zero));
             return lanesMin(across, lanesMin(lanesMax(da, db - length), lanesMax(db, da - length)));
         }
 
@@ -54,7 +54,7 @@ namespace crplan
             const Obstacle &obstacle = world.obstacles()[o];
             if (!hasDistanceField(obstacle.type))
             {
-                primitives_.push_back(std::make_unique<PrimitiveObstacle>(obstacle, o));
+                primitives_.push_back(std::make_unique<detail::PrimitiveObstacle>(obstacle, o));
                 continue;
             }
             builds_[o] = buildDistanceField(obstacle, world.robot(), options);
@@ -141,7 +141,7 @@ namespace crplan
                 if (j > 0)
                 {
                     const Lanes4 dx = x - px, dy = y - py, dz = z - pz;
-                    const Lanes4 length = field_lookup::root(dx * dx + dy * dy + dz * dz);
+                    const Lanes4 length = detail::field_lookup::root(dx * dx + dy * dy + dz * dz);
                     const Lanes4 segment = segmentDistanceBound(previousLow, low, length);
                     boundLeast = lanesMin(boundLeast, j <= m ? segment - growth : segment);
                 }
@@ -167,7 +167,7 @@ namespace crplan
         return least;
     }
 
-    FieldClearances::Bounds FieldClearances::bodyBounds(const CapsuleChain &body) const
+    FieldClearances::Bounds FieldClearances::bodyBounds(const detail::CapsuleChain &body) const
     {
         const auto &points = body.backbone().points;
         Bounds bounds;

@@ -16,7 +16,7 @@ namespace crplan
     {
         /// Cell index range [lo, hi] (inclusive, clipped) of the cells that `box` reaches into by
         /// more than a rounding error along every axis.
-        bool cellRange(const OccupancyGrid &grid, const Eigen::AlignedBox3d &box, Eigen::Vector3i &lo,
+        bool cellRange(const detail::OccupancyGrid &grid, const Eigen::AlignedBox3d &box, Eigen::Vector3i &lo,
                        Eigen::Vector3i &hi)
         {
             constexpr double kSlack = 1e-9; // of a cell: a leaf face on a cell face stays out of the next cell
@@ -31,7 +31,7 @@ namespace crplan
             return true;
         }
 
-        void mark(OccupancyGrid &grid, int x, int y, int z)
+        void mark(detail::OccupancyGrid &grid, int x, int y, int z)
         {
             std::uint8_t &cell = grid.occupied[grid.index(x, y, z)];
             grid.occupiedCount += cell == 0;
@@ -39,7 +39,7 @@ namespace crplan
         }
     } // namespace
 
-    OccupancyGrid::OccupancyGrid(Eigen::Vector3d origin_, double h_, Eigen::Vector3i cells)
+    detail::OccupancyGrid::OccupancyGrid(Eigen::Vector3d origin_, double h_, Eigen::Vector3i cells)
         : origin(std::move(origin_))
         , h(h_)
         , n(std::move(cells))
@@ -47,7 +47,7 @@ namespace crplan
     {
     }
 
-    bool nearAxisPermutation(const Eigen::Matrix3d &rotation, double tolerance, Eigen::Matrix3d &permutation)
+    bool detail::nearAxisPermutation(const Eigen::Matrix3d &rotation, double tolerance, Eigen::Matrix3d &permutation)
     {
         permutation = rotation.array().round().matrix();
         // One ±1 per row and column: the rows of a signed permutation are ±unit vectors.
@@ -56,22 +56,22 @@ namespace crplan
                (rotation - permutation).cwiseAbs().maxCoeff() <= tolerance;
     }
 
-    LeafMarking markOccupiedLeaves(const octomap::OcTree &tree, const Eigen::Isometry3d &pose, double scale,
-                                   OccupancyGrid &grid)
+    detail::LeafMarking detail::markOccupiedLeaves(const octomap::OcTree &tree, const Eigen::Isometry3d &pose, double scale,
+                                   detail::OccupancyGrid &grid)
     {
         const double nearby = 0.5 * std::sqrt(3.0) * grid.h; // half a cell diagonal
         // A leaf point x is placed at R·(scale·x) + t; with P for R it moves by at most
         // ‖R − P‖·scale·|x| ≤ ‖R − P‖_F·scale·(the farthest occupied corner's norm).
-        const Eigen::AlignedBox3d occupied = occupiedBounds(tree);
+        const Eigen::AlignedBox3d occupied = detail::occupiedBounds(tree);
         const double farthest =
             occupied.isEmpty() ? 0.0 : scale * occupied.min().cwiseAbs().cwiseMax(occupied.max().cwiseAbs()).norm();
         constexpr double kSnapCells = 0.01;
         Eigen::Matrix3d permutation;
         const bool snapped =
-            nearAxisPermutation(pose.linear(), 1.0, permutation) &&
+            detail::nearAxisPermutation(pose.linear(), 1.0, permutation) &&
             (pose.linear() - permutation).norm() * farthest <= kSnapCells * grid.h;
         Eigen::Isometry3d placed = pose;
-        LeafMarking marking;
+        detail::LeafMarking marking;
         if (snapped)
         {
             placed.linear() = permutation;
@@ -122,7 +122,7 @@ namespace crplan
         return marking;
     }
 
-    std::vector<float> euclideanDistances(const OccupancyGrid &grid)
+    std::vector<float> detail::euclideanDistances(const detail::OccupancyGrid &grid)
     {
         const std::size_t count = grid.occupied.size();
         if (grid.occupiedCount == 0)

@@ -16,7 +16,7 @@ namespace crplan
         }
     } // namespace
 
-    double windingNumber(const TriangleMesh &mesh, const Eigen::Vector3d &local)
+    double detail::windingNumber(const TriangleMesh &mesh, const Eigen::Vector3d &local)
     {
         double angle = 0.0;
         for (const Eigen::Vector3i &t : mesh.triangles)
@@ -24,11 +24,11 @@ namespace crplan
         return angle / (4.0 * M_PI);
     }
 
-    bool insideSolidMesh(const Obstacle &obstacle, const Eigen::Vector3d &point)
+    bool detail::insideSolidMesh(const Obstacle &obstacle, const Eigen::Vector3d &point)
     {
         if (obstacle.type != Obstacle::Type::Mesh || !obstacle.solid)
             return false;
         const Eigen::Vector3d local = obstacle.pose.inverse() * point / obstacle.scale;
-        return std::abs(windingNumber(*obstacle.mesh, local)) >= 0.5;
+        return std::abs(detail::windingNumber(*obstacle.mesh, local)) >= 0.5;
     }
 } // namespace crplan

@@ -6,7 +6,7 @@
 
 namespace crplan
 {
-    Eigen::AlignedBox3d occupiedBounds(const octomap::OcTree &tree)
+    Eigen::AlignedBox3d detail::occupiedBounds(const octomap::OcTree &tree)
     {
         Eigen::AlignedBox3d box;
         for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
@@ -20,7 +20,7 @@ namespace crplan
         return box;
     }
 
-    std::shared_ptr<octomap::OcTree> scaledOctree(const octomap::OcTree &tree, double scale)
+    std::shared_ptr<octomap::OcTree> detail::scaledOctree(const octomap::OcTree &tree, double scale)
     {
         // Keys do not depend on the resolution: the same node data under a scaled resolution is
         // the scaled map.

@@ -86,7 +86,7 @@ namespace crplan
             }
             const double distance = obstacle.scale * std::sqrt(nearest2);
             // A surface mesh has no inside: its distance is never negative.
-            return insideSolidMesh(obstacle, p) ? -distance : distance;
+            return detail::insideSolidMesh(obstacle, p) ? -distance : distance;
         }
 
         /// Distance from p to the box spanned by the finest voxel centres of a leaf.

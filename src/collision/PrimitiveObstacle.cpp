@@ -31,7 +31,7 @@ namespace crplan
         }
     } // namespace
 
-    PrimitiveObstacle::PrimitiveObstacle(const Obstacle &obstacle, std::size_t sceneIndex)
+    detail::PrimitiveObstacle::PrimitiveObstacle(const Obstacle &obstacle, std::size_t sceneIndex)
         : type_(obstacle.type)
         , infinite_(!std::isfinite(obstacle.length))
         , toLocal_(obstacleFrame(obstacle).inverse())
@@ -48,12 +48,12 @@ namespace crplan
     {
     }
 
-    bool PrimitiveObstacle::handles(Obstacle::Type type)
+    bool detail::PrimitiveObstacle::handles(Obstacle::Type type)
     {
         return type != Obstacle::Type::Mesh && type != Obstacle::Type::Octomap;
     }
 
-    double PrimitiveObstacle::distance(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
+    double detail::PrimitiveObstacle::distance(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
     {
         switch (type_)
         {
@@ -63,23 +63,23 @@ namespace crplan
                 double pu, pv, qu, qv;
                 across(a.x(), a.y(), a.z(), pu, pv);
                 across(b.x(), b.y(), b.z(), qu, qv);
-                return std::max(0.0, std::sqrt(segmentOriginDistanceSquared(pu, pv, qu, qv)) - radius_);
+                return std::max(0.0, std::sqrt(detail::segmentOriginDistanceSquared(pu, pv, qu, qv)) - radius_);
             }
-            return segmentCylinderDistance(toLocal_ * a, toLocal_ * b, radius_, halfLength_);
+            return detail::segmentCylinderDistance(toLocal_ * a, toLocal_ * b, radius_, halfLength_);
         case Obstacle::Type::Box:
-            return segmentBoxDistance(toLocal_ * a, toLocal_ * b, half_);
+            return detail::segmentBoxDistance(toLocal_ * a, toLocal_ * b, half_);
         case Obstacle::Type::Sphere:
-            return std::max(0.0, segmentPointDistance(a, b, center_) - radius_);
+            return std::max(0.0, detail::segmentPointDistance(a, b, center_) - radius_);
         case Obstacle::Type::Capsule:
-            return std::max(0.0, segmentSegmentDistance(a, b, a_, b_) - radius_);
+            return std::max(0.0, detail::segmentSegmentDistance(a, b, a_, b_) - radius_);
         default:
             return std::numeric_limits<double>::quiet_NaN(); // excluded by handles()
         }
     }
 
-    bool PrimitiveObstacle::touches(BodyQuery &query) const
+    bool detail::PrimitiveObstacle::touches(detail::BodyQuery &query) const
     {
-        const CapsuleChain &body = query.body;
+        const detail::CapsuleChain &body = query.body;
         if (!body.bounds().intersects(bounds_))
             return false;
         for (std::size_t k = 0; k < body.size(); ++k)
@@ -88,9 +88,9 @@ namespace crplan
         return false;
     }
 
-    double PrimitiveObstacle::clearance(BodyQuery &query, double bound) const
+    double detail::PrimitiveObstacle::clearance(detail::BodyQuery &query, double bound) const
     {
-        const CapsuleChain &body = query.body;
+        const detail::CapsuleChain &body = query.body;
         double best = bound;
         for (std::size_t k = 0; k < body.size() && best > 0.0; ++k)
             // The grown capsule's box holds its surface: the boxes' gap bounds the clearance below.
@@ -99,12 +99,12 @@ namespace crplan
         return best;
     }
 
-    void PrimitiveObstacle::clearances(BodyQuery &query, double *out) const
+    void detail::PrimitiveObstacle::clearances(detail::BodyQuery &query, double *out) const
     {
         out[sceneIndex_] = clearance(query, std::numeric_limits<double>::infinity());
     }
 
-    void PrimitiveObstacle::lowerClearances(const SampleBatch &batch, double radius, double *out,
+    void detail::PrimitiveObstacle::lowerClearances(const SampleBatch &batch, double radius, double *out,
                                             std::size_t perLane) const
     {
         const std::size_t lanes = batch.lanes();
@@ -148,7 +148,7 @@ namespace crplan
             out[l * perLane + sceneIndex_] = best[l];
     }
 
-    CRPLAN_HOT_LOOP void PrimitiveObstacle::toLocal(const SampleBatch &batch, std::size_t j, LocalPoints &local) const
+    CRPLAN_HOT_LOOP void detail::PrimitiveObstacle::toLocal(const SampleBatch &batch, std::size_t j, LocalPoints &local) const
     {
         const Eigen::Matrix3d &rotation = toLocal_.linear();
         const Eigen::Vector3d &shift = toLocal_.translation();
@@ -160,7 +160,7 @@ namespace crplan
         }
     }
 
-    CRPLAN_HOT_LOOP std::uint32_t PrimitiveObstacle::gapMask(const LocalPoints &a, const LocalPoints &b,
+    CRPLAN_HOT_LOOP std::uint32_t detail::PrimitiveObstacle::gapMask(const LocalPoints &a, const LocalPoints &b,
                                                              std::size_t paddedLanes, const double *radii,
                                                              const double *best) const
     {
@@ -189,7 +189,7 @@ namespace crplan
         return near;
     }
 
-    CRPLAN_HOT_LOOP void PrimitiveObstacle::chainAxisDistanceSquared(const SampleBatch &batch, std::size_t first,
+    CRPLAN_HOT_LOOP void detail::PrimitiveObstacle::chainAxisDistanceSquared(const SampleBatch &batch, std::size_t first,
                                                                      std::size_t end, double *squared) const
     {
         // Each point projected across the axis once, four lanes at a time.
@@ -204,7 +204,7 @@ namespace crplan
             {
                 Lanes4 pu, pv;
                 project(j, l, pu, pv);
-                nearest = lanesMin(nearest, segmentOriginDistanceSquared(u, v, pu, pv));
+                nearest = lanesMin(nearest, detail::segmentOriginDistanceSquared(u, v, pu, pv));
                 u = pu;
                 v = pv;
             }

@@ -16,7 +16,7 @@ namespace crplan
     namespace
     {
         /// Per-axis distance from capsule k's segment box to a cube (negative where they overlap).
-        Eigen::Vector3d axisGaps(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
+        Eigen::Vector3d axisGaps(const detail::LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
         {
             const Eigen::Vector3d &a = local.points[k], &b = local.points[k + 1];
             return (0.5 * (a + b) - center).cwiseAbs() - 0.5 * (b - a).cwiseAbs() - Eigen::Vector3d::Constant(half);
@@ -29,24 +29,24 @@ namespace crplan
         }
 
         /// Lower bound on capsule k's clearance from anything inside the cube.
-        double clearanceBound(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
+        double clearanceBound(const detail::LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
         {
             return axisGaps(local, k, center, half).cwiseMax(0.0).norm() - local.radius[k];
         }
 
-        double capsuleCubeClearance(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center,
+        double capsuleCubeClearance(const detail::LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center,
                                     double half)
         {
-            const double d = segmentBoxDistance(local.points[k] - center, local.points[k + 1] - center,
+            const double d = detail::segmentBoxDistance(local.points[k] - center, local.points[k + 1] - center,
                                                 Eigen::Vector3d::Constant(half));
             return std::max(0.0, d - local.radius[k]);
         }
 
         /// capsuleCubeClearance(…) ≤ 0, mostly without it: the cube holds its centre and lies within
         /// its half diagonal of it, so the segment's distance to the centre settles most cubes.
-        bool capsuleTouchesCube(const LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
+        bool capsuleTouchesCube(const detail::LocalCapsules &local, std::size_t k, const Eigen::Vector3d &center, double half)
         {
-            const double d = segmentPointDistance(local.points[k], local.points[k + 1], center);
+            const double d = detail::segmentPointDistance(local.points[k], local.points[k + 1], center);
             if (d <= local.radius[k])
                 return true;
             if (d > local.radius[k] + std::sqrt(3.0) * half)
@@ -55,25 +55,25 @@ namespace crplan
         }
     } // namespace
 
-    VoxelObstacle::VoxelObstacle(const Obstacle &obstacle, std::size_t sceneIndex)
+    detail::VoxelObstacle::VoxelObstacle(const Obstacle &obstacle, std::size_t sceneIndex)
         : tree_(obstacle.octree)
         , toMap_(obstacle.pose.inverse())
         , scale_(obstacle.scale)
-        , bounds_(obstacle.octree->getRoot() ? occupiedBounds(*obstacle.octree) : Eigen::AlignedBox3d())
+        , bounds_(obstacle.octree->getRoot() ? detail::occupiedBounds(*obstacle.octree) : Eigen::AlignedBox3d())
         , sceneIndex_(sceneIndex)
     {
         if (!bounds_.isEmpty())
             bounds_ = transformedBox({scale_ * bounds_.min(), scale_ * bounds_.max()}, obstacle.pose);
     }
 
-    VoxelObstacle::Node VoxelObstacle::root() const
+    detail::VoxelObstacle::Node detail::VoxelObstacle::root() const
     {
         // The root cube spans keys [0, 2^depth): centred on the origin.
         const double half = 0.5 * tree_->getResolution() * double(1u << tree_->getTreeDepth());
         return {tree_->getRoot(), Eigen::Vector3d::Zero(), half};
     }
 
-    VoxelObstacle::Node VoxelObstacle::child(const Node &parent, unsigned i) const
+    detail::VoxelObstacle::Node detail::VoxelObstacle::child(const Node &parent, unsigned i) const
     {
         // octomap's child index: bit 0 → +x, bit 1 → +y, bit 2 → +z.
         const double half = 0.5 * parent.half;
@@ -81,20 +81,20 @@ namespace crplan
         return {tree_->getNodeChild(parent.node, i), parent.center + offset, half};
     }
 
-    bool VoxelObstacle::isLeaf(const Node &n) const
+    bool detail::VoxelObstacle::isLeaf(const Node &n) const
     {
         return !tree_->nodeHasChildren(n.node);
     }
 
-    bool VoxelObstacle::occupied(const Node &n) const
+    bool detail::VoxelObstacle::occupied(const Node &n) const
     {
         return tree_->isNodeOccupied(n.node);
     }
 
-    void VoxelObstacle::toLocal(BodyQuery &query) const
+    void detail::VoxelObstacle::toLocal(detail::BodyQuery &query) const
     {
-        const CapsuleChain &body = query.body;
-        LocalCapsules &local = query.local;
+        const detail::CapsuleChain &body = query.body;
+        detail::LocalCapsules &local = query.local;
         local.points.resize(body.size() + 1);
         local.radius.resize(body.size());
         local.boxes.resize(body.size());
@@ -110,7 +110,7 @@ namespace crplan
         query.indices.resize((tree_->getTreeDepth() + 1) * body.size());
     }
 
-    bool VoxelObstacle::touchesBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
+    bool detail::VoxelObstacle::touchesBelow(const Node &n, const detail::LocalCapsules &local, const Eigen::AlignedBox3d &around,
                                      std::uint32_t *active, std::size_t count, std::size_t stride) const
     {
         // `around` bounds the active capsules: it settles most children with one test.
@@ -155,18 +155,18 @@ namespace crplan
         return false;
     }
 
-    bool VoxelObstacle::touches(BodyQuery &query) const
+    bool detail::VoxelObstacle::touches(detail::BodyQuery &query) const
     {
         return touchesListed(query, query.body.size(), [](std::size_t k) { return std::uint32_t(k); });
     }
 
-    bool VoxelObstacle::touchesAmong(BodyQuery &query, const std::vector<std::uint32_t> &capsules) const
+    bool detail::VoxelObstacle::touchesAmong(detail::BodyQuery &query, const std::vector<std::uint32_t> &capsules) const
     {
         return touchesListed(query, capsules.size(), [&](std::size_t j) { return capsules[j]; });
     }
 
     template <class Capsule>
-    bool VoxelObstacle::touchesListed(BodyQuery &query, std::size_t listed, Capsule capsule) const
+    bool detail::VoxelObstacle::touchesListed(detail::BodyQuery &query, std::size_t listed, Capsule capsule) const
     {
         if (empty() || listed == 0 || !query.body.bounds().intersects(bounds_))
             return false;
@@ -185,7 +185,7 @@ namespace crplan
         return count > 0 && touchesBelow(root(), query.local, around, query.indices.data(), count, query.body.size());
     }
 
-    void VoxelObstacle::nearestBelow(const Node &n, const LocalCapsules &local, const Eigen::AlignedBox3d &around,
+    void detail::VoxelObstacle::nearestBelow(const Node &n, const detail::LocalCapsules &local, const Eigen::AlignedBox3d &around,
                                      std::uint32_t *active, std::size_t count, std::size_t stride,
                                      Nearest &nearest) const
     {
@@ -243,12 +243,12 @@ namespace crplan
         }
     }
 
-    double VoxelObstacle::clearance(BodyQuery &query, double bound) const
+    double detail::VoxelObstacle::clearance(detail::BodyQuery &query, double bound) const
     {
         return lowerClearance(query, bound, {});
     }
 
-    double VoxelObstacle::lowerClearance(BodyQuery &query, double bound, const ClearanceTolerance &tolerance) const
+    double detail::VoxelObstacle::lowerClearance(detail::BodyQuery &query, double bound, const detail::ClearanceTolerance &tolerance) const
     {
         if (empty())
             return bound;
@@ -269,7 +269,7 @@ namespace crplan
         return std::min(nearest.best, std::max(0.0, nearest.pruned)) * scale_;
     }
 
-    void VoxelObstacle::clearances(BodyQuery &query, double *out) const
+    void detail::VoxelObstacle::clearances(detail::BodyQuery &query, double *out) const
     {
         out[sceneIndex_] = clearance(query, std::numeric_limits<double>::infinity());
     }

@@ -53,16 +53,16 @@ namespace crplan
             return scene.waypoints[index];
         }
 
-        std::shared_ptr<CheckCountingPlanner> makeConfiguredPlanner(const BenchmarkPlanner &spec,
+        std::shared_ptr<detail::CheckCountingPlanner> makeConfiguredPlanner(const BenchmarkPlanner &spec,
                                                                     const ompl::base::SpaceInformationPtr &si,
-                                                                    const std::shared_ptr<CountingValidityChecker> &counter,
+                                                                    const std::shared_ptr<detail::CountingValidityChecker> &counter,
                                                                     const PlannerFactory &factory)
         {
             try
             {
                 ompl::base::PlannerPtr planner = factory ? factory(spec.planner, si) : makePlanner(spec.planner, si);
                 setPlannerParameters(*planner, spec.parameters);
-                return std::make_shared<CheckCountingPlanner>(planner, counter, spec.label);
+                return std::make_shared<detail::CheckCountingPlanner>(planner, counter, spec.label);
             }
             catch (const InputError &e)
             {
@@ -152,7 +152,7 @@ namespace crplan
     {
         /// The child's limits: OMPL's own allowance of 25 % over the time limit (its benchmark's
         /// watchdog), 2 s for set-up and the path measures, the time limit again for simplification.
-        ChildLimits childLimits(const BenchmarkConfig &config)
+        detail::ChildLimits childLimits(const BenchmarkConfig &config)
         {
             const double seconds = 1.25 * config.timeLimit + 2.0 + (config.simplify ? config.timeLimit : 0.0);
             return {seconds, 1.25 * config.memoryLimit};
@@ -169,7 +169,7 @@ namespace crplan
                 : config_(config)
                 , factory_(std::move(factory))
                 , context_(loadContext(config, problem))
-                , counter_(std::make_shared<CountingValidityChecker>(
+                , counter_(std::make_shared<detail::CountingValidityChecker>(
                       requireArmValidityChecker(*context_->spaceInformation(), "benchmark")))
                 , setup_(context_->spaceInformation())
                 , obstacle_(makeClearancePotential(context_->world(), ObstacleVariant::Obs1))
@@ -207,9 +207,9 @@ namespace crplan
 
             /// The record of a run whose child did not finish: OMPL's status for how it ended, the
             /// wall time and memory seen.
-            RunRecord unfinishedRecord(std::size_t p, unsigned run, const ChildOutcome &outcome) const
+            RunRecord unfinishedRecord(std::size_t p, unsigned run, const detail::ChildOutcome &outcome) const
             {
-                using Ending = ChildOutcome::Ending;
+                using Ending = detail::ChildOutcome::Ending;
                 const bool killed = outcome.ending == Ending::OverTime || outcome.ending == Ending::OverMemory;
                 const auto status = outcome.ending == Ending::OverTime     ? ompl::base::PlannerStatus::TIMEOUT
                                     : outcome.ending == Ending::OverMemory ? ompl::base::PlannerStatus::ABORT
@@ -231,7 +231,7 @@ namespace crplan
             BenchmarkResult log(const std::vector<RunRecord> &records, Shard shard, RunRange range,
                                 unsigned mergedShards, std::chrono::system_clock::time_point started)
             {
-                RecordedBenchmark benchmark(setup_, config_.name);
+                detail::RecordedBenchmark benchmark(setup_, config_.name);
                 describeExperiment(benchmark, config_, shard, range, mergedShards);
                 ompl::tools::Benchmark::CompleteExperiment experiment;
                 experiment.name = config_.name;
@@ -293,7 +293,7 @@ namespace crplan
                 return common;
             }
 
-            void addRunMeasures(const CheckCountingPlanner &planner, ompl::tools::Benchmark::RunProperties &run)
+            void addRunMeasures(const detail::CheckCountingPlanner &planner, ompl::tools::Benchmark::RunProperties &run)
             {
                 run["collision checks INTEGER"] = std::to_string(planner.checksInLastSolve());
                 for (const auto &[name, value] : planner.finalProgressProperties())
@@ -339,10 +339,10 @@ namespace crplan
             const BenchmarkConfig &config_;
             PlannerFactory factory_;
             std::shared_ptr<const PlanningContext> context_;
-            std::shared_ptr<CountingValidityChecker> counter_;
+            std::shared_ptr<detail::CountingValidityChecker> counter_;
             ompl::geometric::SimpleSetup setup_;
             std::shared_ptr<const ObstaclePotential> obstacle_;
-            std::vector<std::shared_ptr<CheckCountingPlanner>> planners_;
+            std::vector<std::shared_ptr<detail::CheckCountingPlanner>> planners_;
         };
 
         /// Runs finished in this session and their pace, for the ETA.
@@ -454,11 +454,11 @@ namespace crplan
                     session = std::make_unique<BenchmarkSession>(config, sessionProblem, factory);
                 }
                 stopIfInterrupted();
-                const ChildOutcome outcome = runInChild([&] { return session->runHere(p, run); }, childLimits(config));
-                if (outcome.ending == ChildOutcome::Ending::Interrupted)
+                const detail::ChildOutcome outcome = detail::runInChild([&] { return session->runHere(p, run); }, childLimits(config));
+                if (outcome.ending == detail::ChildOutcome::Ending::Interrupted)
                     throw BenchmarkInterrupted(
                         describeInterruption(journal.path(), journal.records().size(), outcome.signal), outcome.signal);
-                RunRecord record = outcome.ending == ChildOutcome::Ending::Finished
+                RunRecord record = outcome.ending == detail::ChildOutcome::Ending::Finished
                                        ? parseRunRecord(outcome.result, "the child of run " + std::to_string(run))
                                        : session->unfinishedRecord(p, run, outcome);
                 record.wallTime = outcome.wallTime;

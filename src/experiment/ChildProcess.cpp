@@ -110,7 +110,7 @@ namespace crplan
         }
     } // namespace
 
-    ChildOutcome runInChild(const std::function<std::string()> &work, const ChildLimits &limits)
+    detail::ChildOutcome detail::runInChild(const std::function<std::string()> &work, const detail::ChildLimits &limits)
     {
         Pipe pipe;
         const double baselineMB = residentMB(::getpid());
@@ -131,7 +131,7 @@ namespace crplan
             runChild(work, pipe);
         pipe.closeWrite();
 
-        ChildOutcome outcome;
+        detail::ChildOutcome outcome;
         std::string output;
         const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
         for (bool open = true; open;)
@@ -145,7 +145,7 @@ namespace crplan
             if (open && (overTime || overMemory))
             {
                 ::kill(pid, SIGKILL);
-                outcome.ending = overTime ? ChildOutcome::Ending::OverTime : ChildOutcome::Ending::OverMemory;
+                outcome.ending = overTime ? detail::ChildOutcome::Ending::OverTime : detail::ChildOutcome::Ending::OverMemory;
                 break;
             }
         }
@@ -154,19 +154,19 @@ namespace crplan
         {
         }
         outcome.wallTime = elapsed();
-        if (outcome.ending == ChildOutcome::Ending::OverTime || outcome.ending == ChildOutcome::Ending::OverMemory)
+        if (outcome.ending == detail::ChildOutcome::Ending::OverTime || outcome.ending == detail::ChildOutcome::Ending::OverMemory)
             return outcome;
         if (WIFSIGNALED(status))
         {
             outcome.signal = WTERMSIG(status);
-            outcome.ending = isInterruption(outcome.signal) ? ChildOutcome::Ending::Interrupted
-                                                            : ChildOutcome::Ending::Crashed;
+            outcome.ending = isInterruption(outcome.signal) ? detail::ChildOutcome::Ending::Interrupted
+                                                            : detail::ChildOutcome::Ending::Crashed;
             return outcome;
         }
         outcome.exitStatus = WEXITSTATUS(status);
         if (outcome.exitStatus == 0 && !output.empty())
         {
-            outcome.ending = ChildOutcome::Ending::Finished;
+            outcome.ending = detail::ChildOutcome::Ending::Finished;
             outcome.result = std::move(output);
         }
         return outcome;

@@ -2,31 +2,31 @@
 
 namespace crplan
 {
-    CountingValidityChecker::CountingValidityChecker(const ArmValidityChecker &counted)
+    detail::CountingValidityChecker::CountingValidityChecker(const ArmValidityChecker &counted)
         : ArmValidityChecker(counted)
     {
     }
 
-    bool CountingValidityChecker::isValid(const ompl::base::State *state) const
+    bool detail::CountingValidityChecker::isValid(const ompl::base::State *state) const
     {
         count_.fetch_add(1, std::memory_order_relaxed);
         return ArmValidityChecker::isValid(state);
     }
 
-    bool CountingValidityChecker::isValid(const ompl::base::State *state, double &dist) const
+    bool detail::CountingValidityChecker::isValid(const ompl::base::State *state, double &dist) const
     {
         count_.fetch_add(1, std::memory_order_relaxed);
         return ArmValidityChecker::isValid(state, dist);
     }
 
-    double CountingValidityChecker::marginExcess(const ompl::base::State *state, double enough) const
+    double detail::CountingValidityChecker::marginExcess(const ompl::base::State *state, double enough) const
     {
         count_.fetch_add(1, std::memory_order_relaxed);
         return ArmValidityChecker::marginExcess(state, enough);
     }
 
-    CheckCountingPlanner::CheckCountingPlanner(ompl::base::PlannerPtr inner,
-                                               std::shared_ptr<CountingValidityChecker> counter,
+    detail::CheckCountingPlanner::CheckCountingPlanner(ompl::base::PlannerPtr inner,
+                                               std::shared_ptr<detail::CountingValidityChecker> counter,
                                                const std::string &name)
         : ompl::base::Planner(inner->getSpaceInformation(), name)
         , inner_(std::move(inner))
@@ -36,7 +36,7 @@ namespace crplan
         params_ = inner_->params(); // the parameters stay bound to the inner planner
     }
 
-    ompl::base::PlannerStatus CheckCountingPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
+    ompl::base::PlannerStatus detail::CheckCountingPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
         counter_->reset();
         const ompl::base::PlannerStatus status = inner_->solve(ptc);
@@ -44,26 +44,26 @@ namespace crplan
         return status;
     }
 
-    void CheckCountingPlanner::setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef)
+    void detail::CheckCountingPlanner::setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef)
     {
         ompl::base::Planner::setProblemDefinition(pdef);
         inner_->setProblemDefinition(pdef);
     }
 
-    void CheckCountingPlanner::setup()
+    void detail::CheckCountingPlanner::setup()
     {
         ompl::base::Planner::setup();
         inner_->setup();
     }
 
-    void CheckCountingPlanner::clear()
+    void detail::CheckCountingPlanner::clear()
     {
         ompl::base::Planner::clear();
         inner_->clear();
         checks_ = 0;
     }
 
-    void CheckCountingPlanner::checkValidity() { inner_->checkValidity(); }
+    void detail::CheckCountingPlanner::checkValidity() { inner_->checkValidity(); }
 
-    void CheckCountingPlanner::getPlannerData(ompl::base::PlannerData &data) const { inner_->getPlannerData(data); }
+    void detail::CheckCountingPlanner::getPlannerData(ompl::base::PlannerData &data) const { inner_->getPlannerData(data); }
 } // namespace crplan

@@ -6,7 +6,7 @@ namespace crplan
 {
     namespace
     {
-        thread_local PhaseClock *activeClock = nullptr;
+        thread_local detail::PhaseClock *activeClock = nullptr;
 
         std::int64_t threadCpuNanoseconds()
         {
@@ -15,21 +15,21 @@ namespace crplan
             return std::int64_t(t.tv_sec) * 1000000000 + t.tv_nsec;
         }
 
-        std::int64_t nanoseconds(PhaseClock::Clock::duration d)
+        std::int64_t nanoseconds(detail::PhaseClock::Clock::duration d)
         {
             return std::chrono::duration_cast<std::chrono::nanoseconds>(d).count();
         }
     } // namespace
 
-    PhaseClock::Activation::Activation(PhaseClock &clock)
+    detail::PhaseClock::Activation::Activation(detail::PhaseClock &clock)
         : previous_(activeClock)
     {
         activeClock = &clock;
     }
 
-    PhaseClock::Activation::~Activation() { activeClock = previous_; }
+    detail::PhaseClock::Activation::~Activation() { activeClock = previous_; }
 
-    PhaseClock::Timed::Timed(CheckPhase phase)
+    detail::PhaseClock::Timed::Timed(detail::CheckPhase phase)
         : clock_(activeClock)
         , phase_(phase)
     {
@@ -43,37 +43,37 @@ namespace crplan
             start_ = Clock::now();
         }
         // A state check (or margin evaluation) is one of the outermost call it is part of.
-        if (phase == CheckPhase::StateCheck)
+        if (phase == detail::CheckPhase::StateCheck)
             ++tallies[std::size_t(clock_->outer_)].evaluations;
     }
 
-    PhaseClock::Timed::~Timed()
+    detail::PhaseClock::Timed::~Timed()
     {
         if (clock_ == nullptr || --clock_->depth_ > 0)
             return;
         clock_->tallies_[index(clock_->stage_)][std::size_t(phase_)].nanoseconds += nanoseconds(Clock::now() - start_);
     }
 
-    void PhaseClock::start()
+    void detail::PhaseClock::start()
     {
         *this = PhaseClock();
         started_ = since_ = Clock::now();
         cpuStarted_ = threadCpuNanoseconds();
     }
 
-    void PhaseClock::lap(Clock::time_point now)
+    void detail::PhaseClock::lap(Clock::time_point now)
     {
         stages_[index(stage_)] += nanoseconds(now - since_);
         since_ = now;
     }
 
-    void PhaseClock::enter(PlanStage stage)
+    void detail::PhaseClock::enter(PlanStage stage)
     {
         lap(Clock::now());
         stage_ = stage;
     }
 
-    void PhaseClock::stop()
+    void detail::PhaseClock::stop()
     {
         const Clock::time_point now = Clock::now();
         lap(now);

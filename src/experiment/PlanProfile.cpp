@@ -19,32 +19,32 @@ namespace crplan
         class ProfileObserver : public PlanObserver
         {
         public:
-            explicit ProfileObserver(PhaseClock &clock) : clock_(clock) {}
+            explicit ProfileObserver(detail::PhaseClock &clock) : clock_(clock) {}
 
             void enter(PlanStage stage) override { clock_.enter(stage); }
 
             void problemMade(ompl::base::ProblemDefinition &problem) override
             {
                 const auto &goal = dynamic_cast<const EndpointGoal &>(*problem.getGoal());
-                problem.setGoal(std::make_shared<TimedEndpointGoal>(problem.getSpaceInformation(), goal.endpoints(),
-                                                                    goal.getThreshold()));
+                problem.setGoal(std::make_shared<detail::TimedEndpointGoal>(problem.getSpaceInformation(),
+                                                                            goal.endpoints(), goal.getThreshold()));
             }
 
         private:
-            PhaseClock &clock_;
+            detail::PhaseClock &clock_;
         };
 
         double seconds(std::int64_t nanoseconds) { return double(nanoseconds) * 1e-9; }
 
-        CheckCounts countsOf(const PhaseClock &clock, PlanStage stage)
+        CheckCounts countsOf(const detail::PhaseClock &clock, PlanStage stage)
         {
-            const auto &goal = clock.tally(stage, CheckPhase::GoalSampling);
-            const auto &state = clock.tally(stage, CheckPhase::StateCheck);
-            const auto &motion = clock.tally(stage, CheckPhase::MotionCheck);
+            const auto &goal = clock.tally(stage, detail::CheckPhase::GoalSampling);
+            const auto &state = clock.tally(stage, detail::CheckPhase::StateCheck);
+            const auto &motion = clock.tally(stage, detail::CheckPhase::MotionCheck);
             return {goal.calls, state.calls, motion.calls, goal.evaluations + state.evaluations + motion.evaluations};
         }
 
-        ProfiledPlan profiledPlan(const PlanResult &result, const PhaseClock &clock)
+        ProfiledPlan profiledPlan(const PlanResult &result, const detail::PhaseClock &clock)
         {
             ProfiledPlan run;
             run.status = result.status;
@@ -53,9 +53,9 @@ namespace crplan
             run.iterations = result.iterations;
             run.total = seconds(clock.totalNanoseconds());
             run.cpu = seconds(clock.cpuNanoseconds());
-            const std::int64_t goal = clock.tally(PlanStage::Solve, CheckPhase::GoalSampling).nanoseconds;
-            const std::int64_t state = clock.tally(PlanStage::Solve, CheckPhase::StateCheck).nanoseconds;
-            const std::int64_t motion = clock.tally(PlanStage::Solve, CheckPhase::MotionCheck).nanoseconds;
+            const std::int64_t goal = clock.tally(PlanStage::Solve, detail::CheckPhase::GoalSampling).nanoseconds;
+            const std::int64_t state = clock.tally(PlanStage::Solve, detail::CheckPhase::StateCheck).nanoseconds;
+            const std::int64_t motion = clock.tally(PlanStage::Solve, detail::CheckPhase::MotionCheck).nanoseconds;
             PlanPhases &p = run.phases;
             p.setup = seconds(clock.stageNanoseconds(PlanStage::Setup));
             p.goalSampling = seconds(goal);
@@ -143,18 +143,18 @@ namespace crplan
             throw InputError("plan profile: runs must be at least 1");
         PlanProfile profile;
         profile.planner = plannerEntry(settings.request.planner).name;
-        const PhaseClock::Clock::time_point started = PhaseClock::Clock::now();
+        const detail::PhaseClock::Clock::time_point started = detail::PhaseClock::Clock::now();
         const auto context = std::make_shared<const PlanningContext>(std::move(scene), options);
         const ompl::base::SpaceInformationPtr &si = context->spaceInformation();
         si->setStateValidityChecker(
-            std::make_shared<TimedValidityChecker>(requireArmValidityChecker(*si, "plan profile")));
-        si->setMotionValidator(std::make_shared<TimedMotionValidator>(si, si->getMotionValidator()));
+            std::make_shared<detail::TimedValidityChecker>(requireArmValidityChecker(*si, "plan profile")));
+        si->setMotionValidator(std::make_shared<detail::TimedMotionValidator>(si, si->getMotionValidator()));
         si->setup();
-        profile.contextSetup = std::chrono::duration<double>(PhaseClock::Clock::now() - started).count();
+        profile.contextSetup = std::chrono::duration<double>(detail::PhaseClock::Clock::now() - started).count();
 
-        PhaseClock clock;
+        detail::PhaseClock clock;
         ProfileObserver observer(clock);
-        const PhaseClock::Activation active(clock);
+        const detail::PhaseClock::Activation active(clock);
         for (unsigned run = 0; run < settings.runs; ++run)
         {
             clock.start();

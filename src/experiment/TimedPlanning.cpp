@@ -4,58 +4,58 @@
 
 namespace crplan
 {
-    TimedValidityChecker::TimedValidityChecker(const ArmValidityChecker &timed)
+    detail::TimedValidityChecker::TimedValidityChecker(const ArmValidityChecker &timed)
         : ArmValidityChecker(timed)
     {
     }
 
-    bool TimedValidityChecker::isValid(const ompl::base::State *state) const
+    bool detail::TimedValidityChecker::isValid(const ompl::base::State *state) const
     {
-        const PhaseClock::Timed timed(CheckPhase::StateCheck);
+        const detail::PhaseClock::Timed timed(detail::CheckPhase::StateCheck);
         return ArmValidityChecker::isValid(state);
     }
 
-    bool TimedValidityChecker::isValid(const ompl::base::State *state, double &dist) const
+    bool detail::TimedValidityChecker::isValid(const ompl::base::State *state, double &dist) const
     {
-        const PhaseClock::Timed timed(CheckPhase::StateCheck);
+        const detail::PhaseClock::Timed timed(detail::CheckPhase::StateCheck);
         return ArmValidityChecker::isValid(state, dist);
     }
 
-    double TimedValidityChecker::marginExcess(const ompl::base::State *state, double enough) const
+    double detail::TimedValidityChecker::marginExcess(const ompl::base::State *state, double enough) const
     {
-        const PhaseClock::Timed timed(CheckPhase::StateCheck);
+        const detail::PhaseClock::Timed timed(detail::CheckPhase::StateCheck);
         return ArmValidityChecker::marginExcess(state, enough);
     }
 
-    TimedMotionValidator::TimedMotionValidator(const ompl::base::SpaceInformationPtr &si,
+    detail::TimedMotionValidator::TimedMotionValidator(const ompl::base::SpaceInformationPtr &si,
                                                ompl::base::MotionValidatorPtr inner)
         : ompl::base::MotionValidator(si)
         , inner_(std::move(inner))
     {
     }
 
-    bool TimedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
+    bool detail::TimedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
     {
-        const PhaseClock::Timed timed(CheckPhase::MotionCheck);
+        const detail::PhaseClock::Timed timed(detail::CheckPhase::MotionCheck);
         return inner_->checkMotion(s1, s2);
     }
 
-    bool TimedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+    bool detail::TimedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                                            std::pair<ompl::base::State *, double> &lastValid) const
     {
-        const PhaseClock::Timed timed(CheckPhase::MotionCheck);
+        const detail::PhaseClock::Timed timed(detail::CheckPhase::MotionCheck);
         return inner_->checkMotion(s1, s2, lastValid);
     }
 
-    void TimedEndpointGoal::sampleGoal(ompl::base::State *state) const
+    void detail::TimedEndpointGoal::sampleGoal(ompl::base::State *state) const
     {
-        const PhaseClock::Timed timed(CheckPhase::GoalSampling);
+        const detail::PhaseClock::Timed timed(detail::CheckPhase::GoalSampling);
         EndpointGoal::sampleGoal(state);
     }
 
-    unsigned int TimedEndpointGoal::maxSampleCount() const
+    unsigned int detail::TimedEndpointGoal::maxSampleCount() const
     {
-        const PhaseClock::Timed timed(CheckPhase::GoalSampling);
+        const detail::PhaseClock::Timed timed(detail::CheckPhase::GoalSampling);
         return EndpointGoal::maxSampleCount();
     }
 } // namespace crplan

@@ -91,8 +91,8 @@ namespace crplan
                                const LatticePoint &k, const Shape &currentShape, WorkerTeam &team,
                                std::vector<Candidate> &out, NeighbourhoodEvaluation how)
     {
-        if (how == NeighbourhoodEvaluation::PrefixTree && prefixTreeApplies(lattice))
-            evaluatePrefixTree(field, lattice, origin, k, currentShape, team, out);
+        if (how == NeighbourhoodEvaluation::PrefixTree && detail::prefixTreeApplies(lattice))
+            detail::evaluatePrefixTree(field, lattice, origin, k, currentShape, team, out);
         else
             evaluateEachCandidate(field, lattice, origin, k, currentShape, team, out);
         field.score(out);

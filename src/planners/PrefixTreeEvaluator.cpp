@@ -295,12 +295,12 @@ namespace crplan
         }
     } // namespace
 
-    bool prefixTreeApplies(const EndpointLattice &lattice)
+    bool detail::prefixTreeApplies(const EndpointLattice &lattice)
     {
         return lattice.variantsPerSection() > 0;
     }
 
-    void evaluatePrefixTree(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
+    void detail::evaluatePrefixTree(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
                             const std::vector<Eigen::Vector3i> &k, const Shape &currentShape, WorkerTeam &team,
                             std::vector<Candidate> &out)
     {

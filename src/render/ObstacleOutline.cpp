@@ -21,14 +21,14 @@ namespace crplan
 
         constexpr int circleSamples = 96;
 
-        Outline convexHull(const std::vector<Eigen::Vector2d> &points)
+        detail::Outline convexHull(const std::vector<Eigen::Vector2d> &points)
         {
             bg::model::multi_point<HullPoint> cloud;
             for (const auto &p : points)
                 cloud.emplace_back(p.x(), p.y());
             bg::model::polygon<HullPoint> hull;
             bg::convex_hull(cloud, hull);
-            Outline out;
+            detail::Outline out;
             for (const auto &p : hull.outer())
                 out.emplace_back(p.x(), p.y());
             return out;
@@ -91,7 +91,7 @@ namespace crplan
             return {under, under + 1};
         }
 
-        Outline cylinderOutline(const Obstacle &o, const SceneProjection &projection, const Eigen::AlignedBox3d &clip)
+        detail::Outline cylinderOutline(const Obstacle &o, const SceneProjection &projection, const Eigen::AlignedBox3d &clip)
         {
             Obstacle piece = o;
             if (o.isInfinite())
@@ -108,7 +108,7 @@ namespace crplan
         }
     } // namespace
 
-    Outline primitiveOutline(const Obstacle &o, const SceneProjection &projection, const Eigen::AlignedBox3d &clip)
+    detail::Outline detail::primitiveOutline(const Obstacle &o, const SceneProjection &projection, const Eigen::AlignedBox3d &clip)
     {
         std::vector<Eigen::Vector2d> points;
         switch (o.type)
@@ -137,20 +137,20 @@ namespace crplan
         return convexHull(points);
     }
 
-    std::vector<Outline> meshTriangles(const Obstacle &o, const SceneProjection &projection)
+    std::vector<detail::Outline> detail::meshTriangles(const Obstacle &o, const SceneProjection &projection)
     {
         std::vector<Eigen::Vector2d> vertices;
         vertices.reserve(o.mesh->vertices.size());
         for (const auto &v : o.mesh->vertices)
             vertices.push_back(projection.toPixel(o.pose * (o.scale * v)));
-        std::vector<Outline> triangles;
+        std::vector<detail::Outline> triangles;
         triangles.reserve(o.mesh->triangles.size());
         for (const auto &t : o.mesh->triangles)
             triangles.push_back({vertices[std::size_t(t[0])], vertices[std::size_t(t[1])], vertices[std::size_t(t[2])]});
         return triangles;
     }
 
-    std::vector<std::uint32_t> voxelCoverage(const Obstacle &o, const SceneProjection &projection, int width,
+    std::vector<std::uint32_t> detail::voxelCoverage(const Obstacle &o, const SceneProjection &projection, int width,
                                              int height)
     {
         std::vector<std::uint32_t> counts(std::size_t(width) * std::size_t(height), 0);

@@ -19,7 +19,7 @@ namespace crplan
     {
         using namespace drawing;
 
-        constexpr double f = PlannerComparisonLayout::fontSize;
+        constexpr double f = detail::PlannerComparisonLayout::fontSize;
         constexpr Colour stripeColour{0.95, 0.95, 0.95}, gridColour{0.82, 0.82, 0.82}, noteColour{0.45, 0.45, 0.45};
 
         void requireFinite(const std::vector<double> &values, const std::string &what)
@@ -36,10 +36,10 @@ namespace crplan
             if (const int height = plannerComparisonHeight(outcomes.size()); height > ImageCanvas::maxSide)
                 throw InputError("planner comparison: " + std::to_string(outcomes.size()) + " planners need " +
                                  std::to_string(height) + " px, more than " + std::to_string(ImageCanvas::maxSide));
-            if (const std::size_t measures = measureNames(outcomes).size();
-                measures > PlannerComparisonLayout::maxMeasures)
+            if (const std::size_t measures = detail::measureNames(outcomes).size();
+                measures > detail::PlannerComparisonLayout::maxMeasures)
                 throw InputError("planner comparison: " + std::to_string(measures) + " path measures, at most " +
-                                 std::to_string(PlannerComparisonLayout::maxMeasures) + " fit");
+                                 std::to_string(detail::PlannerComparisonLayout::maxMeasures) + " fit");
             for (const auto &o : outcomes)
             {
                 const std::string name = "planner " + o.planner;
@@ -94,26 +94,26 @@ namespace crplan
         };
 
         /// Every decade of the time axis, labelled as densely as the labels fit.
-        std::vector<Tick> decadeTicks(cairo_t *cr, const PlannerComparisonLayout &layout)
+        std::vector<Tick> decadeTicks(cairo_t *cr, const detail::PlannerComparisonLayout &layout)
         {
             const int first = layout.firstDecade(), last = layout.lastDecade();
             double widest = 0.0;
             for (int d = first; d <= last; ++d)
-                widest = std::max(widest, textWidth(cr, decadeLabel(d), f));
+                widest = std::max(widest, textWidth(cr, detail::decadeLabel(d), f));
             const double decadeWidth = layout.timeX(std::pow(10.0, first + 1)) - layout.timeX(std::pow(10.0, first));
             const int every = std::max(1, int(std::ceil((widest + f) / decadeWidth)));
             std::vector<Tick> ticks;
             for (int d = first; d <= last; ++d)
-                ticks.push_back({layout.timeX(std::pow(10.0, d)), (d - first) % every == 0 ? decadeLabel(d) : ""});
+                ticks.push_back({layout.timeX(std::pow(10.0, d)), (d - first) % every == 0 ? detail::decadeLabel(d) : ""});
             return ticks;
         }
 
-        double valueX(const Column &column, const Range &range, double value)
+        double valueX(const detail::Column &column, const Range &range, double value)
         {
             return column.at((value - range.min) / (range.max - range.min));
         }
 
-        std::vector<Tick> valueTicks(const Column &column, const Range &range)
+        std::vector<Tick> valueTicks(const detail::Column &column, const Range &range)
         {
             const std::vector<double> values =
                 niceTicks(range.min, range.max, std::max(3, int(column.width / (5 * f))));
@@ -125,7 +125,7 @@ namespace crplan
 
         /// A numeric column: its heading, a frame around the rows, grid lines at the ticks and their
         /// labels above and below the rows.
-        void drawScale(cairo_t *cr, const PlannerComparisonLayout &layout, std::size_t planners, const Column &column,
+        void drawScale(cairo_t *cr, const detail::PlannerComparisonLayout &layout, std::size_t planners, const detail::Column &column,
                        const std::vector<Tick> &ticks, const std::string &heading)
         {
             const double top = layout.rowTop(0), bottom = layout.rowTop(planners);
@@ -148,7 +148,7 @@ namespace crplan
             drawText(cr, column.at(0.5), layout.headingBaseline(), heading, f, Align::Centre);
         }
 
-        void drawStripes(cairo_t *cr, const PlannerComparisonLayout &layout, std::size_t planners)
+        void drawStripes(cairo_t *cr, const detail::PlannerComparisonLayout &layout, std::size_t planners)
         {
             setColour(cr, stripeColour);
             for (std::size_t row = 1; row < planners; row += 2)
@@ -157,7 +157,7 @@ namespace crplan
         }
 
         /// The name at full size when it fits its column, smaller when not.
-        void drawName(cairo_t *cr, const PlannerComparisonLayout &layout, std::size_t row, const std::string &name)
+        void drawName(cairo_t *cr, const detail::PlannerComparisonLayout &layout, std::size_t row, const std::string &name)
         {
             const double room = layout.names().width - f;
             const double size = f * std::min(1.0, room / std::max(1.0, textWidth(cr, name, f)));
@@ -166,38 +166,38 @@ namespace crplan
         }
 
         /// The bar (solved, then crashed, the rest grey) and its count.
-        void drawRuns(cairo_t *cr, const PlannerComparisonLayout &layout, std::size_t row, const PlannerOutcome &o)
+        void drawRuns(cairo_t *cr, const detail::PlannerComparisonLayout &layout, std::size_t row, const PlannerOutcome &o)
         {
-            const Column &bar = layout.bar();
+            const detail::Column &bar = layout.bar();
             const double height = 0.6 * layout.rowHeight(), top = layout.rowCentre(row) - 0.5 * height;
             const double solvedEnd = bar.at(double(o.solved) / double(o.runs));
             const double crashedEnd = bar.at(double(o.solved + o.crashed) / double(o.runs));
-            setColour(cr, unsolvedRunColour);
+            setColour(cr, detail::unsolvedRunColour);
             cairo_rectangle(cr, bar.left, top, bar.width, height);
             cairo_fill(cr);
-            setColour(cr, solvedRunColour);
+            setColour(cr, detail::solvedRunColour);
             cairo_rectangle(cr, bar.left, top, solvedEnd - bar.left, height);
             cairo_fill(cr);
-            setColour(cr, crashedRunColour);
+            setColour(cr, detail::crashedRunColour);
             cairo_rectangle(cr, solvedEnd, top, crashedEnd - solvedEnd, height);
             cairo_fill(cr);
 
             const double baseline = layout.rowCentre(row) + 0.35 * f;
-            const std::string solved = solvedCountText(o);
+            const std::string solved = detail::solvedCountText(o);
             setColour(cr, black);
             drawText(cr, layout.counts().left, baseline, solved, f);
-            setColour(cr, crashedRunColour);
-            drawText(cr, layout.counts().left + textWidth(cr, solved, f), baseline, crashedCountText(o), f);
+            setColour(cr, detail::crashedRunColour);
+            drawText(cr, layout.counts().left + textWidth(cr, solved, f), baseline, detail::crashedCountText(o), f);
         }
 
-        void drawNothing(cairo_t *cr, const Column &column, double centre, const std::string &note)
+        void drawNothing(cairo_t *cr, const detail::Column &column, double centre, const std::string &note)
         {
             setColour(cr, noteColour);
             drawText(cr, column.at(0.5), centre + 0.3 * f, note, 0.85 * f, Align::Centre);
         }
 
         /// A dot per solved run, the median as a bar across them.
-        void drawTimes(cairo_t *cr, const PlannerComparisonLayout &layout, std::size_t row, std::vector<double> times)
+        void drawTimes(cairo_t *cr, const detail::PlannerComparisonLayout &layout, std::size_t row, std::vector<double> times)
         {
             const double centre = layout.rowCentre(row), h = layout.rowHeight();
             if (times.empty())
@@ -205,7 +205,7 @@ namespace crplan
                 drawNothing(cr, layout.times(), centre, "no solved run");
                 return;
             }
-            setColour(cr, solveTimeColour, 0.55);
+            setColour(cr, detail::solveTimeColour, 0.55);
             for (double t : times)
             {
                 cairo_arc(cr, layout.timeX(t), centre, 0.2 * h, 0.0, 2.0 * M_PI);
@@ -221,7 +221,7 @@ namespace crplan
         }
 
         /// Whiskers from min to max, a box over the quartiles, the median across it.
-        void drawDistribution(cairo_t *cr, const Column &column, const Range &range, double centre, double rowHeight,
+        void drawDistribution(cairo_t *cr, const detail::Column &column, const Range &range, double centre, double rowHeight,
                               std::vector<double> values)
         {
             if (values.empty())
@@ -232,7 +232,7 @@ namespace crplan
             std::sort(values.begin(), values.end());
             const auto x = [&](double q) { return valueX(column, range, quantile(values, q)); };
             const double half = 0.25 * rowHeight;
-            setColour(cr, measureColour);
+            setColour(cr, detail::measureColour);
             cairo_set_line_width(cr, 1.2);
             cairo_move_to(cr, x(0.0), centre);
             cairo_line_to(cr, x(1.0), centre);
@@ -243,9 +243,9 @@ namespace crplan
             }
             cairo_stroke(cr);
             cairo_rectangle(cr, x(0.25), centre - half, std::max(1.0, x(0.75) - x(0.25)), 2.0 * half);
-            setColour(cr, measureColour, 0.35);
+            setColour(cr, detail::measureColour, 0.35);
             cairo_fill_preserve(cr);
-            setColour(cr, measureColour);
+            setColour(cr, detail::measureColour);
             cairo_stroke(cr);
             setColour(cr, black);
             cairo_set_line_width(cr, 2.5);
@@ -254,15 +254,15 @@ namespace crplan
             cairo_stroke(cr);
         }
 
-        void drawKey(cairo_t *cr, const PlannerComparisonLayout &layout)
+        void drawKey(cairo_t *cr, const detail::PlannerComparisonLayout &layout)
         {
             using Mark = LegendEntry::Mark;
             const double end =
                 drawLegendLine(cr, layout.names().left, layout.keyBaseline(),
-                               {{"solved", solvedRunColour, Mark::FilledBox},
-                                {"crashed (the run's process died, or OMPL cancelled it)", crashedRunColour, Mark::FilledBox},
-                                {"not solved", unsolvedRunColour, Mark::FilledBox},
-                                {"a solved run's time", solveTimeColour, Mark::FilledCircle, 0.55}},
+                               {{"solved", detail::solvedRunColour, Mark::FilledBox},
+                                {"crashed (the run's process died, or OMPL cancelled it)", detail::crashedRunColour, Mark::FilledBox},
+                                {"not solved", detail::unsolvedRunColour, Mark::FilledBox},
+                                {"a solved run's time", detail::solveTimeColour, Mark::FilledCircle, 0.55}},
                                0.9 * f);
             setColour(cr, black);
             const std::string distributions = "black bar: median; box: quartiles; whiskers: min … max";
@@ -282,7 +282,7 @@ namespace crplan
                                io::OutputFile &out)
     {
         validate(outcomes);
-        const PlannerComparisonLayout layout = plannerComparisonLayout(outcomes);
+        const detail::PlannerComparisonLayout layout = detail::plannerComparisonLayout(outcomes);
         ImageCanvas canvas(out, layout.width(), layout.height());
         cairo_t *cr = canvas.context();
         drawPage(cr, canvas.width(), title, 1.4 * f);
@@ -290,15 +290,15 @@ namespace crplan
         drawStripes(cr, layout, planners);
 
         setColour(cr, black);
-        drawText(cr, layout.names().left, layout.headingBaseline(), plannerHeading, f);
+        drawText(cr, layout.names().left, layout.headingBaseline(), detail::plannerHeading, f);
         drawText(cr, layout.bar().left, layout.headingBaseline(), "runs solved / crashed", f);
         drawScale(cr, layout, planners, layout.times(), decadeTicks(cr, layout), "solve time, solved runs (log scale)");
-        const std::vector<std::string> measures = measureNames(outcomes);
+        const std::vector<std::string> measures = detail::measureNames(outcomes);
         std::vector<Range> ranges;
         for (std::size_t m = 0; m < measures.size(); ++m)
         {
             ranges.push_back(valueRange(outcomes, measures[m]));
-            const Column &column = layout.measures()[m];
+            const detail::Column &column = layout.measures()[m];
             drawScale(cr, layout, planners, column, valueTicks(column, ranges[m]), measures[m]);
         }
 

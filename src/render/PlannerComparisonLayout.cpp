@@ -11,7 +11,7 @@ namespace crplan
 {
     namespace
     {
-        constexpr double f = PlannerComparisonLayout::fontSize;
+        constexpr double f = detail::PlannerComparisonLayout::fontSize;
         constexpr double headingBaselineAt = 3.4 * f, rowsTop = 5.2 * f, rowHeightOf = 2.0 * f;
         constexpr double belowRows = 4.2 * f;   // bottom tick labels and the key
         constexpr double timeAxisPad = 0.6 * f; // keeps dots at the first and last decade inside the frame
@@ -39,7 +39,7 @@ namespace crplan
         return int(std::min(height, double(std::numeric_limits<int>::max())));
     }
 
-    PlannerComparisonLayout::PlannerComparisonLayout(std::size_t planners, std::size_t measures, double nameWidth,
+    detail::PlannerComparisonLayout::PlannerComparisonLayout(std::size_t planners, std::size_t measures, double nameWidth,
                                                      double countWidth, int firstDecade, int lastDecade)
         : planners_(planners)
         , firstDecade_(firstDecade)
@@ -57,43 +57,43 @@ namespace crplan
             measures_.push_back({times_.right() + gap + (share + gap) * double(m), share});
     }
 
-    double PlannerComparisonLayout::headingBaseline() const
+    double detail::PlannerComparisonLayout::headingBaseline() const
     {
         return headingBaselineAt;
     }
 
-    double PlannerComparisonLayout::rowHeight() const
+    double detail::PlannerComparisonLayout::rowHeight() const
     {
         return rowHeightOf;
     }
 
-    double PlannerComparisonLayout::rowTop(std::size_t row) const
+    double detail::PlannerComparisonLayout::rowTop(std::size_t row) const
     {
         return rowsTop + rowHeightOf * double(row);
     }
 
-    double PlannerComparisonLayout::keyBaseline() const
+    double detail::PlannerComparisonLayout::keyBaseline() const
     {
         return rowTop(planners_) + 3.1 * f;
     }
 
-    double PlannerComparisonLayout::timeX(double seconds) const
+    double detail::PlannerComparisonLayout::timeX(double seconds) const
     {
         const double decade = std::clamp(logTime(seconds), double(firstDecade_), double(lastDecade_));
         const double fraction = (decade - firstDecade_) / double(lastDecade_ - firstDecade_);
         return times_.left + timeAxisPad + fraction * (times_.width - 2.0 * timeAxisPad);
     }
 
-    PlannerComparisonLayout plannerComparisonLayout(const std::vector<PlannerOutcome> &outcomes)
+    detail::PlannerComparisonLayout detail::plannerComparisonLayout(const std::vector<PlannerOutcome> &outcomes)
     {
         const auto cr = measuringContext();
-        double nameWidth = drawing::textWidth(cr.get(), plannerHeading, f), countWidth = 0.0;
+        double nameWidth = drawing::textWidth(cr.get(), detail::plannerHeading, f), countWidth = 0.0;
         double fastest = INFINITY, slowest = -INFINITY;
         for (const PlannerOutcome &o : outcomes)
         {
             nameWidth = std::max(nameWidth, drawing::textWidth(cr.get(), o.planner, f));
             countWidth =
-                std::max(countWidth, drawing::textWidth(cr.get(), solvedCountText(o) + crashedCountText(o), f));
+                std::max(countWidth, drawing::textWidth(cr.get(), detail::solvedCountText(o) + detail::crashedCountText(o), f));
             for (double t : o.solveTimes)
             {
                 fastest = std::min(fastest, logTime(t));
@@ -106,10 +106,10 @@ namespace crplan
             first = int(std::floor(fastest));
             last = std::max(first + 1, int(std::ceil(slowest)));
         }
-        return {outcomes.size(), measureNames(outcomes).size(), nameWidth, countWidth, first, last};
+        return {outcomes.size(), detail::measureNames(outcomes).size(), nameWidth, countWidth, first, last};
     }
 
-    std::vector<std::string> measureNames(const std::vector<PlannerOutcome> &outcomes)
+    std::vector<std::string> detail::measureNames(const std::vector<PlannerOutcome> &outcomes)
     {
         std::vector<std::string> names;
         for (const auto &o : outcomes)
@@ -119,17 +119,17 @@ namespace crplan
         return names;
     }
 
-    std::string solvedCountText(const PlannerOutcome &outcome)
+    std::string detail::solvedCountText(const PlannerOutcome &outcome)
     {
         return std::to_string(outcome.solved) + "/" + std::to_string(outcome.runs);
     }
 
-    std::string crashedCountText(const PlannerOutcome &outcome)
+    std::string detail::crashedCountText(const PlannerOutcome &outcome)
     {
         return outcome.crashed == 0 ? "" : ", " + std::to_string(outcome.crashed) + " crashed";
     }
 
-    std::string decadeLabel(int decade)
+    std::string detail::decadeLabel(int decade)
     {
         const auto power = [](int exponent) { return "1" + std::string(std::size_t(std::max(0, exponent)), '0'); };
         if (decade >= 0)

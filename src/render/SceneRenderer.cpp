@@ -147,7 +147,7 @@ namespace crplan
             }
         };
 
-        void traceOutline(cairo_t *cr, const Outline &outline)
+        void traceOutline(cairo_t *cr, const detail::Outline &outline)
         {
             cairo_new_sub_path(cr);
             for (const auto &p : outline)
@@ -157,7 +157,7 @@ namespace crplan
 
         /// Filled one by one (a closed mesh's front and back faces would cancel under any fill
         /// rule), then edged.
-        void paintOutlines(cairo_t *cr, const std::vector<Outline> &outlines, double edgeWidth)
+        void paintOutlines(cairo_t *cr, const std::vector<detail::Outline> &outlines, double edgeWidth)
         {
             setColour(cr, obstacleColour);
             for (const auto &o : outlines)
@@ -175,7 +175,7 @@ namespace crplan
         /// Occupied voxels as a shadow, darker where more of them lie behind one pixel.
         void paintVoxels(cairo_t *cr, const Obstacle &o, const SceneProjection &projection, int width, int height)
         {
-            const auto counts = voxelCoverage(o, projection, width, height);
+            const auto counts = detail::voxelCoverage(o, projection, width, height);
             const std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> shadow(
                 cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height), cairo_surface_destroy);
             cairo_surface_flush(shadow.get());
@@ -202,18 +202,18 @@ namespace crplan
         void drawObstacles(cairo_t *cr, const Scene &scene, const SceneProjection &projection, const RenderOptions &o)
         {
             const Eigen::AlignedBox3d clip = scene.bounds();
-            std::vector<Outline> primitives;
+            std::vector<detail::Outline> primitives;
             for (const Obstacle &obstacle : scene.obstacles)
                 switch (obstacle.type)
                 {
                 case Obstacle::Type::Mesh:
-                    paintOutlines(cr, meshTriangles(obstacle, projection), 0.5);
+                    paintOutlines(cr, detail::meshTriangles(obstacle, projection), 0.5);
                     break;
                 case Obstacle::Type::Octomap:
                     paintVoxels(cr, obstacle, projection, o.width, o.height);
                     break;
                 default:
-                    if (auto outline = primitiveOutline(obstacle, projection, clip); !outline.empty())
+                    if (auto outline = detail::primitiveOutline(obstacle, projection, clip); !outline.empty())
                         primitives.push_back(std::move(outline));
                 }
             paintOutlines(cr, primitives, 1.5);

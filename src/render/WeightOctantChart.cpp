@@ -41,7 +41,7 @@ namespace crplan
         }
 
         /// A curve on the sphere, θ and φ linear in t ∈ [0, 1].
-        void strokeSphereCurve(cairo_t *cr, const OctantProjection &view, double theta0, double theta1, double phi0,
+        void strokeSphereCurve(cairo_t *cr, const detail::OctantProjection &view, double theta0, double theta1, double phi0,
                                double phi1)
         {
             constexpr int steps = 48;
@@ -54,7 +54,7 @@ namespace crplan
             cairo_stroke(cr);
         }
 
-        void drawOctantGrid(cairo_t *cr, const OctantProjection &view)
+        void drawOctantGrid(cairo_t *cr, const detail::OctantProjection &view)
         {
             cairo_set_line_width(cr, 1.0);
             setColour(cr, gridColour);
@@ -70,7 +70,7 @@ namespace crplan
             strokeSphereCurve(cr, view, M_PI / 2, M_PI / 2, 0.0, M_PI / 2);
         }
 
-        void drawOctantAxes(cairo_t *cr, const OctantProjection &view, double fontSize)
+        void drawOctantAxes(cairo_t *cr, const detail::OctantProjection &view, double fontSize)
         {
             const Eigen::Vector2d origin = view.toPixel(Eigen::Vector3d::Zero());
             const char *names[] = {"α", "β", "λ"};
@@ -90,7 +90,7 @@ namespace crplan
             }
         }
 
-        void drawMarkers(cairo_t *cr, const OctantProjection &view, const std::vector<WeightOutcome> &outcomes,
+        void drawMarkers(cairo_t *cr, const detail::OctantProjection &view, const std::vector<WeightOutcome> &outcomes,
                          double radius)
         {
             // Invalid ones first, so a valid marker is never hidden under a ring.
@@ -102,7 +102,7 @@ namespace crplan
                     const Eigen::Vector2d p = view.toPixel(unitWeights(outcomes[i], i));
                     cairo_new_sub_path(cr);
                     cairo_arc(cr, p.x(), p.y(), valid ? radius : radius - 1.0, 0, 2 * M_PI);
-                    setColour(cr, valid ? validWeightColour : invalidWeightColour);
+                    setColour(cr, valid ? detail::validWeightColour : detail::invalidWeightColour);
                     if (valid)
                         cairo_fill(cr);
                     else
@@ -130,7 +130,7 @@ namespace crplan
         cairo_t *cr = canvas.context();
         const double fontSize = 16.0;
         drawPage(cr, canvas.width(), title, 1.3 * fontSize);
-        const OctantProjection view(canvas.width(), canvas.height());
+        const detail::OctantProjection view(canvas.width(), canvas.height());
         drawOctantGrid(cr, view);
         drawOctantAxes(cr, view, fontSize);
         drawMarkers(cr, view, outcomes, 6.0);
@@ -139,8 +139,8 @@ namespace crplan
         for (const auto &o : outcomes)
             valid += o.valid ? 1 : 0;
         drawLegend(cr, 20.0, 0.1 * canvas.height(),
-                   {{"valid (" + std::to_string(valid) + ")", validWeightColour, LegendEntry::Mark::FilledCircle},
-                    {"invalid (" + std::to_string(outcomes.size() - valid) + ")", invalidWeightColour,
+                   {{"valid (" + std::to_string(valid) + ")", detail::validWeightColour, LegendEntry::Mark::FilledCircle},
+                    {"invalid (" + std::to_string(outcomes.size() - valid) + ")", detail::invalidWeightColour,
                      LegendEntry::Mark::HollowCircle},
                     {"meridians, parallels: 15°", gridColour, LegendEntry::Mark::FilledBox}},
                    fontSize);

@@ -17,7 +17,7 @@ namespace crplan
         constexpr double below = 1.25 * 0.5 + 0.1, above = 1.25 + 0.1;
     } // namespace
 
-    OctantProjection::OctantProjection(double width, double height)
+    detail::OctantProjection::OctantProjection(double width, double height)
     {
         // Leave the top for the title and the left for the legend.
         const double top = 0.08 * height, left = 0.22 * width, right = 0.03 * width, bottom = 0.04 * height;
@@ -26,7 +26,7 @@ namespace crplan
         origin_ = {left + 0.5 * usableWidth, top + 0.5 * usableHeight + 0.5 * (above - below) * scale_};
     }
 
-    Eigen::Vector2d OctantProjection::toPixel(const Eigen::Vector3d &point) const
+    Eigen::Vector2d detail::OctantProjection::toPixel(const Eigen::Vector3d &point) const
     {
         const Eigen::Vector2d q = isometric(point);
         return {origin_.x() + scale_ * q.x(), origin_.y() - scale_ * q.y()};

@@ -130,7 +130,7 @@ namespace crplan
         }
     } // namespace
 
-    std::string closedSurfaceDefect(const TriangleMesh &mesh)
+    std::string detail::closedSurfaceDefect(const TriangleMesh &mesh)
     {
         std::vector<DirectedEdge> edges;
         edges.reserve(3 * mesh.triangles.size());
@@ -156,7 +156,7 @@ namespace crplan
         return "";
     }
 
-    TriangleMesh loadMesh(const std::string &path)
+    TriangleMesh detail::loadMesh(const std::string &path)
     {
         const std::string extension = std::filesystem::path(path).extension().string();
         if (extension == ".stl" || extension == ".STL")
@@ -173,7 +173,7 @@ namespace crplan
         if (mesh.triangles.empty())
             reject(path, "holds no triangle");
         weld(mesh);
-        mesh.closed = closedSurfaceDefect(mesh).empty();
+        mesh.closed = detail::closedSurfaceDefect(mesh).empty();
         return mesh;
     }
 } // namespace crplan

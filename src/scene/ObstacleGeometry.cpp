@@ -47,7 +47,7 @@ namespace crplan
                                   std::to_string(t[2]) + ") indexes beyond the " + std::to_string(vertexCount) +
                                   " vertices");
             // Checked afresh, not read from `closed`: hand-made meshes reach here too.
-            if (const std::string defect = o.solid ? closedSurfaceDefect(*o.mesh) : ""; !defect.empty())
+            if (const std::string defect = o.solid ? detail::closedSurfaceDefect(*o.mesh) : ""; !defect.empty())
                 reject(o, "a solid mesh must be closed (file '" + o.file + "'): its " + defect);
         }
 

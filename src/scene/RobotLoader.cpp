@@ -5,7 +5,7 @@
 
 namespace crplan
 {
-    Robot parseRobot(const yaml::Field &root)
+    Robot detail::parseRobot(const yaml::Field &root)
     {
             root.expectKeys({"name", "sections"});
             const std::string name = root.has("name") ? root.child("name").toString() : "robot";
@@ -32,6 +32,6 @@ namespace crplan
 
     Robot loadRobot(const std::string &path)
     {
-        return parseRobot(yaml::loadFile(path));
+        return detail::parseRobot(yaml::loadFile(path));
     }
 }  // namespace crplan

@@ -28,7 +28,7 @@ namespace crplan
         Robot readRobot(const yaml::Field &field, const fs::path &directory)
         {
             if (field.node.IsMap())
-                return parseRobot(field);
+                return detail::parseRobot(field);
             if (!field.node.IsScalar())
                 field.fail("expected a robot file path or an inline robot mapping");
             return loadRobot(field.toExistingFile(directory));
@@ -113,7 +113,7 @@ namespace crplan
             try
             {
                 if (o.type == Obstacle::Type::Mesh)
-                    o.mesh = std::make_shared<const TriangleMesh>(loadMesh(o.file));
+                    o.mesh = std::make_shared<const TriangleMesh>(detail::loadMesh(o.file));
                 else
                     o.octree = loadOctomap(o.file);
             }
@@ -137,7 +137,7 @@ namespace crplan
                 solid.fail("expected true, false or auto");
             if (value && !o.mesh->closed)
                 solid.fail("obstacle '" + o.name + "' cannot be a solid: mesh '" + o.file + "' is not closed, its " +
-                           closedSurfaceDefect(*o.mesh) + " (give solid: false or auto to use it as a surface)");
+                           detail::closedSurfaceDefect(*o.mesh) + " (give solid: false or auto to use it as a surface)");
             return value;
         }
 

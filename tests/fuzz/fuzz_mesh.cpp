@@ -7,6 +7,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     static const crplan::fuzz::ScratchFile file(".stl");
-    crplan::fuzz::accepts([&] { crplan::loadMesh(file.write(data, size)); });
+    crplan::fuzz::accepts([&] { crplan::detail::loadMesh(file.write(data, size)); });
     return 0;
 }

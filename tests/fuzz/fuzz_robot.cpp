@@ -6,6 +6,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     crplan::fuzz::accepts(
-        [&] { crplan::parseRobot(crplan::yaml::loadText(crplan::fuzz::text(data, size), "fuzz_robot.yaml")); });
+        [&] { crplan::detail::parseRobot(crplan::yaml::loadText(crplan::fuzz::text(data, size), "fuzz_robot.yaml")); });
     return 0;
 }

@@ -17,8 +17,11 @@ namespace octomap
 namespace crplan
 {
     class SampleBatch; ///< core/detail: a batch of sibling sections' samples, lane by lane
-    class PrimitiveObstacle;
-    class CapsuleChain; ///< collision/detail: the body as capsules
+    namespace detail
+    {
+        class PrimitiveObstacle;
+        class CapsuleChain; ///< collision/detail: the body as capsules
+    } // namespace detail
 
     /// Const queries are thread-safe.
     class FieldClearances
@@ -62,7 +65,7 @@ namespace crplan
             double lower{std::numeric_limits<double>::infinity()}; ///< +inf without fields
             double upper{std::numeric_limits<double>::infinity()};
         };
-        Bounds bodyBounds(const CapsuleChain &body) const;
+        Bounds bodyBounds(const detail::CapsuleChain &body) const;
 
         /// Whether the capsule a–b of radius r provably touches an octomap obstacle: a point of an
         /// occupied leaf within r of its segment, sought from its ends and middle towards lower
@@ -89,7 +92,7 @@ namespace crplan
                                  double *bound);
 
         std::vector<std::unique_ptr<const DistanceField>> fields_;  ///< per obstacle
-        std::vector<std::unique_ptr<PrimitiveObstacle>> primitives_; ///< the others, in closed form
+        std::vector<std::unique_ptr<detail::PrimitiveObstacle>> primitives_; ///< the others, in closed form
         std::vector<DistanceFieldBuild> builds_;
         std::vector<Map> maps_; ///< per obstacle
     };

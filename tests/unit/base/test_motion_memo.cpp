@@ -32,13 +32,13 @@ namespace
         void count()
         {
             const auto &si = context->spaceInformation();
-            counter = std::make_shared<CountingValidityChecker>(requireArmValidityChecker(*si, "test"));
+            counter = std::make_shared<detail::CountingValidityChecker>(requireArmValidityChecker(*si, "test"));
             si->setStateValidityChecker(counter);
             si->setup();
         }
 
         std::shared_ptr<PlanningContext> context;
-        std::shared_ptr<CountingValidityChecker> counter;
+        std::shared_ptr<detail::CountingValidityChecker> counter;
     };
 } // namespace
 

@@ -186,7 +186,7 @@ TEST(PathObjectives, EndpointSumLipschitzBoundsTheEndpointMotion)
         const Robot robot = test::randomRobot(rng);
         const MotionMode motion = rng.uniformBool() ? MotionMode::Spatial : MotionMode::PlanarYZ;
         const auto space = std::make_shared<ShapeStateSpace>(robot, motion);
-        const double lipschitz = endpointSumLipschitz(*space);
+        const double lipschitz = detail::endpointSumLipschitz(*space);
         const auto within = [&](std::size_t i, double s, double kappa, double phi) -> SectionShape
         {
             const SectionParams &p = robot.section(i);

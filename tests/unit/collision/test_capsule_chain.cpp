@@ -117,7 +117,7 @@ namespace crplan
     {
         const Scene &scene = test::bundledScene("octarm6_pipe.yaml");
         const Robot &robot = scene.robot;
-        CapsuleChain body(robot, 16);
+        detail::CapsuleChain body(robot, 16);
         const Shape shape = {{30.0, 0.03, 0.2}, {32.0, 0.0, 1.0}, {35.0, 0.05, -2.0}};
         body.update(robot, shape.data());
         ASSERT_EQ(body.size(), robot.size() * 18);

@@ -116,7 +116,7 @@ namespace crplan
         // forward kinematics), then the dead length's midpoint and end; radii per owning section.
         const Robot robot = octArm();
         const unsigned m = 16;
-        CapsuleChain chain(robot, m);
+        detail::CapsuleChain chain(robot, m);
         ompl::RNG rng(17);
         double worst = 0.0;
         for (std::size_t n = 0; n < test::trials(2000); ++n)
@@ -225,8 +225,8 @@ namespace crplan
         {
             const bool infinite = primitive.type == Obstacle::Type::Cylinder && !std::isfinite(primitive.length);
             SCOPED_TRACE(describeObstacle(primitive) + (infinite ? " (infinite)" : ""));
-            const PrimitiveObstacle analytic(primitive, 0);
-            const auto reference = fclObject(primitive, clip);
+            const detail::PrimitiveObstacle analytic(primitive, 0);
+            const auto reference = detail::fclObject(primitive, clip);
             unsigned contacts = 0;
             const std::size_t count = test::trials(3000);
             for (std::size_t i = 0; i < count; ++i)
@@ -240,15 +240,15 @@ namespace crplan
                 pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
                 const fcl::CollisionObjectd body(std::make_shared<fcl::Capsuled>(r, axis.norm()), pose);
                 const double expected = std::max(0.0, analytic.distance(a, b) - r);
-                const double got = fclDistance(body, *reference);
+                const double got = detail::fclDistance(body, *reference);
                 contacts += expected == 0.0;
                 if (expected > 1e-3) // GJK's tolerance on distances, relative to the 1e-6 it is given
                 {
                     ASSERT_NEAR(got, expected, 2e-5 * std::max(1.0, expected)) << "segment " << i;
-                    ASSERT_FALSE(fclCollide(body, *reference)) << "segment " << i;
+                    ASSERT_FALSE(detail::fclCollide(body, *reference)) << "segment " << i;
                 }
                 else if (expected == 0.0 && analytic.distance(a, b) < r - 1e-3)
-                    ASSERT_TRUE(fclCollide(body, *reference)) << "segment " << i;
+                    ASSERT_TRUE(detail::fclCollide(body, *reference)) << "segment " << i;
             }
             EXPECT_GT(contacts, count / 100);
         }
@@ -685,11 +685,11 @@ namespace crplan
     {
         const Eigen::AlignedBox3d clip(Eigen::Vector3d(-300, -200, -100), Eigen::Vector3d(300, 200, 400));
         // fcl::OcTree alone would claim 2^16 voxels each way; the object's box is the occupied cube.
-        const auto voxels = fclObject(octomapObstacle(voxelCube(), 100), clip);
+        const auto voxels = detail::fclObject(octomapObstacle(voxelCube(), 100), clip);
         EXPECT_TRUE(voxels->getAABB().min_.isApprox(Eigen::Vector3d(15, -5, 45), 1e-9));
         EXPECT_TRUE(voxels->getAABB().max_.isApprox(Eigen::Vector3d(25, 5, 55), 1e-9));
         // The pipe, clipped: a finite piece on the same axis spanning the clip box.
-        const auto piece = fclObject(pipe(), clip);
+        const auto piece = detail::fclObject(pipe(), clip);
         const auto &cylinder = static_cast<const fcl::Cylinderd &>(*piece->collisionGeometry());
         const Eigen::Vector3d center = piece->getTranslation();
         EXPECT_EQ(cylinder.radius, 8.5);
@@ -699,7 +699,7 @@ namespace crplan
         EXPECT_LE(center.x() - 0.5 * cylinder.lz, -300);
         EXPECT_GE(center.x() + 0.5 * cylinder.lz, 300);
         // An octree without occupied voxels has no FCL object (FCL would walk a null root).
-        EXPECT_EQ(fclObject(octomapObstacle(std::make_shared<octomap::OcTree>(0.1)), clip), nullptr);
+        EXPECT_EQ(detail::fclObject(octomapObstacle(std::make_shared<octomap::OcTree>(0.1)), clip), nullptr);
     }
 
     TEST(CollisionWorld, BuildingMapAgreesWithFcl)

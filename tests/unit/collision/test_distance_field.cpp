@@ -372,8 +372,8 @@ namespace crplan
         // The exact check sees the true pose: the snap's displacement is part of the error bound.
         EXPECT_LT(field.errors().under, 0.9 * field.resolution());
         Eigen::Matrix3d permutation;
-        EXPECT_TRUE(nearAxisPermutation(scan.pose.linear(), 1e-5, permutation));
-        EXPECT_FALSE(nearAxisPermutation(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY()).toRotationMatrix(), 1e-5,
+        EXPECT_TRUE(detail::nearAxisPermutation(scan.pose.linear(), 1e-5, permutation));
+        EXPECT_FALSE(detail::nearAxisPermutation(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY()).toRotationMatrix(), 1e-5,
                                          permutation));
     }
 

@@ -12,11 +12,11 @@
 #include <vector>
 
 using namespace crplan;
-using Ending = ChildOutcome::Ending;
+using Ending = detail::ChildOutcome::Ending;
 
 namespace
 {
-    const ChildLimits generous{10.0, 1024.0};
+    const detail::ChildLimits generous{10.0, 1024.0};
 
     /// Never returns; volatile so that the loop is not removed.
     std::string spinForever()
@@ -30,7 +30,7 @@ namespace
 TEST(ChildProcess, ReturnsWhatTheWorkReturnsEvenBeyondAPipeBuffer)
 {
     const std::string big(300000, 'x'); // more than a pipe holds: the parent must read while it waits
-    const ChildOutcome outcome = runInChild([&] { return "result:" + big; }, generous);
+    const detail::ChildOutcome outcome = detail::runInChild([&] { return "result:" + big; }, generous);
     EXPECT_EQ(outcome.ending, Ending::Finished);
     EXPECT_EQ(outcome.result, "result:" + big);
     EXPECT_EQ(outcome.signal, 0);
@@ -40,7 +40,7 @@ TEST(ChildProcess, ReturnsWhatTheWorkReturnsEvenBeyondAPipeBuffer)
 
 TEST(ChildProcess, ASegfaultIsACrashWithItsSignal)
 {
-    const ChildOutcome outcome = runInChild(
+    const detail::ChildOutcome outcome = detail::runInChild(
         []
         {
             std::raise(SIGSEGV);
@@ -57,7 +57,7 @@ TEST(ChildProcess, ASegfaultIsACrashWithItsSignal)
 
 TEST(ChildProcess, AnEscapingExceptionIsACrashWithExitStatus3)
 {
-    const ChildOutcome outcome = runInChild([]() -> std::string { throw std::logic_error("bad"); }, generous);
+    const detail::ChildOutcome outcome = detail::runInChild([]() -> std::string { throw std::logic_error("bad"); }, generous);
     EXPECT_EQ(outcome.ending, Ending::Crashed);
     EXPECT_EQ(outcome.signal, 0);
     EXPECT_EQ(outcome.exitStatus, 3);
@@ -65,7 +65,7 @@ TEST(ChildProcess, AnEscapingExceptionIsACrashWithExitStatus3)
 
 TEST(ChildProcess, ALoopIsKilledAtTheTimeLimit)
 {
-    const ChildOutcome outcome = runInChild(spinForever, {0.3, 1024.0});
+    const detail::ChildOutcome outcome = detail::runInChild(spinForever, {0.3, 1024.0});
     EXPECT_EQ(outcome.ending, Ending::OverTime);
     EXPECT_GE(outcome.wallTime, 0.3);
     EXPECT_LT(outcome.wallTime, 5.0); // killed, not left running (generous for a loaded machine)
@@ -73,7 +73,7 @@ TEST(ChildProcess, ALoopIsKilledAtTheTimeLimit)
 
 TEST(ChildProcess, GrowingMemoryIsKilledAtTheMemoryLimit)
 {
-    const ChildOutcome outcome = runInChild(
+    const detail::ChildOutcome outcome = detail::runInChild(
         []
         {
             std::vector<std::vector<char>> blocks;
@@ -94,7 +94,7 @@ TEST(ChildProcess, SigtermIsAnInterruptionNotACrash)
 {
     for (const int signal : {SIGTERM, SIGINT, SIGHUP})
     {
-        const ChildOutcome outcome = runInChild(
+        const detail::ChildOutcome outcome = detail::runInChild(
             [signal]
             {
                 std::raise(signal);
@@ -108,5 +108,5 @@ TEST(ChildProcess, SigtermIsAnInterruptionNotACrash)
 
 TEST(ChildProcess, NoResultIsNoFinish)
 {
-    EXPECT_EQ(runInChild([] { return std::string(); }, generous).ending, Ending::Crashed);
+    EXPECT_EQ(detail::runInChild([] { return std::string(); }, generous).ending, Ending::Crashed);
 }

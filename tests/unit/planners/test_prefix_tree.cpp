@@ -120,9 +120,9 @@ namespace
 
 TEST(PrefixTree, AppliesToProductNeighbourhoodsOnly)
 {
-    EXPECT_TRUE(prefixTreeApplies(EndpointLattice(3, 1.0, Neighbourhood::Full)));
-    EXPECT_TRUE(prefixTreeApplies(EndpointLattice(3, 1.0, Neighbourhood::PlanarYZ)));
-    EXPECT_FALSE(prefixTreeApplies(EndpointLattice(3, 1.0, Neighbourhood::Axis)));
+    EXPECT_TRUE(detail::prefixTreeApplies(EndpointLattice(3, 1.0, Neighbourhood::Full)));
+    EXPECT_TRUE(detail::prefixTreeApplies(EndpointLattice(3, 1.0, Neighbourhood::PlanarYZ)));
+    EXPECT_FALSE(detail::prefixTreeApplies(EndpointLattice(3, 1.0, Neighbourhood::Axis)));
 }
 
 TEST(PrefixTree, AgreesWithPerCandidateEvaluationSpatial)

@@ -81,7 +81,7 @@ TEST(WorkerTeam, RunsEveryCallInAChildForkedAfterATeamRan)
     std::atomic<unsigned> parentCalls{0};
     team.run([&](unsigned) { ++parentCalls; });
     ASSERT_EQ(parentCalls.load(), 2u);
-    const ChildOutcome outcome = runInChild(
+    const detail::ChildOutcome outcome = detail::runInChild(
         []
         {
             WorkerTeam child(3);
@@ -90,6 +90,6 @@ TEST(WorkerTeam, RunsEveryCallInAChildForkedAfterATeamRan)
             return std::to_string(sum.load());
         },
         {20.0, 1024.0});
-    EXPECT_EQ(outcome.ending, ChildOutcome::Ending::Finished); // not OverTime: no deadlock
+    EXPECT_EQ(outcome.ending, detail::ChildOutcome::Ending::Finished); // not OverTime: no deadlock
     EXPECT_EQ(outcome.result, "6");
 }

@@ -78,14 +78,14 @@ TEST(Charts, ValidMarkerSitsWhereTheProjectionPutsItsWeight)
     const Eigen::Vector3d off(std::cos(phi) * std::sin(theta), std::sin(phi) * std::sin(theta), std::cos(theta));
     crplan::drawWeightOctant({{a, 0.0, l, true}, {off.x(), off.y(), off.z(), false}}, "two weights", png);
     const PngImage image(png);
-    const crplan::OctantProjection view(image.width(), image.height());
-    const auto c = crplan::validWeightColour;
+    const crplan::detail::OctantProjection view(image.width(), image.height());
+    const auto c = crplan::detail::validWeightColour;
     const Eigen::Vector2d valid = view.toPixel(Eigen::Vector3d(a, 0.0, l));
     EXPECT_TRUE(crplan::test::near(image.at(valid.x(), valid.y()), c.r, c.g, c.b));
     // The invalid marker is a ring: its centre stays background, its rim has the invalid colour.
     const Eigen::Vector2d invalid = view.toPixel(off);
     EXPECT_TRUE(crplan::test::near(image.at(invalid.x(), invalid.y()), 1, 1, 1));
-    const auto r = crplan::invalidWeightColour;
+    const auto r = crplan::detail::invalidWeightColour;
     EXPECT_TRUE(crplan::test::near(image.at(invalid.x() + 5.0, invalid.y()), r.r, r.g, r.b, 40));
     // A weight given unnormalised lands at the same place as its unit vector.
     const Eigen::Vector2d scaled = view.toPixel(Eigen::Vector3d(3 * a, 0.0, 3 * l).normalized());

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <functional>
 
-using crplan::PlannerComparisonLayout;
+using crplan::detail::PlannerComparisonLayout;
 using crplan::PlannerOutcome;
 using crplan::test::PngImage;
 using crplan::test::Rgb;
@@ -77,7 +77,7 @@ namespace
         const std::string png = dir.file("comparison.png");
         crplan::drawPlannerComparison(outcomes, "comparison", png);
         const PngImage image(png);
-        const PlannerComparisonLayout layout = crplan::plannerComparisonLayout(outcomes);
+        const PlannerComparisonLayout layout = crplan::detail::plannerComparisonLayout(outcomes);
         ASSERT_EQ(image.width(), layout.width());
         ASSERT_EQ(image.height(), layout.height());
         check(image, layout);
@@ -189,9 +189,9 @@ TEST(PlannerComparison, SuccessBarIsAsLongAsTheSolvedShare)
                 {
                     const double share = double(outcomes[row].solved) / double(outcomes[row].runs);
                     const auto green = matching(image, layout.rowCentre(row), bar.left, bar.right(),
-                                                [](const Rgb &p) { return near(p, crplan::solvedRunColour); });
+                                                [](const Rgb &p) { return near(p, crplan::detail::solvedRunColour); });
                     const auto grey = matching(image, layout.rowCentre(row), bar.left, bar.right(),
-                                               [](const Rgb &p) { return near(p, crplan::unsolvedRunColour); });
+                                               [](const Rgb &p) { return near(p, crplan::detail::unsolvedRunColour); });
                     EXPECT_NEAR(double(green.size()), share * bar.width, 1.5) << outcomes[row].planner;
                     EXPECT_NEAR(double(grey.size()), (1.0 - share) * bar.width, 1.5) << outcomes[row].planner;
                 }
@@ -205,7 +205,7 @@ TEST(PlannerComparison, CrashesShowInTheCrashColourAfterTheSolvedRuns)
     inspect(outcomes,
             [&](const PngImage &image, const PlannerComparisonLayout &layout)
             {
-                const auto red = [](const Rgb &p) { return near(p, crplan::crashedRunColour); };
+                const auto red = [](const Rgb &p) { return near(p, crplan::detail::crashedRunColour); };
                 const auto &bar = layout.bar();
                 const auto crashed = matching(image, layout.rowCentre(0), bar.left, bar.right(), red);
                 ASSERT_FALSE(crashed.empty());
@@ -265,20 +265,20 @@ TEST(PlannerComparison, SolveTimesLieOnALogAxisOfDecades)
 
 TEST(PlannerComparison, DecadesAreLabelledInWholeUnits)
 {
-    EXPECT_EQ(crplan::decadeLabel(-6), "1 µs");
-    EXPECT_EQ(crplan::decadeLabel(-4), "100 µs");
-    EXPECT_EQ(crplan::decadeLabel(-3), "1 ms");
-    EXPECT_EQ(crplan::decadeLabel(-2), "10 ms");
-    EXPECT_EQ(crplan::decadeLabel(-1), "100 ms");
-    EXPECT_EQ(crplan::decadeLabel(0), "1 s");
-    EXPECT_EQ(crplan::decadeLabel(2), "100 s");
+    EXPECT_EQ(crplan::detail::decadeLabel(-6), "1 µs");
+    EXPECT_EQ(crplan::detail::decadeLabel(-4), "100 µs");
+    EXPECT_EQ(crplan::detail::decadeLabel(-3), "1 ms");
+    EXPECT_EQ(crplan::detail::decadeLabel(-2), "10 ms");
+    EXPECT_EQ(crplan::detail::decadeLabel(-1), "100 ms");
+    EXPECT_EQ(crplan::detail::decadeLabel(0), "1 s");
+    EXPECT_EQ(crplan::detail::decadeLabel(2), "100 s");
 }
 
 TEST(PlannerComparison, TimeAxisSpansTheFewestDecadesHoldingEveryTime)
 {
     const auto decades = [](std::vector<double> times)
     {
-        const auto layout = crplan::plannerComparisonLayout({{"p", times.size(), times.size(), 0, times, {}}});
+        const auto layout = crplan::detail::plannerComparisonLayout({{"p", times.size(), times.size(), 0, times, {}}});
         return std::make_pair(layout.firstDecade(), layout.lastDecade());
     };
     EXPECT_EQ(decades({0.003, 0.4}), std::make_pair(-3, 0));

@@ -38,7 +38,7 @@ namespace crplan
 
         void expectDefect(const TriangleMesh &mesh, const std::string &part)
         {
-            const std::string defect = closedSurfaceDefect(mesh);
+            const std::string defect = detail::closedSurfaceDefect(mesh);
             EXPECT_NE(defect.find(part), std::string::npos) << "'" << part << "' missing in: '" << defect << "'";
         }
     } // namespace
@@ -46,12 +46,12 @@ namespace crplan
     TEST(MeshLoader, ClosednessRuleOnHandMadeMeshes)
     {
         const TriangleMesh cube = test::unitCube();
-        EXPECT_EQ(closedSurfaceDefect(cube), "");
+        EXPECT_EQ(detail::closedSurfaceDefect(cube), "");
 
         TriangleMesh insideOut = cube; // every triangle reversed: still closed (the inside has winding −1)
         for (Eigen::Vector3i &t : insideOut.triangles)
             std::swap(t[1], t[2]);
-        EXPECT_EQ(closedSurfaceDefect(insideOut), "");
+        EXPECT_EQ(detail::closedSurfaceDefect(insideOut), "");
 
         expectDefect(test::openBox(), "borders only one triangle");
 
@@ -70,7 +70,7 @@ namespace crplan
 
         TriangleMesh withSliver = cube; // a triangle with a repeated index bounds nothing
         withSliver.triangles.emplace_back(0, 0, 1);
-        EXPECT_EQ(closedSurfaceDefect(withSliver), "");
+        EXPECT_EQ(detail::closedSurfaceDefect(withSliver), "");
         TriangleMesh onlySlivers = cube;
         onlySlivers.triangles = {{0, 0, 1}, {2, 3, 3}};
         expectDefect(onlySlivers, "no triangle with three distinct vertices");
@@ -89,16 +89,16 @@ namespace crplan
     TEST(MeshLoader, WeldsFacetVerticesAndFindsClosedAndOpenMeshes)
     {
         const TempDir dir;
-        const TriangleMesh cube = loadMesh(dir.write("cube.stl", stlWithNormals(test::unitCube())));
+        const TriangleMesh cube = detail::loadMesh(dir.write("cube.stl", stlWithNormals(test::unitCube())));
         EXPECT_EQ(cube.vertices.size(), 8u);
         EXPECT_EQ(cube.triangles.size(), 12u);
-        EXPECT_EQ(closedSurfaceDefect(cube), "");
+        EXPECT_EQ(detail::closedSurfaceDefect(cube), "");
         EXPECT_TRUE(cube.closed);
 
-        const TriangleMesh binary = loadMesh(dir.write("cube_binary.stl", test::binaryStl(test::unitCube())));
+        const TriangleMesh binary = detail::loadMesh(dir.write("cube_binary.stl", test::binaryStl(test::unitCube())));
         EXPECT_TRUE(binary.closed);
 
-        const TriangleMesh open = loadMesh(dir.write("open.stl", stlWithNormals(test::openBox())));
+        const TriangleMesh open = detail::loadMesh(dir.write("open.stl", stlWithNormals(test::openBox())));
         EXPECT_EQ(open.vertices.size(), 8u);
         EXPECT_FALSE(open.closed);
     }
@@ -106,10 +106,10 @@ namespace crplan
     TEST(MeshLoader, BundledRockIsClosed)
     {
         // environments/README.md: a closed, star-shaped solid (used by octarm6_rubble.yaml).
-        const TriangleMesh rock = loadMesh(bundledFile("meshes/rock.stl"));
+        const TriangleMesh rock = detail::loadMesh(bundledFile("meshes/rock.stl"));
         EXPECT_EQ(rock.triangles.size(), 20u);
         EXPECT_EQ(rock.vertices.size(), 12u); // an icosahedron's
-        EXPECT_EQ(closedSurfaceDefect(rock), "");
+        EXPECT_EQ(detail::closedSurfaceDefect(rock), "");
         EXPECT_TRUE(rock.closed);
     }
 } // namespace crplan

@@ -162,9 +162,9 @@ namespace crplan
         const std::string facet = "facet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n"
                                   " endloop\nendfacet\n";
         const std::string whole = "solid t\n" + facet + facet + "endsolid t\n";
-        EXPECT_EQ(loadMesh(dir.write("whole.stl", whole)).triangles.size(), 2u);
+        EXPECT_EQ(detail::loadMesh(dir.write("whole.stl", whole)).triangles.size(), 2u);
         const std::string half = dir.write("half.stl", whole.substr(0, whole.size() / 2));
-        expectInputError([&] { loadMesh(half); }, {half, "endsolid"});
+        expectInputError([&] { detail::loadMesh(half); }, {half, "endsolid"});
     }
 
     // fuzz_scene: a robot file name longer than a file name can be made std::filesystem throw

@@ -5,7 +5,7 @@
 // with an inadmissible heuristic, empty) informed set would hang them (docs/planners.md §8).
 #include <ompl/base/samplers/InformedStateSampler.h>
 
-namespace crplan
+namespace crplan::detail
 {
     /// OMPL's default draw count per sample of RRT*'s informed sampling (its sample_attempts).
     constexpr unsigned int kInformedDraws = 100;
@@ -14,4 +14,4 @@ namespace crplan
     /// sampleUniform returns false when none of them lies in the informed set.
     ompl::base::InformedSamplerPtr allocBoundedRejectionSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
                                                                 unsigned int maxNumberCalls);
-} // namespace crplan
+} // namespace crplan::detail

@@ -8,7 +8,7 @@
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
-namespace crplan
+namespace crplan::detail
 {
     class ShapePathLength : public ompl::base::PathLengthOptimizationObjective
     {
@@ -31,4 +31,4 @@ namespace crplan
     /// bounds, p_i being section i's world end-point by forward kinematics. From bounds on how fast
     /// each end-point moves per unit of the metric's coordinates (s, w·b) of each section.
     double endpointSumLipschitz(const ShapeStateSpace &space);
-} // namespace crplan
+} // namespace crplan::detail

@@ -9,7 +9,7 @@
 
 #include <functional>
 
-namespace crplan
+namespace crplan::detail
 {
     using ShapeStep = std::function<double(const Robot &robot, const Shape &a, const Shape &b)>;
 
@@ -33,4 +33,4 @@ namespace crplan
         const ShapeStateSpace &space_;
         ShapeStep step_;
     };
-} // namespace crplan
+} // namespace crplan::detail

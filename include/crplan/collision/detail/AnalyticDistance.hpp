@@ -9,7 +9,7 @@
 
 #include <algorithm>
 
-namespace crplan
+namespace crplan::detail
 {
     /// Distance from segment [a, b] to point p.
     double segmentPointDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p);
@@ -41,4 +41,4 @@ namespace crplan
     /// Distance from segment [a, b] to the solid cylinder of `radius` about the z axis, |z| ≤ halfLength.
     double segmentCylinderDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius,
                                    double halfLength);
-} // namespace crplan
+} // namespace crplan::detail

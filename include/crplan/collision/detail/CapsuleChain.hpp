@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-namespace crplan
+namespace crplan::detail
 {
     class CapsuleChain
     {
@@ -42,4 +42,4 @@ namespace crplan
         std::vector<Eigen::AlignedBox3d> boxes_;
         Eigen::AlignedBox3d bounds_;
     };
-} // namespace crplan
+} // namespace crplan::detail

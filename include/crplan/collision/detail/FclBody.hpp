@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-namespace crplan
+namespace crplan::detail
 {
     class FclBody
     {
@@ -30,4 +30,4 @@ namespace crplan
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
         bool current_{false};
     };
-} // namespace crplan
+} // namespace crplan::detail

@@ -10,7 +10,7 @@
 
 #include <memory>
 
-namespace crplan
+namespace crplan::detail
 {
     /// `obstacle` must be validated. `clip` bounds where an infinite cylinder matters: it becomes
     /// a finite one covering the whole box. Null for an octomap without occupied voxels.
@@ -23,4 +23,4 @@ namespace crplan
     /// gap between their bounding boxes, a lower bound, stands in (never an over-estimate). With a
     /// `relativeError` r, a mesh's distance d may come out up to (1 + r)·d (FCL's rel_err).
     double fclDistance(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b, double relativeError = 0.0);
-} // namespace crplan
+} // namespace crplan::detail

@@ -13,7 +13,7 @@
 #include <memory>
 #include <vector>
 
-namespace crplan
+namespace crplan::detail
 {
     class FclObstacles : public ObstacleModel
     {
@@ -35,4 +35,4 @@ namespace crplan
         std::vector<std::size_t> holdingBase_; ///< scene indices of solid meshes around the base origin
         fcl::DynamicAABBTreeCollisionManagerd manager_;
     };
-} // namespace crplan
+} // namespace crplan::detail

@@ -15,7 +15,7 @@
 
 namespace crplan
 {
-    namespace field_lookup
+    namespace detail::field_lookup
     {
         using Index4 = std::int64_t __attribute__((vector_size(4 * sizeof(std::int64_t))));
 
@@ -33,14 +33,14 @@ namespace crplan
         {
             return Lanes4{std::sqrt(x[0]), std::sqrt(x[1]), std::sqrt(x[2]), std::sqrt(x[3])};
         }
-    } // namespace field_lookup
+    } // namespace detail::field_lookup
 
     // Always inlined: a Lanes4 returned by a call would pass differently in the AVX2 clones of the
     // CRPLAN_HOT_LOOP callers than in this function's own (baseline) code.
     template <class T>
     __attribute__((always_inline)) inline T DistanceField::distanceAt(const T &px, const T &py, const T &pz) const
     {
-        using namespace field_lookup;
+        using namespace detail::field_lookup;
         using I = decltype(whole(px));
         const T zero{};
         // Continuous index (cell centres at integers), clamped to the grid's centres; the part

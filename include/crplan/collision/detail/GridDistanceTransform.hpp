@@ -11,7 +11,7 @@ namespace octomap
     class OcTree;
 }
 
-namespace crplan
+namespace crplan::detail
 {
     /// Cells of edge h with centres origin + (i + ½)·h, x fastest.
     struct OccupancyGrid
@@ -62,4 +62,4 @@ namespace crplan
     /// Each cell centre's distance (world units) to the nearest occupied cell centre, 0 in
     /// occupied cells; +inf everywhere when none is occupied.
     std::vector<float> euclideanDistances(const OccupancyGrid &grid);
-} // namespace crplan
+} // namespace crplan::detail

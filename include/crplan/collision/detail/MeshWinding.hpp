@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-namespace crplan
+namespace crplan::detail
 {
     /// The winding number of `mesh` around `local` (a point in the mesh's own coordinates). Off the
     /// surface of a closed mesh it is an integer, constant on each piece of space the surface
@@ -15,4 +15,4 @@ namespace crplan
     /// `point` (world) lies inside `obstacle`, a solid mesh: its winding number there is non-zero
     /// (|w| ≥ 1/2, robust to rounding). False for a surface mesh and for every other type.
     bool insideSolidMesh(const Obstacle &obstacle, const Eigen::Vector3d &point);
-} // namespace crplan
+} // namespace crplan::detail

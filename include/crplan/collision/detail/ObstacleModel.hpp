@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace crplan
+namespace crplan::detail
 {
     /// The body's capsules expressed in a model's own frame and units (e.g. an octomap's metres).
     struct LocalCapsules
@@ -97,4 +97,4 @@ namespace crplan
             throw std::logic_error("this obstacle model measures whole bodies only");
         }
     };
-} // namespace crplan
+} // namespace crplan::detail

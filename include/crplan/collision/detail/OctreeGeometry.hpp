@@ -9,11 +9,11 @@ namespace octomap
     class OcTree;
 }
 
-namespace crplan
+namespace crplan::detail
 {
     /// Box around the occupied leaves, in the map's own coordinates; empty when none is occupied.
     Eigen::AlignedBox3d occupiedBounds(const octomap::OcTree &tree);
 
     /// The same tree (structure, log-odds, thresholds) with every length multiplied by `scale`.
     std::shared_ptr<octomap::OcTree> scaledOctree(const octomap::OcTree &tree, double scale);
-} // namespace crplan
+} // namespace crplan::detail

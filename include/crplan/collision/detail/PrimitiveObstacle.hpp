@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-namespace crplan
+namespace crplan::detail
 {
     class PrimitiveObstacle : public ObstacleModel
     {
@@ -58,4 +58,4 @@ namespace crplan
         Eigen::AlignedBox3d bounds_;
         std::size_t sceneIndex_;
     };
-} // namespace crplan
+} // namespace crplan::detail

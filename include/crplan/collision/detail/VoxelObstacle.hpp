@@ -13,7 +13,7 @@ namespace octomap
     class OcTreeNode;
 } // namespace octomap
 
-namespace crplan
+namespace crplan::detail
 {
     class VoxelObstacle : public ObstacleModel
     {
@@ -71,4 +71,4 @@ namespace crplan
         Eigen::AlignedBox3d bounds_; ///< world box around the occupied voxels
         std::size_t sceneIndex_;
     };
-} // namespace crplan
+} // namespace crplan::detail

@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-namespace crplan
+namespace crplan::detail
 {
     struct ChildLimits
     {
@@ -35,4 +35,4 @@ namespace crplan
     /// the limits and reaps the child. The child dies with the parent (PR_SET_PDEATHSIG). An
     /// exception escaping work() ends the child with exit status 3 (Crashed), its message on stderr.
     ChildOutcome runInChild(const std::function<std::string()> &work, const ChildLimits &limits);
-} // namespace crplan
+} // namespace crplan::detail

@@ -10,7 +10,7 @@
 #include <atomic>
 #include <memory>
 
-namespace crplan
+namespace crplan::detail
 {
     /// An ArmValidityChecker itself, not a wrapper around one: the potential planners take their
     /// obstacles from the SpaceInformation's ArmValidityChecker (docs/planners.md §5), so the
@@ -65,4 +65,4 @@ namespace crplan
         std::shared_ptr<CountingValidityChecker> counter_;
         std::size_t checks_{0};
     };
-} // namespace crplan
+} // namespace crplan::detail

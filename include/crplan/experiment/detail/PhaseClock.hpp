@@ -7,7 +7,7 @@
 #include <chrono>
 #include <cstdint>
 
-namespace crplan
+namespace crplan::detail
 {
     /// What the checking decorators (TimedPlanning.hpp) time. Calls nest (a motion check checks
     /// states, goal sampling checks its samples): a call is timed only when no other is running,
@@ -95,4 +95,4 @@ namespace crplan
         int depth_{0};                            ///< Timed calls running on the active thread
         CheckPhase outer_{CheckPhase::StateCheck}; ///< the outermost of them
     };
-} // namespace crplan
+} // namespace crplan::detail

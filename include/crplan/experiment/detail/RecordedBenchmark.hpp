@@ -3,7 +3,7 @@
 // so that OMPL's own saveResultsToStream writes the log.
 #include <ompl/tools/benchmark/Benchmark.h>
 
-namespace crplan
+namespace crplan::detail
 {
     class RecordedBenchmark : public ompl::tools::Benchmark
     {
@@ -17,4 +17,4 @@ namespace crplan
             exp_ = std::move(experiment);
         }
     };
-} // namespace crplan
+} // namespace crplan::detail

@@ -6,7 +6,7 @@
 
 #include <ompl/base/MotionValidator.h>
 
-namespace crplan
+namespace crplan::detail
 {
     /// An ArmValidityChecker itself (the motion validator and the potential planners take it from the
     /// SpaceInformation as one), timing state checks and margin evaluations.
@@ -45,4 +45,4 @@ namespace crplan
         void sampleGoal(ompl::base::State *state) const override;
         unsigned int maxSampleCount() const override;
     };
-} // namespace crplan
+} // namespace crplan::detail

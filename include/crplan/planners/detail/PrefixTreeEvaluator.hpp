@@ -9,7 +9,7 @@
 #include "crplan/potential/PotentialField.hpp"
 #include "crplan/planners/WorkerTeam.hpp"
 
-namespace crplan
+namespace crplan::detail
 {
     /// Whether evaluatePrefixTree handles this lattice (full and planar neighbourhoods).
     bool prefixTreeApplies(const EndpointLattice &lattice);
@@ -21,4 +21,4 @@ namespace crplan
     void evaluatePrefixTree(const PotentialField &field, const EndpointLattice &lattice, const Points &origin,
                             const std::vector<Eigen::Vector3i> &k, const Shape &currentShape, WorkerTeam &team,
                             std::vector<Candidate> &out);
-} // namespace crplan
+} // namespace crplan::detail

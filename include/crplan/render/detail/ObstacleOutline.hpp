@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace crplan
+namespace crplan::detail
 {
     using Outline = std::vector<Eigen::Vector2d>; ///< closed polygon, picture coordinates
 
@@ -25,4 +25,4 @@ namespace crplan
     /// per pixel, the number of leaves whose projected footprint covers it (row-major).
     std::vector<std::uint32_t> voxelCoverage(const Obstacle &obstacle, const SceneProjection &projection, int width,
                                              int height);
-} // namespace crplan
+} // namespace crplan::detail

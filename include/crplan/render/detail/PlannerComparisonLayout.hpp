@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace crplan
+namespace crplan::detail
 {
     inline constexpr drawing::Colour solvedRunColour{0.17, 0.63, 0.17};   ///< bar segment
     inline constexpr drawing::Colour crashedRunColour{0.84, 0.15, 0.16};  ///< bar segment and count
@@ -84,4 +84,4 @@ namespace crplan
     /// 10^decade seconds (decade >= -6: times are clamped to 1 µs) as an integer in µs, ms or s, below
     /// 1000 except for seconds: "10 µs", "1 ms", "100 ms", "1 s", "10 s".
     std::string decadeLabel(int decade);
-} // namespace crplan
+} // namespace crplan::detail

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-namespace crplan
+namespace crplan::detail
 {
     inline constexpr drawing::Colour validWeightColour{0.10, 0.55, 0.15};   ///< filled markers
     inline constexpr drawing::Colour invalidWeightColour{0.80, 0.10, 0.10}; ///< hollow markers
@@ -23,4 +23,4 @@ namespace crplan
         Eigen::Vector2d origin_;
         double scale_;
     };
-} // namespace crplan
+} // namespace crplan::detail

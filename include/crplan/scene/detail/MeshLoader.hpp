@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace crplan
+namespace crplan::detail
 {
     /// Loads every mesh of the file as one triangle soup (node transforms applied) with vertices at
     /// the same position welded into one (STL repeats each vertex per facet, and Assimp joins only
@@ -20,4 +20,4 @@ namespace crplan
     /// are compared by index (weld first); triangles with a repeated index bound nothing and are
     /// skipped, and a mesh with no other triangle is open. The text names the first offending edge.
     std::string closedSurfaceDefect(const TriangleMesh &mesh);
-} // namespace crplan
+} // namespace crplan::detail

@@ -3,8 +3,8 @@
 #include "crplan/core/Robot.hpp"
 #include "crplan/io/YamlFields.hpp"
 
-namespace crplan
+namespace crplan::detail
 {
     /// Throws InputError naming the file and the field on any problem.
     Robot parseRobot(const yaml::Field &field);
-}  // namespace crplan
+}  // namespace crplan::detail
