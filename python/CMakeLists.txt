@@ -6,7 +6,7 @@ pybind11_add_module(_crplan MODULE
   src/PlanningBindings.cpp src/PotentialBindings.cpp src/SweepBindings.cpp src/BenchmarkBindings.cpp
   src/RenderBindings.cpp src/ViewBindings.cpp src/FileBindings.cpp src/FilePath.cpp src/PathFileBindings.cpp
   src/ProblemBindings.cpp)
-target_link_libraries(_crplan PRIVATE crplan_problems crplan_experiment crplan_planners crplan_render crplan_view crplan_scene
+target_link_libraries(_crplan PRIVATE crplan_problems crplan_results crplan_experiment crplan_planners crplan_render crplan_view crplan_scene
   crplan_io crplan_core)
 target_compile_options(_crplan PRIVATE -Wall -Wextra)
 

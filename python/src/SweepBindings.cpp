@@ -2,6 +2,7 @@
 #include "Bindings.hpp"
 
 #include "crplan/experiment/ThesisExperiment.hpp"
+#include "crplan/results/SweepFiles.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -26,20 +27,21 @@ namespace crplan::python
             return out;
         }
 
+        /// runs.csv's row (sweepRow, the files' own schema), valid as a bool, and what summary.json
+        /// says of the run besides.
         py::dict row(const SweepRun &r)
         {
-            const PathMeasures &m = r.measures;
-            return py::dict(py::arg("index") = r.index, py::arg("alpha") = r.weights.alpha,
-                            py::arg("beta") = r.weights.beta, py::arg("lambda") = r.weights.lambda,
-                            py::arg("states_leg1") = r.statesLeg1, py::arg("states_leg2") = r.statesLeg2,
-                            py::arg("goal_distance") = r.goalDistance, py::arg("reached_goal") = r.reachedGoal,
-                            py::arg("revalidated") = r.revalidated, py::arg("valid") = r.valid(),
-                            py::arg("invalid_reason") = r.invalidReason,
-                            py::arg("capsule_invalid_reason") = r.capsuleInvalidReason, py::arg("eta1") = m.eta1,
-                            py::arg("eta2") = m.eta2, py::arg("eta3") = m.eta3, py::arg("eta4") = m.eta4,
-                            py::arg("eta5") = m.eta5, py::arg("eta6") = m.eta6,
-                            py::arg("min_clearance") = r.minClearance, py::arg("grazing") = r.grazing(),
-                            py::arg("time_s") = r.time);
+            py::dict out;
+            for (const SweepCell &cell : sweepRow(r))
+                out[cell.column] =
+                    cell.whole ? py::object(py::int_(std::size_t(cell.value))) : py::object(py::float_(cell.value));
+            out["valid"] = r.valid();
+            out["reached_goal"] = r.reachedGoal;
+            out["revalidated"] = r.revalidated;
+            out["invalid_reason"] = r.invalidReason;
+            out["capsule_invalid_reason"] = r.capsuleInvalidReason;
+            out["grazing"] = r.grazing();
+            return out;
         }
 
         py::list sweep(const std::string &experiment, const std::string &attractive, const std::string &obstacle,

@@ -17,25 +17,32 @@ namespace crplan
     {
         namespace fs = std::filesystem;
 
-        const char *const csvHeader = "index,alpha,beta,lambda,states_leg1,states_leg2,goal_distance,valid,"
-                                      "eta1,eta2,eta3,eta4,eta5,eta6,min_clearance,time_s";
+        std::string csvHeader()
+        {
+            std::string header;
+            for (const SweepCell &cell : sweepRow(SweepRun{}))
+                header += (header.empty() ? "" : ",") + std::string(cell.column);
+            return header;
+        }
 
         /// Every number exactly (io::exactDecimal): a merged or resumed sweep re-reads the values
         /// that were measured, and a weight vector reads back as the one that was run.
         std::string runsCsv(const SweepResult &result)
         {
             std::ostringstream csv;
-            csv << csvHeader << '\n';
+            csv << csvHeader() << '\n';
             for (const SweepRun &r : result.runs)
             {
-                const PathMeasures &m = r.measures;
-                csv << r.index;
-                for (const double value : {r.weights.alpha, r.weights.beta, r.weights.lambda})
-                    csv << ',' << io::exactDecimal(value);
-                csv << ',' << r.statesLeg1 << ',' << r.statesLeg2 << ',' << io::exactDecimal(r.goalDistance) << ','
-                    << (r.valid() ? 1 : 0);
-                for (const double value : {m.eta1, m.eta2, m.eta3, m.eta4, m.eta5, m.eta6, r.minClearance, r.time})
-                    csv << ',' << io::exactDecimal(value);
+                const char *separator = "";
+                for (const SweepCell &cell : sweepRow(r))
+                {
+                    csv << separator;
+                    if (cell.whole)
+                        csv << std::size_t(cell.value);
+                    else
+                        csv << io::exactDecimal(cell.value);
+                    separator = ",";
+                }
                 csv << '\n';
             }
             return csv.str();
@@ -135,13 +142,13 @@ namespace crplan
             return cells;
         }
 
-        /// Fills the run's numbers from its runs.csv row (the columns of csvHeader).
+        /// Fills the run's numbers from its runs.csv row (the columns of sweepRow).
         void readCsvRow(const std::string &line, const std::string &where, SweepRun &run)
         {
             const std::vector<std::string> c = csvCells(line);
             try
             {
-                if (c.size() != 16 || std::stoul(c[0]) != run.index)
+                if (c.size() != sweepRow(run).size() || std::stoul(c[0]) != run.index)
                     throw std::invalid_argument("columns");
                 run.statesLeg1 = std::stoul(c[4]);
                 run.statesLeg2 = std::stoul(c[5]);
@@ -177,6 +184,27 @@ namespace crplan
         }
     } // namespace
 
+    std::vector<SweepCell> sweepRow(const SweepRun &r)
+    {
+        const PathMeasures &m = r.measures;
+        return {{"index", double(r.index), true},
+                {"alpha", r.weights.alpha, false},
+                {"beta", r.weights.beta, false},
+                {"lambda", r.weights.lambda, false},
+                {"states_leg1", double(r.statesLeg1), true},
+                {"states_leg2", double(r.statesLeg2), true},
+                {"goal_distance", r.goalDistance, false},
+                {"valid", r.valid() ? 1.0 : 0.0, true},
+                {"eta1", m.eta1, false},
+                {"eta2", m.eta2, false},
+                {"eta3", m.eta3, false},
+                {"eta4", m.eta4, false},
+                {"eta5", m.eta5, false},
+                {"eta6", m.eta6, false},
+                {"min_clearance", r.minClearance, false},
+                {"time_s", r.time, false}};
+    }
+
     void checkSweepFiles(const fs::path &dir)
     {
         for (const char *name : {"runs.csv", "summary.json", "weights.png"})
@@ -198,7 +226,7 @@ namespace crplan
         const nlohmann::ordered_json summary = readSummary(settings, summaryFile);
         std::istringstream csv(io::readWholeFile(csvFile.string()));
         std::string line;
-        if (!std::getline(csv, line) || line != csvHeader)
+        if (!std::getline(csv, line) || line != csvHeader())
             throw InputError(csvFile.string() + ": missing, or not a thesis-sweep runs.csv");
         SweepResult result;
         result.time = summary["time_s"].get<double>();

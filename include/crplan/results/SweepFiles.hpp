@@ -5,9 +5,23 @@
 #include "crplan/experiment/ThesisExperiment.hpp"
 
 #include <filesystem>
+#include <vector>
 
 namespace crplan
 {
+    /// One cell of a run's runs.csv row: its column and value (index, the state counts and valid, 0
+    /// or 1, are whole numbers).
+    struct SweepCell
+    {
+        const char *column;
+        double value;
+        bool whole;
+    };
+
+    /// A run's runs.csv row, column by column in the file's order: the sweep's schema, which Python's
+    /// rows (crplan.thesis_sweep) share.
+    std::vector<SweepCell> sweepRow(const SweepRun &run);
+
     /// InputError naming the first of the files writeSweepFiles writes into `dir` (which need not
     /// exist yet) that cannot be written there, checked before the sweep runs.
     void checkSweepFiles(const std::filesystem::path &dir);
