@@ -97,23 +97,6 @@ namespace crplan::cli
             return settings;
         }
 
-        /// The shard's contiguous slice of the sweep's weight indices (ascending), split as a
-        /// benchmark's runs are (crplan::shardRuns).
-        std::vector<std::size_t> shardWeights(const SweepSettings &settings, Shard shard)
-        {
-            const std::vector<std::size_t> all = sweepIndices(settings);
-            if (shard.count > all.size())
-                throw InputError("--shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
-                                 ": the sweep has only " + std::to_string(all.size()) + " weight vector(s)");
-            const RunRange range = shardRuns(unsigned(all.size()), shard);
-            return {all.begin() + range.first, all.begin() + range.first + range.count};
-        }
-
-        fs::path shardDirectory(const std::string &out, Shard shard)
-        {
-            return fs::path(out) / ("shard" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count));
-        }
-
         void reportTotals(const SweepResult &result)
         {
             std::cerr << result.validCount() << " of " << result.runs.size() << " runs valid ("
@@ -147,30 +130,7 @@ namespace crplan::cli
             checkSweepFiles(o.out);
             out.create();
             const io::FolderLock lock(o.out, "thesis-sweep", "--out");
-            SweepResult merged;
-            for (unsigned k = 1; k <= o.merge; ++k)
-            {
-                const Shard shard{k, o.merge};
-                const fs::path dir = shardDirectory(o.out, shard);
-                SweepResult part;
-                try
-                {
-                    part = readSweepFiles(settings, dir);
-                }
-                catch (const InputError &e)
-                {
-                    throw InputError("--merge " + std::to_string(o.merge) + ": shard " + std::to_string(k) +
-                                     " did not finish, or not with these settings: " + e.what());
-                }
-                std::vector<std::size_t> indices;
-                for (const SweepRun &run : part.runs)
-                    indices.push_back(run.index);
-                if (indices != shardWeights(settings, shard))
-                    throw InputError("--merge " + std::to_string(o.merge) + ": " + dir.string() +
-                                     " holds other weights than shard " + std::to_string(k) + " of this sweep");
-                merged.runs.insert(merged.runs.end(), part.runs.begin(), part.runs.end());
-                merged.time += part.time;
-            }
+            const SweepResult merged = mergeSweepShards(settings, o.out, o.merge);
             writeSweepFiles(settings, merged, o.out);
             out.keep();
             reportTotals(merged);

@@ -241,4 +241,48 @@ namespace crplan
             throw InputError(csvFile.string() + ": more rows than " + summaryFile.string() + " has runs");
         return result;
     }
+
+    std::vector<std::size_t> shardWeights(const SweepSettings &settings, Shard shard)
+    {
+        const std::vector<std::size_t> all = sweepIndices(settings);
+        if (shard.count > all.size())
+            throw InputError("--shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+                             ": the sweep has only " + std::to_string(all.size()) + " weight vector(s)");
+        const RunRange range = shardRuns(unsigned(all.size()), shard);
+        return {all.begin() + range.first, all.begin() + range.first + range.count};
+    }
+
+    fs::path shardDirectory(const fs::path &out, Shard shard)
+    {
+        return out / ("shard" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count));
+    }
+
+    SweepResult mergeSweepShards(const SweepSettings &settings, const fs::path &dir, unsigned count)
+    {
+        SweepResult merged;
+        for (unsigned k = 1; k <= count; ++k)
+        {
+            const Shard shard{k, count};
+            const fs::path shardDir = shardDirectory(dir, shard);
+            SweepResult part;
+            try
+            {
+                part = readSweepFiles(settings, shardDir);
+            }
+            catch (const InputError &e)
+            {
+                throw InputError("--merge " + std::to_string(count) + ": shard " + std::to_string(k) +
+                                 " did not finish, or not with these settings: " + e.what());
+            }
+            std::vector<std::size_t> indices;
+            for (const SweepRun &run : part.runs)
+                indices.push_back(run.index);
+            if (indices != shardWeights(settings, shard))
+                throw InputError("--merge " + std::to_string(count) + ": " + shardDir.string() +
+                                 " holds other weights than shard " + std::to_string(k) + " of this sweep");
+            merged.runs.insert(merged.runs.end(), part.runs.begin(), part.runs.end());
+            merged.time += part.time;
+        }
+        return merged;
+    }
 } // namespace crplan
