@@ -1,9 +1,13 @@
 // OMPL benchmarks as `crplan benchmark` runs them (benchmarks/README.md, "OMPL benchmarks"): each
-// run in a child process and kept in a journal, the runs returned as rows.
+// run in a child process and kept in a journal, the outputs the command writes (results'
+// BenchmarkOutputs: log, database, chart, report), the runs returned as rows.
 #include "Bindings.hpp"
 #include "FilePath.hpp"
 
 #include "crplan/experiment/BenchmarkRun.hpp"
+#include "crplan/io/FolderLock.hpp"
+#include "crplan/io/OutputSet.hpp"
+#include "crplan/results/BenchmarkOutputs.hpp"
 
 #include <ompl/base/PlannerStatus.h>
 
@@ -97,13 +101,20 @@ namespace crplan::python
                     throw py::error_already_set();
             };
             BenchmarkResult result;
+            BenchmarkOutputs outputs;
             {
                 py::gil_scoped_release release;
+                // One writer at a time, as for the command (a shard's stem is its own).
+                std::filesystem::create_directories(out.value);
+                const io::FolderLock lock(out.value, stem, "out");
                 result = runBenchmark(config, shard, journal, resume ? RunJournal::Mode::Resume : RunJournal::Mode::Create,
                                       report);
+                io::OutputSet files; // all of them or none
+                outputs = addBenchmarkOutputs(config, result, out.value, stem, files);
+                files.commit();
             }
             return py::dict(py::arg("name") = config.name, py::arg("stem") = stem, py::arg("journal") = journal,
-                            py::arg("log_text") = result.log, py::arg("runs") = runRows(result.experiment));
+                            py::arg("files") = outputs.written, py::arg("runs") = runRows(result.experiment));
         }
     } // namespace
 
@@ -113,7 +124,7 @@ namespace crplan::python
               "OMPL's ompl::base::PlannerStatus values as (name, value) pairs, for crplan.PlannerStatus.");
         m.def("_benchmark", &benchmark, py::arg("config"), py::arg("out"), py::arg("shard") = "1/1",
               py::arg("resume") = false, py::arg("progress") = py::none(),
-              "The compiled half of crplan.benchmark(): runs the config into out/<stem>.journal and returns "
-              "name, stem, journal, log_text and runs.");
+              "The compiled half of crplan.benchmark(): runs the config into out/<stem>.journal, writes the "
+              "command's outputs and returns name, stem, journal, files (written) and runs.");
     }
 } // namespace crplan::python

@@ -1,6 +1,9 @@
 """benchmark(): the runs of a benchmark file, as `crplan benchmark` makes them."""
 import glob
+import os
 import re
+import shutil
+import sqlite3
 
 import pytest
 
@@ -34,6 +37,16 @@ def test_runs_are_rows_with_typed_properties_and_the_log_is_written(tmp_path):
     log = (tmp_path / "small.log").read_text()
     assert log.startswith("OMPL version") and "RRTConnect" in log
     assert (tmp_path / "small.journal").exists()
+    # The command's outputs: the chart as a PNG and PDF, the report page, the database when
+    # ompl_benchmark_statistics is there.
+    names = [os.path.basename(f) for f in result["files"]]
+    assert names[0] == "small.log" and {"small.png", "small.pdf", "small.html"} <= set(names)
+    assert (tmp_path / "small.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (tmp_path / "small.pdf").read_bytes()[:5] == b"%PDF-"
+    assert "RRTConnect" in (tmp_path / "small.html").read_text()
+    if shutil.which("ompl_benchmark_statistics"):
+        runs = sqlite3.connect(str(tmp_path / "small.db")).execute("SELECT COUNT(*) FROM runs").fetchone()[0]
+        assert runs == 4
     assert not list(tmp_path.glob(".*.crplan-*"))  # no temporary left
 
 
