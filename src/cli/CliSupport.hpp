@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,5 +40,9 @@ namespace crplan::cli
     /// InputError naming `option` and `file` unless it names a viewer page (.html or .htm), checked
     /// before any work so that nothing is written for a wrong name.
     void checkViewerOutput(const std::string &file, const std::string &option);
+
+    /// `--set key=value` items as planner parameters; InputError for an item without a key or a
+    /// value, or a key given twice.
+    std::map<std::string, std::string> parseSettings(const std::vector<std::string> &items);
 
 }  // namespace crplan::cli

@@ -39,6 +39,7 @@ namespace crplan::cli
             bool json{false};
             std::string scene;   ///< validity, greedy-step and plan only
             std::string planner; ///< plan only, as the runs below
+            std::vector<std::string> set;
             unsigned runs{20};
             double time{5.0};
             bool waypoints{false};
@@ -131,6 +132,7 @@ namespace crplan::cli
                 throw InputError(std::string("--planner: ") + e.what());
             }
             checkTimeLimit(o.time, "--time");
+            settings.request.parameters = parseSettings(o.set);
             settings.request.timePerLeg = o.time;
             settings.request.waypoints = o.waypoints;
             settings.runs = o.runs;
@@ -175,6 +177,7 @@ namespace crplan::cli
         // No ExistingFile check: loadScene names a missing file as bad input (exit 2).
         cmd->add_option("scene", o->scene, "scene file (--kind validity, greedy-step, plan)");
         cmd->add_option("--planner", o->planner, "planner name (--kind plan; see `crplan planners`)");
+        cmd->add_option("--set", o->set, "planner parameter key=value (repeatable; --kind plan), as for plan");
         cmd->add_option("--runs", o->runs, "plans timed after one set-up (--kind plan; default 20)")
             ->check(between(1, 100000));
         cmd->add_option("--time", o->time, "time limit of each plan's legs, seconds (--kind plan; default 5)");
@@ -207,6 +210,8 @@ namespace crplan::cli
                     throw InputError("perf: a SCENE file is needed by, and only by, --kind validity, greedy-step and plan");
                 if ((o->kind == "plan") == o->planner.empty())
                     throw InputError("perf: --planner is needed by, and only by, --kind plan");
+                if (o->kind != "plan" && !o->set.empty())
+                    throw InputError("perf: --set is only for --kind plan (the planner's parameters)");
                 nlohmann::ordered_json result;
                 if (o->kind == "plan")
                 {

@@ -47,22 +47,6 @@ namespace crplan::cli
             bool json{false};
         };
 
-        std::map<std::string, std::string> parseSettings(const std::vector<std::string> &items)
-        {
-            std::map<std::string, std::string> out;
-            for (const auto &item : items)
-            {
-                const auto eq = item.find('=');
-                if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
-                    throw InputError("--set '" + item + "': expected key=value");
-                const std::string key = item.substr(0, eq);
-                if (!out.emplace(key, item.substr(eq + 1)).second)
-                    throw InputError("--set " + key + " is given twice ('" + key + "=" + out[key] + "' and '" +
-                                     item + "'): give each parameter once");
-            }
-            return out;
-        }
-
         nlohmann::ordered_json summaryJson(const PlanResult &r, std::uint64_t seed)
         {
             nlohmann::ordered_json legs = nlohmann::ordered_json::array();

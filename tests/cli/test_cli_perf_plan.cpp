@@ -40,6 +40,26 @@ namespace crplan
         EXPECT_EQ(out.at("phases").size(), 8u);
     }
 
+    TEST(CliPerfPlan, PlannerParametersAreSetAsForPlan)
+    {
+        // A short range (RRTConnect's default is a fifth of the space's extent) takes many more motion
+        // checks in the search for the same 3 runs.
+        const auto searchChecks = [](const std::vector<std::string> &set)
+        {
+            std::vector<std::string> arguments{"perf", "--kind", "plan", bundledFile("octarm6_pipe.yaml"), "--planner",
+                                               "RRTConnect", "--runs", "3", "--seed", "1", "--json"};
+            arguments.insert(arguments.end(), set.begin(), set.end());
+            const test::CliResult r = test::runCrplan(arguments);
+            EXPECT_EQ(r.exitCode, 0) << r.describe();
+            const nlohmann::json out = nlohmann::json::parse(r.out);
+            double total = 0.0;
+            for (const auto &run : out.at("per_run"))
+                total += run.at("checks").at("solve").at("motion_checks").get<double>();
+            return total;
+        };
+        EXPECT_GT(searchChecks({"--set", "range=5"}), 4.0 * searchChecks({}));
+    }
+
     TEST(CliPerfPlan, BadInputExitsWith2NamingTheOption)
     {
         const std::string pipe = bundledFile("octarm6_pipe.yaml");
@@ -50,6 +70,9 @@ namespace crplan
             {{"perf", "--kind", "fk", "--planner", "RRTConnect"}, "--planner"},
             {{"perf", "--kind", "plan", pipe, "--planner", "RRTConnect", "--time", "0"}, "--time"},
             {{"perf", "--kind", "plan", "--planner", "RRTConnect"}, "SCENE"},
+            {{"perf", "--kind", "plan", pipe, "--planner", "RRTConnect", "--set", "range"}, "--set 'range'"},
+            {{"perf", "--kind", "plan", pipe, "--planner", "RRTConnect", "--set", "warp=9"}, "warp"},
+            {{"perf", "--kind", "fk", "--set", "range=1"}, "--set"},
         };
         for (const auto &[arguments, option] : bad)
         {
