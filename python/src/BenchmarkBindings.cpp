@@ -104,7 +104,9 @@ namespace crplan::python
             BenchmarkOutputs outputs;
             {
                 py::gil_scoped_release release;
-                // One writer at a time, as for the command (a shard's stem is its own).
+                // The outputs checked first and one writer at a time, as for the command (a shard's
+                // stem is its own).
+                checkBenchmarkOutputTargets(out.value, stem, "out");
                 std::filesystem::create_directories(out.value);
                 const io::FolderLock lock(out.value, stem, "out");
                 result = runBenchmark(config, shard, journal, resume ? RunJournal::Mode::Resume : RunJournal::Mode::Create,

@@ -16,7 +16,6 @@
 #include "crplan/io/FolderLock.hpp"
 #include "crplan/io/OutputDirectory.hpp"
 #include "crplan/io/OutputSet.hpp"
-#include "crplan/io/OutputTarget.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -108,8 +107,7 @@ namespace crplan::cli
             const std::string stem = outputStem(config, shard);
             // Every output is checked before the first run; the journal makes DIR once the scene, leg,
             // planners and parameters are checked too.
-            for (const char *extension : {".log", ".db", ".pdf", ".png", ".html"})
-                io::checkOutputTarget(dir / (stem + extension), "--out", true);
+            checkBenchmarkOutputTargets(dir, stem, "--out");
             // One command at a time writes these outputs (shards have stems of their own); DIR goes
             // again if the planners or parameters turn out wrong before anything is in it.
             io::OutputDirectory out(dir, "--out");

@@ -66,8 +66,8 @@ namespace crplan
             throw InputError("voxelize: resolution must be a finite number > 0, got " + std::to_string(resolution));
         auto tree = std::make_unique<octomap::OcTree>(resolution);
         const double threshold = 0.5 * std::sqrt(3.0) * resolution;
-        // Each obstacle's voxels to test, all counted before any is marked: every one may become
-        // a leaf of the tree (a solid's inside does), so their number bounds its memory.
+        // Each obstacle's voxels to test, all counted before any is tested: each is a signed-distance
+        // query, so their number bounds the time; mark() bounds the memory by the voxels it marks.
         std::vector<Eigen::AlignedBox3d> boxes;
         double voxels = 0.0;
         for (const Obstacle &obstacle : obstacles)

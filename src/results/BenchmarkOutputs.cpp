@@ -1,6 +1,7 @@
 #include "crplan/results/BenchmarkOutputs.hpp"
 
 #include "crplan/core/Error.hpp"
+#include "crplan/io/OutputTarget.hpp"
 #include "crplan/io/ScratchDirectory.hpp"
 #include "crplan/io/Subprocess.hpp"
 #include "crplan/results/PlannerOutcomes.hpp"
@@ -91,6 +92,12 @@ namespace crplan
             files.addBytes(written.back(), familySummary(families, stem), "--out");
         }
     } // namespace
+
+    void checkBenchmarkOutputTargets(const fs::path &dir, const std::string &stem, const std::string &option)
+    {
+        for (const char *extension : {".log", ".db", ".pdf", ".png", ".html"})
+            io::checkOutputTarget(dir / (stem + extension), option, true);
+    }
 
     BenchmarkOutputs addBenchmarkOutputs(const BenchmarkConfig &config, const BenchmarkResult &result,
                                          const fs::path &dir, const std::string &stem, io::OutputSet &files)

@@ -20,6 +20,11 @@ namespace crplan
         std::vector<std::string> written;     ///< the files added, in order
     };
 
+    /// Checks, before the first run, that DIR/<stem>.log, .db, .pdf, .png and .html can be written
+    /// (io::checkOutputTarget, naming `option`), so that a benchmark never runs for nothing.
+    void checkBenchmarkOutputTargets(const std::filesystem::path &dir, const std::string &stem,
+                                     const std::string &option);
+
     /// Adds DIR/<stem>.log, .db and .pdf, .png, .html (and the families' .family-<name>.png and .pdf
     /// and .families.md) of `result` to `files`, which the caller commits: all of them or none.
     /// Notes on stderr what ompl_benchmark_statistics cannot make; InputError when it fails.
